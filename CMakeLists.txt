@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(apfield VERSION 0.1.0 DESCRIPTION "Artificial potential field navigation: simulate and draw"
+        LANGUAGES CXX)
+
+# Tests and benchmarks are for apfield's own developers, not for projects that embed it.
+option(APFIELD_BUILD_TESTS "Build apfield's tests" ${PROJECT_IS_TOP_LEVEL})
+option(APFIELD_BUILD_BENCHMARKS "Build apfield's benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(APFIELD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(ApfieldWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(src)
+
+add_custom_target(figures
+  COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield>
+          -DFIGURES_DIR=${PROJECT_SOURCE_DIR}/figures -DOUT_DIR=${PROJECT_BINARY_DIR}/figures
+          -P ${PROJECT_SOURCE_DIR}/cmake/RunFigures.cmake
+  DEPENDS apfield
+  COMMENT "Simulating every scenario in figures/"
+  VERBATIM)
+
+if(APFIELD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(APFIELD_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

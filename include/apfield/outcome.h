@@ -1,0 +1,23 @@
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace apfield {
+
+/// How a run ended.
+enum class Outcome {
+  reached,    ///< the run ended within the goal tolerance
+  stalled,    ///< it ended far from the goal where the gradient vanishes: a local minimum
+  max_steps,  ///< it ran every step and ended neither at the goal nor at a minimum
+  collided,   ///< it stopped before the first step that would enter an obstacle
+  diverged,   ///< it stopped before the first step that would make the state non-finite
+};
+
+/// The outcome's name as scenario files, CSV and JSON spell it ("reached", "max_steps", ...).
+std::string_view to_string(Outcome outcome);
+
+/// The outcome named by `name`, or empty if no outcome has that name.
+std::optional<Outcome> outcome_from_string(std::string_view name);
+
+}  // namespace apfield

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include "apfield/scenario.h"
+#include "apfield/simulation.h"
+
+namespace apfield {
+
+/// The trajectory as CSV: a header `step,t,x,y` (integrator) or `step,t,x,y,v,theta` (unicycle),
+/// then one row per state from the initial one. Numbers are printed in their shortest form that
+/// reads back to the same double.
+std::string trajectory_csv(const Scenario& scenario, const SimulationResult& result);
+
+/// The run's outcome and metrics as a JSON object (see README.md for the keys).
+std::string run_json(const Scenario& scenario, const std::string& scenario_file,
+                     const SimulationResult& result);
+
+/// A few lines a person reads: outcome, final position, distance to the goal, clearance, steps.
+std::string run_summary(const Scenario& scenario, const std::string& scenario_file,
+                        const SimulationResult& result);
+
+}  // namespace apfield

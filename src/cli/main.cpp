@@ -1,0 +1,51 @@
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "exit_codes.h"
+#include "simulate_command.h"
+#include <CLI/CLI.hpp>
+
+#include "apfield/version.h"
+
+namespace {
+
+constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 success; 1 runtime failure (an output could not be written); "
+    "2 bad input or usage (the message names the file, line and column).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace apfield::cli;
+  CLI::App app{"apfield: simulate robot navigation with artificial potential fields.", "apfield"};
+  app.set_version_flag("--version", std::string("apfield ") + apfield::kVersion);
+  app.footer(kExitCodesHelp);
+  app.require_subcommand(1);
+
+  SimulateOptions simulate;
+  CLI::App* simulate_command = app.add_subcommand(
+      "simulate", "Simulate a scenario file, print how the run ended, optionally write it out.");
+  simulate_command->add_option("SCENARIO", simulate.scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  simulate_command
+      ->add_option("--csv", simulate.csv, "write the trajectory to FILE, one row per state")
+      ->option_text("FILE");
+  simulate_command->add_option("--json", simulate.json, "write the outcome and metrics to FILE")
+      ->option_text("FILE");
+  simulate_command->footer(kExitCodesHelp);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand(simulate_command)) return run_simulate(simulate);
+  } catch (const std::exception& error) {
+    std::cerr << "apfield: " << error.what() << '\n';
+    return kExitRuntimeFailure;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+namespace apfield::cli {
+
+/// What `apfield simulate` was asked to do.
+struct SimulateOptions {
+  std::string scenario;  ///< scenario file
+  std::string csv;       ///< trajectory output, empty for none
+  std::string json;      ///< outcome and metrics output, empty for none
+};
+
+/// Simulates the scenario, prints a summary and writes the requested files. Returns the exit code.
+int run_simulate(const SimulateOptions& options);
+
+}  // namespace apfield::cli

@@ -1,0 +1,14 @@
+#include "number_format.h"
+
+#include <array>
+#include <charconv>
+
+namespace apfield::detail {
+
+std::string shortest(double x) {
+  std::array<char, 32> buffer{};
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+  return error == std::errc{} ? std::string(buffer.data(), end) : std::string("?");
+}
+
+}  // namespace apfield::detail

@@ -1,0 +1,247 @@
+#include "apfield/scenario_file.h"
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "number_format.h"
+#include "yaml_reader.h"
+
+namespace apfield {
+namespace {
+
+using detail::YamlReader;
+
+std::string describe_point(const Vec2& p) {
+  return "(" + detail::shortest(p.x()) + ", " + detail::shortest(p.y()) + ")";
+}
+
+std::string describe_workspace(const Workspace& w) {
+  return "[" + detail::shortest(w.x_min) + ", " + detail::shortest(w.x_max) + "] x [" +
+         detail::shortest(w.y_min) + ", " + detail::shortest(w.y_max) + "]";
+}
+
+/// Reads one scenario document; each member reads one section of the schema.
+class ScenarioReader {
+ public:
+  explicit ScenarioReader(const std::string& file_name) : yaml_(file_name) {}
+
+  Scenario read(const YAML::Node& root) {
+    if (!root.IsDefined() || root.IsNull()) {
+      yaml_.fail_at(YAML::Mark::null_mark(),
+                    "the file is empty; a scenario is a mapping with keys workspace, goal, "
+                    "obstacles and robot (see README.md)");
+    }
+    yaml_.expect_keys(
+        root, "", {"title", "workspace", "goal", "obstacles", "robot", "potential", "simulation"});
+    Scenario scenario;
+    if (root["title"]) scenario.title = yaml_.text(root["title"], "title");
+    scenario.workspace = read_workspace(yaml_.required(root, "", "workspace"));
+    Environment& environment = scenario.simulation.field.environment;
+    environment.obstacles = read_obstacles(yaml_.required(root, "", "obstacles"));
+    const YAML::Node goal = yaml_.required(root, "", "goal");
+    environment.goal = yaml_.point(goal, "goal");
+    check_free(goal, "goal", environment.goal, scenario);
+    read_robot(yaml_.required(root, "", "robot"), scenario);
+    scenario.simulation.field.terms = read_potential(root["potential"]);
+    if (root["simulation"]) scenario.simulation.settings = read_settings(root["simulation"]);
+    return scenario;
+  }
+
+ private:
+  Workspace read_workspace(const YAML::Node& node) const {
+    const std::vector<double> v = yaml_.numbers(node, "workspace", 4, "[xmin, xmax, ymin, ymax]");
+    const Workspace workspace{v[0], v[1], v[2], v[3]};
+    if (!(workspace.x_min < workspace.x_max) || !(workspace.y_min < workspace.y_max)) {
+      yaml_.fail(node, "workspace",
+                 "must have xmin < xmax and ymin < ymax, got " + describe_workspace(workspace));
+    }
+    return workspace;
+  }
+
+  std::vector<Disc> read_obstacles(const YAML::Node& node) const {
+    if (!node.IsSequence()) {
+      yaml_.fail(node, "obstacles",
+                 "expected a list of {center: [x, y], radius: R} (or [] for none), got " +
+                     detail::describe(node));
+    }
+    if (node.size() > kMaxObstacles) {
+      yaml_.fail(node, "obstacles",
+                 std::to_string(node.size()) + " obstacles is more than the limit of " +
+                     std::to_string(kMaxObstacles) + " (each costs work at every step)");
+    }
+    std::vector<Disc> obstacles;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string path = "obstacles[" + std::to_string(i) + "]";
+      const YAML::Node entry = node[i];
+      yaml_.expect_keys(entry, path, {"center", "radius"});
+      obstacles.push_back(
+          {yaml_.point(yaml_.required(entry, path, "center"), path + ".center"),
+           yaml_.non_negative(yaml_.required(entry, path, "radius"), path + ".radius")});
+    }
+    return obstacles;
+  }
+
+  /// Fails when p, read from `node`, is inside an obstacle or outside the workspace.
+  void check_free(const YAML::Node& node, const std::string& path, const Vec2& p,
+                  const Scenario& scenario) const {
+    const std::vector<Disc>& obstacles = scenario.simulation.field.environment.obstacles;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (touches(obstacles[i], p)) {
+        yaml_.fail(node, path,
+                   describe_point(p) + " is inside obstacles[" + std::to_string(i) + "] (centre " +
+                       describe_point(obstacles[i].center) + ", radius " +
+                       detail::shortest(obstacles[i].radius) + ")");
+      }
+    }
+    if (!contains(scenario.workspace, p)) {
+      yaml_.fail(node, path,
+                 describe_point(p) + " is outside the workspace " +
+                     describe_workspace(scenario.workspace));
+    }
+  }
+
+  void read_robot(const YAML::Node& node, Scenario& scenario) const {
+    yaml_.expect_keys(node, "robot", {"model", "start", "gains"});
+    const std::string model = yaml_.choice(yaml_.required(node, "robot", "model"), "robot.model",
+                                           {"integrator", "unicycle"});
+    const bool unicycle = model == "unicycle";
+    scenario.simulation.start = read_start(yaml_.required(node, "robot", "start"), unicycle);
+    check_free(node["start"]["position"], "robot.start.position",
+               scenario.simulation.start.position, scenario);
+    const YAML::Node gains = node["gains"];
+    if (!unicycle) {
+      if (gains) yaml_.fail(gains, "robot.gains", "only the unicycle model has gains");
+      scenario.simulation.robot = IntegratorRobot{};
+      return;
+    }
+    UnicycleRobot robot;
+    if (gains) {
+      yaml_.expect_keys(gains, "robot.gains", {"speed", "heading"});
+      if (gains["speed"]) robot.speed_gain = yaml_.positive(gains["speed"], "robot.gains.speed");
+      if (gains["heading"]) {
+        robot.heading_gain = yaml_.positive(gains["heading"], "robot.gains.heading");
+      }
+    }
+    scenario.simulation.robot = robot;
+  }
+
+  RobotState read_start(const YAML::Node& node, bool unicycle) const {
+    yaml_.expect_keys(node, "robot.start", {"position", "speed", "heading"});
+    RobotState start;
+    start.position =
+        yaml_.point(yaml_.required(node, "robot.start", "position"), "robot.start.position");
+    for (const char* key : {"speed", "heading"}) {
+      const std::string path = std::string("robot.start.") + key;
+      if (!unicycle && node[key]) {
+        yaml_.fail(node[key], path,
+                   std::string("only the unicycle model has a ") + key +
+                       "; remove it or set robot.model: unicycle");
+      }
+    }
+    if (unicycle) {
+      start.speed = yaml_.number(yaml_.required(node, "robot.start", "speed"), "robot.start.speed");
+      start.heading =
+          yaml_.number(yaml_.required(node, "robot.start", "heading"), "robot.start.heading");
+    }
+    return start;
+  }
+
+  std::vector<PotentialTerm> read_potential(const YAML::Node& node) const {
+    PotentialTerm attractive = QuadraticAttraction{};
+    PotentialTerm repulsive = InverseRepulsion{};
+    if (node) {
+      yaml_.expect_keys(node, "potential", {"attractive", "repulsive"});
+      if (node["attractive"]) attractive = read_attractive(node["attractive"]);
+      if (node["repulsive"]) repulsive = read_repulsive(node["repulsive"]);
+    }
+    return {attractive, repulsive};
+  }
+
+  double read_weight(const YAML::Node& node, const std::string& path) const {
+    return node["weight"] ? yaml_.non_negative(node["weight"], path + ".weight") : 1.0;
+  }
+
+  PotentialTerm read_attractive(const YAML::Node& node) const {
+    const std::string path = "potential.attractive";
+    yaml_.expect_keys(node, path, {"shape", "weight"});
+    const double weight = read_weight(node, path);
+    if (node["shape"] &&
+        yaml_.choice(node["shape"], path + ".shape", {"quadratic", "conic"}) == "conic") {
+      return ConicAttraction{weight};
+    }
+    return QuadraticAttraction{weight};
+  }
+
+  PotentialTerm read_repulsive(const YAML::Node& node) const {
+    const std::string path = "potential.repulsive";
+    yaml_.expect_keys(node, path, {"shape", "weight"});
+    if (node["shape"]) yaml_.choice(node["shape"], path + ".shape", {"inverse"});
+    return InverseRepulsion{read_weight(node, path)};
+  }
+
+  SimulationSettings read_settings(const YAML::Node& node) const {
+    yaml_.expect_keys(node, "simulation",
+                      {"dt", "steps", "goal_tolerance", "stop_at_goal", "stall_gradient"});
+    SimulationSettings settings;
+    if (node["dt"]) settings.dt = yaml_.positive(node["dt"], "simulation.dt");
+    if (node["steps"]) {
+      settings.steps =
+          static_cast<int>(yaml_.whole_number(node["steps"], "simulation.steps", 1, kMaxSteps,
+                                              "a stored run costs about 50 bytes a step"));
+    }
+    if (node["goal_tolerance"]) {
+      settings.goal_tolerance = yaml_.positive(node["goal_tolerance"], "simulation.goal_tolerance");
+    }
+    if (node["stop_at_goal"]) {
+      settings.stop_at_goal = yaml_.boolean(node["stop_at_goal"], "simulation.stop_at_goal");
+    }
+    if (node["stall_gradient"]) {
+      settings.stall_gradient = yaml_.positive(node["stall_gradient"], "simulation.stall_gradient");
+    }
+    return settings;
+  }
+
+  YamlReader yaml_;
+};
+
+InputError file_error(const std::filesystem::path& path, const std::string& message) {
+  return {path.string(), 0, 0, message};
+}
+
+}  // namespace
+
+Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name) {
+  try {
+    const YAML::Node root = YAML::Load(std::string(yaml));
+    return ScenarioReader(file_name).read(root);
+  } catch (const detail::ReadFailure& failure) {
+    return failure.error;
+  } catch (const YAML::Exception& error) {
+    const bool known = !error.mark.is_null();
+    return InputError{file_name, known ? error.mark.line + 1 : 0, known ? error.mark.column + 1 : 0,
+                      "not valid YAML: " + error.msg};
+  }
+}
+
+Result<Scenario, InputError> load_scenario(const std::filesystem::path& path) {
+  std::error_code status;
+  if (!std::filesystem::exists(path, status)) return file_error(path, "no such file");
+  if (!std::filesystem::is_regular_file(path, status)) {
+    return file_error(path, "not a regular file (a scenario is a .yaml file)");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, status);
+  if (status) return file_error(path, "cannot read: " + status.message());
+  if (size > kMaxScenarioFileBytes) {
+    return file_error(path, std::to_string(size) + " bytes is more than the limit of " +
+                                std::to_string(kMaxScenarioFileBytes) +
+                                " bytes for a scenario file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) return file_error(path, "cannot read the file");
+  return parse_scenario(text.str(), path.string());
+}
+
+}  // namespace apfield
