@@ -1,0 +1,141 @@
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/lab_fixtures.h"
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+namespace apfield {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Runs the apfield executable with `arguments` (shell words), capturing both streams.
+CommandRun apfield(const std::string& arguments) {
+  const fs::path err_file = fs::temp_directory_path() / "apfield_cli_test_stderr.txt";
+  const std::string command =
+      std::string("'") + APFIELD_EXECUTABLE + "' " + arguments + " 2>'" + err_file.string() + "'";
+  CommandRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    run.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.err = read(err_file);
+  fs::remove(err_file);
+  return run;
+}
+
+std::string figure(const std::string& stem) {
+  return "'" + (testing::figures_dir() / (stem + ".yaml")).string() + "'";
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("apfield_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
+  bool dir_is_empty() const { return fs::is_empty(dir_); }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, VersionAndHelpSucceed) {
+  const CommandRun version = apfield("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out, "apfield 0.1.0\n");
+  const CommandRun help = apfield("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("simulate"), std::string::npos);
+  EXPECT_NE(help.out.find("Exit codes"), std::string::npos);
+  const CommandRun simulate_help = apfield("simulate --help");
+  EXPECT_EQ(simulate_help.exit_code, 0);
+  EXPECT_NE(simulate_help.out.find("--csv"), std::string::npos);
+}
+
+TEST_F(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(apfield("").exit_code, 2);
+  EXPECT_EQ(apfield("fly").exit_code, 2);
+  EXPECT_EQ(apfield("simulate").exit_code, 2);
+  EXPECT_EQ(apfield("simulate " + figure("fig03_integrator_trajectory") + " --bogus").exit_code, 2);
+}
+
+TEST_F(Cli, SimulatePrintsASummaryAndWritesBothFiles) {
+  const CommandRun run = apfield("simulate " + figure("fig10_unicycle_two_discs_trajectory") +
+                                 " --csv " + path("run.csv") + " --json " + path("run.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("max_steps after 299 steps"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("min clearance"), std::string::npos);
+  const testing::CsvTable csv = testing::read_csv(dir_ / "run.csv");
+  EXPECT_EQ(csv.header.size(), 6u);
+  EXPECT_EQ(csv.rows.size(), 300u);
+  EXPECT_NE(read(dir_ / "run.json").find("\"outcome\": \"max_steps\""), std::string::npos);
+}
+
+TEST_F(Cli, ABadScenarioExitsWithTwoNamesTheLineAndWritesNothing) {
+  {
+    std::ofstream bad(dir_ / "bad.yaml");
+    bad << "workspace: [0, 10, 0, 10]\ngoal: [6, 6]\nobstacles: []\nrobot:\n  model: unicylce\n"
+           "  start: {position: [2, 1]}\n";
+  }
+  const CommandRun run = apfield("simulate " + path("bad.yaml") + " --csv " + path("out.csv") +
+                                 " --json " + path("out.json"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("bad.yaml:5:10: robot.model: 'unicylce' is not one of integrator, "
+                         "unicycle"),
+            std::string::npos)
+      << run.err;
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+}
+
+TEST_F(Cli, AMissingScenarioExitsWithTwo) {
+  const CommandRun run = apfield("simulate " + path("absent.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("absent.yaml: no such file"), std::string::npos) << run.err;
+}
+
+TEST_F(Cli, AnUnwritableOutputExitsWithOneAndLeavesNothing) {
+  const CommandRun run = apfield("simulate " + figure("fig03_integrator_trajectory") + " --csv " +
+                                 path("run.csv") + " --json " + path("no/such/dir/run.json"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("run.json"), std::string::npos) << run.err;
+  EXPECT_TRUE(dir_is_empty());
+}
+
+TEST_F(Cli, TheSameFileForBothOutputsIsAUsageError) {
+  const CommandRun run = apfield("simulate " + figure("fig03_integrator_trajectory") + " --csv " +
+                                 path("x") + " --json " + path("x"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(dir_is_empty());
+}
+
+}  // namespace
+}  // namespace apfield

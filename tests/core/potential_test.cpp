@@ -1,0 +1,138 @@
+#include "apfield/potential.h"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace apfield {
+namespace {
+
+const Environment kTwoDiscs{
+    .goal = {6, 6},
+    .obstacles = {{.center = {4, 4}, .radius = 0.2}, {.center = {6, 4}, .radius = 0.5}}};
+const Environment kPointObstacle{.goal = {6, 6}, .obstacles = {{.center = {4, 4}, .radius = 0}}};
+
+/// Points on a grid over [0, 10]^2 that keep at least `margin` from every obstacle's rim.
+std::vector<Vec2> sample_points(const Environment& environment, double margin) {
+  std::vector<Vec2> points;
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 40; ++j) {
+      const Vec2 p{0.013 + 0.25 * i, 0.007 + 0.25 * j};
+      bool clear = true;
+      for (const Disc& disc : environment.obstacles) clear = clear && clearance(disc, p) > margin;
+      if (clear) points.push_back(p);
+    }
+  }
+  return points;
+}
+
+/// grad U by central differences of U, with a step small against the field's length scales.
+Vec2 finite_difference_gradient(const PotentialField& field, const Vec2& p) {
+  const double h = 1e-6;
+  Vec2 gradient;
+  for (int axis = 0; axis < 2; ++axis) {
+    Vec2 step = Vec2::Zero();
+    step[axis] = h;
+    gradient[axis] = (sample(field, p + step)->value - sample(field, p - step)->value) / (2 * h);
+  }
+  return gradient;
+}
+
+void expect_gradient_matches_finite_differences(const PotentialField& field) {
+  const std::vector<Vec2> points = sample_points(field.environment, 0.05);
+  ASSERT_GT(points.size(), 1500u);
+  for (const Vec2& p : points) {
+    const Vec2 analytic = gradient(field, p).value();
+    const Vec2 numeric = finite_difference_gradient(field, p);
+    EXPECT_LE((analytic - numeric).norm(), 1e-6 * std::max(1.0, analytic.norm()))
+        << "at (" << p.x() << ", " << p.y() << ")";
+  }
+}
+
+TEST(Gradient, QuadraticAttractionMatchesFiniteDifferences) {
+  expect_gradient_matches_finite_differences({kTwoDiscs, {QuadraticAttraction{1.7}}});
+}
+
+TEST(Gradient, ConicAttractionMatchesFiniteDifferences) {
+  expect_gradient_matches_finite_differences({kTwoDiscs, {ConicAttraction{2.5}}});
+}
+
+TEST(Gradient, InverseRepulsionFromDiscsMatchesFiniteDifferences) {
+  expect_gradient_matches_finite_differences({kTwoDiscs, {InverseRepulsion{3.0}}});
+}
+
+TEST(Gradient, InverseRepulsionFromAPointMatchesFiniteDifferences) {
+  expect_gradient_matches_finite_differences({kPointObstacle, {InverseRepulsion{1.0}}});
+}
+
+TEST(Gradient, TheLabsSumMatchesFiniteDifferences) {
+  expect_gradient_matches_finite_differences(
+      {kTwoDiscs, {QuadraticAttraction{1.0}, InverseRepulsion{20.0}}});
+}
+
+TEST(Sample, QuadraticAttractionHasTheLabsValueAndGradient) {
+  const PotentialField field{kPointObstacle, {QuadraticAttraction{2.0}}};
+  const FieldSample at = sample(field, {2, 1}).value();
+  EXPECT_DOUBLE_EQ(at.value, 2.0 * (16 + 25));
+  EXPECT_DOUBLE_EQ(at.gradient.x(), 2.0 * 2 * -4);
+  EXPECT_DOUBLE_EQ(at.gradient.y(), 2.0 * 2 * -5);
+}
+
+TEST(Sample, ConicAttractionIsTheDistanceAndZeroGradientAtTheGoal) {
+  const PotentialField field{{.goal = {1, 1}, .obstacles = {}}, {ConicAttraction{1.0}}};
+  EXPECT_DOUBLE_EQ(sample(field, {4, 5})->value, 5.0);
+  EXPECT_NEAR(sample(field, {4, 5})->gradient.norm(), 1.0, 1e-15);
+  const FieldSample at_goal = sample(field, {1, 1}).value();
+  EXPECT_EQ(at_goal.value, 0.0);
+  EXPECT_EQ(at_goal.gradient, Vec2::Zero());
+}
+
+TEST(Sample, InverseRepulsionIsOneOverTheRimDistance) {
+  const PotentialField field{kTwoDiscs, {InverseRepulsion{1.0}}};
+  const Vec2 p{4, 3};  // 0.8 from the first rim, sqrt(5) - 0.5 from the second
+  EXPECT_NEAR(sample(field, p)->value, 1 / 0.8 + 1 / (std::sqrt(5.0) - 0.5), 1e-14);
+}
+
+TEST(Sample, WeightsScaleEachTerm) {
+  const Vec2 p{1, 2};
+  const PotentialField unit{kTwoDiscs, {QuadraticAttraction{1.0}, InverseRepulsion{1.0}}};
+  const PotentialField weighted{kTwoDiscs, {QuadraticAttraction{1.0}, InverseRepulsion{20.0}}};
+  const double attraction = sample({kTwoDiscs, {QuadraticAttraction{1.0}}}, p)->value;
+  EXPECT_NEAR(sample(weighted, p)->value - attraction, 20.0 * (sample(unit, p)->value - attraction),
+              1e-12);
+}
+
+TEST(Sample, HasNoValueInsideOrOnAnObstacle) {
+  const PotentialField field{kTwoDiscs, {QuadraticAttraction{1.0}, InverseRepulsion{1.0}}};
+  EXPECT_FALSE(sample(field, {4, 4}).has_value());
+  EXPECT_FALSE(sample(field, {4.1, 4}).has_value());
+  EXPECT_FALSE(sample(field, {6.5, 4}).has_value());
+  EXPECT_FALSE(gradient(field, {6, 3.6}).has_value());
+  EXPECT_TRUE(sample(field, {6.5001, 4}).has_value());
+}
+
+TEST(Sample, HasNoValueInsideAnObstacleEvenWithoutRepulsion) {
+  const PotentialField field{kTwoDiscs, {QuadraticAttraction{1.0}}};
+  EXPECT_FALSE(sample(field, {4, 4}).has_value());
+}
+
+TEST(Sample, APointObstacleHasNoValueOnlyAtItsCentre) {
+  const PotentialField field{kPointObstacle, {InverseRepulsion{1.0}}};
+  EXPECT_FALSE(sample(field, {4, 4}).has_value());
+  const std::optional<FieldSample> near = sample(field, {4 + 1e-9, 4});
+  ASSERT_TRUE(near.has_value());
+  EXPECT_TRUE(std::isfinite(near->value));
+}
+
+TEST(SampleTerm, SumsToTheFieldSample) {
+  const PotentialField field{kTwoDiscs, {QuadraticAttraction{1.0}, InverseRepulsion{2.0}}};
+  const Vec2 p{7, 2};
+  const FieldSample attraction = sample_term(field.terms[0], field.environment, p).value();
+  const FieldSample repulsion = sample_term(field.terms[1], field.environment, p).value();
+  EXPECT_DOUBLE_EQ(sample(field, p)->value, attraction.value + repulsion.value);
+  EXPECT_TRUE(sample(field, p)->gradient.isApprox(attraction.gradient + repulsion.gradient));
+}
+
+}  // namespace
+}  // namespace apfield

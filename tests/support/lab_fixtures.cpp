@@ -1,0 +1,63 @@
+#include "support/lab_fixtures.h"
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace apfield::testing {
+
+std::filesystem::path test_data_dir() { return APFIELD_TEST_DATA_DIR; }
+
+std::filesystem::path figures_dir() { return APFIELD_FIGURES_DIR; }
+
+SimulationInput lab_integrator_one_point_obstacle() {
+  SimulationInput input;
+  input.field.environment = {.goal = {6, 6}, .obstacles = {{.center = {4, 4}, .radius = 0}}};
+  input.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{1.0}};
+  input.robot = IntegratorRobot{};
+  input.start.position = {2, 1};
+  input.settings = {.dt = 0.01, .steps = 299};
+  return input;
+}
+
+SimulationInput lab_unicycle_two_disc_obstacles() {
+  SimulationInput input = lab_integrator_one_point_obstacle();
+  input.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
+                                       {.center = {6, 4}, .radius = 0.2}};
+  input.robot = UnicycleRobot{.speed_gain = 1.0, .heading_gain = 10.0};
+  input.start = {.position = {2, 1}, .speed = 1.0, .heading = std::numbers::pi / 4};
+  return input;
+}
+
+CsvTable parse_csv(const std::string& text) {
+  std::istringstream in(text);
+  CsvTable table;
+  std::string line;
+  auto split = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(row);
+    std::string cell;
+    while (std::getline(cells_in, cell, ',')) cells.push_back(cell);
+    return cells;
+  };
+  if (!std::getline(in, line)) throw std::runtime_error("CSV has no header");
+  table.header = split(line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (const std::string& cell : split(line)) row.push_back(std::stod(cell));
+    if (row.size() != table.header.size()) throw std::runtime_error("ragged CSV row: " + line);
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+CsvTable read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_csv(text.str());
+}
+
+}  // namespace apfield::testing
