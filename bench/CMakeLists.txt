@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE apfield::core benchmark::benchmark apfield::warnings
+                                         apfield::determinism)

@@ -1,0 +1,69 @@
+// Gradient evaluations and simulation steps per second for 1, 2 and 16 obstacles.
+// Run: build/release/bench/core_bench  (Release build; numbers in the closing notes and README).
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "apfield/simulation.h"
+
+namespace apfield {
+namespace {
+
+/// 1: the lab's point obstacle; 2: the lab's two discs; otherwise a ring of discs round the goal.
+std::vector<Disc> obstacles(int count) {
+  if (count == 1) return {{.center = {4, 4}, .radius = 0}};
+  if (count == 2) return {{.center = {4, 4}, .radius = 0.2}, {.center = {6, 4}, .radius = 0.2}};
+  std::vector<Disc> ring;
+  for (int i = 0; i < count; ++i) {
+    const double angle = 2 * std::numbers::pi * i / count;
+    ring.push_back(
+        {.center = {5 + 4.5 * std::cos(angle), 5 + 4.5 * std::sin(angle)}, .radius = 0.2});
+  }
+  return ring;
+}
+
+SimulationInput lab_input(int obstacle_count, Robot robot) {
+  SimulationInput input;
+  input.field = {.environment = {.goal = {6, 6}, .obstacles = obstacles(obstacle_count)},
+                 .terms = {QuadraticAttraction{1.0}, InverseRepulsion{1.0}}};
+  input.robot = robot;
+  input.start = {.position = {2, 1}, .speed = 1.0, .heading = std::numbers::pi / 4};
+  return input;
+}
+
+void BM_Gradient(benchmark::State& state) {
+  const SimulationInput input = lab_input(static_cast<int>(state.range(0)), IntegratorRobot{});
+  std::vector<Vec2> points;
+  for (int i = 0; i < 32; ++i) {
+    for (int j = 0; j < 32; ++j) points.push_back({0.05 + 0.31 * i, 0.07 + 0.31 * j});
+  }
+  for (auto _ : state) {
+    for (const Vec2& p : points) benchmark::DoNotOptimize(gradient(input.field, p));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(points.size()));
+}
+BENCHMARK(BM_Gradient)->ArgName("obstacles")->Arg(1)->Arg(2)->Arg(16);
+
+void simulate_steps(benchmark::State& state, Robot robot) {
+  const SimulationInput input = lab_input(static_cast<int>(state.range(0)), robot);
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    const SimulationResult result = simulate(input);
+    steps += result.metrics.steps;
+    benchmark::DoNotOptimize(result.trajectory.states.back());
+  }
+  state.SetItemsProcessed(steps);
+}
+
+void BM_SimulateIntegrator(benchmark::State& state) { simulate_steps(state, IntegratorRobot{}); }
+BENCHMARK(BM_SimulateIntegrator)->ArgName("obstacles")->Arg(1)->Arg(2)->Arg(16);
+
+void BM_SimulateUnicycle(benchmark::State& state) { simulate_steps(state, UnicycleRobot{}); }
+BENCHMARK(BM_SimulateUnicycle)->ArgName("obstacles")->Arg(1)->Arg(2)->Arg(16);
+
+}  // namespace
+}  // namespace apfield
+
+BENCHMARK_MAIN();

@@ -1,0 +1,16 @@
+# Reference report, Question 4.3 (Figure 10): unicycle, two discs of radius 0.2 at (4, 4) and
+# (6, 4).
+title: Unicycle, two discs at (4, 4) and (6, 4)
+workspace: [0, 10, 0, 10]
+goal: [6, 6]
+obstacles:
+  - {center: [4, 4], radius: 0.2}
+  - {center: [6, 4], radius: 0.2}
+robot:
+  model: unicycle
+  start: {position: [2, 1], speed: 1, heading: 0.7853981633974483}
+  gains: {speed: 1, heading: 10}
+potential:
+  attractive: {shape: quadratic, weight: 1}
+  repulsive: {shape: inverse, weight: 1}
+simulation: {dt: 0.01, steps: 299}
