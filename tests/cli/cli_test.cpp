@@ -7,6 +7,7 @@
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace apfield {
 namespace {
@@ -26,21 +27,27 @@ std::string read(const fs::path& path) {
   return text.str();
 }
 
-/// Runs the apfield executable with `arguments` (shell words), capturing both streams.
+/// Runs the apfield executable with `arguments` (shell words), capturing both streams. Tests run
+/// in parallel processes, so each capture of stderr gets a file of its own.
 CommandRun apfield(const std::string& arguments) {
-  const fs::path err_file = fs::temp_directory_path() / "apfield_cli_test_stderr.txt";
+  std::string err_file = (fs::temp_directory_path() / "apfield_cli_stderr_XXXXXX").string();
+  const int fd = ::mkstemp(err_file.data());
+  if (fd < 0) return {};
+  ::close(fd);
   const std::string command =
-      std::string("'") + APFIELD_EXECUTABLE + "' " + arguments + " 2>'" + err_file.string() + "'";
+      std::string("'") + APFIELD_EXECUTABLE + "' " + arguments + " 2>'" + err_file + "'";
   CommandRun run;
   FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.err = read(err_file);
+  if (pipe != nullptr) {
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+      run.out.append(buffer.data(), n);
+    }
+    const int status = ::pclose(pipe);
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.err = read(err_file);
+  }
   fs::remove(err_file);
   return run;
 }
