@@ -14,6 +14,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-pdf cairo-svg cairo-ft)
+pkg_check_modules(Freetype REQUIRED IMPORTED_TARGET freetype2)
+
+# Every figure is drawn with this one font file, so that text looks and measures the same on
+# every machine (Debian: fonts-dejavu-core).
+set(APFIELD_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+    CACHE FILEPATH "The TrueType font figures are drawn with")
+if(NOT EXISTS "${APFIELD_FONT_FILE}")
+  message(FATAL_ERROR "Figure font ${APFIELD_FONT_FILE} not found: apt-get install fonts-dejavu-core")
+endif()
 
 add_subdirectory(src)
 

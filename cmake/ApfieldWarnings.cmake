@@ -5,6 +5,9 @@ target_compile_options(apfield_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
   -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
   -Wimplicit-fallthrough -Wcast-qual -Wundef
+  # Designated initialisers that leave out members with default initialisers are how apfield's
+  # definition structs are meant to be used; GCC 12 warns about them all the same.
+  -Wno-missing-field-initializers
   $<$<BOOL:${APFIELD_WARNINGS_AS_ERRORS}>:-Werror>
   # GCC 12 reports -Wrestrict inside libstdc++ for ordinary std::string concatenation at -O2
   # (GCC bug 105329, fixed in GCC 13): a false positive in the library, not in our code.

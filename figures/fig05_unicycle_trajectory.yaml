@@ -1,5 +1,4 @@
-# Reference report, Question 3.3 (Figures 4-5): unicycle, point obstacle at (4, 4),
-# start (2, 1) with v0 = 1 and theta0 = pi/4.
+# Reference report, Question 3.3, Figure 5.
 title: Unicycle, point obstacle at (4, 4)
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
@@ -13,3 +12,10 @@ potential:
   attractive: {shape: quadratic, weight: 1}
   repulsive: {shape: inverse, weight: 1}
 simulation: {dt: 0.01, steps: 299}
+figure:
+  caption: >-
+    Figure 5: The unicycle's path from its initial pose to the goal while avoiding the obstacle.
+    It follows the integrator's route, then circles the goal as its heading chases the rapidly
+    turning field; after 299 steps it is still 0.19 m out.
+  show: [field, obstacles, goal, start, end, path, pose]
+  formats: [png, svg, pdf]

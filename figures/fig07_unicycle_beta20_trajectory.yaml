@@ -1,5 +1,4 @@
-# Reference report, Question 3.4 (Figures 6-7): unicycle, beta = 20 alpha, point obstacle at
-# (5, 5) close to the goal, which becomes unreachable.
+# Reference report, Question 3.4, Figure 7.
 title: Unicycle, beta = 20 alpha, point obstacle at (5, 5)
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
@@ -13,3 +12,10 @@ potential:
   attractive: {shape: quadratic, weight: 1}
   repulsive: {shape: inverse, weight: 20}
 simulation: {dt: 0.01, steps: 299}
+figure:
+  caption: >-
+    Figure 7: With beta = 20 alpha the robot avoids the obstacle from much farther away. Because
+    the obstacle is close to the goal, the repulsion stays dominant there and the goal is
+    unreachable: the robot is held about 1.4 m beyond it.
+  show: [field, obstacles, goal, start, end, path, pose]
+  formats: [png, svg, pdf]

@@ -1,5 +1,4 @@
-# Reference report, Question 4.2 (Figures 8-9): unicycle, a disc obstacle of radius 0.2 at
-# (5, 5); the repulsion acts on the distance to the disc's rim.
+# Reference report, Question 4.2, Figure 9.
 title: Unicycle, disc of radius 0.2 at (5, 5)
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
@@ -13,3 +12,10 @@ potential:
   attractive: {shape: quadratic, weight: 1}
   repulsive: {shape: inverse, weight: 1}
 simulation: {dt: 0.01, steps: 299}
+figure:
+  caption: >-
+    Figure 9: The robot's trajectory around the circular obstacle: the repulsion acts on the
+    distance to the rim, so the detour is larger than for a point obstacle, while start and end
+    stay the same.
+  show: [field, obstacles, goal, start, end, path, pose]
+  formats: [png, svg, pdf]

@@ -1,5 +1,4 @@
-# Reference report, Question 4.3 (Figure 10): unicycle, two discs of radius 0.2 at (4, 4) and
-# (6, 4).
+# Reference report, Question 4.3, Figure 10.
 title: Unicycle, two discs at (4, 4) and (6, 4)
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
@@ -14,3 +13,10 @@ potential:
   attractive: {shape: quadratic, weight: 1}
   repulsive: {shape: inverse, weight: 1}
 simulation: {dt: 0.01, steps: 299}
+figure:
+  caption: >-
+    Figure 10: The trajectory with two circular obstacles at (4, 4) and (6, 4). The robot veers
+    right of the first, left of the second, then heads for the goal and circles it before
+    settling.
+  show: [field, obstacles, goal, start, end, path, pose]
+  formats: [png, svg, pdf]

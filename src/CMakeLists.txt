@@ -3,6 +3,7 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/apfield/version.h @O
 # The simulation core: Eigen and the standard library only.
 add_library(apfield_core
   core/obstacle.cpp
+  core/field_grid.cpp
   core/outcome.cpp
   core/potential.cpp
   core/robot.cpp
@@ -18,9 +19,36 @@ target_link_libraries(apfield_core
   PUBLIC Eigen3::Eigen
   PRIVATE apfield::warnings apfield::determinism)
 
+# The data-only figure description, its layout, and building it from scenarios and results.
+add_library(apfield_figure
+  figure/color.cpp
+  figure/colormap_data.cpp
+  figure/contours.cpp
+  figure/figure_builder.cpp
+  figure/figure_layout.cpp
+  figure/image_format.cpp
+  figure/ticks.cpp)
+add_library(apfield::figure ALIAS apfield_figure)
+target_link_libraries(apfield_figure
+  PUBLIC apfield::core
+  PRIVATE apfield::warnings apfield::determinism)
+
+# Cairo: a Figure in, PNG / SVG / PDF bytes out. Knows nothing of scenarios or the simulator.
+add_library(apfield_render2d
+  render2d/draw.cpp
+  render2d/font.cpp
+  render2d/png_writer.cpp
+  render2d/render2d.cpp)
+add_library(apfield::render2d ALIAS apfield_render2d)
+target_link_libraries(apfield_render2d
+  PUBLIC apfield::figure
+  PRIVATE PkgConfig::Cairo PkgConfig::Freetype PNG::PNG apfield::warnings apfield::determinism)
+target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
+
 # Scenario files in (YAML), trajectories and metrics out (CSV, JSON).
 add_library(apfield_scenario
   scenario/atomic_file.cpp
+  scenario/figure_section.cpp
   scenario/input_error.cpp
   scenario/number_format.cpp
   scenario/run_output.cpp
@@ -28,10 +56,20 @@ add_library(apfield_scenario
   scenario/yaml_reader.cpp)
 add_library(apfield::scenario ALIAS apfield_scenario)
 target_link_libraries(apfield_scenario
-  PUBLIC apfield::core
+  PUBLIC apfield::core apfield::figure
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json apfield::warnings apfield::determinism)
+
+
+# The figure set: scenario files rendered to disk, the gallery, the manifest and the report.
+add_library(apfield_report
+  report/render_scenario.cpp)
+add_library(apfield::report ALIAS apfield_report)
+target_link_libraries(apfield_report
+  PUBLIC apfield::scenario apfield::render2d
+  PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json apfield::warnings)
 
 add_executable(apfield
   cli/main.cpp
+  cli/render_command.cpp
   cli/simulate_command.cpp)
-target_link_libraries(apfield PRIVATE apfield::scenario CLI11::CLI11 apfield::warnings)
+target_link_libraries(apfield PRIVATE apfield::report CLI11::CLI11 apfield::warnings)

@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "apfield/figure_spec.h"
 #include "apfield/input_error.h"
 #include "apfield/result.h"
 #include "apfield/scenario.h"
@@ -16,6 +17,28 @@ inline constexpr std::size_t kMaxScenarioFileBytes = 1 << 20;
 
 /// The largest number of obstacles one scenario may hold: each costs work at every step.
 inline constexpr std::size_t kMaxObstacles = 10'000;
+
+/// One run of a scenario file: the scenario with one value of the varied key set.
+struct ScenarioRun {
+  std::string label;  ///< e.g. "β = 20"; empty when the file varies nothing
+  Scenario scenario;
+};
+
+/// Everything a scenario file says: the scenario as written, how to draw it, and the runs its
+/// `figure.vary` asks for (just the scenario itself when it varies nothing).
+struct ScenarioDocument {
+  Scenario scenario;
+  FigureSpec figure;
+  std::string varied_key;  ///< the key path `figure.vary` changes, empty for none
+  std::vector<ScenarioRun> runs;
+};
+
+/// Reads and checks a whole scenario file, figure section and variations included.
+Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path);
+
+/// The same for YAML text in memory; `file_name` is used in error messages only.
+Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
+                                                             const std::string& file_name);
 
 /// Reads and checks a scenario file (YAML, schema in README.md). Every error names the file, line
 /// and column, what is wrong and what is allowed.

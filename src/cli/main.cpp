@@ -3,6 +3,7 @@
 #include <string>
 
 #include "exit_codes.h"
+#include "render_command.h"
 #include "simulate_command.h"
 #include <CLI/CLI.hpp>
 
@@ -36,6 +37,21 @@ int main(int argc, char** argv) {
       ->option_text("FILE");
   simulate_command->footer(kExitCodesHelp);
 
+  RenderOptions render;
+  CLI::App* render_command =
+      app.add_subcommand("render", "Draw a scenario file's figure into DIR/STEM.EXT.");
+  render_command->add_option("SCENARIO", render.scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  render_command->add_option("--out", render.out_dir, "output directory (default: .)")
+      ->option_text("DIR");
+  render_command
+      ->add_option("--format", render.formats,
+                   "formats to write, e.g. png,svg,pdf (default: the figure section's)")
+      ->delimiter(',')
+      ->option_text("LIST");
+  render_command->footer(kExitCodesHelp);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -43,6 +59,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand(simulate_command)) return run_simulate(simulate);
+    if (app.got_subcommand(render_command)) return run_render(render);
   } catch (const std::exception& error) {
     std::cerr << "apfield: " << error.what() << '\n';
     return kExitRuntimeFailure;

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "figure_section.h"
 #include "number_format.h"
 #include "yaml_reader.h"
 
@@ -33,7 +34,8 @@ class ScenarioReader {
                     "obstacles and robot (see README.md)");
     }
     yaml_.expect_keys(
-        root, "", {"title", "workspace", "goal", "obstacles", "robot", "potential", "simulation"});
+        root, "",
+        {"title", "workspace", "goal", "obstacles", "robot", "potential", "simulation", "figure"});
     Scenario scenario;
     if (root["title"]) scenario.title = yaml_.text(root["title"], "title");
     scenario.workspace = read_workspace(yaml_.required(root, "", "workspace"));
@@ -211,10 +213,29 @@ InputError file_error(const std::filesystem::path& path, const std::string& mess
 
 }  // namespace
 
-Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name) {
+Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
+                                                             const std::string& file_name) {
   try {
     const YAML::Node root = YAML::Load(std::string(yaml));
-    return ScenarioReader(file_name).read(root);
+    const YamlReader yaml_reader(file_name);
+    ScenarioDocument document;
+    document.scenario = ScenarioReader(file_name).read(root);
+    const YAML::Node absent(YAML::NodeType::Undefined);
+    const YAML::Node figure = root["figure"];
+    if (figure)
+      document.figure = detail::read_figure_section(yaml_reader, figure, document.scenario);
+    const YAML::Node vary = figure ? figure["vary"] : absent;
+    if (vary) {
+      document.varied_key = detail::varied_key(yaml_reader, vary);
+      for (auto& [label, variant] : detail::variants(yaml_reader, root, vary)) {
+        document.runs.push_back({label, ScenarioReader(file_name).read(variant)});
+        detail::check_figure_fits(yaml_reader, vary, document.figure,
+                                  document.runs.back().scenario);
+      }
+    } else {
+      document.runs.push_back({"", document.scenario});
+    }
+    return document;
   } catch (const detail::ReadFailure& failure) {
     return failure.error;
   } catch (const YAML::Exception& error) {
@@ -224,7 +245,7 @@ Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::st
   }
 }
 
-Result<Scenario, InputError> load_scenario(const std::filesystem::path& path) {
+Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path) {
   std::error_code status;
   if (!std::filesystem::exists(path, status)) return file_error(path, "no such file");
   if (!std::filesystem::is_regular_file(path, status)) {
@@ -241,7 +262,19 @@ Result<Scenario, InputError> load_scenario(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) return file_error(path, "cannot read the file");
-  return parse_scenario(text.str(), path.string());
+  return parse_scenario_document(text.str(), path.string());
+}
+
+Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name) {
+  auto document = parse_scenario_document(yaml, file_name);
+  if (!document) return document.error();
+  return std::move(document).value().scenario;
+}
+
+Result<Scenario, InputError> load_scenario(const std::filesystem::path& path) {
+  auto document = load_scenario_document(path);
+  if (!document) return document.error();
+  return std::move(document).value().scenario;
 }
 
 }  // namespace apfield

@@ -1,0 +1,139 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "apfield/color.h"
+#include "apfield/vec2.h"
+
+namespace apfield {
+
+// A Figure is plain data in data units (metres) and points (1/72 in). It is built from a scenario
+// and its results by figure_builder.h and drawn by render2d.h; neither side knows the other.
+
+/// How a line is drawn.
+struct Stroke {
+  Color color;
+  double width = 1.0;  ///< pt
+};
+
+/// Values mapped to colours, with the colour bar that explains them.
+struct ColorScale {
+  ColorMap map = ColorMap::viridis;
+  double min = 0.0;   ///< value drawn at the map's start
+  double max = 1.0;   ///< value drawn at the map's end
+  std::string label;  ///< colour bar label, with units
+};
+
+/// Arrows of equal length centred on their grid points: the normalised field.
+struct Quiver {
+  std::vector<Vec2> positions;   ///< arrow centres, m
+  std::vector<Vec2> directions;  ///< unit vectors, one per position
+  double length = 0.16;          ///< arrow length, m
+  Color color;                   ///< used when `values` is empty
+  std::vector<double> values;    ///< optional, one per arrow, coloured through `scale`
+  std::optional<ColorScale> scale;
+  std::string label;  ///< legend entry; empty for none
+};
+
+/// A regular grid of values drawn as coloured cells; NaN cells are left transparent.
+struct Heatmap {
+  Vec2 origin;           ///< centre of cell (0, 0), m
+  double spacing = 0.1;  ///< cell size, m
+  int columns = 0;
+  int rows = 0;
+  std::vector<double> values;  ///< row-major from the bottom row, already scaled (e.g. log)
+  ColorScale scale;
+};
+
+/// Straight polylines in one style: contour lines, outlines.
+struct Lines {
+  std::vector<std::vector<Vec2>> polylines;  ///< m
+  Stroke stroke;
+  bool closed = false;
+  Color fill{0, 0, 0, 0};  ///< drawn under the stroke when closed and not transparent
+  std::string label;
+};
+
+/// A trajectory: a polyline, in one colour or coloured point by point through a scale.
+struct Path {
+  std::vector<Vec2> points;  ///< m
+  Stroke stroke;
+  std::vector<double> values;  ///< optional, one per point (time, speed)
+  std::optional<ColorScale> scale;
+  std::string label;
+};
+
+/// Filled discs in true data units.
+struct Discs {
+  std::vector<Vec2> centers;  ///< m
+  std::vector<double> radii;  ///< m, one per centre
+  Color fill;
+  Stroke edge;
+  std::string label;
+};
+
+/// Marker glyphs.
+enum class MarkerShape { circle, square, diamond, triangle, star, cross };
+
+/// Markers of one kind at data positions, sized in points.
+struct Markers {
+  std::vector<Vec2> positions;  ///< m
+  MarkerShape shape = MarkerShape::circle;
+  double size = 8.0;  ///< pt, the glyph's diameter
+  Color fill;
+  Stroke edge;
+  std::string label;
+};
+
+/// A text note at a data position.
+struct Annotation {
+  Vec2 position;  ///< m
+  std::string text;
+  double size = 9.0;  ///< pt
+  Color color;
+};
+
+/// One thing drawn on an axes; drawn in the order given.
+using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Annotation>;
+
+/// An axis' range and label.
+struct Axis {
+  double min = 0.0;
+  double max = 1.0;
+  std::string label;  ///< with units, e.g. "x [m]"
+};
+
+/// One plot: axes with their layers.
+struct Axes {
+  Axis x;
+  Axis y;
+  bool equal_aspect = true;  ///< one metre is as long on both axes (the lab's `axis square`)
+  std::string title;         ///< the panel's own title; may be empty
+  std::vector<Layer> layers;
+  std::optional<ColorScale> colorbar;  ///< drawn beside the axes
+};
+
+/// Where the legend goes.
+enum class LegendPlacement {
+  automatic,  ///< inside, in a corner that hides no data, else outside
+  inside,     ///< in the emptiest inside corner, even if it covers something
+  outside,    ///< to the right of the axes
+  none,
+};
+
+/// A whole figure: one axes or a grid of them sharing one legend.
+struct Figure {
+  double width = 576.0;   ///< pt
+  double height = 576.0;  ///< pt
+  std::string title;
+  std::string subtitle;  ///< e.g. the parameter line: model, alpha, beta, dt
+  int columns = 1;       ///< panel grid; panels fill it row by row
+  std::vector<Axes> panels;
+  bool panel_letters = false;  ///< label panels (a), (b), ...
+  LegendPlacement legend = LegendPlacement::automatic;
+};
+
+}  // namespace apfield

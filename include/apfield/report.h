@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apfield/figure.h"
+#include "apfield/image_format.h"
+#include "apfield/result.h"
+#include "apfield/simulation.h"
+
+namespace apfield {
+
+/// A file apfield wrote, with what a manifest records of it.
+struct WrittenFile {
+  std::filesystem::path path;
+  std::string sha256;       ///< hex
+  std::uintmax_t size = 0;  ///< bytes
+};
+
+/// How one run of a rendered scenario ended.
+struct RunRecord {
+  std::string label;  ///< empty for a file that varies nothing
+  Outcome outcome = Outcome::max_steps;
+  RunMetrics metrics;
+};
+
+/// A scenario file drawn to disk.
+struct RenderedScenario {
+  std::string stem;  ///< the file name without .yaml: the outputs' name
+  std::filesystem::path scenario_file;
+  std::string scenario_sha256;
+  std::string title;
+  std::string caption;
+  std::string parameters;  ///< the parameter line
+  std::string varied_key;  ///< empty when the file varies nothing
+  std::vector<RunRecord> runs;
+  std::vector<WrittenFile> files;
+  Figure figure;  ///< what was drawn (for the report document)
+};
+
+/// Why rendering failed: bad input (exit code 2) or a failure to draw or write (exit code 1).
+struct RenderFailure {
+  bool bad_input = false;
+  std::string message;
+};
+
+/// Loads, simulates and draws one scenario file into out_dir/STEM.EXT for each format (the
+/// figure section's `formats` unless `formats` is given). Writes all of its files or none.
+Result<RenderedScenario, RenderFailure> render_scenario_file(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+
+/// The SHA-256 of `bytes`, as 64 hex digits.
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace apfield

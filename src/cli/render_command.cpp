@@ -1,0 +1,40 @@
+#include "render_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "exit_codes.h"
+
+#include "apfield/report.h"
+
+namespace apfield::cli {
+
+int run_render(const RenderOptions& options) {
+  std::optional<std::vector<ImageFormat>> formats;
+  if (!options.formats.empty()) {
+    formats.emplace();
+    for (const std::string& name : options.formats) {
+      const auto format = image_format_from_string(name);
+      if (!format) {
+        std::cerr << "apfield: --format: '" << name << "' is not one of png, svg, pdf\n";
+        return kExitBadInput;
+      }
+      formats->push_back(*format);
+    }
+  }
+  if (!std::filesystem::is_directory(options.out_dir)) {
+    std::cerr << "apfield: --out: '" << options.out_dir << "' is not a directory\n";
+    return kExitRuntimeFailure;
+  }
+  const auto rendered = render_scenario_file(options.scenario, options.out_dir, formats);
+  if (!rendered) {
+    std::cerr << "apfield: " << rendered.error().message << '\n';
+    return rendered.error().bad_input ? kExitBadInput : kExitRuntimeFailure;
+  }
+  for (const WrittenFile& file : rendered.value().files) {
+    std::cout << file.path.string() << " (" << file.size << " bytes)\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace apfield::cli

@@ -1,0 +1,436 @@
+#include "apfield/figure_layout.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <set>
+
+namespace apfield {
+namespace {
+
+/// The space a tick label set needs: the widest label and one line's height.
+TextSize widest(const Ticks& ticks, double size, const MeasureText& measure) {
+  TextSize largest;
+  for (const std::string& label : ticks.labels) {
+    const TextSize text = measure(label, size);
+    largest.width = std::max(largest.width, text.width);
+    largest.ascent = std::max(largest.ascent, text.ascent);
+    largest.descent = std::max(largest.descent, text.descent);
+  }
+  return largest;
+}
+
+int tick_budget(double length, double spacing) {
+  return std::clamp(static_cast<int>(length / spacing), 2, 11);
+}
+
+/// Margins around a frame, pt.
+struct Margins {
+  double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;
+};
+
+class PanelLayouter {
+ public:
+  PanelLayouter(const Axes& axes, const Typography& typography, const MeasureText& measure)
+      : axes_(axes), type_(typography), measure_(measure) {}
+
+  AxesLayout place(const Rect& cell, bool lettered) const {
+    AxesLayout layout;
+    layout.cell = cell;
+    layout.x_min = axes_.x.min;
+    layout.x_max = axes_.x.max;
+    layout.y_min = axes_.y.min;
+    layout.y_max = axes_.y.max;
+    // Ticks depend on the frame's size and the margins on the ticks' labels: two rounds settle it.
+    Rect frame{cell.x, cell.y, cell.width * 0.8, cell.height * 0.8};
+    for (int round = 0; round < 2; ++round) {
+      set_ticks(layout, frame);
+      frame = fit_frame(cell, margins(layout, lettered));
+    }
+    set_ticks(layout, frame);
+    layout.frame = frame;
+    const Margins m = margins(layout, lettered);
+    layout.extent = {frame.x - m.left, frame.y - m.top, frame.width + m.left + m.right,
+                     frame.height + m.top + m.bottom};
+    if (axes_.colorbar) {
+      layout.colorbar = Rect{frame.right() + kColorbarGap, frame.y, kColorbarWidth, frame.height};
+    }
+    return layout;
+  }
+
+ private:
+  void set_ticks(AxesLayout& layout, const Rect& frame) const {
+    layout.x_ticks = nice_ticks(axes_.x.min, axes_.x.max, tick_budget(frame.width, 60.0));
+    layout.y_ticks = nice_ticks(axes_.y.min, axes_.y.max, tick_budget(frame.height, 45.0));
+    if (axes_.colorbar) {
+      layout.colorbar_ticks =
+          nice_ticks(axes_.colorbar->min, axes_.colorbar->max, tick_budget(frame.height, 40.0));
+    }
+  }
+
+  Margins margins(const AxesLayout& layout, bool lettered) const {
+    const TextSize x_labels = widest(layout.x_ticks, type_.tick_label, measure_);
+    const TextSize y_labels = widest(layout.y_ticks, type_.tick_label, measure_);
+    Margins m;
+    m.left = kTickLength + kTickLabelGap + y_labels.width;
+    if (!axes_.y.label.empty())
+      m.left += kLabelGap + measure_(axes_.y.label, type_.axis_label).height();
+    m.bottom = kTickLength + kTickLabelGap + x_labels.height();
+    if (!axes_.x.label.empty()) {
+      m.bottom += kLabelGap + measure_(axes_.x.label, type_.axis_label).height();
+    }
+    // The outermost tick labels are centred on the frame's edges and must not leave the cell.
+    const double last_x_label = measure_(layout.x_ticks.labels.back(), type_.tick_label).width;
+    m.right = last_x_label / 2 + 2.0;
+    m.top = y_labels.height() / 2 + 2.0;
+    if (!axes_.title.empty() || lettered) {
+      const std::string heading = axes_.title.empty() ? "(a)" : axes_.title;
+      m.top = std::max(m.top, measure_(heading, type_.panel_title).height() + kLabelGap);
+    }
+    if (axes_.colorbar) {
+      const TextSize labels = widest(layout.colorbar_ticks, type_.tick_label, measure_);
+      double bar = kColorbarGap + kColorbarWidth + kTickLength + kTickLabelGap + labels.width;
+      if (!axes_.colorbar->label.empty()) {
+        bar += kLabelGap + measure_(axes_.colorbar->label, type_.axis_label).height();
+      }
+      m.right = std::max(m.right, bar);
+    }
+    return m;
+  }
+
+  Rect fit_frame(const Rect& cell, const Margins& m) const {
+    Rect frame{cell.x + m.left, cell.y + m.top, cell.width - m.left - m.right,
+               cell.height - m.top - m.bottom};
+    frame.width = std::max(frame.width, 1.0);
+    frame.height = std::max(frame.height, 1.0);
+    if (axes_.equal_aspect) {
+      const double data_ratio = (axes_.y.max - axes_.y.min) / (axes_.x.max - axes_.x.min);
+      if (frame.height / frame.width > data_ratio) {
+        const double height = frame.width * data_ratio;
+        frame.y += (frame.height - height) / 2;
+        frame.height = height;
+      } else {
+        const double width = frame.height / data_ratio;
+        frame.x += (frame.width - width) / 2;
+        frame.width = width;
+      }
+    }
+    return frame;
+  }
+
+  const Axes& axes_;
+  const Typography& type_;
+  const MeasureText& measure_;
+};
+
+/// The legend's items laid out in a grid of `columns`, filled row by row.
+struct LegendGrid {
+  int columns = 1;
+  double column_width = 0.0;
+  double row_height = 0.0;
+  std::size_t count = 0;
+
+  int rows() const { return (static_cast<int>(count) + columns - 1) / columns; }
+  Rect size() const {
+    return {0.0, 0.0,
+            2 * kLegendPadding + columns * column_width + (columns - 1) * kLegendColumnGap,
+            2 * kLegendPadding + rows() * row_height};
+  }
+  std::vector<Vec2> anchors(const Rect& box) const {
+    std::vector<Vec2> points;
+    for (std::size_t i = 0; i < count; ++i) {
+      const int column = static_cast<int>(i) % columns;
+      const int row = static_cast<int>(i) / columns;
+      points.push_back({box.x + kLegendPadding + column * (column_width + kLegendColumnGap),
+                        box.y + kLegendPadding + (row + 0.5) * row_height});
+    }
+    return points;
+  }
+};
+
+LegendGrid legend_grid(const std::vector<LegendItem>& items, const Typography& type,
+                       const MeasureText& measure, int columns) {
+  double label_width = 0.0;
+  double row = 0.0;
+  for (const LegendItem& item : items) {
+    const TextSize text = measure(item.label, type.legend);
+    label_width = std::max(label_width, text.width);
+    row = std::max(row, text.height());
+  }
+  return {std::clamp(columns, 1, static_cast<int>(items.size())),
+          kLegendSymbolWidth + kLegendPadding + label_width, row * 1.45, items.size()};
+}
+
+/// The most legend columns that fit across `width`.
+int columns_fitting(const LegendGrid& one_column, double width) {
+  const int fit = static_cast<int>((width - 2 * kLegendPadding + kLegendColumnGap) /
+                                   (one_column.column_width + kLegendColumnGap));
+  return std::clamp(fit, 1, static_cast<int>(one_column.count));
+}
+
+std::array<Rect, 4> inside_corners(const Rect& frame, const Rect& size) {
+  const double inset = 6.0;
+  const double left = frame.x + inset;
+  const double right = frame.right() - inset - size.width;
+  const double top = frame.y + inset;
+  const double bottom = frame.bottom() - inset - size.height;
+  // Preferred order: top right, top left, bottom right, bottom left.
+  return {{{right, top, size.width, size.height},
+           {left, top, size.width, size.height},
+           {right, bottom, size.width, size.height},
+           {left, bottom, size.width, size.height}}};
+}
+
+std::size_t overlaps(const Rect& box, const std::vector<Rect>& occupied) {
+  return static_cast<std::size_t>(std::count_if(
+      occupied.begin(), occupied.end(), [&box](const Rect& r) { return box.intersects(r); }));
+}
+
+/// The inside corner covering the least data (the first such in the preferred order), with the
+/// number of occupied areas it covers.
+std::pair<Rect, std::size_t> emptiest_corner(const Axes& axes, const AxesLayout& layout,
+                                             const Rect& size) {
+  const std::vector<Rect> occupied = occupied_areas(axes, layout);
+  std::pair<Rect, std::size_t> best{{}, std::numeric_limits<std::size_t>::max()};
+  for (const Rect& corner : inside_corners(layout.frame, size)) {
+    const std::size_t covered = overlaps(corner, occupied);
+    if (covered < best.second) best = {corner, covered};
+  }
+  return best;
+}
+
+Rect marker_box(const Vec2& page, double size) {
+  return {page.x() - size / 2, page.y() - size / 2, size, size};
+}
+
+Rect segment_box(const Vec2& a, const Vec2& b, double width) {
+  const double left = std::min(a.x(), b.x()) - width / 2;
+  const double top = std::min(a.y(), b.y()) - width / 2;
+  return {left, top, std::abs(a.x() - b.x()) + width, std::abs(a.y() - b.y()) + width};
+}
+
+void shift(AxesLayout& panel, double dx, double dy) {
+  for (Rect* rect : {&panel.cell, &panel.frame, &panel.extent}) {
+    rect->x += dx;
+    rect->y += dy;
+  }
+  if (panel.colorbar) {
+    panel.colorbar->x += dx;
+    panel.colorbar->y += dy;
+  }
+}
+
+double frame_area(const std::vector<AxesLayout>& panels) {
+  double area = 0.0;
+  for (const AxesLayout& panel : panels) area += panel.frame.width * panel.frame.height;
+  return area;
+}
+
+/// The smallest rectangle holding every panel's extent.
+Rect extent_of(const std::vector<AxesLayout>& panels) {
+  double left = panels.front().extent.x, top = panels.front().extent.y;
+  double right = panels.front().extent.right(), bottom = panels.front().extent.bottom();
+  for (const AxesLayout& panel : panels) {
+    left = std::min(left, panel.extent.x);
+    top = std::min(top, panel.extent.y);
+    right = std::max(right, panel.extent.right());
+    bottom = std::max(bottom, panel.extent.bottom());
+  }
+  return {left, top, right - left, bottom - top};
+}
+
+}  // namespace
+
+bool Rect::contains(const Rect& inner) const {
+  return inner.x >= x - 1e-9 && inner.y >= y - 1e-9 && inner.right() <= right() + 1e-9 &&
+         inner.bottom() <= bottom() + 1e-9;
+}
+
+bool Rect::intersects(const Rect& other) const {
+  return x < other.right() && other.x < right() && y < other.bottom() && other.y < bottom();
+}
+
+Vec2 AxesLayout::to_page(const Vec2& p) const {
+  return {frame.x + (p.x() - x_min) / (x_max - x_min) * frame.width,
+          frame.bottom() - (p.y() - y_min) / (y_max - y_min) * frame.height};
+}
+
+std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
+  std::vector<Rect> areas;
+  for (const Layer& layer : axes.layers) {
+    if (std::holds_alternative<Heatmap>(layer)) {
+      areas.push_back(layout.frame);
+    } else if (const auto* quiver = std::get_if<Quiver>(&layer)) {
+      const double length = layout.to_page_length(quiver->length);
+      for (const Vec2& p : quiver->positions)
+        areas.push_back(marker_box(layout.to_page(p), length));
+    } else if (const auto* path = std::get_if<Path>(&layer)) {
+      for (std::size_t k = 1; k < path->points.size(); ++k) {
+        areas.push_back(segment_box(layout.to_page(path->points[k - 1]),
+                                    layout.to_page(path->points[k]), path->stroke.width));
+      }
+    } else if (const auto* lines = std::get_if<Lines>(&layer)) {
+      for (const auto& polyline : lines->polylines) {
+        for (std::size_t k = 1; k < polyline.size(); ++k) {
+          areas.push_back(segment_box(layout.to_page(polyline[k - 1]), layout.to_page(polyline[k]),
+                                      lines->stroke.width));
+        }
+      }
+    } else if (const auto* discs = std::get_if<Discs>(&layer)) {
+      for (std::size_t i = 0; i < discs->centers.size(); ++i) {
+        areas.push_back(marker_box(layout.to_page(discs->centers[i]),
+                                   2 * layout.to_page_length(discs->radii[i])));
+      }
+    } else if (const auto* markers = std::get_if<Markers>(&layer)) {
+      for (const Vec2& p : markers->positions)
+        areas.push_back(marker_box(layout.to_page(p), markers->size));
+    } else if (const auto* note = std::get_if<Annotation>(&layer)) {
+      areas.push_back(marker_box(layout.to_page(note->position), note->size * 4));
+    }
+  }
+  return areas;
+}
+
+std::vector<LegendItem> legend_items(const Figure& figure) {
+  std::vector<LegendItem> items;
+  std::set<std::string> seen;
+  auto add = [&](const std::string& label, LegendItem item) {
+    if (label.empty() || !seen.insert(label).second) return;
+    item.label = label;
+    items.push_back(std::move(item));
+  };
+  for (const Axes& axes : figure.panels) {
+    for (const Layer& layer : axes.layers) {
+      if (const auto* quiver = std::get_if<Quiver>(&layer)) {
+        add(quiver->label, {.symbol = LegendSymbol::arrow, .stroke = {quiver->color, 1.0}});
+      } else if (const auto* path = std::get_if<Path>(&layer)) {
+        add(path->label, {.symbol = LegendSymbol::line, .stroke = path->stroke});
+      } else if (const auto* lines = std::get_if<Lines>(&layer)) {
+        add(lines->label, {.symbol = lines->closed ? LegendSymbol::outline : LegendSymbol::line,
+                           .stroke = lines->stroke,
+                           .fill = lines->fill});
+      } else if (const auto* discs = std::get_if<Discs>(&layer)) {
+        add(discs->label,
+            {.symbol = LegendSymbol::disc, .stroke = discs->edge, .fill = discs->fill});
+      } else if (const auto* markers = std::get_if<Markers>(&layer)) {
+        add(markers->label, {.symbol = LegendSymbol::marker,
+                             .stroke = markers->edge,
+                             .fill = markers->fill,
+                             .shape = markers->shape,
+                             .marker_size = std::min(markers->size, 12.0)});
+      }
+    }
+  }
+  // Trajectories first, then markers, then shapes, the field last: what readers look for first.
+  auto rank = [](const LegendItem& item) {
+    switch (item.symbol) {
+      case LegendSymbol::line:
+        return 0;
+      case LegendSymbol::marker:
+        return 1;
+      case LegendSymbol::outline:
+      case LegendSymbol::disc:
+        return 2;
+      case LegendSymbol::arrow:
+        return 3;
+    }
+    return 3;
+  };
+  std::stable_sort(items.begin(), items.end(),
+                   [&rank](const LegendItem& a, const LegendItem& b) { return rank(a) < rank(b); });
+  return items;
+}
+
+FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
+  assert(!figure.panels.empty() && figure.width > 0 && figure.height > 0);
+  FigureLayout layout;
+  const Typography& type = layout.typography;
+  Rect content{kPagePadding, kPagePadding, figure.width - 2 * kPagePadding,
+               figure.height - 2 * kPagePadding};
+  auto take_line = [&](const std::string& text, double size) {
+    const TextSize line = measure(text, size);
+    const double baseline = content.y + line.ascent;
+    content.y += line.height() + 3.0;
+    content.height -= line.height() + 3.0;
+    return baseline;
+  };
+  if (!figure.title.empty()) layout.title_baseline = take_line(figure.title, type.title);
+  if (!figure.subtitle.empty())
+    layout.subtitle_baseline = take_line(figure.subtitle, type.subtitle);
+  if (layout.title_baseline || layout.subtitle_baseline) {
+    content.y += 4.0;
+    content.height -= 4.0;
+  }
+
+  layout.legend_items =
+      figure.legend == LegendPlacement::none ? std::vector<LegendItem>{} : legend_items(figure);
+  const bool has_legend = !layout.legend_items.empty();
+  auto place_panels = [&](const Rect& area) {
+    const int columns =
+        std::max(1, std::min(figure.columns, static_cast<int>(figure.panels.size())));
+    const int rows = (static_cast<int>(figure.panels.size()) + columns - 1) / columns;
+    std::vector<AxesLayout> panels;
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+      const int column = static_cast<int>(i) % columns;
+      const int row = static_cast<int>(i) / columns;
+      const Rect cell{area.x + area.width * column / columns, area.y + area.height * row / rows,
+                      area.width / columns, area.height / rows};
+      panels.push_back(
+          PanelLayouter(figure.panels[i], type, measure).place(cell, figure.panel_letters));
+    }
+    return panels;
+  };
+  if (!has_legend) {
+    layout.panels = place_panels(content);
+    return layout;
+  }
+
+  const LegendGrid column = legend_grid(layout.legend_items, type, measure, 1);
+  if (figure.legend != LegendPlacement::outside && figure.panels.size() == 1) {
+    layout.panels = place_panels(content);
+    const auto [corner, covered] =
+        emptiest_corner(figure.panels[0], layout.panels[0], column.size());
+    if (layout.panels[0].frame.contains(corner) &&
+        (covered == 0 || figure.legend == LegendPlacement::inside)) {
+      layout.legend = corner;
+      layout.legend_anchors = column.anchors(corner);
+      return layout;
+    }
+  }
+
+  // Outside: beside the panels or beneath them, whichever leaves the larger plotting area.
+  const Rect beside = column.size();
+  std::vector<AxesLayout> right = place_panels(
+      {content.x, content.y, content.width - beside.width - kLegendGap, content.height});
+  const LegendGrid row =
+      legend_grid(layout.legend_items, type, measure, columns_fitting(column, content.width));
+  const Rect beneath = row.size();
+  std::vector<AxesLayout> below = place_panels(
+      {content.x, content.y, content.width, content.height - beneath.height - kLegendGap});
+  if (frame_area(below) > frame_area(right) * 1.02) {
+    layout.panels = std::move(below);
+    const Rect group = extent_of(layout.panels);
+    Rect legend{group.x + (group.width - beneath.width) / 2, group.bottom() + kLegendGap,
+                beneath.width, beneath.height};
+    legend.x = std::clamp(legend.x, content.x, content.right() - legend.width);
+    const double slack = std::max(0.0, content.bottom() - legend.bottom()) / 2;
+    for (AxesLayout& panel : layout.panels) shift(panel, 0.0, slack);
+    legend.y += slack;
+    layout.legend = legend;
+    layout.legend_anchors = row.anchors(legend);
+  } else {
+    layout.panels = std::move(right);
+    const Rect group = extent_of(layout.panels);
+    Rect legend{group.right() + kLegendGap, layout.panels.front().frame.y, beside.width,
+                beside.height};
+    const double slack = std::max(0.0, content.right() - legend.right()) / 2;
+    for (AxesLayout& panel : layout.panels) shift(panel, slack, 0.0);
+    legend.x += slack;
+    layout.legend = legend;
+    layout.legend_anchors = column.anchors(legend);
+  }
+  return layout;
+}
+
+}  // namespace apfield

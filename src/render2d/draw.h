@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cairo.h>
+
+#include "apfield/figure.h"
+#include "apfield/figure_layout.h"
+
+namespace apfield::detail {
+
+/// Draws a laid-out figure on `cr`, whose user space is the figure's page in pt.
+void draw_figure(cairo_t* cr, const Figure& figure, const FigureLayout& layout,
+                 cairo_font_face_t* font);
+
+/// How a line of text sits on its anchor point.
+enum class Align { left, center, right };
+
+/// Draws one line of text with its baseline at (x, y), rotated by `angle` rad about that point.
+void draw_text(cairo_t* cr, cairo_font_face_t* font, const std::string& text, double size, double x,
+               double y, Align align, const Color& color, double angle = 0.0);
+
+}  // namespace apfield::detail

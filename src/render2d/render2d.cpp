@@ -1,0 +1,192 @@
+#include "apfield/render2d.h"
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <regex>
+
+#include "draw.h"
+#include "font.h"
+#include "png_writer.h"
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include "apfield/figure_layout.h"
+
+namespace apfield {
+namespace {
+
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+/// A fixed creation date: PDF files must not change from run to run.
+constexpr const char* kFixedDate = "2000-01-01T00:00:00Z";
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+RenderError cairo_problem(cairo_status_t status) {
+  return {std::string("Cairo could not draw the figure: ") + cairo_status_to_string(status)};
+}
+
+/// Cairo numbers SVG image and surface ids from a counter shared by the whole process, so the
+/// same figure drawn second in a process would get other ids: renumber them from 1 in order of
+/// appearance so the file depends on the figure alone.
+std::string renumber_svg_ids(const std::string& svg) {
+  static const std::regex id(R"((surface|image|source|pattern)(\d+))");
+  std::map<std::string, int> numbers;
+  std::string out;
+  out.reserve(svg.size());
+  auto last = svg.cbegin();
+  for (std::sregex_iterator it(svg.begin(), svg.end(), id), end; it != end; ++it) {
+    const std::smatch& match = *it;
+    out.append(last, match[0].first);
+    const std::string key = match[0].str();
+    auto [entry, inserted] = numbers.try_emplace(key, 0);
+    if (inserted) {
+      entry->second = static_cast<int>(numbers.size());
+    }
+    out += match[1].str() + "-" + std::to_string(entry->second);
+    last = match[0].second;
+  }
+  out.append(last, svg.cend());
+  return out;
+}
+
+/// Draws `figure` on a fresh context over `surface`, scaled from pt by `scale`.
+Result<std::monostate, RenderError> draw_on(cairo_surface_t* surface, const Figure& figure,
+                                            double scale, cairo_font_face_t* font) {
+  ContextPtr cr(cairo_create(surface), cairo_destroy);
+  cairo_scale(cr.get(), scale, scale);
+  const FigureLayout layout = layout_figure(figure, detail::text_measurer(font));
+  detail::draw_figure(cr.get(), figure, layout, font);
+  cairo_show_page(cr.get());
+  if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) return cairo_problem(cairo_status(cr.get()));
+  return std::monostate{};
+}
+
+Result<std::string, RenderError> render_png(const Figure& figure, double dpi,
+                                            cairo_font_face_t* font) {
+  const double scale = dpi / 72.0;
+  const long width = std::lround(figure.width * scale);
+  const long height = std::lround(figure.height * scale);
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+    return RenderError{"a " + std::to_string(width) + " x " + std::to_string(height) +
+                       " px image is outside the limit of 1 to " + std::to_string(kMaxImageSide) +
+                       " px a side"};
+  }
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                                static_cast<int>(height)),
+                     cairo_surface_destroy);
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    return cairo_problem(cairo_surface_status(surface.get()));
+  }
+  const auto drawn = draw_on(surface.get(), figure, scale, font);
+  if (!drawn) return drawn.error();
+  return detail::encode_png(surface.get(), dpi);
+}
+
+Result<std::string, RenderError> render_vector(const Figure& figure, ImageFormat format,
+                                               cairo_font_face_t* font) {
+  std::string bytes;
+  SurfacePtr surface(nullptr, cairo_surface_destroy);
+  if (format == ImageFormat::svg) {
+    surface.reset(
+        cairo_svg_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height));
+    cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
+  } else {
+    surface.reset(
+        cairo_pdf_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height));
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, figure.title.c_str());
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "apfield");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
+  }
+  const auto drawn = draw_on(surface.get(), figure, 1.0, font);
+  if (!drawn) return drawn.error();
+  cairo_surface_finish(surface.get());
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    return cairo_problem(cairo_surface_status(surface.get()));
+  }
+  return format == ImageFormat::svg ? renumber_svg_ids(bytes) : bytes;
+}
+
+/// Breaks `text` into lines no wider than `width` pt.
+std::vector<std::string> wrap(const std::string& text, double width, double size,
+                              const MeasureText& measure) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && measure(candidate, size).width > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+    start = end + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+Result<std::string, RenderError> render_figure(const Figure& figure, ImageFormat format,
+                                               double dpi) {
+  const auto font = detail::figure_font_face();
+  if (!font) return font.error();
+  if (format == ImageFormat::png) return render_png(figure, dpi, font.value());
+  return render_vector(figure, format, font.value());
+}
+
+Result<std::string, RenderError> render_document(const std::vector<DocumentPage>& pages,
+                                                 const std::string& title) {
+  const auto font = detail::figure_font_face();
+  if (!font) return font.error();
+  const MeasureText measure = detail::text_measurer(font.value());
+  constexpr double kCaptionSize = 10.0;
+  constexpr double kCaptionLine = 13.5;
+  std::string bytes;
+  SurfacePtr surface(cairo_pdf_surface_create_for_stream(append_to_string, &bytes, 595, 842),
+                     cairo_surface_destroy);
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, title.c_str());
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "apfield");
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
+  for (const DocumentPage& page : pages) {
+    const double margin = 24.0;
+    const std::vector<std::string> caption =
+        wrap(page.caption, page.figure.width - 2 * margin, kCaptionSize, measure);
+    const double caption_height = margin + kCaptionLine * static_cast<double>(caption.size());
+    cairo_pdf_surface_set_size(surface.get(), page.figure.width,
+                               page.figure.height + caption_height);
+    ContextPtr cr(cairo_create(surface.get()), cairo_destroy);
+    cairo_rectangle(cr.get(), 0, 0, page.figure.width, page.figure.height + caption_height);
+    cairo_set_source_rgb(cr.get(), 1, 1, 1);
+    cairo_fill(cr.get());
+    detail::draw_figure(cr.get(), page.figure, layout_figure(page.figure, measure), font.value());
+    for (std::size_t i = 0; i < caption.size(); ++i) {
+      detail::draw_text(cr.get(), font.value(), caption[i], kCaptionSize, margin,
+                        page.figure.height + kCaptionLine * static_cast<double>(i + 1),
+                        detail::Align::left, {0.1, 0.1, 0.1});
+    }
+    cairo_show_page(cr.get());
+    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+      return cairo_problem(cairo_status(cr.get()));
+  }
+  cairo_surface_finish(surface.get());
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    return cairo_problem(cairo_surface_status(surface.get()));
+  }
+  return bytes;
+}
+
+std::string cairo_version() { return cairo_version_string(); }
+
+}  // namespace apfield

@@ -1,0 +1,78 @@
+#include <array>
+#include <fstream>
+#include <sstream>
+
+#include <openssl/evp.h>
+
+#include "apfield/atomic_file.h"
+#include "apfield/figure_spec.h"
+#include "apfield/input_error.h"
+#include "apfield/render2d.h"
+#include "apfield/report.h"
+#include "apfield/scenario_file.h"
+
+namespace apfield {
+namespace {
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::string sha256_hex(const std::string& bytes) {
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int length = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest.data(), &length, EVP_sha256(), nullptr);
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string hex;
+  for (unsigned int i = 0; i < length; ++i) {
+    hex += kHex[digest[i] >> 4];
+    hex += kHex[digest[i] & 0xf];
+  }
+  return hex;
+}
+
+Result<RenderedScenario, RenderFailure> render_scenario_file(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const std::optional<std::vector<ImageFormat>>& formats) {
+  const auto loaded = load_scenario_document(scenario_file);
+  if (!loaded) return RenderFailure{true, to_string(loaded.error())};
+  const ScenarioDocument& document = loaded.value();
+
+  RenderedScenario rendered;
+  rendered.stem = scenario_file.stem().string();
+  rendered.scenario_file = scenario_file;
+  rendered.scenario_sha256 = sha256_hex(read_bytes(scenario_file));
+  rendered.caption = document.figure.caption;
+  rendered.parameters = parameter_line(document.scenario);
+  rendered.varied_key = document.varied_key;
+
+  std::vector<SimulationResult> results;
+  results.reserve(document.runs.size());
+  for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
+  std::vector<FigureRun> figure_runs;
+  for (std::size_t i = 0; i < document.runs.size(); ++i) {
+    figure_runs.push_back({document.runs[i].label, &document.runs[i].scenario, &results[i]});
+    rendered.runs.push_back({document.runs[i].label, results[i].outcome, results[i].metrics});
+  }
+  rendered.figure = build_figure(document.figure, figure_runs);
+  rendered.title = rendered.figure.title;
+
+  std::vector<FileContent> outputs;
+  for (ImageFormat format : formats.value_or(document.figure.formats)) {
+    auto bytes = render_figure(rendered.figure, format, document.figure.dpi);
+    if (!bytes) return RenderFailure{false, scenario_file.string() + ": " + bytes.error().message};
+    const std::filesystem::path path =
+        out_dir / (rendered.stem + "." + std::string(to_string(format)));
+    rendered.files.push_back({path, sha256_hex(bytes.value()), bytes.value().size()});
+    outputs.push_back({path, std::move(bytes).value()});
+  }
+  if (const auto error = write_files_atomically(outputs)) return RenderFailure{false, *error};
+  return rendered;
+}
+
+}  // namespace apfield

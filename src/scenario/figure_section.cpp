@@ -1,0 +1,297 @@
+#include "figure_section.h"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+namespace apfield::detail {
+namespace {
+
+struct ElementName {
+  std::string_view name;
+  FigureElement element;
+};
+
+constexpr std::array<ElementName, 9> kElements{{
+    {"field", FigureElement::field},
+    {"potential", FigureElement::potential},
+    {"contours", FigureElement::contours},
+    {"obstacles", FigureElement::obstacles},
+    {"goal", FigureElement::goal},
+    {"start", FigureElement::start},
+    {"end", FigureElement::end},
+    {"path", FigureElement::path},
+    {"pose", FigureElement::pose},
+}};
+
+std::string element_names() {
+  std::string names;
+  for (const ElementName& entry : kElements)
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  return names;
+}
+
+/// A key path component: a mapping key, or a list index.
+struct PathStep {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+std::vector<PathStep> parse_key_path(const std::string& path) {
+  static const std::regex step(R"(([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*))");
+  static const std::regex index(R"(\[(\d+)\])");
+  std::vector<PathStep> steps;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t end = std::min(path.find('.', start), path.size());
+    const std::string part = path.substr(start, end - start);
+    std::smatch match;
+    if (!std::regex_match(part, match, step)) return {};
+    steps.push_back({match[1].str(), std::nullopt});
+    const std::string indices = match[2].str();
+    for (std::sregex_iterator it(indices.begin(), indices.end(), index), last; it != last; ++it) {
+      steps.push_back({"", std::stoul((*it)[1].str())});
+    }
+    start = end + 1;
+  }
+  return steps;
+}
+
+std::string flow_text(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+std::vector<ImageFormat> read_formats(const YamlReader& yaml, const YAML::Node& node) {
+  const std::string path = "figure.formats";
+  if (!node.IsSequence() || node.size() == 0) {
+    yaml.fail(node, path, "expected a list of formats from png, svg, pdf, got " + describe(node));
+  }
+  std::vector<ImageFormat> formats;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string name =
+        yaml.choice(node[i], path + "[" + std::to_string(i) + "]", {"png", "svg", "pdf"});
+    const ImageFormat format = *image_format_from_string(name);
+    if (std::find(formats.begin(), formats.end(), format) != formats.end()) {
+      yaml.fail(node[i], path, "'" + name + "' is listed twice");
+    }
+    formats.push_back(format);
+  }
+  return formats;
+}
+
+std::vector<FigureElement> read_show(const YamlReader& yaml, const YAML::Node& node) {
+  const std::string path = "figure.show";
+  if (!node.IsSequence()) {
+    yaml.fail(node, path, "expected a list of " + element_names() + ", got " + describe(node));
+  }
+  std::vector<FigureElement> show;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    const std::string name = yaml.text(node[i], item_path);
+    const auto entry = std::find_if(kElements.begin(), kElements.end(),
+                                    [&name](const ElementName& e) { return e.name == name; });
+    if (entry == kElements.end()) {
+      yaml.fail(node[i], item_path, "'" + name + "' is not one of " + element_names());
+    }
+    show.push_back(entry->element);
+  }
+  return show;
+}
+
+void read_size(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
+  const std::vector<double> size = yaml.numbers(node, "figure.size", 2, "[width, height] in px");
+  for (double side : size) {
+    if (side < 200 || side > 10'000 || side != std::floor(side)) {
+      yaml.fail(
+          node, "figure.size",
+          "each side must be a whole number of pixels from 200 to 10000, got " + flow_text(node));
+    }
+  }
+  spec.width = static_cast<int>(size[0]);
+  spec.height = static_cast<int>(size[1]);
+}
+
+void read_field(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
+  yaml.expect_keys(node, "figure.field", {"spacing", "color"});
+  if (node["spacing"]) spec.field_spacing = yaml.positive(node["spacing"], "figure.field.spacing");
+  if (node["color"]) {
+    spec.field_coloring =
+        yaml.choice(node["color"], "figure.field.color", {"uniform", "magnitude"}) == "magnitude"
+            ? FieldColoring::magnitude
+            : FieldColoring::uniform;
+  }
+}
+
+void read_path(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
+  yaml.expect_keys(node, "figure.path", {"color"});
+  if (!node["color"]) return;
+  const std::string color =
+      yaml.choice(node["color"], "figure.path.color", {"uniform", "time", "speed"});
+  spec.path_coloring = color == "time"    ? PathColoring::time
+                       : color == "speed" ? PathColoring::speed
+                                          : PathColoring::uniform;
+}
+
+LegendPlacement read_legend(const YamlReader& yaml, const YAML::Node& node) {
+  const std::string placement =
+      yaml.choice(node, "figure.legend", {"auto", "inside", "outside", "none"});
+  if (placement == "inside") return LegendPlacement::inside;
+  if (placement == "outside") return LegendPlacement::outside;
+  if (placement == "none") return LegendPlacement::none;
+  return LegendPlacement::automatic;
+}
+
+void read_vary_layout(const YamlReader& yaml, const YAML::Node& vary, FigureSpec& spec) {
+  if (vary["layout"]) {
+    spec.layout =
+        yaml.choice(vary["layout"], "figure.vary.layout", {"overlay", "panels"}) == "panels"
+            ? VariationLayout::panels
+            : VariationLayout::overlay;
+  }
+  if (vary["columns"]) {
+    spec.columns = static_cast<int>(
+        yaml.whole_number(vary["columns"], "figure.vary.columns", 1, 6, "a readable grid"));
+  }
+}
+
+/// Only one colour scale fits beside an axes: refuse figures that would need two.
+void check_one_color_scale(const YamlReader& yaml, const YAML::Node& figure,
+                           const FigureSpec& spec) {
+  int scales = 0;
+  scales += spec.shows(FigureElement::potential) ? 1 : 0;
+  scales += spec.shows(FigureElement::field) && spec.field_coloring == FieldColoring::magnitude;
+  scales += spec.shows(FigureElement::path) && spec.path_coloring != PathColoring::uniform;
+  if (scales > 1) {
+    yaml.fail(figure, "figure",
+              "a figure has one colour bar: choose one of the potential heat map, field "
+              "color: magnitude, and path color: time or speed");
+  }
+}
+
+}  // namespace
+
+FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
+                               const Scenario& scenario) {
+  yaml.expect_keys(figure, "figure",
+                   {"title", "caption", "size", "dpi", "formats", "show", "field", "contours",
+                    "path", "legend", "parameters", "vary"});
+  FigureSpec spec;
+  if (figure["title"]) spec.title = yaml.text(figure["title"], "figure.title");
+  if (figure["caption"]) spec.caption = yaml.text(figure["caption"], "figure.caption");
+  if (figure["size"]) read_size(yaml, figure["size"], spec);
+  if (figure["dpi"]) {
+    spec.dpi = yaml.positive(figure["dpi"], "figure.dpi");
+    if (spec.dpi < 36 || spec.dpi > 1200) {
+      yaml.fail(figure["dpi"], "figure.dpi", "must be from 36 to 1200");
+    }
+  }
+  if (figure["formats"]) spec.formats = read_formats(yaml, figure["formats"]);
+  if (figure["show"]) spec.show = read_show(yaml, figure["show"]);
+  if (figure["field"]) read_field(yaml, figure["field"], spec);
+  if (figure["contours"]) {
+    spec.contour_levels = static_cast<int>(yaml.whole_number(
+        figure["contours"], "figure.contours", 1, 50, "more lines than a reader can follow"));
+  }
+  if (figure["path"]) read_path(yaml, figure["path"], spec);
+  if (figure["legend"]) spec.legend = read_legend(yaml, figure["legend"]);
+  if (figure["parameters"])
+    spec.parameters = yaml.boolean(figure["parameters"], "figure.parameters");
+  if (figure["vary"]) read_vary_layout(yaml, figure["vary"], spec);
+  check_one_color_scale(yaml, figure, spec);
+  check_figure_fits(yaml, figure["field"] ? figure["field"] : figure, spec, scenario);
+  return spec;
+}
+
+void check_figure_fits(const YamlReader& yaml, const YAML::Node& where, const FigureSpec& figure,
+                       const Scenario& scenario) {
+  if (!figure.shows(FigureElement::field)) return;
+  const Workspace& w = scenario.workspace;
+  const double spacing = field_spacing(figure, w, 1);
+  const double columns = std::floor((w.x_max - w.x_min) / spacing) + 1;
+  const double rows = std::floor((w.y_max - w.y_min) / spacing) + 1;
+  if (columns * rows > kMaxArrows) {
+    yaml.fail(where, "figure.field.spacing",
+              "a spacing of " + std::to_string(spacing) + " m gives " +
+                  std::to_string(static_cast<long long>(columns * rows)) +
+                  " arrows over this workspace, more than the limit of " +
+                  std::to_string(kMaxArrows) + "; use a larger spacing");
+  }
+}
+
+std::string varied_key(const YamlReader& yaml, const YAML::Node& vary) {
+  yaml.expect_keys(vary, "figure.vary", {"key", "values", "labels", "name", "layout", "columns"});
+  const YAML::Node key = yaml.required(vary, "figure.vary", "key");
+  const std::string path = yaml.text(key, "figure.vary.key");
+  const std::vector<PathStep> steps = parse_key_path(path);
+  if (steps.empty()) {
+    yaml.fail(key, "figure.vary.key",
+              "'" + path +
+                  "' is not a key path such as potential.repulsive.weight or "
+                  "obstacles[0].center");
+  }
+  if (steps.front().key == "figure") {
+    yaml.fail(key, "figure.vary.key", "the figure section itself cannot be varied");
+  }
+  return path;
+}
+
+std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
+                                                         const YAML::Node& root,
+                                                         const YAML::Node& vary) {
+  const YAML::Node key_node = vary["key"];
+  const std::string key = key_node.Scalar();
+  const std::vector<PathStep> steps = parse_key_path(key);
+  const YAML::Node values = yaml.required(vary, "figure.vary", "values");
+  if (!values.IsSequence() || values.size() < 2 || values.size() > kMaxVariations) {
+    yaml.fail(values, "figure.vary.values",
+              "expected a list of 2 to " + std::to_string(kMaxVariations) + " values, got " +
+                  describe(values));
+  }
+  const YAML::Node labels = vary["labels"];
+  if (labels && (!labels.IsSequence() || labels.size() != values.size())) {
+    yaml.fail(labels, "figure.vary.labels",
+              "expected one label per value (" + std::to_string(values.size()) + "), got " +
+                  describe(labels));
+  }
+  const std::string name = vary["name"]         ? yaml.text(vary["name"], "figure.vary.name")
+                           : steps.back().index ? key
+                                                : steps.back().key;
+  std::vector<std::pair<std::string, YAML::Node>> documents;
+  for (std::size_t v = 0; v < values.size(); ++v) {
+    YAML::Node copy = YAML::Clone(root);
+    copy.remove("figure");
+    YAML::Node parent;
+    parent.reset(copy);
+    for (std::size_t s = 0; s + 1 < steps.size(); ++s) {
+      YAML::Node child = steps[s].index ? parent[*steps[s].index] : parent[steps[s].key];
+      if (!child.IsDefined() || child.IsNull()) {
+        yaml.fail(
+            key_node, "figure.vary.key",
+            "'" + key + "' does not name a value in this scenario (no '" +
+                (steps[s].index ? "[" + std::to_string(*steps[s].index) + "]" : steps[s].key) +
+                "')");
+      }
+      parent.reset(child);
+    }
+    const PathStep& last = steps.back();
+    if (last.index) {
+      if (!parent.IsSequence() || *last.index >= parent.size()) {
+        yaml.fail(key_node, "figure.vary.key", "'" + key + "' indexes past the end of its list");
+      }
+      parent[*last.index] = values[v];
+    } else {
+      if (!parent.IsMap() && !parent.IsNull()) {
+        yaml.fail(key_node, "figure.vary.key", "'" + key + "' does not name a mapping key");
+      }
+      parent[last.key] = values[v];
+    }
+    const std::string label =
+        labels ? yaml.text(labels[v], "figure.vary.labels") : name + " = " + flow_text(values[v]);
+    documents.emplace_back(label, copy);
+  }
+  return documents;
+}
+
+}  // namespace apfield::detail

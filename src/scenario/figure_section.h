@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "yaml_reader.h"
+#include <yaml-cpp/yaml.h>
+
+#include "apfield/figure_spec.h"
+#include "apfield/scenario.h"
+
+namespace apfield::detail {
+
+/// The most field arrows one figure may draw: beyond this a quiver is a grey smear, and SVG and
+/// PDF files grow past what a viewer opens comfortably.
+inline constexpr int kMaxArrows = 40'000;
+
+/// The most runs one `figure.vary` may ask for.
+inline constexpr std::size_t kMaxVariations = 24;
+
+/// Reads the `figure:` section, checked against the scenario it draws.
+FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
+                               const Scenario& scenario);
+
+/// Fails when the figure cannot be drawn for this (varied) scenario, e.g. too many arrows.
+void check_figure_fits(const YamlReader& yaml, const YAML::Node& where, const FigureSpec& figure,
+                       const Scenario& scenario);
+
+/// The key path that `figure.vary` changes, checked for form ("obstacles[0].center").
+std::string varied_key(const YamlReader& yaml, const YAML::Node& vary);
+
+/// One document per value of `figure.vary`, each a copy of `root` with the key set to the value,
+/// labelled for the legend or panel title.
+std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
+                                                         const YAML::Node& root,
+                                                         const YAML::Node& vary);
+
+}  // namespace apfield::detail
