@@ -15,6 +15,7 @@ find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-pdf cairo-svg cairo-ft)
@@ -31,11 +32,9 @@ endif()
 add_subdirectory(src)
 
 add_custom_target(figures
-  COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield>
-          -DFIGURES_DIR=${PROJECT_SOURCE_DIR}/figures -DOUT_DIR=${PROJECT_BINARY_DIR}/figures
-          -P ${PROJECT_SOURCE_DIR}/cmake/RunFigures.cmake
+  COMMAND apfield report --figures ${PROJECT_SOURCE_DIR}/figures --out ${PROJECT_BINARY_DIR}/report
   DEPENDS apfield
-  COMMENT "Simulating every scenario in figures/"
+  COMMENT "Rendering the figure set into ${PROJECT_BINARY_DIR}/report"
   VERBATIM)
 
 if(APFIELD_BUILD_TESTS)

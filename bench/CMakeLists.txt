@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE apfield::core benchmark::benchmark apfield::warnings
                                          apfield::determinism)
+
+add_executable(figure_bench figure_bench.cpp)
+target_link_libraries(figure_bench PRIVATE apfield::report benchmark::benchmark apfield::warnings)
+target_compile_definitions(figure_bench PRIVATE APFIELD_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")

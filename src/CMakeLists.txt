@@ -62,14 +62,18 @@ target_link_libraries(apfield_scenario
 
 # The figure set: scenario files rendered to disk, the gallery, the manifest and the report.
 add_library(apfield_report
-  report/render_scenario.cpp)
+  report/gallery.cpp
+  report/manifest.cpp
+  report/render_scenario.cpp
+  report/report.cpp)
 add_library(apfield::report ALIAS apfield_report)
 target_link_libraries(apfield_report
   PUBLIC apfield::scenario apfield::render2d
-  PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json apfield::warnings)
+  PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
 add_executable(apfield
   cli/main.cpp
   cli/render_command.cpp
+  cli/report_command.cpp
   cli/simulate_command.cpp)
 target_link_libraries(apfield PRIVATE apfield::report CLI11::CLI11 apfield::warnings)

@@ -20,6 +20,7 @@ function(apfield_add_test name)
 endfunction()
 
 apfield_add_test(core_tests
+  core/field_grid_test.cpp
   core/obstacle_test.cpp
   core/outcome_test.cpp
   core/potential_test.cpp
@@ -31,15 +32,54 @@ apfield_add_test(core_tests
 
 apfield_add_test(scenario_tests
   scenario/atomic_file_test.cpp
+  scenario/figure_section_test.cpp
   scenario/figures_test.cpp
   scenario/input_error_test.cpp
   scenario/run_output_test.cpp
   scenario/scenario_file_test.cpp
   LIBRARIES apfield::scenario nlohmann_json::nlohmann_json)
 
+apfield_add_test(figure_tests
+  figure/color_test.cpp
+  figure/contours_test.cpp
+  figure/figure_builder_test.cpp
+  figure/figure_layout_test.cpp
+  figure/ticks_test.cpp
+  LIBRARIES apfield::figure)
+
+apfield_add_test(render2d_tests render2d/render2d_test.cpp LIBRARIES apfield::render2d)
+
+apfield_add_test(report_tests report/report_test.cpp
+  LIBRARIES apfield::report nlohmann_json::nlohmann_json)
+
 apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>")
 add_dependencies(cli_tests apfield)
+
+# Checks by the tools a reader's software would use: SVG that parses as XML, PDF with every font
+# embedded as TrueType (no Type 3 bitmaps).
+set(rendered_dir ${CMAKE_CURRENT_BINARY_DIR}/rendered)
+add_test(NAME make_rendered_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${rendered_dir})
+add_test(NAME render_fig07_all_formats
+         COMMAND apfield render ${PROJECT_SOURCE_DIR}/figures/fig07_unicycle_beta20_trajectory.yaml
+                 --out ${rendered_dir} --format png,svg,pdf)
+set_tests_properties(make_rendered_dir PROPERTIES FIXTURES_SETUP rendered_dir)
+set_tests_properties(render_fig07_all_formats PROPERTIES FIXTURES_REQUIRED rendered_dir
+                                                         FIXTURES_SETUP rendered_fig07)
+find_program(XMLLINT xmllint)
+find_program(PDFFONTS pdffonts)
+if(XMLLINT AND PDFFONTS)
+  add_test(NAME svg_parses_as_xml
+           COMMAND ${XMLLINT} --noout ${rendered_dir}/fig07_unicycle_beta20_trajectory.svg)
+  add_test(NAME pdf_fonts_are_embedded_truetype
+           COMMAND ${CMAKE_COMMAND} -DPDFFONTS=${PDFFONTS}
+                   -DPDF=${rendered_dir}/fig07_unicycle_beta20_trajectory.pdf
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/render2d/check_pdf_fonts.cmake)
+  set_tests_properties(svg_parses_as_xml pdf_fonts_are_embedded_truetype
+                       PROPERTIES FIXTURES_REQUIRED rendered_fig07)
+else()
+  message(WARNING "xmllint or pdffonts not found (scripts/setup installs them): SVG and PDF checks skipped")
+endif()
 
 # Formatting is part of the build's contract: a diff from .clang-format fails the suite.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apfield/atomic_file.h"
 #include "apfield/figure.h"
 #include "apfield/image_format.h"
 #include "apfield/result.h"
@@ -25,6 +26,7 @@ struct RunRecord {
   std::string label;  ///< empty for a file that varies nothing
   Outcome outcome = Outcome::max_steps;
   RunMetrics metrics;
+  std::string json;  ///< the run's outcome and metrics as `apfield simulate --json` writes them
 };
 
 /// A scenario file drawn to disk.
@@ -37,8 +39,9 @@ struct RenderedScenario {
   std::string parameters;  ///< the parameter line
   std::string varied_key;  ///< empty when the file varies nothing
   std::vector<RunRecord> runs;
-  std::vector<WrittenFile> files;
-  Figure figure;  ///< what was drawn (for the report document)
+  std::vector<WrittenFile> files;    ///< what `outputs` hold, as the manifest lists them
+  std::vector<FileContent> outputs;  ///< the drawn files, not yet written
+  Figure figure;                     ///< what was drawn (for the report document)
 };
 
 /// Why rendering failed: bad input (exit code 2) or a failure to draw or write (exit code 1).
@@ -47,11 +50,35 @@ struct RenderFailure {
   std::string message;
 };
 
-/// Loads, simulates and draws one scenario file into out_dir/STEM.EXT for each format (the
-/// figure section's `formats` unless `formats` is given). Writes all of its files or none.
+/// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format
+/// (the figure section's `formats` unless `formats` is given).
+Result<RenderedScenario, RenderFailure> render_scenario(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+
+/// render_scenario, then writes all of its files or none.
 Result<RenderedScenario, RenderFailure> render_scenario_file(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+
+/// What `apfield report` was asked to do.
+struct ReportOptions {
+  std::filesystem::path figures_dir = "figures";
+  std::filesystem::path out_dir = "report";
+  unsigned threads = 0;  ///< 0: one per core
+};
+
+/// What `apfield report` produced.
+struct Report {
+  std::vector<RenderedScenario> figures;  ///< in file-name order: the reference report's order
+  std::vector<WrittenFile> files;         ///< every file written, the manifest included
+};
+
+/// Renders every .yaml file of figures_dir in parallel into out_dir (created if missing), with
+/// out_dir/index.html (an offline gallery), out_dir/report.pdf (every figure and its caption)
+/// and out_dir/manifest.json (every file's SHA-256 and size, outcomes, metrics, versions).
+/// Writes everything or nothing.
+Result<Report, RenderFailure> build_report(const ReportOptions& options);
 
 /// The SHA-256 of `bytes`, as 64 hex digits.
 std::string sha256_hex(const std::string& bytes);

@@ -12,8 +12,9 @@ struct Ticks {
 };
 
 /// "Nice" ticks for [min, max]: a step of 1, 2 or 5 times a power of ten, chosen so that at most
-/// `max_count` ticks fall inside the range (at least two when the range allows), labels printed
-/// with just enough decimals to tell them apart. Precondition: min < max, max_count >= 2.
+/// `max_count` ticks fall inside the range, except that there are always at least two (a narrow
+/// range may then get three), labels printed with just enough decimals to tell them apart.
+/// Precondition: min < max, max_count >= 2.
 Ticks nice_ticks(double min, double max, int max_count);
 
 /// The smallest step of 1, 2 or 5 times a power of ten that is >= raw_step (> 0).

@@ -4,6 +4,7 @@
 
 #include "exit_codes.h"
 #include "render_command.h"
+#include "report_command.h"
 #include "simulate_command.h"
 #include <CLI/CLI.hpp>
 
@@ -52,6 +53,16 @@ int main(int argc, char** argv) {
       ->option_text("LIST");
   render_command->footer(kExitCodesHelp);
 
+  ReportCommandOptions report;
+  CLI::App* report_command = app.add_subcommand(
+      "report", "Render every scenario of a folder, with a gallery, a manifest and one PDF.");
+  report_command->add_option("--out", report.out_dir, "output directory (default: report)")
+      ->option_text("DIR");
+  report_command
+      ->add_option("--figures", report.figures_dir, "folder of scenario files (default: figures)")
+      ->option_text("DIR");
+  report_command->footer(kExitCodesHelp);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -60,6 +71,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand(simulate_command)) return run_simulate(simulate);
     if (app.got_subcommand(render_command)) return run_render(render);
+    if (app.got_subcommand(report_command)) return run_report(report);
   } catch (const std::exception& error) {
     std::cerr << "apfield: " << error.what() << '\n';
     return kExitRuntimeFailure;

@@ -9,6 +9,7 @@
 #include "apfield/input_error.h"
 #include "apfield/render2d.h"
 #include "apfield/report.h"
+#include "apfield/run_output.h"
 #include "apfield/scenario_file.h"
 
 namespace apfield {
@@ -36,7 +37,7 @@ std::string sha256_hex(const std::string& bytes) {
   return hex;
 }
 
-Result<RenderedScenario, RenderFailure> render_scenario_file(
+Result<RenderedScenario, RenderFailure> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats) {
   const auto loaded = load_scenario_document(scenario_file);
@@ -57,21 +58,32 @@ Result<RenderedScenario, RenderFailure> render_scenario_file(
   std::vector<FigureRun> figure_runs;
   for (std::size_t i = 0; i < document.runs.size(); ++i) {
     figure_runs.push_back({document.runs[i].label, &document.runs[i].scenario, &results[i]});
-    rendered.runs.push_back({document.runs[i].label, results[i].outcome, results[i].metrics});
+    rendered.runs.push_back(
+        {document.runs[i].label, results[i].outcome, results[i].metrics,
+         run_json(document.runs[i].scenario, scenario_file.string(), results[i])});
   }
   rendered.figure = build_figure(document.figure, figure_runs);
   rendered.title = rendered.figure.title;
 
-  std::vector<FileContent> outputs;
   for (ImageFormat format : formats.value_or(document.figure.formats)) {
     auto bytes = render_figure(rendered.figure, format, document.figure.dpi);
     if (!bytes) return RenderFailure{false, scenario_file.string() + ": " + bytes.error().message};
     const std::filesystem::path path =
         out_dir / (rendered.stem + "." + std::string(to_string(format)));
     rendered.files.push_back({path, sha256_hex(bytes.value()), bytes.value().size()});
-    outputs.push_back({path, std::move(bytes).value()});
+    rendered.outputs.push_back({path, std::move(bytes).value()});
   }
-  if (const auto error = write_files_atomically(outputs)) return RenderFailure{false, *error};
+  return rendered;
+}
+
+Result<RenderedScenario, RenderFailure> render_scenario_file(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const std::optional<std::vector<ImageFormat>>& formats) {
+  auto rendered = render_scenario(scenario_file, out_dir, formats);
+  if (!rendered) return rendered;
+  if (const auto error = write_files_atomically(rendered.value().outputs)) {
+    return RenderFailure{false, *error};
+  }
   return rendered;
 }
 

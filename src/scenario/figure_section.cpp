@@ -57,6 +57,45 @@ std::vector<PathStep> parse_key_path(const std::string& path) {
   return steps;
 }
 
+/// Sets the value at `steps` below `root`. Missing mappings on the way are created (a section the
+/// file leaves to its defaults can still be varied); list indices must exist.
+void set_at_path(const YamlReader& yaml, const YAML::Node& key_node, YAML::Node& root,
+                 const std::vector<PathStep>& steps, const YAML::Node& value) {
+  const std::string key = key_node.Scalar();
+  auto not_a_value = [&] {
+    yaml.fail(key_node, "figure.vary.key", "'" + key + "' does not name a value in this scenario");
+  };
+  YAML::Node parent;
+  parent.reset(root);
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const bool last = s + 1 == steps.size();
+    if (steps[s].index) {
+      const std::size_t index = *steps[s].index;
+      if (!parent.IsSequence()) not_a_value();
+      if (index >= parent.size()) {
+        yaml.fail(key_node, "figure.vary.key",
+                  "'" + key + "' indexes past the end of its list (" +
+                      std::to_string(parent.size()) + " items)");
+      }
+      if (last) {
+        parent[index] = value;
+        return;
+      }
+      YAML::Node child = parent[index];
+      parent.reset(child);
+      continue;
+    }
+    if (!parent.IsMap() && !parent.IsNull()) not_a_value();
+    if (last) {
+      parent[steps[s].key] = value;
+      return;
+    }
+    YAML::Node child = parent[steps[s].key];
+    if (!child.IsDefined() || child.IsNull()) child = YAML::Node(YAML::NodeType::Map);
+    parent.reset(child);
+  }
+}
+
 std::string flow_text(const YAML::Node& node) {
   YAML::Emitter out;
   out << YAML::Flow << node;
@@ -262,31 +301,7 @@ std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
   for (std::size_t v = 0; v < values.size(); ++v) {
     YAML::Node copy = YAML::Clone(root);
     copy.remove("figure");
-    YAML::Node parent;
-    parent.reset(copy);
-    for (std::size_t s = 0; s + 1 < steps.size(); ++s) {
-      YAML::Node child = steps[s].index ? parent[*steps[s].index] : parent[steps[s].key];
-      if (!child.IsDefined() || child.IsNull()) {
-        yaml.fail(
-            key_node, "figure.vary.key",
-            "'" + key + "' does not name a value in this scenario (no '" +
-                (steps[s].index ? "[" + std::to_string(*steps[s].index) + "]" : steps[s].key) +
-                "')");
-      }
-      parent.reset(child);
-    }
-    const PathStep& last = steps.back();
-    if (last.index) {
-      if (!parent.IsSequence() || *last.index >= parent.size()) {
-        yaml.fail(key_node, "figure.vary.key", "'" + key + "' indexes past the end of its list");
-      }
-      parent[*last.index] = values[v];
-    } else {
-      if (!parent.IsMap() && !parent.IsNull()) {
-        yaml.fail(key_node, "figure.vary.key", "'" + key + "' does not name a mapping key");
-      }
-      parent[last.key] = values[v];
-    }
+    set_at_path(yaml, key_node, copy, steps, values[v]);
     const std::string label =
         labels ? yaml.text(labels[v], "figure.vary.labels") : name + " = " + flow_text(values[v]);
     documents.emplace_back(label, copy);

@@ -207,6 +207,20 @@ class ScenarioReader {
   YamlReader yaml_;
 };
 
+/// Reads one varied copy of the document. A problem at a node the variation created has no place
+/// in the file: it is reported at `figure.vary.key`, which caused it.
+Scenario read_variant(const YamlReader& yaml, const YAML::Node& vary, const YAML::Node& variant,
+                      const std::string& file_name) {
+  try {
+    return ScenarioReader(file_name).read(variant);
+  } catch (const detail::ReadFailure& failure) {
+    if (failure.error.line > 0) throw;
+    yaml.fail(
+        vary["key"], "figure.vary.key",
+        "'" + vary["key"].Scalar() + "' leads to an invalid scenario: " + failure.error.message);
+  }
+}
+
 InputError file_error(const std::filesystem::path& path, const std::string& message) {
   return {path.string(), 0, 0, message};
 }
@@ -228,7 +242,7 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     if (vary) {
       document.varied_key = detail::varied_key(yaml_reader, vary);
       for (auto& [label, variant] : detail::variants(yaml_reader, root, vary)) {
-        document.runs.push_back({label, ScenarioReader(file_name).read(variant)});
+        document.runs.push_back({label, read_variant(yaml_reader, vary, variant, file_name)});
         detail::check_figure_fits(yaml_reader, vary, document.figure,
                                   document.runs.back().scenario);
       }

@@ -144,5 +144,35 @@ TEST_F(Cli, TheSameFileForBothOutputsIsAUsageError) {
   EXPECT_TRUE(dir_is_empty());
 }
 
+TEST_F(Cli, RenderWritesTheRequestedFormats) {
+  const CommandRun run = apfield("render " + figure("fig03_integrator_trajectory") + " --out " +
+                                 path("") + " --format png,svg");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir_ / "fig03_integrator_trajectory.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "fig03_integrator_trajectory.svg"));
+  EXPECT_FALSE(fs::exists(dir_ / "fig03_integrator_trajectory.pdf"));
+}
+
+TEST_F(Cli, RenderRejectsAnUnknownFormatAndAMissingFolder) {
+  const CommandRun format = apfield("render " + figure("fig03_integrator_trajectory") + " --out " +
+                                    path("") + " --format png,gif");
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_NE(format.err.find("'gif' is not one of png, svg, pdf"), std::string::npos) << format.err;
+  const CommandRun folder =
+      apfield("render " + figure("fig03_integrator_trajectory") + " --out " + path("nowhere"));
+  EXPECT_EQ(folder.exit_code, 1);
+  EXPECT_TRUE(dir_is_empty());
+}
+
+TEST_F(Cli, ReportRendersTheFigureSet) {
+  const CommandRun run =
+      apfield("report --figures '" + testing::figures_dir().string() + "' --out " + path("report"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("fig07_unicycle_beta20_trajectory: max_steps"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "report" / "index.html"));
+  EXPECT_TRUE(fs::exists(dir_ / "report" / "manifest.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "report" / "report.pdf"));
+}
+
 }  // namespace
 }  // namespace apfield

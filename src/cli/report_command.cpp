@@ -1,0 +1,31 @@
+#include "report_command.h"
+
+#include <chrono>
+#include <iostream>
+
+#include "exit_codes.h"
+
+#include "apfield/report.h"
+
+namespace apfield::cli {
+
+int run_report(const ReportCommandOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const auto report =
+      build_report({.figures_dir = options.figures_dir, .out_dir = options.out_dir});
+  if (!report) {
+    std::cerr << "apfield: " << report.error().message << '\n';
+    return report.error().bad_input ? kExitBadInput : kExitRuntimeFailure;
+  }
+  for (const RenderedScenario& figure : report.value().figures) {
+    std::cout << figure.stem << ":";
+    for (const RunRecord& run : figure.runs) std::cout << ' ' << to_string(run.outcome);
+    std::cout << '\n';
+  }
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
+  std::cout << "wrote " << report.value().files.size() << " files into " << options.out_dir
+            << " in " << elapsed.count() << " s (gallery: index.html)\n";
+  return kExitOk;
+}
+
+}  // namespace apfield::cli

@@ -1,0 +1,115 @@
+#include "gallery.h"
+
+#include <cstdio>
+
+namespace apfield::detail {
+namespace {
+
+constexpr const char* kStyle = R"(
+body { font-family: "DejaVu Sans", sans-serif; margin: 2rem auto; max-width: 70rem;
+       color: #222; padding: 0 1rem; }
+h1 { font-size: 1.6rem; margin-bottom: 0.2rem; }
+.lead { color: #555; margin-top: 0; }
+nav ol { columns: 2; }
+figure { margin: 2.5rem 0; padding-bottom: 1.5rem; border-bottom: 1px solid #ddd; }
+figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
+figcaption { margin: 0.6rem 0; line-height: 1.4; }
+.parameters { color: #555; font-size: 0.9rem; }
+table { border-collapse: collapse; font-size: 0.9rem; margin: 0.5rem 0; }
+th, td { border: 1px solid #ccc; padding: 0.25rem 0.6rem; text-align: right; }
+th:first-child, td:first-child { text-align: left; }
+.reached { color: #1a7f1a; font-weight: bold; }
+.stalled, .collided, .diverged { color: #b21f1f; font-weight: bold; }
+.max_steps { color: #a36200; font-weight: bold; }
+.files { font-size: 0.9rem; }
+code { font-size: 0.85rem; }
+)";
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+std::string metrics_row(const RunRecord& run) {
+  const RunMetrics& m = run.metrics;
+  std::string clearance;
+  for (double c : m.min_clearance) clearance += (clearance.empty() ? "" : ", ") + fixed(c, 3);
+  const std::string outcome(to_string(run.outcome));
+  return "<tr><td>" + escape_html(run.label.empty() ? "run" : run.label) + "</td><td class=\"" +
+         outcome + "\">" + outcome + "</td><td>" + std::to_string(m.steps) + "</td><td>" +
+         fixed(m.final_distance, 3) + "</td><td>" +
+         (m.time_within_tolerance ? fixed(*m.time_within_tolerance, 2) : "never") + "</td><td>" +
+         (clearance.empty() ? "none" : clearance) + "</td><td>" + fixed(m.path_length, 3) +
+         "</td></tr>\n";
+}
+
+std::string figure_section(const RenderedScenario& figure) {
+  std::string image;
+  std::string links;
+  for (const WrittenFile& file : figure.files) {
+    const std::string name = file.path.filename().string();
+    if (image.empty() && file.path.extension() == ".png") image = name;
+    links += " <a href=\"" + escape_html(name) + "\">" + escape_html(name) + "</a>";
+  }
+  if (image.empty() && !figure.files.empty()) image = figure.files.front().path.filename().string();
+  std::string html = "<figure id=\"" + escape_html(figure.stem) + "\">\n<h2>" +
+                     escape_html(figure.title) + "</h2>\n";
+  html += "<img src=\"" + escape_html(image) + "\" alt=\"" + escape_html(figure.title) + "\">\n";
+  html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
+  html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
+  html +=
+      "<table>\n<tr><th>run</th><th>outcome</th><th>steps</th><th>final distance [m]</th>"
+      "<th>first within tolerance [s]</th><th>min clearance [m]</th><th>path length [m]</th>"
+      "</tr>\n";
+  for (const RunRecord& run : figure.runs) html += metrics_row(run);
+  html += "</table>\n<p class=\"files\">Scenario <code>" +
+          escape_html(figure.scenario_file.filename().string()) + "</code> (SHA-256 <code>" +
+          figure.scenario_sha256.substr(0, 12) + "…</code>). Files:" + links + "</p>\n</figure>\n";
+  return html;
+}
+
+}  // namespace
+
+std::string escape_html(const std::string& text) {
+  std::string escaped;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      default:
+        escaped += c;
+    }
+  }
+  return escaped;
+}
+
+std::string gallery_html(const std::vector<RenderedScenario>& figures) {
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<title>apfield figure set</title>\n<style>" +
+      std::string(kStyle) + "</style>\n</head>\n<body>\n";
+  html += "<h1>apfield figure set</h1>\n<p class=\"lead\">" + std::to_string(figures.size()) +
+          " figures of the reference lab report, each simulated from its scenario file. "
+          "<a href=\"report.pdf\">All figures as one PDF</a> · "
+          "<a href=\"manifest.json\">manifest</a></p>\n<nav><ol>\n";
+  for (const RenderedScenario& figure : figures) {
+    html += "<li><a href=\"#" + escape_html(figure.stem) + "\">" + escape_html(figure.title) +
+            "</a></li>\n";
+  }
+  html += "</ol></nav>\n";
+  for (const RenderedScenario& figure : figures) html += figure_section(figure);
+  return html + "</body>\n</html>\n";
+}
+
+}  // namespace apfield::detail

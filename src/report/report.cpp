@@ -1,0 +1,96 @@
+#include "apfield/report.h"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "gallery.h"
+#include "manifest.h"
+
+#include "apfield/render2d.h"
+
+namespace apfield {
+namespace {
+
+std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code status;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, status)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// Renders every file on `threads` workers; results keep the files' order whatever the timing.
+std::vector<Result<RenderedScenario, RenderFailure>> render_all(
+    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out_dir,
+    unsigned threads) {
+  std::vector<std::optional<Result<RenderedScenario, RenderFailure>>> slots(files.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      slots[i] = render_scenario(files[i], out_dir);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(work);
+  work();
+  for (std::thread& worker : workers) worker.join();
+  std::vector<Result<RenderedScenario, RenderFailure>> results;
+  for (auto& slot : slots) results.push_back(std::move(*slot));
+  return results;
+}
+
+WrittenFile describe(const FileContent& file) {
+  return {file.path, sha256_hex(file.content), file.content.size()};
+}
+
+}  // namespace
+
+Result<Report, RenderFailure> build_report(const ReportOptions& options) {
+  if (!std::filesystem::is_directory(options.figures_dir)) {
+    return RenderFailure{true,
+                         options.figures_dir.string() + ": not a directory of scenario files"};
+  }
+  const std::vector<std::filesystem::path> files = scenario_files(options.figures_dir);
+  if (files.empty()) {
+    return RenderFailure{true, options.figures_dir.string() + ": holds no .yaml scenario files"};
+  }
+  const unsigned threads =
+      options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+
+  Report report;
+  std::vector<FileContent> outputs;
+  for (auto& rendered : render_all(files, options.out_dir, threads)) {
+    if (!rendered) return rendered.error();
+    RenderedScenario figure = std::move(rendered).value();
+    for (FileContent& output : figure.outputs) outputs.push_back(std::move(output));
+    figure.outputs.clear();
+    report.figures.push_back(std::move(figure));
+  }
+
+  std::vector<DocumentPage> pages;
+  for (const RenderedScenario& figure : report.figures)
+    pages.push_back({figure.figure, figure.caption});
+  auto document = render_document(pages, "apfield figure set");
+  if (!document) return RenderFailure{false, "report.pdf: " + document.error().message};
+  outputs.push_back({options.out_dir / "report.pdf", std::move(document).value()});
+  outputs.push_back({options.out_dir / "index.html", detail::gallery_html(report.figures)});
+  for (const FileContent& output : outputs) report.files.push_back(describe(output));
+  outputs.push_back(
+      {options.out_dir / "manifest.json", detail::manifest_json(report, options.out_dir)});
+  report.files.push_back(describe(outputs.back()));
+
+  std::error_code status;
+  std::filesystem::create_directories(options.out_dir, status);
+  if (status) {
+    return RenderFailure{false, options.out_dir.string() + ": cannot create: " + status.message()};
+  }
+  if (const auto error = write_files_atomically(outputs)) return RenderFailure{false, *error};
+  return report;
+}
+
+}  // namespace apfield

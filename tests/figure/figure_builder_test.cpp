@@ -1,0 +1,142 @@
+#include "support/lab_fixtures.h"
+#include <gtest/gtest.h>
+
+#include "apfield/figure_spec.h"
+
+namespace apfield {
+namespace {
+
+Scenario lab_scenario(SimulationInput input) {
+  return {.title = "Lab", .workspace = {}, .simulation = std::move(input)};
+}
+
+template <class T>
+std::vector<const T*> layers_of(const Axes& axes) {
+  std::vector<const T*> found;
+  for (const Layer& layer : axes.layers) {
+    if (const auto* typed = std::get_if<T>(&layer)) found.push_back(typed);
+  }
+  return found;
+}
+
+TEST(BuildFigure, DrawsTheDefaultLayersOfOneRun) {
+  const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  const Figure figure = build_figure(FigureSpec{}, {{"", &scenario, &result}});
+  ASSERT_EQ(figure.panels.size(), 1u);
+  EXPECT_EQ(figure.title, "Lab");
+  EXPECT_NEAR(figure.width, 576.0, 1e-12);  // 800 px at 100 dpi
+  const Axes& axes = figure.panels[0];
+  ASSERT_EQ(layers_of<Quiver>(axes).size(), 1u);
+  ASSERT_EQ(layers_of<Path>(axes).size(), 1u);
+  EXPECT_EQ(layers_of<Path>(axes)[0]->points.size(), result.trajectory.states.size());
+  EXPECT_EQ(layers_of<Markers>(axes).size(), 4u);  // point obstacle, start, goal, end
+}
+
+TEST(BuildFigure, QuiverArrowsAreUnitAndNeverInsideAnObstacle) {
+  const Scenario scenario = lab_scenario(testing::lab_unicycle_two_disc_obstacles());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.field_spacing = 0.2;
+  const Figure figure = build_figure(spec, {{"", &scenario, &result}});
+  const Quiver& quiver = *layers_of<Quiver>(figure.panels[0])[0];
+  std::size_t free_points = 0;  // grid points outside both discs: each must carry an arrow
+  for (int i = 0; i <= 50; ++i) {
+    for (int j = 0; j <= 50; ++j) {
+      const Vec2 p = Vec2(0, 0) + 0.2 * Vec2(i, j);
+      free_points += touches_any(scenario.simulation.field.environment.obstacles, p) ? 0u : 1u;
+    }
+  }
+  EXPECT_EQ(quiver.positions.size(), free_points);
+  EXPECT_LT(free_points, 51u * 51u);
+  for (std::size_t i = 0; i < quiver.positions.size(); ++i) {
+    EXPECT_NEAR(quiver.directions[i].norm(), 1.0, 1e-12);
+    EXPECT_FALSE(touches_any(scenario.simulation.field.environment.obstacles, quiver.positions[i]));
+    const Vec2 down = -gradient(scenario.simulation.field, quiver.positions[i]).value();
+    EXPECT_GT(down.dot(quiver.directions[i]), 0.999 * down.norm());
+  }
+}
+
+TEST(BuildFigure, ShowsOnlyTheChosenLayers) {
+  const Scenario scenario = lab_scenario(testing::lab_unicycle_two_disc_obstacles());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::obstacles, FigureElement::start, FigureElement::pose};
+  const Axes axes = build_figure(spec, {{"", &scenario, &result}}).panels[0];
+  EXPECT_TRUE(layers_of<Quiver>(axes).empty());
+  EXPECT_TRUE(layers_of<Path>(axes).empty());
+  ASSERT_EQ(layers_of<Discs>(axes).size(), 1u);
+  EXPECT_EQ(layers_of<Discs>(axes)[0]->radii, (std::vector<double>{0.2, 0.2}));
+  ASSERT_EQ(layers_of<Lines>(axes).size(), 1u);  // the start pose glyph
+  EXPECT_EQ(layers_of<Lines>(axes)[0]->polylines.size(), 1u);
+}
+
+TEST(BuildFigure, OverlaysVariedRunsAndNamesWhatVaried) {
+  std::vector<Scenario> scenarios;
+  for (double beta : {1.0, 5.0, 20.0}) {
+    SimulationInput input = testing::lab_unicycle_two_disc_obstacles();
+    input.field.terms[1] = InverseRepulsion{beta};
+    scenarios.push_back(lab_scenario(input));
+  }
+  std::vector<SimulationResult> results;
+  for (const Scenario& s : scenarios) results.push_back(simulate(s.simulation));
+  std::vector<FigureRun> runs;
+  for (std::size_t i = 0; i < 3; ++i)
+    runs.push_back({"β = " + std::to_string(i), &scenarios[i], &results[i]});
+  FigureSpec spec;
+  spec.show = {FigureElement::obstacles, FigureElement::path};
+  const Figure overlay = build_figure(spec, runs);
+  ASSERT_EQ(overlay.panels.size(), 1u);
+  const auto paths = layers_of<Path>(overlay.panels[0]);
+  ASSERT_EQ(paths.size(), 3u);
+  EXPECT_NE(paths[0]->stroke.color, paths[2]->stroke.color);
+  EXPECT_EQ(paths[1]->label, "β = 1");
+  EXPECT_NE(overlay.subtitle.find("β varied"), std::string::npos) << overlay.subtitle;
+  EXPECT_NE(overlay.subtitle.find("α = 1"), std::string::npos);
+
+  spec.layout = VariationLayout::panels;
+  const Figure panels = build_figure(spec, runs);
+  EXPECT_EQ(panels.panels.size(), 3u);
+  EXPECT_EQ(panels.columns, 2);
+  EXPECT_TRUE(panels.panel_letters);
+  EXPECT_EQ(panels.panels[2].title, "β = 2");
+}
+
+TEST(BuildFigure, ColoursThePathByTimeWithAColourBar) {
+  const Scenario scenario = lab_scenario(testing::lab_unicycle_two_disc_obstacles());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::path};
+  spec.path_coloring = PathColoring::time;
+  const Axes axes = build_figure(spec, {{"", &scenario, &result}}).panels[0];
+  const Path& path = *layers_of<Path>(axes)[0];
+  ASSERT_EQ(path.values.size(), path.points.size());
+  EXPECT_DOUBLE_EQ(path.values.back(), 2.99);
+  ASSERT_TRUE(axes.colorbar.has_value());
+  EXPECT_EQ(axes.colorbar->label, "t [s]");
+}
+
+TEST(BuildFigure, DrawsThePotentialAsAHeatMapWithContours) {
+  const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::potential, FigureElement::contours};
+  const Axes axes = build_figure(spec, {{"", &scenario, &result}}).panels[0];
+  ASSERT_EQ(layers_of<Heatmap>(axes).size(), 1u);
+  const Heatmap& map = *layers_of<Heatmap>(axes)[0];
+  EXPECT_EQ(map.values.size(), static_cast<std::size_t>(map.columns * map.rows));
+  EXPECT_LT(map.scale.min, map.scale.max);
+  ASSERT_EQ(layers_of<Lines>(axes).size(), 1u);
+  EXPECT_GT(layers_of<Lines>(axes)[0]->polylines.size(), 100u);
+  EXPECT_EQ(axes.colorbar->label, "log₁₀ U");
+}
+
+TEST(ParameterLine, NamesTheModelWeightsAndStep) {
+  EXPECT_EQ(parameter_line(lab_scenario(testing::lab_unicycle_two_disc_obstacles())),
+            "unicycle (K₁ = 1, K₂ = 10) · α = 1 · β = 1 · dt = 0.01 s · 299 steps");
+  EXPECT_EQ(parameter_line(lab_scenario(testing::lab_integrator_one_point_obstacle())),
+            "single integrator · α = 1 · β = 1 · dt = 0.01 s · 299 steps");
+}
+
+}  // namespace
+}  // namespace apfield

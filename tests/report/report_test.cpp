@@ -1,0 +1,119 @@
+#include "apfield/report.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "support/lab_fixtures.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace apfield {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("apfield_report_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
+  for (const auto& entry : fs::directory_iterator(testing::figures_dir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto rendered = render_scenario_file(
+        entry.path(), dir_, std::vector{ImageFormat::png, ImageFormat::svg, ImageFormat::pdf});
+    ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+    ASSERT_EQ(rendered.value().files.size(), 3u);
+    for (const WrittenFile& file : rendered.value().files) {
+      EXPECT_TRUE(fs::exists(file.path)) << file.path;
+      EXPECT_EQ(fs::file_size(file.path), file.size);
+      EXPECT_EQ(sha256_hex(read(file.path)), file.sha256);
+    }
+    EXPECT_FALSE(rendered.value().caption.empty()) << entry.path();
+  }
+}
+
+TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
+  const auto report =
+      build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "out"});
+  ASSERT_TRUE(report.ok()) << report.error().message;
+  const fs::path out = dir_ / "out";
+  const auto manifest = nlohmann::json::parse(read(out / "manifest.json"));
+  EXPECT_EQ(manifest["versions"]["apfield"], "0.1.0");
+  EXPECT_EQ(manifest["versions"]["font"]["family"], "DejaVu Sans");
+  std::size_t listed = 0;
+  for (const auto& file : manifest["files"]) {
+    const fs::path path = out / file["path"].get<std::string>();
+    ASSERT_TRUE(fs::exists(path)) << path;
+    EXPECT_EQ(sha256_hex(read(path)), file["sha256"]);
+    EXPECT_EQ(fs::file_size(path), file["bytes"].get<std::uintmax_t>());
+    ++listed;
+  }
+  // Every file in the folder is listed, but the manifest itself.
+  std::size_t present = 0;
+  for (const auto& entry : fs::directory_iterator(out))
+    present += entry.is_regular_file() ? 1u : 0u;
+  EXPECT_EQ(listed + 1, present);
+
+  const std::string gallery = read(out / "index.html");
+  for (const auto& figure : manifest["figures"]) {
+    const std::string name = figure["name"];
+    EXPECT_NE(gallery.find("id=\"" + name + "\""), std::string::npos) << name;
+    EXPECT_FALSE(figure["runs"].empty());
+    EXPECT_EQ(figure["scenario_sha256"].get<std::string>().size(), 64u);
+  }
+  EXPECT_EQ(gallery.find("<script"), std::string::npos);
+  const std::string pdf = read(out / "report.pdf");
+  EXPECT_NE(pdf.find("/Count " + std::to_string(manifest["figures"].size())), std::string::npos);
+}
+
+TEST_F(ReportTest, IsByteIdenticalFromRunToRun) {
+  ASSERT_TRUE(build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "a"}).ok());
+  ASSERT_TRUE(
+      build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "b", .threads = 1})
+          .ok());
+  for (const auto& entry : fs::directory_iterator(dir_ / "a")) {
+    EXPECT_EQ(read(entry.path()), read(dir_ / "b" / entry.path().filename())) << entry.path();
+  }
+}
+
+TEST_F(ReportTest, ABadScenarioFailsTheWholeReportAndWritesNothing) {
+  fs::create_directories(dir_ / "figures");
+  fs::copy_file(testing::figures_dir() / "fig03_integrator_trajectory.yaml",
+                dir_ / "figures" / "a.yaml");
+  std::ofstream(dir_ / "figures" / "b.yaml") << "workspace: [0, 10, 0]\n";
+  const auto report = build_report({.figures_dir = dir_ / "figures", .out_dir = dir_ / "out"});
+  ASSERT_FALSE(report.ok());
+  EXPECT_TRUE(report.error().bad_input);
+  EXPECT_NE(report.error().message.find("b.yaml:1:12"), std::string::npos)
+      << report.error().message;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(ReportTest, AnEmptyFolderIsBadInput) {
+  const auto report = build_report({.figures_dir = dir_, .out_dir = dir_ / "out"});
+  ASSERT_FALSE(report.ok());
+  EXPECT_TRUE(report.error().bad_input);
+}
+
+TEST(Sha256, MatchesTheStandardTestVector) {
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+}  // namespace
+}  // namespace apfield
