@@ -14,12 +14,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(PNG REQUIRED)
-find_package(Threads REQUIRED)
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-pdf cairo-svg cairo-ft)
 pkg_check_modules(Freetype REQUIRED IMPORTED_TARGET freetype2)
+include(ApfieldStaticDeps)
+pkg_check_modules(Md REQUIRED IMPORTED_TARGET libmd)
 
 # Every figure is drawn with this one font file, so that text looks and measures the same on
 # every machine (Debian: fonts-dejavu-core).

@@ -1,6 +1,6 @@
-// In-process cost of one figure, for the lab's unicycle scenario with two disc obstacles (the
-// scenario ../shared/peers/mpl_figure.py draws): the whole figure from the scenario file to PNG
-// bytes, and rendering alone to PNG, SVG and PDF.
+// In-process cost of one figure, for bench/peer_figure.yaml (the figure
+// ../shared/peers/mpl_figure.py draws, 51 x 51 arrows): the whole figure from the scenario file
+// to PNG bytes, and rendering alone to PNG, SVG and PDF.
 // Run: build/release/bench/figure_bench  (Release build); bench/figure_vs_matplotlib runs it.
 #include <filesystem>
 #include <optional>
@@ -19,7 +19,7 @@ namespace apfield {
 namespace {
 
 const std::filesystem::path kScenarioFile =
-    std::filesystem::path(APFIELD_FIGURES_DIR) / "fig10_unicycle_two_discs_trajectory.yaml";
+    std::filesystem::path(APFIELD_BENCH_DIR) / "peer_figure.yaml";
 
 /// A scenario file with its runs simulated and its figure built, as `apfield render` does it.
 struct BuiltFigure {

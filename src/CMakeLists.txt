@@ -37,12 +37,13 @@ target_link_libraries(apfield_figure
 add_library(apfield_render2d
   render2d/draw.cpp
   render2d/font.cpp
+  render2d/pixel_buffer.cpp
   render2d/png_writer.cpp
   render2d/render2d.cpp)
 add_library(apfield::render2d ALIAS apfield_render2d)
 target_link_libraries(apfield_render2d
   PUBLIC apfield::figure
-  PRIVATE PkgConfig::Cairo PkgConfig::Freetype PNG::PNG apfield::warnings apfield::determinism)
+  PRIVATE apfield::cairo PkgConfig::Freetype PkgConfig::Zlib Threads::Threads apfield::warnings apfield::determinism)
 target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
 
 # Scenario files in (YAML), trajectories and metrics out (CSV, JSON).
@@ -57,7 +58,7 @@ add_library(apfield_scenario
 add_library(apfield::scenario ALIAS apfield_scenario)
 target_link_libraries(apfield_scenario
   PUBLIC apfield::core apfield::figure
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json apfield::warnings apfield::determinism)
+  PRIVATE apfield::yaml nlohmann_json::nlohmann_json apfield::warnings apfield::determinism)
 
 
 # The figure set: scenario files rendered to disk, the gallery, the manifest and the report.
@@ -69,7 +70,7 @@ add_library(apfield_report
 add_library(apfield::report ALIAS apfield_report)
 target_link_libraries(apfield_report
   PUBLIC apfield::scenario apfield::render2d
-  PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
+  PRIVATE PkgConfig::Md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
 add_executable(apfield
   cli/main.cpp
@@ -77,3 +78,7 @@ add_executable(apfield
   cli/report_command.cpp
   cli/simulate_command.cpp)
 target_link_libraries(apfield PRIVATE apfield::report CLI11::CLI11 apfield::warnings)
+if(APFIELD_STATIC_DEPS)
+  # See cmake/ApfieldStaticDeps.cmake: no C++ shared library to load at start-up.
+  target_link_options(apfield PRIVATE -static-libstdc++ -static-libgcc)
+endif()

@@ -39,8 +39,7 @@ struct RenderedScenario {
   std::string parameters;  ///< the parameter line
   std::string varied_key;  ///< empty when the file varies nothing
   std::vector<RunRecord> runs;
-  std::vector<WrittenFile> files;    ///< what `outputs` hold, as the manifest lists them
-  std::vector<FileContent> outputs;  ///< the drawn files, not yet written
+  std::vector<FileContent> outputs;  ///< the drawn files (out_dir/STEM.EXT)
   Figure figure;                     ///< what was drawn (for the report document)
 };
 
@@ -68,10 +67,16 @@ struct ReportOptions {
   unsigned threads = 0;  ///< 0: one per core
 };
 
+/// One figure of a report and the files it wrote.
+struct ReportEntry {
+  RenderedScenario figure;  ///< its outputs already written (and emptied)
+  std::vector<WrittenFile> files;
+};
+
 /// What `apfield report` produced.
 struct Report {
-  std::vector<RenderedScenario> figures;  ///< in file-name order: the reference report's order
-  std::vector<WrittenFile> files;         ///< every file written, the manifest included
+  std::vector<ReportEntry> entries;  ///< in file-name order: the reference report's order
+  std::vector<WrittenFile> files;    ///< every file written, the manifest included
 };
 
 /// Renders every .yaml file of figures_dir in parallel into out_dir (created if missing), with

@@ -31,8 +31,8 @@ int run_render(const RenderOptions& options) {
     std::cerr << "apfield: " << rendered.error().message << '\n';
     return rendered.error().bad_input ? kExitBadInput : kExitRuntimeFailure;
   }
-  for (const WrittenFile& file : rendered.value().files) {
-    std::cout << file.path.string() << " (" << file.size << " bytes)\n";
+  for (const FileContent& file : rendered.value().outputs) {
+    std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";
   }
   return kExitOk;
 }

@@ -17,9 +17,9 @@ int run_report(const ReportCommandOptions& options) {
     std::cerr << "apfield: " << report.error().message << '\n';
     return report.error().bad_input ? kExitBadInput : kExitRuntimeFailure;
   }
-  for (const RenderedScenario& figure : report.value().figures) {
-    std::cout << figure.stem << ":";
-    for (const RunRecord& run : figure.runs) std::cout << ' ' << to_string(run.outcome);
+  for (const ReportEntry& entry : report.value().entries) {
+    std::cout << entry.figure.stem << ":";
+    for (const RunRecord& run : entry.figure.runs) std::cout << ' ' << to_string(run.outcome);
     std::cout << '\n';
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;

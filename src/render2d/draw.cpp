@@ -152,9 +152,20 @@ void draw_quiver(cairo_t* cr, const Quiver& quiver, const AxesLayout& layout) {
     batches[bin].push_back({layout.to_page(quiver.positions[i]), direction});
   }
   FrameClip clip(cr, layout.frame);
+  // Arrows are a few pixels across: 4 x 4 coverage sampling draws them as cleanly as Cairo's
+  // 256 x 15 default at a quarter of the cost (the quiver was most of a figure's drawing time).
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_FAST);
+  // Chunks of a few hundred arrows: Cairo's rasteriser then reuses its memory from chunk to
+  // chunk instead of building one polygon of every arrow (a cold figure's page faults, measured).
+  constexpr std::size_t kChunk = 256;
   for (const auto& [bin, arrows] : batches) {
     const Color color = colored ? color_at(quiver.scale->map, bin / 63.0) : quiver.color;
-    draw_arrow_batch(cr, arrows, length, color);
+    for (std::size_t start = 0; start < arrows.size(); start += kChunk) {
+      const auto first = arrows.begin() + static_cast<std::ptrdiff_t>(start);
+      const auto last =
+          arrows.begin() + static_cast<std::ptrdiff_t>(std::min(start + kChunk, arrows.size()));
+      draw_arrow_batch(cr, {first, last}, length, color);
+    }
   }
 }
 

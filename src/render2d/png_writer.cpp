@@ -1,70 +1,158 @@
 #include "png_writer.h"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <future>
+#include <memory>
 #include <vector>
 
-#include <png.h>
+#include "pixel_buffer.h"
+#include <zlib.h>
 
 namespace apfield::detail {
 namespace {
 
-void append_to_string(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-  out->append(reinterpret_cast<const char*>(data), length);
+/// The image is compressed in this many bands of rows at once. A fixed number, not one per core,
+/// so that the file's bytes do not depend on the machine.
+constexpr std::size_t kBands = 2;
+
+void append_u32(std::string& out, std::uint32_t value) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((value >> shift) & 0xff);
 }
 
-void flush_nothing(png_structp) {}
+/// Appends a chunk: length, type, data and the CRC-32 of type and data.
+void append_chunk(std::string& out, const char (&type)[5], const std::string& data) {
+  append_u32(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t start = out.size();
+  out.append(type, 4);
+  out += data;
+  const auto* typed = reinterpret_cast<const Bytef*>(out.data() + start);
+  append_u32(out, static_cast<std::uint32_t>(crc32(0, typed, static_cast<uInt>(data.size() + 4))));
+}
 
-[[noreturn]] void raise_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+std::string be32(std::uint32_t value) {
+  std::string bytes;
+  append_u32(bytes, value);
+  return bytes;
+}
 
-void ignore_warning(png_structp, png_const_charp) {}
+/// Rows of a Cairo image and the buffer their PNG form goes into.
+struct Rows {
+  const unsigned char* pixels = nullptr;  ///< Cairo's native-endian 0xAARRGGBB words
+  std::size_t width = 0;
+  std::size_t stride = 0;        ///< bytes from one pixel row to the next
+  unsigned char* out = nullptr;  ///< PNG rows: a filter byte, then R, G, B per pixel
+  std::size_t out_stride() const { return 1 + 3 * width; }
+};
+
+/// Writes rows [first, last) in PNG form: filter type 0 (none), then R, G, B.
+void convert_rows(const Rows& rows, std::size_t first, std::size_t last) {
+  for (std::size_t y = first; y < last; ++y) {
+    const auto* source = reinterpret_cast<const std::uint32_t*>(rows.pixels + y * rows.stride);
+    unsigned char* row = rows.out + y * rows.out_stride();
+    row[0] = 0;
+    for (std::size_t x = 0; x < rows.width; ++x) {
+      row[1 + 3 * x] = static_cast<unsigned char>(source[x] >> 16);
+      row[2 + 3 * x] = static_cast<unsigned char>(source[x] >> 8);
+      row[3 + 3 * x] = static_cast<unsigned char>(source[x]);
+    }
+  }
+}
+
+/// A band of rows as raw deflate data: ended by a sync flush (an empty stored block, so that
+/// bands concatenate into one stream, as pigz does), or finished when it is the last band.
+struct DeflatedBand {
+  std::unique_ptr<Bytef[]> bytes;
+  std::size_t size = 0;        ///< 0 when compression failed
+  std::uint32_t adler = 1;     ///< Adler-32 of the band's PNG rows
+  std::size_t input_size = 0;  ///< their length
+};
+
+DeflatedBand deflate_band(const Rows& rows, std::size_t first, std::size_t last, bool final) {
+  convert_rows(rows, first, last);
+  const unsigned char* data = rows.out + first * rows.out_stride();
+  const std::size_t size = (last - first) * rows.out_stride();
+  z_stream stream{};
+  // Level 1, raw deflate (negative window bits), default memory and strategy.
+  if (deflateInit2(&stream, 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return {};
+  // Uninitialised: zero-filling the worst-case size would touch ten times the pages it uses.
+  const std::size_t capacity = deflateBound(&stream, size) + 16;
+  DeflatedBand band{std::make_unique_for_overwrite<Bytef[]>(capacity), 0, 1, size};
+  stream.next_in = const_cast<Bytef*>(data);
+  stream.avail_in = static_cast<uInt>(size);
+  stream.next_out = band.bytes.get();
+  stream.avail_out = static_cast<uInt>(capacity);
+  const int status = deflate(&stream, final ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool complete = final ? status == Z_STREAM_END : status == Z_OK && stream.avail_in == 0;
+  band.size = complete ? stream.total_out : 0;
+  band.adler = static_cast<std::uint32_t>(adler32(1, data, static_cast<uInt>(size)));
+  deflateEnd(&stream);
+  return band;
+}
+
+/// Appends an IDAT chunk holding the zlib stream of the image's PNG rows, converted and
+/// compressed in bands on several threads and written straight into `png`. Returns false when
+/// compression failed.
+bool append_image_data(std::string& png, const Rows& rows, std::size_t height) {
+  const std::size_t band = (height + kBands - 1) / kBands;
+  std::vector<std::future<DeflatedBand>> parts;
+  for (std::size_t first = 0; first < height; first += band) {
+    const std::size_t last = std::min(first + band, height);
+    parts.push_back(
+        std::async(std::launch::async, deflate_band, rows, first, last, last == height));
+  }
+  const std::size_t length_at = png.size();
+  append_u32(png, 0);             // the chunk's length, known at the end
+  png.append("IDAT\x78\x01", 6);  // zlib header: deflate, 32 KiB window, fastest level
+  uLong adler = adler32(0, nullptr, 0);
+  for (auto& part : parts) {
+    const DeflatedBand compressed = part.get();
+    if (compressed.size == 0) return false;
+    png.append(reinterpret_cast<const char*>(compressed.bytes.get()), compressed.size);
+    adler = adler32_combine(adler, compressed.adler, static_cast<z_off_t>(compressed.input_size));
+  }
+  append_u32(png, static_cast<std::uint32_t>(adler));
+  const std::size_t chunk_length = png.size() - length_at - 8;
+  for (std::size_t b = 0; b < 4; ++b) {
+    png[length_at + b] = static_cast<char>((chunk_length >> (24 - 8 * b)) & 0xff);
+  }
+  const auto* typed = reinterpret_cast<const Bytef*>(png.data() + length_at + 4);
+  append_u32(png, static_cast<std::uint32_t>(crc32(0, typed, static_cast<uInt>(chunk_length + 4))));
+  return true;
+}
+
+std::string header(std::uint32_t width, std::uint32_t height) {
+  // 8 bits per channel, RGB, deflate, no filter method variants, no interlace.
+  return be32(width) + be32(height) + std::string("\x08\x02\x00\x00\x00", 5);
+}
+
+std::string physical_size(double dpi) {
+  const auto per_metre = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+  return be32(per_metre) + be32(per_metre) + std::string("\x01", 1);  // unit: the metre
+}
 
 }  // namespace
 
 Result<std::string, RenderError> encode_png(cairo_surface_t* image, double dpi) {
   cairo_surface_flush(image);
-  const int width = cairo_image_surface_get_width(image);
-  const int height = cairo_image_surface_get_height(image);
-  const int stride = cairo_image_surface_get_stride(image);
+  const auto width = static_cast<std::size_t>(cairo_image_surface_get_width(image));
+  const auto height = static_cast<std::size_t>(cairo_image_surface_get_height(image));
+  const auto stride = static_cast<std::size_t>(cairo_image_surface_get_stride(image));
   const unsigned char* pixels = cairo_image_surface_get_data(image);
 
-  std::string out;
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, raise_error, ignore_warning);
-  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    return RenderError{"cannot start the PNG encoder"};
-  }
-  std::vector<png_byte> row(static_cast<std::size_t>(width) * 3);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return RenderError{"the PNG encoder failed"};
-  }
-  png_set_write_fn(png, &out, append_to_string, flush_nothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  const auto per_metre = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
-  png_set_pHYs(png, info, per_metre, per_metre, PNG_RESOLUTION_METER);
-  png_set_compression_level(png, 1);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_write_info(png, info);
-  for (int y = 0; y < height; ++y) {
-    const auto* source =
-        reinterpret_cast<const std::uint32_t*>(pixels + static_cast<std::ptrdiff_t>(y) * stride);
-    for (int x = 0; x < width; ++x) {
-      const std::uint32_t argb = source[x];
-      row[static_cast<std::size_t>(x) * 3 + 0] = static_cast<png_byte>((argb >> 16) & 0xff);
-      row[static_cast<std::size_t>(x) * 3 + 1] = static_cast<png_byte>((argb >> 8) & 0xff);
-      row[static_cast<std::size_t>(x) * 3 + 2] = static_cast<png_byte>(argb & 0xff);
-    }
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return out;
+  Rows rows{pixels, width, stride, nullptr};
+  const std::size_t size = rows.out_stride() * height;
+  rows.out = scratch_memory(1, size);
+  if (rows.out == nullptr) return RenderError{"out of memory encoding the PNG"};
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  png.reserve(size / 4);
+  append_chunk(png, "IHDR",
+               header(static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)));
+  append_chunk(png, "pHYs", physical_size(dpi));
+  if (!append_image_data(png, rows, height)) return RenderError{"the PNG compressor failed"};
+  append_chunk(png, "IEND", "");
+  return png;
 }
 
 }  // namespace apfield::detail

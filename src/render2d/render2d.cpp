@@ -7,6 +7,7 @@
 
 #include "draw.h"
 #include "font.h"
+#include "pixel_buffer.h"
 #include "png_writer.h"
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -60,6 +61,9 @@ std::string renumber_svg_ids(const std::string& svg) {
 Result<std::monostate, RenderError> draw_on(cairo_surface_t* surface, const Figure& figure,
                                             double scale, cairo_font_face_t* font) {
   ContextPtr cr(cairo_create(surface), cairo_destroy);
+  // Every pixel painted, including a partly covered last column: image memory is reused.
+  cairo_set_source_rgb(cr.get(), 1, 1, 1);
+  cairo_paint(cr.get());
   cairo_scale(cr.get(), scale, scale);
   const FigureLayout layout = layout_figure(figure, detail::text_measurer(font));
   detail::draw_figure(cr.get(), figure, layout, font);
@@ -78,9 +82,14 @@ Result<std::string, RenderError> render_png(const Figure& figure, double dpi,
                        " px image is outside the limit of 1 to " + std::to_string(kMaxImageSide) +
                        " px a side"};
   }
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
-                                                static_cast<int>(height)),
-                     cairo_surface_destroy);
+  const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, static_cast<int>(width));
+  unsigned char* pixels = detail::scratch_memory(
+      0, static_cast<std::size_t>(stride) * static_cast<std::size_t>(height));
+  if (pixels == nullptr) return RenderError{"out of memory for the image"};
+  SurfacePtr surface(
+      cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                          static_cast<int>(height), stride),
+      cairo_surface_destroy);
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
     return cairo_problem(cairo_surface_status(surface.get()));
   }

@@ -44,15 +44,16 @@ std::string metrics_row(const RunRecord& run) {
          "</td></tr>\n";
 }
 
-std::string figure_section(const RenderedScenario& figure) {
+std::string figure_section(const ReportEntry& entry) {
+  const RenderedScenario& figure = entry.figure;
   std::string image;
   std::string links;
-  for (const WrittenFile& file : figure.files) {
+  for (const WrittenFile& file : entry.files) {
     const std::string name = file.path.filename().string();
     if (image.empty() && file.path.extension() == ".png") image = name;
     links += " <a href=\"" + escape_html(name) + "\">" + escape_html(name) + "</a>";
   }
-  if (image.empty() && !figure.files.empty()) image = figure.files.front().path.filename().string();
+  if (image.empty() && !entry.files.empty()) image = entry.files.front().path.filename().string();
   std::string html = "<figure id=\"" + escape_html(figure.stem) + "\">\n<h2>" +
                      escape_html(figure.title) + "</h2>\n";
   html += "<img src=\"" + escape_html(image) + "\" alt=\"" + escape_html(figure.title) + "\">\n";
@@ -94,21 +95,21 @@ std::string escape_html(const std::string& text) {
   return escaped;
 }
 
-std::string gallery_html(const std::vector<RenderedScenario>& figures) {
+std::string gallery_html(const std::vector<ReportEntry>& entries) {
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<title>apfield figure set</title>\n<style>" +
       std::string(kStyle) + "</style>\n</head>\n<body>\n";
-  html += "<h1>apfield figure set</h1>\n<p class=\"lead\">" + std::to_string(figures.size()) +
+  html += "<h1>apfield figure set</h1>\n<p class=\"lead\">" + std::to_string(entries.size()) +
           " figures of the reference lab report, each simulated from its scenario file. "
           "<a href=\"report.pdf\">All figures as one PDF</a> · "
           "<a href=\"manifest.json\">manifest</a></p>\n<nav><ol>\n";
-  for (const RenderedScenario& figure : figures) {
-    html += "<li><a href=\"#" + escape_html(figure.stem) + "\">" + escape_html(figure.title) +
-            "</a></li>\n";
+  for (const ReportEntry& entry : entries) {
+    html += "<li><a href=\"#" + escape_html(entry.figure.stem) + "\">" +
+            escape_html(entry.figure.title) + "</a></li>\n";
   }
   html += "</ol></nav>\n";
-  for (const RenderedScenario& figure : figures) html += figure_section(figure);
+  for (const ReportEntry& entry : entries) html += figure_section(entry);
   return html + "</body>\n</html>\n";
 }
 

@@ -31,7 +31,8 @@ Json versions() {
 
 std::string manifest_json(const Report& report, const std::filesystem::path& out_dir) {
   Json figures = Json::array();
-  for (const RenderedScenario& figure : report.figures) {
+  for (const ReportEntry& entry : report.entries) {
+    const RenderedScenario& figure = entry.figure;
     Json runs = Json::array();
     for (const RunRecord& run : figure.runs) {
       Json record = Json::parse(run.json);
@@ -40,7 +41,7 @@ std::string manifest_json(const Report& report, const std::filesystem::path& out
       runs.push_back({{"label", run.label}, {"result", record}});
     }
     Json files = Json::array();
-    for (const WrittenFile& file : figure.files) files.push_back(file_json(file, out_dir));
+    for (const WrittenFile& file : entry.files) files.push_back(file_json(file, out_dir));
     figures.push_back({{"name", figure.stem},
                        {"scenario", figure.scenario_file.filename().generic_string()},
                        {"scenario_sha256", figure.scenario_sha256},

@@ -2,7 +2,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <openssl/evp.h>
+#include <sha2.h>
 
 #include "apfield/atomic_file.h"
 #include "apfield/figure_spec.h"
@@ -25,16 +25,12 @@ std::string read_bytes(const std::filesystem::path& path) {
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
-  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
-  unsigned int length = 0;
-  EVP_Digest(bytes.data(), bytes.size(), digest.data(), &length, EVP_sha256(), nullptr);
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  for (unsigned int i = 0; i < length; ++i) {
-    hex += kHex[digest[i] >> 4];
-    hex += kHex[digest[i] & 0xf];
-  }
-  return hex;
+  SHA2_CTX context;
+  SHA256Init(&context);
+  SHA256Update(&context, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  std::array<char, SHA256_DIGEST_STRING_LENGTH> hex{};
+  SHA256End(&context, hex.data());
+  return hex.data();
 }
 
 Result<RenderedScenario, RenderFailure> render_scenario(
@@ -70,7 +66,6 @@ Result<RenderedScenario, RenderFailure> render_scenario(
     if (!bytes) return RenderFailure{false, scenario_file.string() + ": " + bytes.error().message};
     const std::filesystem::path path =
         out_dir / (rendered.stem + "." + std::string(to_string(format)));
-    rendered.files.push_back({path, sha256_hex(bytes.value()), bytes.value().size()});
     rendered.outputs.push_back({path, std::move(bytes).value()});
   }
   return rendered;

@@ -66,20 +66,28 @@ Result<Report, RenderFailure> build_report(const ReportOptions& options) {
   std::vector<FileContent> outputs;
   for (auto& rendered : render_all(files, options.out_dir, threads)) {
     if (!rendered) return rendered.error();
-    RenderedScenario figure = std::move(rendered).value();
-    for (FileContent& output : figure.outputs) outputs.push_back(std::move(output));
-    figure.outputs.clear();
-    report.figures.push_back(std::move(figure));
+    ReportEntry entry{std::move(rendered).value(), {}};
+    for (FileContent& output : entry.figure.outputs) {
+      entry.files.push_back(describe(output));
+      outputs.push_back(std::move(output));
+    }
+    entry.figure.outputs.clear();
+    report.entries.push_back(std::move(entry));
   }
 
   std::vector<DocumentPage> pages;
-  for (const RenderedScenario& figure : report.figures)
-    pages.push_back({figure.figure, figure.caption});
+  for (const ReportEntry& entry : report.entries) {
+    pages.push_back({entry.figure.figure, entry.figure.caption});
+  }
   auto document = render_document(pages, "apfield figure set");
   if (!document) return RenderFailure{false, "report.pdf: " + document.error().message};
+  for (const ReportEntry& entry : report.entries) {
+    report.files.insert(report.files.end(), entry.files.begin(), entry.files.end());
+  }
   outputs.push_back({options.out_dir / "report.pdf", std::move(document).value()});
-  outputs.push_back({options.out_dir / "index.html", detail::gallery_html(report.figures)});
-  for (const FileContent& output : outputs) report.files.push_back(describe(output));
+  report.files.push_back(describe(outputs.back()));
+  outputs.push_back({options.out_dir / "index.html", detail::gallery_html(report.entries)});
+  report.files.push_back(describe(outputs.back()));
   outputs.push_back(
       {options.out_dir / "manifest.json", detail::manifest_json(report, options.out_dir)});
   report.files.push_back(describe(outputs.back()));

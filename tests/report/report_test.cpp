@@ -38,11 +38,10 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
     const auto rendered = render_scenario_file(
         entry.path(), dir_, std::vector{ImageFormat::png, ImageFormat::svg, ImageFormat::pdf});
     ASSERT_TRUE(rendered.ok()) << rendered.error().message;
-    ASSERT_EQ(rendered.value().files.size(), 3u);
-    for (const WrittenFile& file : rendered.value().files) {
-      EXPECT_TRUE(fs::exists(file.path)) << file.path;
-      EXPECT_EQ(fs::file_size(file.path), file.size);
-      EXPECT_EQ(sha256_hex(read(file.path)), file.sha256);
+    ASSERT_EQ(rendered.value().outputs.size(), 3u);
+    for (const FileContent& file : rendered.value().outputs) {
+      EXPECT_EQ(read(file.path), file.content) << file.path;
+      EXPECT_FALSE(file.content.empty());
     }
     EXPECT_FALSE(rendered.value().caption.empty()) << entry.path();
   }
