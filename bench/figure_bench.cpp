@@ -9,11 +9,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "apfield/figure_spec.h"
-#include "apfield/input_error.h"
 #include "apfield/render2d.h"
-#include "apfield/scenario_file.h"
-#include "apfield/simulation.h"
+#include "apfield/report.h"
 
 namespace apfield {
 namespace {
@@ -21,51 +18,34 @@ namespace {
 const std::filesystem::path kScenarioFile =
     std::filesystem::path(APFIELD_BENCH_DIR) / "peer_figure.yaml";
 
-/// A scenario file with its runs simulated and its figure built, as `apfield render` does it.
-struct BuiltFigure {
-  FigureSpec spec;
-  Figure figure;
-};
-
-/// Loads, simulates and builds the figure; on a bad file, reports it to `state` and returns empty.
-std::optional<BuiltFigure> build_from_file(benchmark::State& state) {
-  auto loaded = load_scenario_document(kScenarioFile);
-  if (!loaded) {
-    state.SkipWithError(to_string(loaded.error()).c_str());
+/// The figure in memory, as `apfield render` makes it; on failure, reports it to `state`.
+std::optional<RenderedScenario> render_once(benchmark::State& state,
+                                            const std::vector<ImageFormat>& formats) {
+  auto rendered = render_scenario(kScenarioFile, ".", formats);
+  if (!rendered) {
+    state.SkipWithError(rendered.error().message.c_str());
     return std::nullopt;
   }
-  const ScenarioDocument& document = loaded.value();
-  std::vector<SimulationResult> results;
-  results.reserve(document.runs.size());
-  for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
-  std::vector<FigureRun> figure_runs;
-  for (std::size_t i = 0; i < document.runs.size(); ++i) {
-    figure_runs.push_back({document.runs[i].label, &document.runs[i].scenario, &results[i]});
-  }
-  return BuiltFigure{document.figure, build_figure(document.figure, figure_runs)};
+  return std::move(rendered).value();
 }
 
+/// Load, simulate, build and draw to PNG bytes: everything `apfield render` does but the write.
 void BM_WholeFigurePng(benchmark::State& state) {
   for (auto _ : state) {
-    const std::optional<BuiltFigure> built = build_from_file(state);
-    if (!built) return;
-    const auto bytes = render_figure(built->figure, ImageFormat::png, built->spec.dpi);
-    if (!bytes) {
-      state.SkipWithError(bytes.error().message.c_str());
-      return;
-    }
-    benchmark::DoNotOptimize(bytes.value().data());
+    const std::optional<RenderedScenario> rendered = render_once(state, {ImageFormat::png});
+    if (!rendered) return;
+    benchmark::DoNotOptimize(rendered->outputs.front().content.data());
   }
 }
 BENCHMARK(BM_WholeFigurePng)->Unit(benchmark::kMillisecond);
 
 /// Renders a figure built once, outside the timed loop, so only drawing and encoding count.
 void render_prebuilt(benchmark::State& state, ImageFormat format) {
-  const std::optional<BuiltFigure> built = build_from_file(state);
+  const std::optional<RenderedScenario> built = render_once(state, {});
   if (!built) return;
   std::size_t byte_count = 0;
   for (auto _ : state) {
-    const auto bytes = render_figure(built->figure, format, built->spec.dpi);
+    const auto bytes = render_figure(built->figure, format, built->dpi);
     if (!bytes) {
       state.SkipWithError(bytes.error().message.c_str());
       return;

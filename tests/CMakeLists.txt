@@ -2,9 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Fixtures shared by the tests of every layer: the lab's scenarios and trajectory files.
-add_library(apfield_test_support STATIC support/lab_fixtures.cpp)
+add_library(apfield_test_support STATIC support/lab_fixtures.cpp support/temporary_directory.cpp)
 target_include_directories(apfield_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apfield_test_support PUBLIC apfield::core PRIVATE apfield::warnings)
+target_link_libraries(apfield_test_support PUBLIC apfield::core GTest::gtest PRIVATE apfield::warnings)
 target_compile_definitions(apfield_test_support PUBLIC
   APFIELD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   APFIELD_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")

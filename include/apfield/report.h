@@ -41,6 +41,7 @@ struct RenderedScenario {
   std::vector<RunRecord> runs;
   std::vector<FileContent> outputs;  ///< the drawn files (out_dir/STEM.EXT)
   Figure figure;                     ///< what was drawn (for the report document)
+  double dpi = 100.0;                ///< the figure section's: PNG pixels per inch
 };
 
 /// Why rendering failed: bad input (exit code 2) or a failure to draw or write (exit code 1).

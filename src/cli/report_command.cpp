@@ -1,7 +1,9 @@
 #include "report_command.h"
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "exit_codes.h"
 
@@ -23,8 +25,10 @@ int run_report(const ReportCommandOptions& options) {
     std::cout << '\n';
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
+  std::ostringstream seconds;
+  seconds << std::fixed << std::setprecision(2) << elapsed.count();
   std::cout << "wrote " << report.value().files.size() << " files into " << options.out_dir
-            << " in " << elapsed.count() << " s (gallery: index.html)\n";
+            << " in " << seconds.str() << " s (gallery: index.html)\n";
   return kExitOk;
 }
 

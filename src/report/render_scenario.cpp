@@ -60,6 +60,7 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   }
   rendered.figure = build_figure(document.figure, figure_runs);
   rendered.title = rendered.figure.title;
+  rendered.dpi = document.figure.dpi;
 
   for (ImageFormat format : formats.value_or(document.figure.formats)) {
     auto bytes = render_figure(rendered.figure, format, document.figure.dpi);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "support/lab_fixtures.h"
+#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,12 +21,7 @@ struct CommandRun {
   std::string err;
 };
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::read_file;
 
 /// Runs the apfield executable with `arguments` (shell words), capturing both streams. Tests run
 /// in parallel processes, so each capture of stderr gets a file of its own.
@@ -46,7 +42,7 @@ CommandRun apfield(const std::string& arguments) {
     }
     const int status = ::pclose(pipe);
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.err = read(err_file);
+    run.err = read_file(err_file);
   }
   fs::remove(err_file);
   return run;
@@ -56,21 +52,10 @@ std::string figure(const std::string& stem) {
   return "'" + (testing::figures_dir() / (stem + ".yaml")).string() + "'";
 }
 
-class Cli : public ::testing::Test {
+class Cli : public testing::TemporaryDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("apfield_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string path(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
   bool dir_is_empty() const { return fs::is_empty(dir_); }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, VersionAndHelpSucceed) {
@@ -102,7 +87,7 @@ TEST_F(Cli, SimulatePrintsASummaryAndWritesBothFiles) {
   const testing::CsvTable csv = testing::read_csv(dir_ / "run.csv");
   EXPECT_EQ(csv.header.size(), 6u);
   EXPECT_EQ(csv.rows.size(), 300u);
-  EXPECT_NE(read(dir_ / "run.json").find("\"outcome\": \"max_steps\""), std::string::npos);
+  EXPECT_NE(read_file(dir_ / "run.json").find("\"outcome\": \"max_steps\""), std::string::npos);
 }
 
 TEST_F(Cli, ABadScenarioExitsWithTwoNamesTheLineAndWritesNothing) {

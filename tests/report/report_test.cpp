@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "support/lab_fixtures.h"
+#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -12,25 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class ReportTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("apfield_report_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using testing::read_file;
+using ReportTest = testing::TemporaryDirectoryTest;
 
 TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
   for (const auto& entry : fs::directory_iterator(testing::figures_dir())) {
@@ -40,7 +24,7 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
     ASSERT_TRUE(rendered.ok()) << rendered.error().message;
     ASSERT_EQ(rendered.value().outputs.size(), 3u);
     for (const FileContent& file : rendered.value().outputs) {
-      EXPECT_EQ(read(file.path), file.content) << file.path;
+      EXPECT_EQ(read_file(file.path), file.content) << file.path;
       EXPECT_FALSE(file.content.empty());
     }
     EXPECT_FALSE(rendered.value().caption.empty()) << entry.path();
@@ -52,14 +36,14 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
       build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "out"});
   ASSERT_TRUE(report.ok()) << report.error().message;
   const fs::path out = dir_ / "out";
-  const auto manifest = nlohmann::json::parse(read(out / "manifest.json"));
+  const auto manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
   EXPECT_EQ(manifest["versions"]["apfield"], "0.1.0");
   EXPECT_EQ(manifest["versions"]["font"]["family"], "DejaVu Sans");
   std::size_t listed = 0;
   for (const auto& file : manifest["files"]) {
     const fs::path path = out / file["path"].get<std::string>();
     ASSERT_TRUE(fs::exists(path)) << path;
-    EXPECT_EQ(sha256_hex(read(path)), file["sha256"]);
+    EXPECT_EQ(sha256_hex(read_file(path)), file["sha256"]);
     EXPECT_EQ(fs::file_size(path), file["bytes"].get<std::uintmax_t>());
     ++listed;
   }
@@ -69,7 +53,7 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
     present += entry.is_regular_file() ? 1u : 0u;
   EXPECT_EQ(listed + 1, present);
 
-  const std::string gallery = read(out / "index.html");
+  const std::string gallery = read_file(out / "index.html");
   for (const auto& figure : manifest["figures"]) {
     const std::string name = figure["name"];
     EXPECT_NE(gallery.find("id=\"" + name + "\""), std::string::npos) << name;
@@ -77,7 +61,7 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
     EXPECT_EQ(figure["scenario_sha256"].get<std::string>().size(), 64u);
   }
   EXPECT_EQ(gallery.find("<script"), std::string::npos);
-  const std::string pdf = read(out / "report.pdf");
+  const std::string pdf = read_file(out / "report.pdf");
   EXPECT_NE(pdf.find("/Count " + std::to_string(manifest["figures"].size())), std::string::npos);
 }
 
@@ -87,7 +71,8 @@ TEST_F(ReportTest, IsByteIdenticalFromRunToRun) {
       build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "b", .threads = 1})
           .ok());
   for (const auto& entry : fs::directory_iterator(dir_ / "a")) {
-    EXPECT_EQ(read(entry.path()), read(dir_ / "b" / entry.path().filename())) << entry.path();
+    EXPECT_EQ(read_file(entry.path()), read_file(dir_ / "b" / entry.path().filename()))
+        << entry.path();
   }
 }
 

@@ -1,8 +1,8 @@
 #include "apfield/atomic_file.h"
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
 
+#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
@@ -10,17 +10,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class WriteFilesAtomically : public ::testing::Test {
+class WriteFilesAtomically : public testing::TemporaryDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("apfield_atomic_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(dir_)) {
@@ -30,14 +21,7 @@ class WriteFilesAtomically : public ::testing::Test {
     return names;
   }
 
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  fs::path dir_;
+  static std::string read(const fs::path& path) { return testing::read_file(path); }
 };
 
 TEST_F(WriteFilesAtomically, WritesEveryFile) {
