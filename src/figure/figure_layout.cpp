@@ -210,6 +210,13 @@ Rect segment_box(const Vec2& a, const Vec2& b, double width) {
   return {left, top, std::abs(a.x() - b.x()) + width, std::abs(a.y() - b.y()) + width};
 }
 
+/// A colour drawn on the legend's white box: light or translucent colours (arrows drawn over a
+/// heat map) would vanish there, so they become a mid grey.
+Color on_white(const Color& color) {
+  const double lightness = 0.2126 * color.red + 0.7152 * color.green + 0.0722 * color.blue;
+  return lightness > 0.8 || color.alpha < 0.9 ? Color{0.45, 0.45, 0.45} : color;
+}
+
 void shift(AxesLayout& panel, double dx, double dy) {
   for (Rect* rect : {&panel.cell, &panel.frame, &panel.extent}) {
     rect->x += dx;
@@ -303,7 +310,8 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
   for (const Axes& axes : figure.panels) {
     for (const Layer& layer : axes.layers) {
       if (const auto* quiver = std::get_if<Quiver>(&layer)) {
-        add(quiver->label, {.symbol = LegendSymbol::arrow, .stroke = {quiver->color, 1.0}});
+        add(quiver->label,
+            {.symbol = LegendSymbol::arrow, .stroke = {on_white(quiver->color), 1.0}});
       } else if (const auto* path = std::get_if<Path>(&layer)) {
         add(path->label, {.symbol = LegendSymbol::line, .stroke = path->stroke});
       } else if (const auto* lines = std::get_if<Lines>(&layer)) {

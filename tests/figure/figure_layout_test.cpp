@@ -108,6 +108,17 @@ TEST(LayoutFigure, InsideMeansInsideEvenOverData) {
   EXPECT_TRUE(layout.panels[0].frame.contains(*layout.legend));
 }
 
+TEST(LegendItems, DrawLightArrowsVisiblyOnTheWhiteLegend) {
+  Axes axes = workspace_axes();
+  Quiver quiver = full_quiver();
+  quiver.color = {1, 1, 1, 0.75};  // arrows over a heat map
+  axes.layers.emplace_back(quiver);
+  const std::vector<LegendItem> items = legend_items(single(axes));
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_LT(items[0].stroke.color.red, 0.6);
+  EXPECT_EQ(items[0].stroke.color.alpha, 1.0);
+}
+
 TEST(LayoutFigure, NoneMeansNoLegend) {
   Axes axes = workspace_axes();
   axes.layers.emplace_back(full_quiver());
