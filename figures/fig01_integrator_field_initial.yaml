@@ -15,6 +15,6 @@ figure:
   caption: >-
     Figure 1: Mapping the robot's position relative to the obstacle, the goal and the gradient
     field. The initial position of the robot is the red circle, the point obstacle at (4, 4) is
-    black, the goal green; the arrows give the direction of -grad U at each point.
+    black, the goal green; the arrows give the direction of −∇U at each point.
   show: [field, obstacles, goal, start]
   formats: [png, svg, pdf]

@@ -14,7 +14,7 @@ potential:
 simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
-    Figure 4: The unicycle's initial pose (start (2, 1), v0 = 1 m/s, theta0 = pi/4) relative to
+    Figure 4: The unicycle's initial pose (start (2, 1), v0 = 1 m/s, θ0 = π/4) relative to
     the obstacle at (4, 4), the goal and the gradient field.
   show: [field, obstacles, goal, start, pose]
   formats: [png, svg, pdf]

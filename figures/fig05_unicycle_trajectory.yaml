@@ -16,6 +16,6 @@ figure:
   caption: >-
     Figure 5: The unicycle's path from its initial pose to the goal while avoiding the obstacle.
     It follows the integrator's route, then circles the goal as its heading chases the rapidly
-    turning field; after 299 steps it is still 0.19 m out.
+    turning field; after the 299 steps it is still 0.19 m out.
   show: [field, obstacles, goal, start, end, path, pose]
   formats: [png, svg, pdf]

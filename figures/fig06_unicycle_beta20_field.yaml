@@ -1,5 +1,5 @@
 # Reference report, Question 3.4, Figure 6.
-title: "Unicycle, beta = 20 alpha: initial pose and gradient field"
+title: "Unicycle, β = 20α: initial pose and gradient field"
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
 obstacles:
@@ -15,7 +15,7 @@ simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
     Figure 6: The robot's initial pose relative to the obstacle at (5, 5), the goal and the
-    gradient field with beta = 20 alpha. Near the goal the arrows point away from it: the
+    gradient field with β = 20α. Near the goal the arrows point away from it: the
     repulsion dominates.
   show: [field, obstacles, goal, start, pose]
   formats: [png, svg, pdf]

@@ -1,5 +1,5 @@
 # Reference report, Question 3.4, Figure 7.
-title: Unicycle, beta = 20 alpha, point obstacle at (5, 5)
+title: Unicycle, β = 20α, point obstacle at (5, 5)
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
 obstacles:
@@ -14,8 +14,9 @@ potential:
 simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
-    Figure 7: With beta = 20 alpha the robot avoids the obstacle from much farther away. Because
-    the obstacle is close to the goal, the repulsion stays dominant there and the goal is
-    unreachable: the robot is held about 1.4 m beyond it.
+    Figure 7: With β = 20α the robot avoids the obstacle from much farther away. Because the
+    obstacle is close to the goal, the repulsion stays dominant there and the goal is unreachable:
+    the robot is carried past it toward the only minimum of U, about 1.3 m beyond the goal, and is
+    still circling it, 1.4 m from the goal, when the 299 steps end.
   show: [field, obstacles, goal, start, end, path, pose]
   formats: [png, svg, pdf]

@@ -16,7 +16,8 @@ simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
     Figure 10: The trajectory with two circular obstacles at (4, 4) and (6, 4). The robot veers
-    right of the first, left of the second, then heads for the goal and circles it before
-    settling.
+    right of the first, left of the second, then heads for the goal and circles it; after the 299
+    steps (2.99 s) it is still turning, 0.14 m from the goal, having first come within 0.1 m at
+    2.87 s.
   show: [field, obstacles, goal, start, end, path, pose]
   formats: [png, svg, pdf]

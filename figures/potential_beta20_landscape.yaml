@@ -1,5 +1,5 @@
 # Beyond the reference report: why the goal of Figures 6-7 is unreachable, seen in the potential.
-title: "Potential landscape, beta = 20 alpha, obstacle at (5, 5)"
+title: "Potential landscape, β = 20α, obstacle at (5, 5)"
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
 obstacles:
@@ -14,7 +14,7 @@ potential:
 simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
-    The potential U of Figures 6-7 (log scale, with contour lines): with beta = 20 alpha the
+    The potential U of Figures 6-7 (log scale, with contour lines): with β = 20α the
     repulsion of the obstacle at (5, 5) lifts the goal out of the valley; the only minimum lies
     about 1.3 m beyond it, where the robot ends up circling.
   show: [potential, contours, field, obstacles, goal, start, end, path]

@@ -21,7 +21,7 @@ figure:
     key: obstacles[0].center
     name: obstacle
     values: [[4, 4], [4, 3.5], [3, 3], [5, 5]]
-    labels: ["obstacle at (4, 4)", "at (4, 3.5), on the start-goal line", "at (3, 3)", "at (5, 5)"]
+    labels: ["obstacle at (4, 4)", "at (4, 3.5), on the line", "at (3, 3)", "at (5, 5)"]
     layout: panels
     columns: 2
   formats: [png, svg, pdf]

@@ -1,5 +1,5 @@
-# Reference report, Question 3.4: the trajectory as beta/alpha grows.
-title: "Unicycle: repulsion weight beta varied (alpha = 1)"
+# Reference report, Question 3.4: the trajectory as β/α grows.
+title: "Unicycle: repulsion weight β varied (α = 1)"
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
 obstacles:
@@ -14,8 +14,8 @@ potential:
 simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
-    Question 3.4 study: the unicycle with the obstacle at (5, 5) for beta = 1, 5, 10 and 20 (alpha
-    = 1). The larger beta, the wider the detour and the farther from the goal the robot is held.
+    Question 3.4 study: the unicycle with the obstacle at (5, 5) for β = 1, 5, 10 and 20 (α = 1).
+    The larger β, the wider the detour and the farther from the goal the robot is held.
   show: [obstacles, goal, start, end, path]
   vary:
     key: potential.repulsive.weight

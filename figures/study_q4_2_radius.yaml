@@ -20,7 +20,7 @@ figure:
   show: [obstacles, goal, start, end, path]
   vary:
     key: obstacles[0].radius
-    name: R
     values: [0.1, 0.2, 0.5]
+    labels: ["R = 0.1 m", "R = 0.2 m", "R = 0.5 m"]
     layout: overlay
   formats: [png, svg, pdf]

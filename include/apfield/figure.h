@@ -16,7 +16,8 @@ namespace apfield {
 /// How a line is drawn.
 struct Stroke {
   Color color;
-  double width = 1.0;  ///< pt
+  double width = 1.0;        ///< pt
+  std::vector<double> dash;  ///< on and off lengths, pt; empty for a solid line
 };
 
 /// Values mapped to colours, with the colour bar that explains them.
@@ -48,6 +49,9 @@ struct Heatmap {
   ColorScale scale;
 };
 
+/// What a closed outline stands for in the legend.
+enum class OutlineKind { circle, pose };
+
 /// Straight polylines in one style: contour lines, outlines.
 struct Lines {
   std::vector<std::vector<Vec2>> polylines;  ///< m
@@ -55,6 +59,7 @@ struct Lines {
   bool closed = false;
   Color fill{0, 0, 0, 0};  ///< drawn under the stroke when closed and not transparent
   std::string label;
+  OutlineKind legend_outline = OutlineKind::circle;  ///< the legend's symbol when closed
 };
 
 /// A trajectory: a polyline, in one colour or coloured point by point through a scale.

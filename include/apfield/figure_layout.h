@@ -44,7 +44,7 @@ struct Typography {
 };
 
 /// What a legend entry shows beside its label.
-enum class LegendSymbol { line, marker, disc, arrow, outline };
+enum class LegendSymbol { line, marker, disc, arrow, outline, pose };
 
 /// One legend entry, taken from a labelled layer.
 struct LegendItem {

@@ -71,8 +71,8 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs);
 /// "unicycle (K₁ = 1, K₂ = 10) · α = 1 · β = 20 · dt = 0.01 s · 299 steps".
 std::string parameter_line(const Scenario& scenario);
 
-/// The parameter line shared by several runs: items that differ between them become
-/// "β varied".
+/// The parameter line of several runs: an item that differs between them lists its values,
+/// "β ∈ {1, 5, 20}".
 std::string common_parameter_line(const std::vector<FigureRun>& runs);
 
 /// The field arrows' spacing for a panel of a figure with `columns` panel columns, m.

@@ -93,8 +93,9 @@ class FigureBuilder {
   /// Obstacles that differ between overlaid runs: an outline per run in the run's colour.
   void add_obstacle_outlines(Axes& axes, const Scenario& scenario, const Color& color) const {
     if (!spec_.shows(FigureElement::obstacles)) return;
+    // Dashed and unfilled: the runs' discs overlap, and every path must stay visible through them.
     Lines outlines{
-        .stroke = {color, 1.4}, .closed = true, .fill = {color.red, color.green, color.blue, 0.18}};
+        .stroke = {color, 1.4, {4.0, 2.5}}, .closed = true, .label = "obstacle (each run)"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
       std::vector<Vec2> circle;
       const double radius = std::max(disc.radius, 0.03);
@@ -127,24 +128,26 @@ class FigureBuilder {
     axes.layers.emplace_back(std::move(path));
   }
 
-  void add_start_and_goal(Axes& axes, const Scenario& scenario) const {
-    if (spec_.shows(FigureElement::start)) {
-      axes.layers.emplace_back(Markers{.positions = {scenario.simulation.start.position},
-                                       .shape = MarkerShape::circle,
-                                       .size = 9.0,
-                                       .fill = kStart,
-                                       .edge = {{0.45, 0.05, 0.05}, 0.8},
-                                       .label = "start"});
-    }
-    if (spec_.shows(FigureElement::goal)) {
-      // A ring, so that an end position on the goal stays visible inside it.
-      axes.layers.emplace_back(Markers{.positions = {scenario.simulation.field.environment.goal},
-                                       .shape = MarkerShape::circle,
-                                       .size = 16.0,
-                                       .fill = {kGoal.red, kGoal.green, kGoal.blue, 0.25},
-                                       .edge = {kGoal, 2.4},
-                                       .label = "goal"});
-    }
+  void add_start(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::start)) return;
+    axes.layers.emplace_back(Markers{.positions = {scenario.simulation.start.position},
+                                     .shape = MarkerShape::circle,
+                                     .size = 9.0,
+                                     .fill = kStart,
+                                     .edge = {{0.45, 0.05, 0.05}, 0.8},
+                                     .label = "start"});
+  }
+
+  /// Drawn after everything else: a ring with a translucent fill, so that an end position or a
+  /// pose on the goal shows through it and the goal itself is never hidden.
+  void add_goal(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::goal)) return;
+    axes.layers.emplace_back(Markers{.positions = {scenario.simulation.field.environment.goal},
+                                     .shape = MarkerShape::circle,
+                                     .size = 16.0,
+                                     .fill = {kGoal.red, kGoal.green, kGoal.blue, 0.2},
+                                     .edge = {kGoal, 2.4},
+                                     .label = "goal"});
   }
 
   void add_end(Axes& axes, const FigureRun& run, const Color& fill) const {
@@ -167,7 +170,8 @@ class FigureBuilder {
     Lines glyphs{.stroke = {{0.05, 0.05, 0.05}, 1.1},
                  .closed = true,
                  .fill = {1, 1, 1, 0.85},
-                 .label = "robot pose"};
+                 .label = "robot pose",
+                 .legend_outline = OutlineKind::pose};
     const auto& states = run.result->trajectory.states;
     if (spec_.shows(FigureElement::start))
       glyphs.polylines.push_back(pose_outline(states.front(), size));
@@ -203,14 +207,22 @@ class FigureBuilder {
 
   void add_field(Axes& axes, const Scenario& scenario, bool on_heatmap) const {
     const double spacing = field_spacing(spec_, scenario.workspace, columns_);
-    const FieldGrid grid = sample_field(scenario.simulation.field, scenario.workspace, spacing);
-    Quiver quiver{.length = 0.78 * spacing,
+    // Arrows at cell centres: on the lab's grid the arrows along the frame are cut in half.
+    const Workspace& w = scenario.workspace;
+    const int columns = std::max(1, static_cast<int>(std::lround((w.x_max - w.x_min) / spacing)));
+    const FieldGrid grid = sample_field_cells(scenario.simulation.field, w, columns);
+    Quiver quiver{.length = 0.78 * grid.spacing,
                   .color = on_heatmap ? kArrowOnHeatmap : kArrow,
                   .label = "−∇U (direction)"};
     for (int j = 0; j < grid.rows; ++j) {
       for (int i = 0; i < grid.columns; ++i) {
         const auto& sample = grid.at(i, j);
         if (!sample) continue;
+        // An arrow under the goal's ring would only clutter it.
+        const Vec2 goal = scenario.simulation.field.environment.goal;
+        if (spec_.shows(FigureElement::goal) && (grid.point(i, j) - goal).norm() < 0.4 * spacing) {
+          continue;
+        }
         const double magnitude = sample->gradient.norm();
         if (!(magnitude > 0) || !std::isfinite(magnitude)) continue;
         quiver.positions.push_back(grid.point(i, j));
@@ -260,6 +272,23 @@ class FigureBuilder {
   int columns_ = 1;
 };
 
+/// The outcome as a panel title says it.
+std::string outcome_words(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::reached:
+      return "reached";
+    case Outcome::stalled:
+      return "stalled";
+    case Outcome::max_steps:
+      return "not reached";
+    case Outcome::collided:
+      return "collided";
+    case Outcome::diverged:
+      return "diverged";
+  }
+  return "";
+}
+
 Color run_color(std::size_t index, std::size_t count) {
   if (count <= 1) return kPath;
   return color_at(ColorMap::viridis,
@@ -272,8 +301,9 @@ Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   builder.add_obstacles(axes, *run.scenario);
   builder.add_path(axes, run, kPath, "trajectory", true);
   builder.add_poses(axes, run);
-  builder.add_start_and_goal(axes, *run.scenario);
+  builder.add_start(axes, *run.scenario);
   builder.add_end(axes, run, kEnd);
+  builder.add_goal(axes, *run.scenario);
   return axes;
 }
 
@@ -288,8 +318,12 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
     if (!shared_obstacles) builder.add_obstacle_outlines(axes, *runs[i].scenario, color);
     builder.add_path(axes, runs[i], color, runs[i].label, i == 0);
   }
-  builder.add_start_and_goal(axes, first);
-  for (std::size_t i = 0; i < runs.size(); ++i) builder.add_end(axes, runs[i], kEnd);
+  builder.add_start(axes, first);
+  // Each run's end in its own colour, so that a reader can tell which path ended where.
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    builder.add_end(axes, runs[i], run_color(i, runs.size()));
+  }
+  builder.add_goal(axes, first);
   return axes;
 }
 
@@ -338,17 +372,28 @@ std::string common_parameter_line(const std::vector<FigureRun>& runs) {
       start = end + separator.size();
     }
   };
-  std::vector<std::string> common = items(parameter_line(*runs.front().scenario));
-  for (const FigureRun& run : runs) {
-    const std::vector<std::string> other = items(parameter_line(*run.scenario));
-    for (std::size_t i = 0; i < common.size() && i < other.size(); ++i) {
-      if (other[i] != common[i] && common[i].find(" varied") == std::string::npos) {
-        common[i] = common[i].substr(0, common[i].find(" = ")) + " varied";
-      }
-    }
-  }
+  std::vector<std::vector<std::string>> lines;
+  for (const FigureRun& run : runs) lines.push_back(items(parameter_line(*run.scenario)));
   std::string line;
-  for (const std::string& item : common) line += (line.empty() ? "" : " · ") + item;
+  for (std::size_t i = 0; i < lines.front().size(); ++i) {
+    std::string item = lines.front()[i];
+    const std::size_t equals = item.find(" = ");
+    const bool differs = std::any_of(lines.begin(), lines.end(), [&](const auto& other) {
+      return i >= other.size() || other[i] != lines.front()[i];
+    });
+    if (differs && equals != std::string::npos) {
+      // "β = 1" in one run, "β = 5" in another: "β ∈ {1, 5}".
+      std::vector<std::string> values;
+      for (const auto& other : lines) {
+        const std::string value = i < other.size() ? other[i].substr(equals + 3) : "?";
+        if (std::find(values.begin(), values.end(), value) == values.end()) values.push_back(value);
+      }
+      item = item.substr(0, equals) + " ∈ {";
+      for (std::size_t v = 0; v < values.size(); ++v) item += (v ? ", " : "") + values[v];
+      item += "}";
+    }
+    line += (line.empty() ? "" : " · ") + item;
+  }
   return line;
 }
 
@@ -374,7 +419,7 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   figure.panel_letters = true;
   for (const FigureRun& run : runs) {
     Axes axes = single_run_axes(builder, run);
-    axes.title = run.label;
+    axes.title = run.label + ": " + outcome_words(run.result->outcome);
     figure.panels.push_back(std::move(axes));
   }
   return figure;

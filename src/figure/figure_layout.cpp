@@ -315,7 +315,9 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
       } else if (const auto* path = std::get_if<Path>(&layer)) {
         add(path->label, {.symbol = LegendSymbol::line, .stroke = path->stroke});
       } else if (const auto* lines = std::get_if<Lines>(&layer)) {
-        add(lines->label, {.symbol = lines->closed ? LegendSymbol::outline : LegendSymbol::line,
+        const LegendSymbol outline =
+            lines->legend_outline == OutlineKind::pose ? LegendSymbol::pose : LegendSymbol::outline;
+        add(lines->label, {.symbol = lines->closed ? outline : LegendSymbol::line,
                            .stroke = lines->stroke,
                            .fill = lines->fill});
       } else if (const auto* discs = std::get_if<Discs>(&layer)) {
@@ -338,6 +340,7 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
       case LegendSymbol::marker:
         return 1;
       case LegendSymbol::outline:
+      case LegendSymbol::pose:
       case LegendSymbol::disc:
         return 2;
       case LegendSymbol::arrow:

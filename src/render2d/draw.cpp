@@ -23,6 +23,7 @@ void set_color(cairo_t* cr, const Color& c) {
 void set_stroke(cairo_t* cr, const Stroke& stroke) {
   set_color(cr, stroke.color);
   cairo_set_line_width(cr, stroke.width);
+  cairo_set_dash(cr, stroke.dash.data(), static_cast<int>(stroke.dash.size()), 0.0);
 }
 
 bool visible(const Color& c) { return c.alpha > 0.0; }
@@ -470,6 +471,20 @@ void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y)
       break;
     case LegendSymbol::disc:
       draw_marker(cr, MarkerShape::circle, x + w / 2, y, 10.0, item.fill, item.stroke);
+      break;
+    case LegendSymbol::pose:
+      // The pose glyph of figure_builder.cpp, pointing right.
+      cairo_new_path(cr);
+      cairo_move_to(cr, x + w / 2 + 7.0, y);
+      cairo_line_to(cr, x + w / 2 + 1.6, y - 4.1);
+      cairo_line_to(cr, x + w / 2 - 4.9, y - 4.1);
+      cairo_line_to(cr, x + w / 2 - 4.9, y + 4.1);
+      cairo_line_to(cr, x + w / 2 + 1.6, y + 4.1);
+      cairo_close_path(cr);
+      set_color(cr, item.fill);
+      cairo_fill_preserve(cr);
+      set_stroke(cr, item.stroke);
+      cairo_stroke(cr);
       break;
     case LegendSymbol::outline:
       cairo_new_path(cr);

@@ -11,6 +11,8 @@ body { font-family: "DejaVu Sans", sans-serif; margin: 2rem auto; max-width: 70r
 h1 { font-size: 1.6rem; margin-bottom: 0.2rem; }
 .lead { color: #555; margin-top: 0; }
 nav ol { columns: 2; }
+@media (max-width: 40rem) { nav ol { columns: 1; } body { margin: 1rem auto; } }
+.metrics { overflow-x: auto; }
 figure { margin: 2.5rem 0; padding-bottom: 1.5rem; border-bottom: 1px solid #ddd; }
 figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
 figcaption { margin: 0.6rem 0; line-height: 1.4; }
@@ -36,7 +38,7 @@ std::string metrics_row(const RunRecord& run) {
   std::string clearance;
   for (double c : m.min_clearance) clearance += (clearance.empty() ? "" : ", ") + fixed(c, 3);
   const std::string outcome(to_string(run.outcome));
-  return "<tr><td>" + escape_html(run.label.empty() ? "run" : run.label) + "</td><td class=\"" +
+  return "<tr><td>" + escape_html(run.label.empty() ? "the run" : run.label) + "</td><td class=\"" +
          outcome + "\">" + outcome + "</td><td>" + std::to_string(m.steps) + "</td><td>" +
          fixed(m.final_distance, 3) + "</td><td>" +
          (m.time_within_tolerance ? fixed(*m.time_within_tolerance, 2) : "never") + "</td><td>" +
@@ -60,11 +62,12 @@ std::string figure_section(const ReportEntry& entry) {
   html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
   html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
   html +=
-      "<table>\n<tr><th>run</th><th>outcome</th><th>steps</th><th>final distance [m]</th>"
+      "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>steps</th><th>final "
+      "distance [m]</th>"
       "<th>first within tolerance [s]</th><th>min clearance [m]</th><th>path length [m]</th>"
       "</tr>\n";
   for (const RunRecord& run : figure.runs) html += metrics_row(run);
-  html += "</table>\n<p class=\"files\">Scenario <code>" +
+  html += "</table></div>\n<p class=\"files\">Scenario <code>" +
           escape_html(figure.scenario_file.filename().string()) + "</code> (SHA-256 <code>" +
           figure.scenario_sha256.substr(0, 12) + "…</code>). Files:" + links + "</p>\n</figure>\n";
   return html;
@@ -98,6 +101,7 @@ std::string escape_html(const std::string& text) {
 std::string gallery_html(const std::vector<ReportEntry>& entries) {
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>apfield figure set</title>\n<style>" +
       std::string(kStyle) + "</style>\n</head>\n<body>\n";
   html += "<h1>apfield figure set</h1>\n<p class=\"lead\">" + std::to_string(entries.size()) +

@@ -45,7 +45,7 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   rendered.scenario_file = scenario_file;
   rendered.scenario_sha256 = sha256_hex(read_bytes(scenario_file));
   rendered.caption = document.figure.caption;
-  rendered.parameters = parameter_line(document.scenario);
+
   rendered.varied_key = document.varied_key;
 
   std::vector<SimulationResult> results;
@@ -59,6 +59,7 @@ Result<RenderedScenario, RenderFailure> render_scenario(
          run_json(document.runs[i].scenario, scenario_file.string(), results[i])});
   }
   rendered.figure = build_figure(document.figure, figure_runs);
+  rendered.parameters = common_parameter_line(figure_runs);
   rendered.title = rendered.figure.title;
   rendered.dpi = document.figure.dpi;
 

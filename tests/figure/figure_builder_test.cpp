@@ -40,15 +40,19 @@ TEST(BuildFigure, QuiverArrowsAreUnitAndNeverInsideAnObstacle) {
   spec.field_spacing = 0.2;
   const Figure figure = build_figure(spec, {{"", &scenario, &result}});
   const Quiver& quiver = *layers_of<Quiver>(figure.panels[0])[0];
-  std::size_t free_points = 0;  // grid points outside both discs: each must carry an arrow
-  for (int i = 0; i <= 50; ++i) {
-    for (int j = 0; j <= 50; ++j) {
-      const Vec2 p = Vec2(0, 0) + 0.2 * Vec2(i, j);
+  std::size_t free_points = 0;  // cell centres outside both discs: each must carry an arrow
+  for (int i = 0; i < 50; ++i) {
+    for (int j = 0; j < 50; ++j) {
+      const Vec2 p = Vec2(0.1, 0.1) + 0.2 * Vec2(i, j);
       free_points += touches_any(scenario.simulation.field.environment.obstacles, p) ? 0u : 1u;
     }
   }
   EXPECT_EQ(quiver.positions.size(), free_points);
-  EXPECT_LT(free_points, 51u * 51u);
+  EXPECT_LT(free_points, 50u * 50u);
+  for (const Vec2& p : quiver.positions) {  // centred in their cells, never on the frame
+    EXPECT_GT(p.x(), 0.0);
+    EXPECT_LT(p.y(), 10.0);
+  }
   for (std::size_t i = 0; i < quiver.positions.size(); ++i) {
     EXPECT_NEAR(quiver.directions[i].norm(), 1.0, 1e-12);
     EXPECT_FALSE(touches_any(scenario.simulation.field.environment.obstacles, quiver.positions[i]));
@@ -91,7 +95,7 @@ TEST(BuildFigure, OverlaysVariedRunsAndNamesWhatVaried) {
   ASSERT_EQ(paths.size(), 3u);
   EXPECT_NE(paths[0]->stroke.color, paths[2]->stroke.color);
   EXPECT_EQ(paths[1]->label, "β = 1");
-  EXPECT_NE(overlay.subtitle.find("β varied"), std::string::npos) << overlay.subtitle;
+  EXPECT_NE(overlay.subtitle.find("β ∈ {1, 5, 20}"), std::string::npos) << overlay.subtitle;
   EXPECT_NE(overlay.subtitle.find("α = 1"), std::string::npos);
 
   spec.layout = VariationLayout::panels;
@@ -99,7 +103,7 @@ TEST(BuildFigure, OverlaysVariedRunsAndNamesWhatVaried) {
   EXPECT_EQ(panels.panels.size(), 3u);
   EXPECT_EQ(panels.columns, 2);
   EXPECT_TRUE(panels.panel_letters);
-  EXPECT_EQ(panels.panels[2].title, "β = 2");
+  EXPECT_EQ(panels.panels[2].title.rfind("β = 2: ", 0), 0u) << panels.panels[2].title;
 }
 
 TEST(BuildFigure, ColoursThePathByTimeWithAColourBar) {
