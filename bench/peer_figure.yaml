@@ -1,6 +1,7 @@
 # The figure ../shared/peers/mpl_figure.py draws, for bench/figure_vs_matplotlib: the lab's
-# unicycle with two disc obstacles, a 51 x 51 quiver (spacing 0.2, as the lab and the peer),
+# unicycle with two disc obstacles, a quiver at spacing 0.2 (as the lab and the peer), the
 # discs, start, end and goal markers, the path, axis labels, title and legend; 800 x 800 px PNG.
+# (apfield puts arrows at cell centres, 50 x 50 for this spacing, where the peer draws 51 x 51.)
 title: Unicycle, two disc obstacles
 workspace: [0, 10, 0, 10]
 goal: [6, 6]
