@@ -93,16 +93,8 @@ struct Markers {
   std::string label;
 };
 
-/// A text note at a data position.
-struct Annotation {
-  Vec2 position;  ///< m
-  std::string text;
-  double size = 9.0;  ///< pt
-  Color color;
-};
-
 /// One thing drawn on an axes; drawn in the order given.
-using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Annotation>;
+using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers>;
 
 /// An axis' range and label.
 struct Axis {

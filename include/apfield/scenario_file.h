@@ -31,6 +31,7 @@ struct ScenarioDocument {
   FigureSpec figure;
   std::string varied_key;  ///< the key path `figure.vary` changes, empty for none
   std::vector<ScenarioRun> runs;
+  std::string text;  ///< the file's text as read, for what records its provenance (hashes)
 };
 
 /// Reads and checks a whole scenario file, figure section and variations included.

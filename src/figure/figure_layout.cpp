@@ -292,8 +292,6 @@ std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
     } else if (const auto* markers = std::get_if<Markers>(&layer)) {
       for (const Vec2& p : markers->positions)
         areas.push_back(marker_box(layout.to_page(p), markers->size));
-    } else if (const auto* note = std::get_if<Annotation>(&layer)) {
-      areas.push_back(marker_box(layout.to_page(note->position), note->size * 4));
     }
   }
   return areas;

@@ -300,19 +300,13 @@ void draw_markers(cairo_t* cr, const Markers& markers, const AxesLayout& layout)
   }
 }
 
-void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
-                const AxesLayout& layout) {
+void draw_layer(cairo_t* cr, const Layer& layer, const AxesLayout& layout) {
   if (const auto* map = std::get_if<Heatmap>(&layer)) draw_heatmap(cr, *map, layout);
   if (const auto* quiver = std::get_if<Quiver>(&layer)) draw_quiver(cr, *quiver, layout);
   if (const auto* lines = std::get_if<Lines>(&layer)) draw_lines(cr, *lines, layout);
   if (const auto* discs = std::get_if<Discs>(&layer)) draw_discs(cr, *discs, layout);
   if (const auto* path = std::get_if<Path>(&layer)) draw_path(cr, *path, layout);
   if (const auto* markers = std::get_if<Markers>(&layer)) draw_markers(cr, *markers, layout);
-  if (const auto* note = std::get_if<Annotation>(&layer)) {
-    const Vec2 page = layout.to_page(note->position);
-    draw_text(cr, font, note->text, note->size, page.x() + 6, page.y() - 6, Align::left,
-              note->color);
-  }
 }
 
 // --- axes furniture -----------------------------------------------------------------------
@@ -439,7 +433,7 @@ void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const Axe
   cairo_rectangle(cr, f.x, f.y, f.width, f.height);
   set_color(cr, {1, 1, 1});
   cairo_fill(cr);
-  for (const Layer& layer : axes.layers) draw_layer(cr, font, layer, layout);
+  for (const Layer& layer : axes.layers) draw_layer(cr, layer, layout);
   set_color(cr, kFrame);
   cairo_set_line_width(cr, 0.9);
   cairo_rectangle(cr, f.x, f.y, f.width, f.height);

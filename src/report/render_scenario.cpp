@@ -1,6 +1,4 @@
 #include <array>
-#include <fstream>
-#include <sstream>
 
 #include <sha2.h>
 
@@ -13,16 +11,6 @@
 #include "apfield/scenario_file.h"
 
 namespace apfield {
-namespace {
-
-std::string read_bytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-}  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
   SHA2_CTX context;
@@ -43,9 +31,8 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   RenderedScenario rendered;
   rendered.stem = scenario_file.stem().string();
   rendered.scenario_file = scenario_file;
-  rendered.scenario_sha256 = sha256_hex(read_bytes(scenario_file));
+  rendered.scenario_sha256 = sha256_hex(document.text);
   rendered.caption = document.figure.caption;
-
   rendered.varied_key = document.varied_key;
 
   std::vector<SimulationResult> results;

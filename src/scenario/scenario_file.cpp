@@ -233,6 +233,7 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     const YAML::Node root = YAML::Load(std::string(yaml));
     const YamlReader yaml_reader(file_name);
     ScenarioDocument document;
+    document.text = std::string(yaml);
     document.scenario = ScenarioReader(file_name).read(root);
     const YAML::Node absent(YAML::NodeType::Undefined);
     const YAML::Node figure = root["figure"];
