@@ -72,12 +72,25 @@ target_link_libraries(apfield_report
   PUBLIC apfield::scenario apfield::render2d
   PRIVATE PkgConfig::Md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
+# Image comparison for snapshot tests: PNG files in, metrics and a diff image out.
+add_library(apfield_compare
+  compare/image_compare.cpp
+  compare/png_rows.cpp)
+add_library(apfield::compare ALIAS apfield_compare)
+target_include_directories(apfield_compare PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_features(apfield_compare PUBLIC cxx_std_20)
+target_link_libraries(apfield_compare
+  PRIVATE PkgConfig::Png nlohmann_json::nlohmann_json apfield::warnings)
+
 add_executable(apfield
+  cli/compare_command.cpp
   cli/main.cpp
   cli/render_command.cpp
   cli/report_command.cpp
   cli/simulate_command.cpp)
-target_link_libraries(apfield PRIVATE apfield::report CLI11::CLI11 apfield::warnings)
+target_link_libraries(apfield PRIVATE apfield::report apfield::compare CLI11::CLI11
+                                      nlohmann_json::nlohmann_json apfield::warnings)
 if(APFIELD_STATIC_DEPS)
   # See cmake/ApfieldStaticDeps.cmake: no C++ shared library to load at start-up.
   target_link_options(apfield PRIVATE -static-libstdc++ -static-libgcc)

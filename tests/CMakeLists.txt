@@ -56,6 +56,56 @@ apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>")
 add_dependencies(cli_tests apfield)
 
+apfield_add_test(compare_tests compare/image_compare_test.cpp
+  LIBRARIES apfield::compare PkgConfig::Png PkgConfig::Zlib)
+target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compare)
+target_compile_definitions(compare_tests PRIVATE
+  APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
+
+# Snapshot tests: every figure in figures/ against its golden in tests/snapshots/, the trajectory
+# (simulation layer) and the PNG (drawing layer) checked separately. Rendering is deterministic on
+# one machine; the tolerance allows only the last-bit compositing differences another CPU's
+# pixman code paths can make (RMS 0.5 of 255, no pixel beyond pixelmatch's threshold), while a
+# moved marker or a changed label fails. Failures leave expected, actual and diff images in
+# ${APFIELD_SNAPSHOT_RESULTS}/NAME/, and index.html there lists every comparison.
+option(APFIELD_SNAPSHOT_KEEP "Keep actual and diff images of passing snapshot tests too" OFF)
+set(APFIELD_SNAPSHOT_RESULTS "${PROJECT_BINARY_DIR}/snapshot-results" CACHE PATH
+    "Where snapshot tests write their results")
+set(APFIELD_SNAPSHOT_TOLERANCE 0.5 CACHE STRING "Largest RMS difference a snapshot may show")
+set(APFIELD_SNAPSHOT_MAX_DIFF_PIXELS 0 CACHE STRING "Differing pixels a snapshot may show")
+file(GLOB snapshot_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/figures/*.yaml)
+add_test(NAME snapshot_results_clean
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${APFIELD_SNAPSHOT_RESULTS})
+set_tests_properties(snapshot_results_clean PROPERTIES FIXTURES_SETUP snapshots)
+foreach(scenario IN LISTS snapshot_scenarios)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME snapshot_${name}
+           COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield> -DSCENARIO=${scenario}
+                   -DNAME=${name} -DSNAPSHOTS=${CMAKE_CURRENT_SOURCE_DIR}/snapshots
+                   -DRESULTS=${APFIELD_SNAPSHOT_RESULTS}/${name}
+                   -DTOLERANCE=${APFIELD_SNAPSHOT_TOLERANCE}
+                   -DMAX_DIFF_PIXELS=${APFIELD_SNAPSHOT_MAX_DIFF_PIXELS}
+                   -DKEEP=${APFIELD_SNAPSHOT_KEEP}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/snapshots/check_snapshot.cmake)
+  set_tests_properties(snapshot_${name} PROPERTIES FIXTURES_REQUIRED snapshots)
+endforeach()
+# The guard itself: Figure 3's scenario (the integrator) checked against Figure 5's golden and
+# trajectory (the unicycle) must fail, naming both layers.
+add_test(NAME snapshot_guard_catches_a_changed_figure
+         COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/figures/fig03_integrator_trajectory.yaml
+                 -DNAME=fig05_unicycle_trajectory -DSNAPSHOTS=${CMAKE_CURRENT_SOURCE_DIR}/snapshots
+                 -DRESULTS=${PROJECT_BINARY_DIR}/snapshot-guard -DTOLERANCE=0.5
+                 -DMAX_DIFF_PIXELS=0 -DKEEP=OFF
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/snapshots/check_snapshot.cmake)
+set_tests_properties(snapshot_guard_catches_a_changed_figure PROPERTIES
+  PASS_REGULAR_EXPRESSION "simulation[ \n]+changed.*drawing[ \n]+differs.*FAIL[ \n]+rms=[0-9]")
+
+add_test(NAME snapshot_report
+         COMMAND ${CMAKE_COMMAND} -DRESULTS=${APFIELD_SNAPSHOT_RESULTS}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/snapshots/snapshot_report.cmake)
+set_tests_properties(snapshot_report PROPERTIES FIXTURES_CLEANUP snapshots)
+
 # Checks by the tools a reader's software would use: SVG that parses as XML, PDF with every font
 # embedded as TrueType (no Type 3 bitmaps).
 set(rendered_dir ${CMAKE_CURRENT_BINARY_DIR}/rendered)

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <string>
 
+#include "compare_command.h"
 #include "exit_codes.h"
 #include "render_command.h"
 #include "report_command.h"
@@ -63,6 +64,42 @@ int main(int argc, char** argv) {
       ->option_text("DIR");
   report_command->footer(kExitCodesHelp);
 
+  CompareOptions compare;
+  CLI::App* compare_command = app.add_subcommand(
+      "compare",
+      "Compare two PNG images: exit 0 within tolerance, 1 not (or sizes differ), 2 unreadable.");
+  compare_command->add_option("EXPECTED", compare.expected, "the golden image")
+      ->required()
+      ->option_text("PNG");
+  compare_command->add_option("ACTUAL", compare.actual, "the image to check")
+      ->required()
+      ->option_text("PNG");
+  compare_command
+      ->add_option("--tolerance", compare.tolerance.rms,
+                   "largest RMS difference allowed, 0-255 per channel (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  compare_command
+      ->add_option("--max-diff-pixels", compare.tolerance.max_diff_pixels,
+                   "largest number of differing pixels allowed (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  compare_command
+      ->add_option("--max-diff-ratio", compare.tolerance.max_diff_ratio,
+                   "largest fraction of differing pixels allowed, 0-1 (default 1)")
+      ->check(CLI::Range(0.0, 1.0));
+  compare_command
+      ->add_option("--threshold", compare.tolerance.pixel_threshold,
+                   "colour distance at which a pixel counts as different, 0-1 (default 0.1)")
+      ->check(CLI::Range(0.0, 1.0));
+  compare_command->add_option("--diff", compare.diff, "write expected | actual | difference")
+      ->option_text("PNG");
+  compare_command->add_option("--name", compare.name, "label for the report line")
+      ->option_text("TEXT");
+  compare_command->add_flag("--json", compare.json, "print the result as JSON");
+  compare_command->footer(
+      "Metrics: rms is matplotlib's (over RGB, or RGBA when either image has transparency); "
+      "differing pixels are counted as pixelmatch counts them (YIQ distance over the "
+      "threshold), anti-aliased edge pixels recognised and not counted.\n");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -72,6 +109,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand(simulate_command)) return run_simulate(simulate);
     if (app.got_subcommand(render_command)) return run_render(render);
     if (app.got_subcommand(report_command)) return run_report(report);
+    if (app.got_subcommand(compare_command)) return run_compare(compare);
   } catch (const std::exception& error) {
     std::cerr << "apfield: " << error.what() << '\n';
     return kExitRuntimeFailure;
