@@ -53,7 +53,8 @@ apfield_add_test(report_tests report/report_test.cpp
   LIBRARIES apfield::report nlohmann_json::nlohmann_json)
 
 apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
-target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>")
+target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>"
+  APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 add_dependencies(cli_tests apfield)
 
 apfield_add_test(compare_tests compare/image_compare_test.cpp

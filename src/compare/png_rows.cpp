@@ -5,6 +5,7 @@
 #include <cstring>
 #include <system_error>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "apfield/image_compare.h"
@@ -111,6 +112,9 @@ Result<std::unique_ptr<PngRowWriter>, std::string> PngRowWriter::open(
     writer->temporary_.clear();
     return path.string() + ": cannot create a file in its folder";
   }
+  const mode_t mask = ::umask(0);  // mkstemp's 0600 would hide the image from a CI's web server
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   writer->file_ = ::fdopen(fd, "wb");
   if (writer->file_ == nullptr) {
     ::close(fd);
@@ -125,6 +129,8 @@ Result<std::unique_ptr<PngRowWriter>, std::string> PngRowWriter::open(
   png_set_IHDR(writer->png_, writer->info_, width, height, 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(writer->png_, 1);
+  // No row filters: choosing them per row is most of the time on a large composite.
+  png_set_filter(writer->png_, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(writer->png_, writer->info_);
   return writer;
 }

@@ -149,6 +149,35 @@ TEST_F(Cli, RenderRejectsAnUnknownFormatAndAMissingFolder) {
   EXPECT_TRUE(dir_is_empty());
 }
 
+TEST_F(Cli, CompareExitsZeroOneOrTwo) {
+  const std::string golden =
+      "'" + (fs::path(APFIELD_SNAPSHOTS_DIR) / "fig05_unicycle_trajectory.png").string() + "'";
+  const std::string other =
+      "'" + (fs::path(APFIELD_SNAPSHOTS_DIR) / "fig04_unicycle_initial_pose.png").string() + "'";
+  const CommandRun same = apfield("compare " + golden + " " + golden);
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(same.out,
+            "fig05_unicycle_trajectory: PASS rms=0.000 (tol 0), 0 px (0.00%) differ (max 0)\n");
+
+  const CommandRun differs =
+      apfield("compare " + golden + " " + other + " --name fig05 --diff " + path("diff.png"));
+  EXPECT_EQ(differs.exit_code, 1);
+  EXPECT_EQ(differs.out.rfind("fig05: FAIL rms=", 0), 0u) << differs.out;
+  EXPECT_TRUE(fs::exists(dir_ / "diff.png"));
+
+  const CommandRun json = apfield("compare " + golden + " " + other +
+                                  " --json --tolerance 100 "
+                                  "--max-diff-ratio 0.5 --max-diff-pixels 100000");
+  EXPECT_EQ(json.exit_code, 0) << json.out;
+  EXPECT_NE(json.out.find("\"verdict\": \"pass\""), std::string::npos) << json.out;
+
+  const CommandRun missing = apfield("compare " + golden + " " + path("absent.png"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("absent.png: no such file"), std::string::npos) << missing.err;
+  EXPECT_EQ(apfield("compare " + golden).exit_code, 2);
+  EXPECT_EQ(apfield("compare " + golden + " " + golden + " --threshold 2").exit_code, 2);
+}
+
 TEST_F(Cli, ReportRendersTheFigureSet) {
   const CommandRun run =
       apfield("report --figures '" + testing::figures_dir().string() + "' --out " + path("report"));
