@@ -67,9 +67,11 @@ target_compile_definitions(compare_tests PRIVATE
 # (simulation layer) and the PNG (drawing layer) checked separately. Rendering is deterministic on
 # one machine; the tolerance allows only the last-bit compositing differences another CPU's
 # pixman code paths can make (RMS 0.5 of 255, no pixel beyond pixelmatch's threshold), while a
-# moved marker or a changed label fails. Failures leave expected, actual and diff images in
-# ${APFIELD_SNAPSHOT_RESULTS}/NAME/, and index.html there lists every comparison.
-option(APFIELD_SNAPSHOT_KEEP "Keep actual and diff images of passing snapshot tests too" OFF)
+# moved marker or a changed label fails. Each comparison leaves expected, actual and diff images
+# in ${APFIELD_SNAPSHOT_RESULTS}/NAME/, and index.html there lists every comparison.
+# Passing comparisons keep their images too (about 1 MB a figure), so that a reviewer can see what
+# was accepted, not only what failed.
+option(APFIELD_SNAPSHOT_KEEP "Keep actual and diff images of passing snapshot tests too" ON)
 set(APFIELD_SNAPSHOT_RESULTS "${PROJECT_BINARY_DIR}/snapshot-results" CACHE PATH
     "Where snapshot tests write their results")
 set(APFIELD_SNAPSHOT_TOLERANCE 0.5 CACHE STRING "Largest RMS difference a snapshot may show")

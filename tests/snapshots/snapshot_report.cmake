@@ -4,6 +4,7 @@ file(GLOB results LIST_DIRECTORIES true "${RESULTS}/*")
 list(SORT results)
 set(rows "")
 set(failures "")
+set(passes "")
 set(count 0)
 set(failed 0)
 foreach(dir IN LISTS results)
@@ -37,7 +38,14 @@ foreach(dir IN LISTS results)
   if(EXISTS "${dir}/simulation.txt")
     file(READ "${dir}/simulation.txt" simulation)
   endif()
-  if(NOT verdict STREQUAL "pass" OR simulation MATCHES "^changed")
+  if(verdict STREQUAL "pass" AND NOT simulation MATCHES "^changed")
+    if(EXISTS "${dir}/diff.png")
+      string(APPEND passes
+        "<details id=\"${name}\"><summary>${name}: pass</summary><figure>"
+        "<img src=\"${name}/diff.png\" alt=\"expected, actual and difference\" loading=\"lazy\">"
+        "<figcaption>expected | actual | difference</figcaption></figure></details>\n")
+    endif()
+  else()
     math(EXPR failed "${failed} + 1")
     string(APPEND failures
       "<section id=\"${name}\"><h2>${name}: ${verdict}</h2><p>${error} Simulation: ${simulation}.</p>"
@@ -68,6 +76,8 @@ pixelmatch's colour threshold 0.1 with anti-aliased edge pixels not counted.</p>
 <table><tr><th>figure</th><th>verdict</th><th>RMS</th><th>RMS tolerance</th><th>differing px</th><th>allowed px</th><th>fraction</th><th>simulation</th></tr>
 ${rows}</table>
 ${failures}
+<h2>Passing comparisons</h2>
+${passes}
 </body></html>
 ")
 message(STATUS "snapshot report: ${RESULTS}/index.html (${count} comparisons, ${failed} failed)")
