@@ -72,6 +72,15 @@ target_link_libraries(apfield_report
   PUBLIC apfield::scenario apfield::render2d
   PRIVATE PkgConfig::Md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
+# Offscreen 3D views through OpenGL 3.3 core: OSMesa or EGL surfaceless, chosen at run time.
+add_library(apfield_render3d
+  render3d/gl_context.cpp
+  render3d/render3d.cpp)
+add_library(apfield::render3d ALIAS apfield_render3d)
+target_link_libraries(apfield_render3d
+  PUBLIC apfield::figure
+  PRIVATE ${CMAKE_DL_LIBS} apfield::warnings)
+
 # Image comparison for snapshot tests: PNG files in, metrics and a diff image out.
 add_library(apfield_compare
   compare/image_compare.cpp

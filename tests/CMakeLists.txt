@@ -49,6 +49,8 @@ apfield_add_test(figure_tests
 
 apfield_add_test(render2d_tests render2d/render2d_test.cpp LIBRARIES apfield::render2d)
 
+apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::render3d)
+
 apfield_add_test(report_tests report/report_test.cpp
   LIBRARIES apfield::report nlohmann_json::nlohmann_json)
 
