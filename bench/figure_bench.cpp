@@ -2,6 +2,7 @@
 // ../shared/peers/mpl_figure.py draws, 51 x 51 arrows): the whole figure from the scenario file
 // to PNG bytes, and rendering alone to PNG, SVG and PDF.
 // Run: build/release/bench/figure_bench  (Release build); bench/figure_vs_matplotlib runs it.
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apfield/render2d.h"
+#include "apfield/render3d.h"
 #include "apfield/report.h"
 
 namespace apfield {
@@ -58,6 +60,31 @@ void render_prebuilt(benchmark::State& state, ImageFormat format) {
 BENCHMARK_CAPTURE(render_prebuilt, png, ImageFormat::png)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(render_prebuilt, svg, ImageFormat::svg)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(render_prebuilt, pdf, ImageFormat::pdf)->Unit(benchmark::kMillisecond);
+
+/// The 3D view target: a 1024 x 1024 image of a 200 x 200 mesh (context creation included, as
+/// every surface figure pays it).
+void BM_Surface1024(benchmark::State& state) {
+  Scene3d scene;
+  SurfaceMesh& mesh = scene.surface;
+  mesh.columns = mesh.rows = 200;
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = i / 199.0 - 0.5, y = j / 199.0 - 0.5;
+      mesh.heights.push_back(std::min(1.0, x * x + y * y + 0.02 / (0.01 + x * x + y * y)));
+    }
+  }
+  mesh.z_max = 1.0;
+  mesh.contour_levels = 12;
+  for (auto _ : state) {
+    const auto image = render_scene(scene, 1024, 1024);
+    if (!image) {
+      state.SkipWithError(image.error().message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(image.value().pixels.data());
+  }
+}
+BENCHMARK(BM_Surface1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace apfield

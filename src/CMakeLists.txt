@@ -66,10 +66,11 @@ add_library(apfield_report
   report/gallery.cpp
   report/manifest.cpp
   report/render_scenario.cpp
-  report/report.cpp)
+  report/report.cpp
+  report/surface_figure.cpp)
 add_library(apfield::report ALIAS apfield_report)
 target_link_libraries(apfield_report
-  PUBLIC apfield::scenario apfield::render2d
+  PUBLIC apfield::scenario apfield::render2d apfield::render3d
   PRIVATE PkgConfig::Md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
 # Offscreen 3D views through OpenGL 3.3 core: OSMesa or EGL surfaceless, chosen at run time.

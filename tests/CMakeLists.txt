@@ -51,8 +51,9 @@ apfield_add_test(render2d_tests render2d/render2d_test.cpp LIBRARIES apfield::re
 
 apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::render3d)
 
-apfield_add_test(report_tests report/report_test.cpp
+apfield_add_test(report_tests report/report_test.cpp report/surface_figure_test.cpp
   LIBRARIES apfield::report nlohmann_json::nlohmann_json)
+target_include_directories(report_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 
 apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>"

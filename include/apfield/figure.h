@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -93,8 +94,16 @@ struct Markers {
   std::string label;
 };
 
+/// A raster image (a rendered 3D view) filling the axes' frame; the axes' x and y ranges give
+/// the frame its aspect, so they are set to the image's size.
+struct Picture {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  ///< straight RGBA, rows from the top
+};
+
 /// One thing drawn on an axes; drawn in the order given.
-using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers>;
+using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture>;
 
 /// An axis' range and label.
 struct Axis {
@@ -108,6 +117,7 @@ struct Axes {
   Axis x;
   Axis y;
   bool equal_aspect = true;  ///< one metre is as long on both axes (the lab's `axis square`)
+  bool decorations = true;   ///< the frame, ticks and axis labels; off for a picture
   std::string title;         ///< the panel's own title; may be empty
   std::vector<Layer> layers;
   std::optional<ColorScale> colorbar;  ///< drawn beside the axes

@@ -33,6 +33,19 @@ enum class PathColoring { uniform, time, speed };
 /// How the runs of a varied parameter are shown.
 enum class VariationLayout { overlay, panels };
 
+/// A map seen from above (the lab's figures) or the potential as a surface in 3D.
+enum class FigureKind { map, surface };
+
+/// How a surface figure looks at U.
+struct SurfaceView {
+  double azimuth = -37.5;   ///< degrees, as MATLAB's view(az, el)
+  double elevation = 30.0;  ///< degrees
+  bool perspective = false;
+  int resolution = 200;       ///< grid points a side of the mesh
+  std::optional<double> cap;  ///< heights are log10 U clamped here; unset: the highest log10 U a
+                              ///< twentieth of the workspace away from every obstacle
+};
+
 /// The `figure:` section of a scenario file, with its defaults.
 struct FigureSpec {
   std::string title;    ///< empty: the scenario's title
@@ -52,7 +65,9 @@ struct FigureSpec {
   LegendPlacement legend = LegendPlacement::automatic;
   bool parameters = true;  ///< the parameter line under the title
   VariationLayout layout = VariationLayout::overlay;
-  int columns = 0;  ///< panel grid columns; 0 picks a near-square grid
+  FigureKind kind = FigureKind::map;
+  SurfaceView view;  ///< for kind surface
+  int columns = 0;   ///< panel grid columns; 0 picks a near-square grid
 
   bool shows(FigureElement element) const;
 };

@@ -70,6 +70,7 @@ class PanelLayouter {
   }
 
   Margins margins(const AxesLayout& layout, bool lettered) const {
+    if (!axes_.decorations) return picture_margins(layout, lettered);
     const TextSize x_labels = widest(layout.x_ticks, type_.tick_label, measure_);
     const TextSize y_labels = widest(layout.y_ticks, type_.tick_label, measure_);
     Margins m;
@@ -95,6 +96,23 @@ class PanelLayouter {
         bar += kLabelGap + measure_(axes_.colorbar->label, type_.axis_label).height();
       }
       m.right = std::max(m.right, bar);
+    }
+    return m;
+  }
+
+  /// A picture has no ticks or axis labels: room for its heading and colour bar only.
+  Margins picture_margins(const AxesLayout& layout, bool lettered) const {
+    Margins m{2.0, 2.0, 2.0, 2.0};
+    if (!axes_.title.empty() || lettered) {
+      const std::string heading = axes_.title.empty() ? "(a)" : axes_.title;
+      m.top = measure_(heading, type_.panel_title).height() + kLabelGap;
+    }
+    if (axes_.colorbar) {
+      const TextSize labels = widest(layout.colorbar_ticks, type_.tick_label, measure_);
+      m.right = kColorbarGap + kColorbarWidth + kTickLength + kTickLabelGap + labels.width;
+      if (!axes_.colorbar->label.empty()) {
+        m.right += kLabelGap + measure_(axes_.colorbar->label, type_.axis_label).height();
+      }
     }
     return m;
   }
@@ -266,7 +284,7 @@ Vec2 AxesLayout::to_page(const Vec2& p) const {
 std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
   std::vector<Rect> areas;
   for (const Layer& layer : axes.layers) {
-    if (std::holds_alternative<Heatmap>(layer)) {
+    if (std::holds_alternative<Heatmap>(layer) || std::holds_alternative<Picture>(layer)) {
       areas.push_back(layout.frame);
     } else if (const auto* quiver = std::get_if<Quiver>(&layer)) {
       const double length = layout.to_page_length(quiver->length);

@@ -300,6 +300,37 @@ void draw_markers(cairo_t* cr, const Markers& markers, const AxesLayout& layout)
   }
 }
 
+/// Straight RGBA rows in Cairo's premultiplied native-endian ARGB32, scaled into the frame.
+void draw_picture(cairo_t* cr, const Picture& picture, const AxesLayout& layout) {
+  if (picture.width <= 0 || picture.height <= 0) return;
+  cairo_surface_t* image =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, picture.width, picture.height);
+  unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  for (int y = 0; y < picture.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < picture.width; ++x) {
+      const std::uint8_t* p =
+          picture.rgba.data() +
+          4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(picture.width) +
+               static_cast<std::size_t>(x));
+      const std::uint32_t a = p[3];
+      auto premultiplied = [a](std::uint32_t c) { return (c * a + 127) / 255; };
+      row[x] = a << 24 | premultiplied(p[0]) << 16 | premultiplied(p[1]) << 8 | premultiplied(p[2]);
+    }
+  }
+  cairo_surface_mark_dirty(image);
+  cairo_save(cr);
+  cairo_translate(cr, layout.frame.x, layout.frame.y);
+  cairo_scale(cr, layout.frame.width / picture.width, layout.frame.height / picture.height);
+  cairo_set_source_surface(cr, image, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+  cairo_rectangle(cr, 0, 0, picture.width, picture.height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(image);
+}
+
 void draw_layer(cairo_t* cr, const Layer& layer, const AxesLayout& layout) {
   if (const auto* map = std::get_if<Heatmap>(&layer)) draw_heatmap(cr, *map, layout);
   if (const auto* quiver = std::get_if<Quiver>(&layer)) draw_quiver(cr, *quiver, layout);
@@ -307,6 +338,7 @@ void draw_layer(cairo_t* cr, const Layer& layer, const AxesLayout& layout) {
   if (const auto* discs = std::get_if<Discs>(&layer)) draw_discs(cr, *discs, layout);
   if (const auto* path = std::get_if<Path>(&layer)) draw_path(cr, *path, layout);
   if (const auto* markers = std::get_if<Markers>(&layer)) draw_markers(cr, *markers, layout);
+  if (const auto* picture = std::get_if<Picture>(&layer)) draw_picture(cr, *picture, layout);
 }
 
 // --- axes furniture -----------------------------------------------------------------------
@@ -434,12 +466,14 @@ void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const Axe
   set_color(cr, {1, 1, 1});
   cairo_fill(cr);
   for (const Layer& layer : axes.layers) draw_layer(cr, layer, layout);
-  set_color(cr, kFrame);
-  cairo_set_line_width(cr, 0.9);
-  cairo_rectangle(cr, f.x, f.y, f.width, f.height);
-  cairo_stroke(cr);
-  draw_ticks(cr, font, layout, type.tick_label);
-  draw_axis_labels(cr, font, axes, layout, type);
+  if (axes.decorations) {
+    set_color(cr, kFrame);
+    cairo_set_line_width(cr, 0.9);
+    cairo_rectangle(cr, f.x, f.y, f.width, f.height);
+    cairo_stroke(cr);
+    draw_ticks(cr, font, layout, type.tick_label);
+    draw_axis_labels(cr, font, axes, layout, type);
+  }
   if (axes.colorbar && layout.colorbar) draw_colorbar(cr, font, *axes.colorbar, layout, type);
   draw_heading(cr, font, axes.title, letter, layout, type.panel_title);
 }

@@ -1,5 +1,6 @@
 #include <array>
 
+#include "surface_figure.h"
 #include <sha2.h>
 
 #include "apfield/atomic_file.h"
@@ -45,7 +46,13 @@ Result<RenderedScenario, RenderFailure> render_scenario(
         {document.runs[i].label, results[i].outcome, results[i].metrics,
          run_json(document.runs[i].scenario, scenario_file.string(), results[i])});
   }
-  rendered.figure = build_figure(document.figure, figure_runs);
+  if (document.figure.kind == FigureKind::surface) {
+    auto surface = detail::build_surface_figure(document.figure, figure_runs);
+    if (!surface) return RenderFailure{false, scenario_file.string() + ": " + surface.error()};
+    rendered.figure = std::move(surface).value();
+  } else {
+    rendered.figure = build_figure(document.figure, figure_runs);
+  }
   rendered.parameters = common_parameter_line(figure_runs);
   rendered.title = rendered.figure.title;
   rendered.dpi = document.figure.dpi;

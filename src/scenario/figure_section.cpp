@@ -195,6 +195,30 @@ void read_vary_layout(const YamlReader& yaml, const YAML::Node& vary, FigureSpec
   }
 }
 
+void read_view(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
+  yaml.expect_keys(node, "figure.view", {"azimuth", "elevation", "projection"});
+  if (node["azimuth"]) spec.view.azimuth = yaml.number(node["azimuth"], "figure.view.azimuth");
+  if (node["elevation"]) {
+    spec.view.elevation = yaml.number(node["elevation"], "figure.view.elevation");
+    if (spec.view.elevation < -90 || spec.view.elevation > 90) {
+      yaml.fail(node["elevation"], "figure.view.elevation", "must be from -90 to 90 degrees");
+    }
+  }
+  if (node["projection"]) {
+    spec.view.perspective = yaml.choice(node["projection"], "figure.view.projection",
+                                        {"orthographic", "perspective"}) == "perspective";
+  }
+}
+
+void read_surface(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
+  yaml.expect_keys(node, "figure.surface", {"resolution", "cap"});
+  if (node["resolution"]) {
+    spec.view.resolution = static_cast<int>(yaml.whole_number(
+        node["resolution"], "figure.surface.resolution", 10, 400, "triangles cost render time"));
+  }
+  if (node["cap"]) spec.view.cap = yaml.number(node["cap"], "figure.surface.cap");
+}
+
 /// Only one colour scale fits beside an axes: refuse figures that would need two.
 void check_one_color_scale(const YamlReader& yaml, const YAML::Node& figure,
                            const FigureSpec& spec) {
@@ -214,8 +238,8 @@ void check_one_color_scale(const YamlReader& yaml, const YAML::Node& figure,
 FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
                                const Scenario& scenario) {
   yaml.expect_keys(figure, "figure",
-                   {"title", "caption", "size", "dpi", "formats", "show", "field", "contours",
-                    "path", "legend", "parameters", "vary"});
+                   {"title", "caption", "kind", "size", "dpi", "formats", "show", "field",
+                    "contours", "path", "legend", "parameters", "vary", "view", "surface"});
   FigureSpec spec;
   if (figure["title"]) spec.title = yaml.text(figure["title"], "figure.title");
   if (figure["caption"]) spec.caption = yaml.text(figure["caption"], "figure.caption");
@@ -238,6 +262,17 @@ FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
   if (figure["parameters"])
     spec.parameters = yaml.boolean(figure["parameters"], "figure.parameters");
   if (figure["vary"]) read_vary_layout(yaml, figure["vary"], spec);
+  if (figure["kind"]) {
+    spec.kind = yaml.choice(figure["kind"], "figure.kind", {"map", "surface"}) == "surface"
+                    ? FigureKind::surface
+                    : FigureKind::map;
+  }
+  if (figure["view"]) read_view(yaml, figure["view"], spec);
+  if (figure["surface"]) read_surface(yaml, figure["surface"], spec);
+  if (spec.kind == FigureKind::surface && (figure["vary"] || figure["field"])) {
+    yaml.fail(figure, "figure",
+              "a surface figure draws one run and no field arrows: remove vary and field");
+  }
   check_one_color_scale(yaml, figure, spec);
   check_figure_fits(yaml, figure["field"] ? figure["field"] : figure, spec, scenario);
   return spec;

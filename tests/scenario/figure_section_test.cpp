@@ -57,6 +57,21 @@ TEST(FigureSection, ReadsEveryKey) {
   EXPECT_FALSE(spec.parameters);
 }
 
+TEST(FigureSection, ReadsASurfaceView) {
+  const auto document = parse_with_figure(R"(  kind: surface
+  view: {azimuth: 120, elevation: 45, projection: perspective}
+  surface: {resolution: 150, cap: 2.5}
+)");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const FigureSpec& spec = document.value().figure;
+  EXPECT_EQ(spec.kind, FigureKind::surface);
+  EXPECT_EQ(spec.view.azimuth, 120.0);
+  EXPECT_EQ(spec.view.elevation, 45.0);
+  EXPECT_TRUE(spec.view.perspective);
+  EXPECT_EQ(spec.view.resolution, 150);
+  EXPECT_EQ(spec.view.cap, 2.5);
+}
+
 TEST(FigureSection, VaryReadsOneScenarioPerValue) {
   const auto document = parse_with_figure(R"(  vary:
     key: potential.repulsive.weight
@@ -132,6 +147,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadFigure{"vary_labels_count",
                   "  vary: {key: simulation.dt, values: [0.1, 0.2], labels: [a]}\n", 9,
                   "one label per value"},
+        BadFigure{"surface_elevation", "  kind: surface\n  view: {elevation: 100}\n", 10,
+                  "figure.view.elevation: must be from -90 to 90 degrees"},
+        BadFigure{"surface_resolution", "  kind: surface\n  surface: {resolution: 5000}\n", 10,
+                  "5000 is more than the limit of 400"},
+        BadFigure{"surface_kind", "  kind: cube\n", 9, "'cube' is not one of map, surface"},
+        BadFigure{"surface_with_vary",
+                  "  kind: surface\n  vary: {key: simulation.dt, values: [0.1, 0.2]}\n", 9,
+                  "a surface figure draws one run"},
         BadFigure{"vary_bad_value",
                   "  vary:\n    key: obstacles[0].radius\n    values: [0.1, -1]\n", 11,
                   "obstacles[0].radius: must be >= 0, got -1"}),

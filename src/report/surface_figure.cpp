@@ -1,0 +1,161 @@
+#include "surface_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "apfield/field_grid.h"
+
+namespace apfield::detail {
+namespace {
+
+const Color kPathColor{0.80, 0.08, 0.10};
+const Color kStartColor{0.84, 0.15, 0.16};
+const Color kGoalColor{0.17, 0.63, 0.17};
+const Color kEndColor{1.0, 0.50, 0.05};
+const Color kRimColor{0.15, 0.15, 0.15};
+
+double log_potential(const PotentialField& field, const Vec2& p, double cap) {
+  const std::optional<FieldSample> at = sample(field, p);
+  if (!at) return cap;  // inside an obstacle U is infinite: the clamp is all there is to draw
+  return std::min(std::log10(std::max(at->value, 1e-6)), cap);
+}
+
+std::string number(double x, int decimals) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(decimals);
+  text << x;
+  return text.str();
+}
+
+}  // namespace
+
+Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
+  const Workspace& w = run.scenario->workspace;
+  const PotentialField& field = run.scenario->simulation.field;
+  const int n = spec.view.resolution;
+  Scene3d scene;
+  scene.camera = {spec.view.azimuth, spec.view.elevation, spec.view.perspective};
+  SurfaceMesh& mesh = scene.surface;
+  mesh = {.x_min = w.x_min,
+          .x_max = w.x_max,
+          .y_min = w.y_min,
+          .y_max = w.y_max,
+          .columns = n,
+          .rows = n};
+  // The cap clamps the obstacles' spikes (U is infinite at a point obstacle) and nothing else:
+  // the highest log U at least a twentieth of the workspace from every obstacle's rim.
+  const double margin = 0.05 * std::max(w.x_max - w.x_min, w.y_max - w.y_min);
+  std::vector<Vec2> points;
+  double highest_clear = -1e300;
+  double lowest = 1e300;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p{w.x_min + (w.x_max - w.x_min) * i / (n - 1),
+                   w.y_min + (w.y_max - w.y_min) * j / (n - 1)};
+      points.push_back(p);
+      const auto at = sample(field, p);
+      if (!at) continue;
+      const double value = std::log10(std::max(at->value, 1e-6));
+      lowest = std::min(lowest, value);
+      const bool clear =
+          std::all_of(field.environment.obstacles.begin(), field.environment.obstacles.end(),
+                      [&](const Disc& disc) { return clearance(disc, p) > margin; });
+      if (clear) highest_clear = std::max(highest_clear, value);
+    }
+  }
+  if (lowest > 1e299) lowest = 0.0;
+  const double cap = spec.view.cap.value_or(highest_clear > lowest ? highest_clear : lowest + 1.0);
+  mesh.z_min = std::min(lowest, cap - 1e-6);
+  mesh.z_max = cap;
+  for (const Vec2& p : points) mesh.heights.push_back(log_potential(field, p, cap));
+  if (spec.shows(FigureElement::contours)) mesh.contour_levels = spec.contour_levels;
+
+  const double lift = 0.015 * (mesh.z_max - mesh.z_min);
+  auto on_surface = [&](const Vec2& p) {
+    return Vec3(p.x(), p.y(), log_potential(field, p, cap) + lift);
+  };
+  const auto& states = run.result->trajectory.states;
+  if (spec.shows(FigureElement::path)) {
+    Polyline3 path{.color = kPathColor, .width = 3.5};
+    for (const RobotState& state : states) path.points.push_back(on_surface(state.position));
+    scene.lines.push_back(std::move(path));
+  }
+  if (spec.shows(FigureElement::obstacles)) {
+    for (const Disc& disc : field.environment.obstacles) {
+      Polyline3 rim{.color = kRimColor, .width = 2.0};
+      const double radius = std::max(disc.radius, 0.004 * (w.x_max - w.x_min));
+      for (int k = 0; k <= 48; ++k) {
+        const double angle = 2 * std::numbers::pi * k / 48;
+        rim.points.push_back({disc.center.x() + radius * std::cos(angle),
+                              disc.center.y() + radius * std::sin(angle), cap + lift});
+      }
+      scene.lines.push_back(std::move(rim));
+    }
+  }
+  if (spec.shows(FigureElement::start)) {
+    scene.markers.push_back({on_surface(run.scenario->simulation.start.position), kStartColor, 13});
+  }
+  if (spec.shows(FigureElement::end)) {
+    scene.markers.push_back({on_surface(states.back().position), kEndColor, 12});
+  }
+  if (spec.shows(FigureElement::goal)) {
+    scene.markers.push_back({on_surface(field.environment.goal), kGoalColor, 15});
+  }
+  return scene;
+}
+
+Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
+                                                 const std::vector<FigureRun>& runs) {
+  const FigureRun& run = runs.front();
+  const Scene3d scene = surface_scene(spec, run);
+  // Rendered at about the size it is shown, 3:2, so that the figure scales it little.
+  const int width = std::clamp(spec.width, 200, kMaxImage3dSide);
+  const int height = std::clamp(width * 2 / 3, 16, kMaxImage3dSide);
+  auto image = render_scene(scene, width, height);
+  if (!image) return "the 3D view: " + image.error().message;
+
+  Figure figure;
+  figure.width = spec.width * 72.0 / spec.dpi;
+  figure.height = spec.height * 72.0 / spec.dpi;
+  figure.title = spec.title.empty() ? run.scenario->title : spec.title;
+  if (spec.parameters) {
+    figure.subtitle = parameter_line(*run.scenario) + " · view " + number(spec.view.azimuth, 1) +
+                      "°, " + number(spec.view.elevation, 1) + "°";
+  }
+  figure.legend =
+      spec.legend == LegendPlacement::automatic ? LegendPlacement::outside : spec.legend;
+  Axes axes;
+  axes.decorations = false;
+  axes.x = {0, static_cast<double>(width), ""};
+  axes.y = {0, static_cast<double>(height), ""};
+  axes.layers.emplace_back(
+      Picture{image.value().width, image.value().height, std::move(image).value().pixels});
+  axes.colorbar = ColorScale{ColorMap::viridis, scene.surface.z_min, scene.surface.z_max,
+                             "log₁₀ U, clamped at " + number(scene.surface.z_max, 2)};
+  // The markers and lines are drawn in the 3D image; these layers only name them in the legend.
+  if (spec.shows(FigureElement::path)) {
+    axes.layers.emplace_back(Path{.stroke = {kPathColor, 2.5}, .label = "trajectory"});
+  }
+  for (const auto& [shown, color, label] :
+       {std::tuple{spec.shows(FigureElement::start), kStartColor, "start"},
+        std::tuple{spec.shows(FigureElement::end), kEndColor, "end"},
+        std::tuple{spec.shows(FigureElement::goal), kGoalColor, "goal"}}) {
+    if (!shown) continue;
+    axes.layers.emplace_back(Markers{.shape = MarkerShape::circle,
+                                     .size = 9.0,
+                                     .fill = color,
+                                     .edge = {{0.1, 0.1, 0.1}, 1.2},
+                                     .label = label});
+  }
+  if (spec.shows(FigureElement::obstacles)) {
+    axes.layers.emplace_back(
+        Lines{.stroke = {kRimColor, 1.5}, .closed = true, .label = "obstacle rim (at the cap)"});
+  }
+  figure.panels.push_back(std::move(axes));
+  return figure;
+}
+
+}  // namespace apfield::detail
