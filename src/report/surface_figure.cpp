@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "apfield/field_grid.h"
+#include "apfield/ticks.h"
 
 namespace apfield::detail {
 namespace {
@@ -20,14 +20,6 @@ double log_potential(const PotentialField& field, const Vec2& p, double cap) {
   const std::optional<FieldSample> at = sample(field, p);
   if (!at) return cap;  // inside an obstacle U is infinite: the clamp is all there is to draw
   return std::min(std::log10(std::max(at->value, 1e-6)), cap);
-}
-
-std::string number(double x, int decimals) {
-  std::ostringstream text;
-  text.setf(std::ios::fixed);
-  text.precision(decimals);
-  text << x;
-  return text.str();
 }
 
 }  // namespace
@@ -122,8 +114,9 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   figure.height = spec.height * 72.0 / spec.dpi;
   figure.title = spec.title.empty() ? run.scenario->title : spec.title;
   if (spec.parameters) {
-    figure.subtitle = parameter_line(*run.scenario) + " · view " + number(spec.view.azimuth, 1) +
-                      "°, " + number(spec.view.elevation, 1) + "°";
+    figure.subtitle = parameter_line(*run.scenario) + " · view " +
+                      format_tick(spec.view.azimuth, 1) + "°, " +
+                      format_tick(spec.view.elevation, 1) + "°";
   }
   figure.legend =
       spec.legend == LegendPlacement::automatic ? LegendPlacement::outside : spec.legend;
@@ -134,7 +127,7 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   axes.layers.emplace_back(
       Picture{image.value().width, image.value().height, std::move(image).value().pixels});
   axes.colorbar = ColorScale{ColorMap::viridis, scene.surface.z_min, scene.surface.z_max,
-                             "log₁₀ U, clamped at " + number(scene.surface.z_max, 2)};
+                             "log₁₀ U, clamped at " + format_tick(scene.surface.z_max, 2)};
   // The markers and lines are drawn in the 3D image; these layers only name them in the legend.
   if (spec.shows(FigureElement::path)) {
     axes.layers.emplace_back(Path{.stroke = {kPathColor, 2.5}, .label = "trajectory"});
