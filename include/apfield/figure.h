@@ -102,8 +102,21 @@ struct Picture {
   std::vector<std::uint8_t> rgba;  ///< straight RGBA, rows from the top
 };
 
+/// How a text sits on its anchor point.
+enum class TextAnchor { center, left, right };
+
+/// Short texts at data positions, each centred vertically on its point: labels drawn over a
+/// picture (a 3D view's tick labels).
+struct Texts {
+  std::vector<Vec2> positions;
+  std::vector<std::string> texts;   ///< one per position
+  std::vector<TextAnchor> anchors;  ///< one per position
+  double size = 9.0;                ///< pt
+  Color color{0.15, 0.15, 0.15};
+};
+
 /// One thing drawn on an axes; drawn in the order given.
-using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture>;
+using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture, Texts>;
 
 /// An axis' range and label.
 struct Axis {

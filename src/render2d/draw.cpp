@@ -331,7 +331,25 @@ void draw_picture(cairo_t* cr, const Picture& picture, const AxesLayout& layout)
   cairo_surface_destroy(image);
 }
 
-void draw_layer(cairo_t* cr, const Layer& layer, const AxesLayout& layout) {
+void draw_texts(cairo_t* cr, cairo_font_face_t* font, const Texts& texts,
+                const AxesLayout& layout) {
+  use_figure_font(cr, font, texts.size);
+  cairo_font_extents_t extents;
+  cairo_font_extents(cr, &extents);
+  for (std::size_t i = 0; i < texts.positions.size() && i < texts.texts.size(); ++i) {
+    const Vec2 page = layout.to_page(texts.positions[i]);
+    const TextAnchor anchor = i < texts.anchors.size() ? texts.anchors[i] : TextAnchor::center;
+    const Align align = anchor == TextAnchor::left    ? Align::left
+                        : anchor == TextAnchor::right ? Align::right
+                                                      : Align::center;
+    draw_text(cr, font, texts.texts[i], texts.size, page.x(),
+              page.y() + (extents.ascent - extents.descent) / 2, align, texts.color);
+  }
+}
+
+void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
+                const AxesLayout& layout) {
+  if (const auto* texts = std::get_if<Texts>(&layer)) draw_texts(cr, font, *texts, layout);
   if (const auto* map = std::get_if<Heatmap>(&layer)) draw_heatmap(cr, *map, layout);
   if (const auto* quiver = std::get_if<Quiver>(&layer)) draw_quiver(cr, *quiver, layout);
   if (const auto* lines = std::get_if<Lines>(&layer)) draw_lines(cr, *lines, layout);
@@ -465,7 +483,7 @@ void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const Axe
   cairo_rectangle(cr, f.x, f.y, f.width, f.height);
   set_color(cr, {1, 1, 1});
   cairo_fill(cr);
-  for (const Layer& layer : axes.layers) draw_layer(cr, layer, layout);
+  for (const Layer& layer : axes.layers) draw_layer(cr, font, layer, layout);
   if (axes.decorations) {
     set_color(cr, kFrame);
     cairo_set_line_width(cr, 0.9);

@@ -22,6 +22,84 @@ double log_potential(const PotentialField& field, const Vec2& p, double cap) {
   return std::min(std::log10(std::max(at->value, 1e-6)), cap);
 }
 
+/// Labels an edge of the surface's rim with ticks, on its outer side as seen in the image.
+class RimLabeller {
+ public:
+  RimLabeller(const Scene3d& scene, const PotentialField& field, int width, int height)
+      : scene_(scene), field_(field), width_(width), height_(height) {
+    const SurfaceMesh& s = scene.surface;
+    centre_ = screen({(s.x_min + s.x_max) / 2, (s.y_min + s.y_max) / 2, (s.z_min + s.z_max) / 2});
+  }
+
+  /// Ticks along x at the y edge nearer the viewer, and along y at the nearer x edge.
+  Texts labels() const {
+    const SurfaceMesh& s = scene_.surface;
+    Texts texts{.size = 8.5};
+    const double y_edge = nearer(Vec2(s.x_min, s.y_min), Vec2(s.x_max, s.y_min),
+                                 Vec2(s.x_min, s.y_max), Vec2(s.x_max, s.y_max))
+                              ? s.y_min
+                              : s.y_max;
+    const double x_edge = nearer(Vec2(s.x_min, s.y_min), Vec2(s.x_min, s.y_max),
+                                 Vec2(s.x_max, s.y_min), Vec2(s.x_max, s.y_max))
+                              ? s.x_min
+                              : s.x_max;
+    label_edge(texts, Vec2(s.x_min, y_edge), Vec2(s.x_max, y_edge), s.x_min, s.x_max, "x [m]",
+               [y_edge](double v) { return Vec2(v, y_edge); });
+    label_edge(texts, Vec2(x_edge, s.y_min), Vec2(x_edge, s.y_max), s.y_min, s.y_max, "y [m]",
+               [x_edge](double v) { return Vec2(x_edge, v); });
+    return texts;
+  }
+
+ private:
+  Eigen::Vector2d screen(const Vec3& p) const { return project(scene_, width_, height_, p); }
+  Vec3 on_rim(const Vec2& p) const {
+    return {p.x(), p.y(), log_potential(field_, p, scene_.surface.z_max)};
+  }
+  /// Whether edge a-b lies lower in the image (nearer an elevated viewer) than edge c-d.
+  bool nearer(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) const {
+    return screen(on_rim(a)).y() + screen(on_rim(b)).y() >
+           screen(on_rim(c)).y() + screen(on_rim(d)).y();
+  }
+
+  template <class PointAt>
+  void label_edge(Texts& texts, const Vec2& from, const Vec2& to, double min, double max,
+                  const std::string& title, PointAt point_at) const {
+    const Eigen::Vector2d a = screen(on_rim(from));
+    const Eigen::Vector2d b = screen(on_rim(to));
+    Eigen::Vector2d normal(-(b - a).y(), (b - a).x());
+    normal.normalize();
+    if (normal.dot((a + b) / 2 - centre_) < 0) normal = -normal;  // away from the surface
+    const TextAnchor anchor = normal.x() > 0.35    ? TextAnchor::left
+                              : normal.x() < -0.35 ? TextAnchor::right
+                                                   : TextAnchor::center;
+    const Ticks ticks = nice_ticks(min, max, 6);
+    for (std::size_t i = 0; i < ticks.values.size(); ++i) {
+      add(texts, screen(on_rim(point_at(ticks.values[i]))) + 12.0 * normal, ticks.labels[i],
+          anchor);
+    }
+    add(texts, screen(on_rim(point_at((min + max) / 2))) + 30.0 * normal, title, anchor);
+  }
+
+  /// Adds a label at an image pixel (y down), in the picture axes' data coordinates (y up),
+  /// unless it would crowd one already placed (the two axes meet at a corner).
+  void add(Texts& texts, const Eigen::Vector2d& pixel, const std::string& text,
+           TextAnchor anchor) const {
+    const Vec2 position(pixel.x(), height_ - pixel.y());
+    for (const Vec2& placed : texts.positions) {
+      if ((placed - position).norm() < 16.0) return;
+    }
+    texts.positions.push_back(position);
+    texts.texts.push_back(text);
+    texts.anchors.push_back(anchor);
+  }
+
+  const Scene3d& scene_;
+  const PotentialField& field_;
+  int width_;
+  int height_;
+  Eigen::Vector2d centre_;
+};
+
 }  // namespace
 
 Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
@@ -126,6 +204,8 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   axes.y = {0, static_cast<double>(height), ""};
   axes.layers.emplace_back(
       Picture{image.value().width, image.value().height, std::move(image).value().pixels});
+  axes.layers.emplace_back(
+      RimLabeller(scene, run.scenario->simulation.field, width, height).labels());
   axes.colorbar = ColorScale{ColorMap::viridis, scene.surface.z_min, scene.surface.z_max,
                              "log₁₀ U, clamped at " + format_tick(scene.surface.z_max, 2)};
   // The markers and lines are drawn in the 3D image; these layers only name them in the legend.

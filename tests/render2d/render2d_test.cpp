@@ -23,6 +23,8 @@ Figure small_figure(const std::string& title) {
   axes.layers.emplace_back(Discs{.centers = {{3, 7}}, .radii = {0.5}, .label = "obstacle"});
   axes.layers.emplace_back(
       Markers{.positions = {{9, 9}}, .shape = MarkerShape::star, .label = "goal"});
+  axes.layers.emplace_back(
+      Texts{.positions = {{5, 9}}, .texts = {"note"}, .anchors = {TextAnchor::left}});
   axes.colorbar = ColorScale{};
   figure.panels.push_back(axes);
   return figure;

@@ -69,6 +69,18 @@ TEST(SurfaceFigure, PlacesTheViewInAFigureWithColourBarAndLegend) {
   ASSERT_NE(picture, nullptr);
   EXPECT_EQ(picture->width, 600);
   EXPECT_EQ(picture->height, 400);
+  // Tick labels and titles along two rim edges, inside the picture.
+  const auto* labels = std::get_if<Texts>(&axes.layers[1]);
+  ASSERT_NE(labels, nullptr);
+  EXPECT_GE(labels->texts.size(), 10u);
+  EXPECT_NE(std::find(labels->texts.begin(), labels->texts.end(), "x [m]"), labels->texts.end());
+  EXPECT_NE(std::find(labels->texts.begin(), labels->texts.end(), "y [m]"), labels->texts.end());
+  for (const Vec2& p : labels->positions) {
+    EXPECT_GE(p.x(), 0.0);
+    EXPECT_LE(p.x(), 600.0);
+    EXPECT_GE(p.y(), 0.0);
+    EXPECT_LE(p.y(), 400.0);
+  }
   ASSERT_TRUE(axes.colorbar.has_value());
   EXPECT_NE(axes.colorbar->label.find("clamped at"), std::string::npos);
   EXPECT_EQ(figure.value().title, "Two discs");
