@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "apfield/field_grid.h"
@@ -118,17 +119,21 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
   // The cap clamps the obstacles' spikes (U is infinite at a point obstacle) and nothing else:
   // the highest log U at least a twentieth of the workspace from every obstacle's rim.
   const double margin = 0.05 * std::max(w.x_max - w.x_min, w.y_max - w.y_min);
-  std::vector<Vec2> points;
+  std::vector<double> log_values;  // +inf inside an obstacle, where U has no value
+  log_values.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   double highest_clear = -1e300;
   double lowest = 1e300;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const Vec2 p{w.x_min + (w.x_max - w.x_min) * i / (n - 1),
                    w.y_min + (w.y_max - w.y_min) * j / (n - 1)};
-      points.push_back(p);
       const auto at = sample(field, p);
-      if (!at) continue;
+      if (!at) {
+        log_values.push_back(std::numeric_limits<double>::infinity());
+        continue;
+      }
       const double value = std::log10(std::max(at->value, 1e-6));
+      log_values.push_back(value);
       lowest = std::min(lowest, value);
       const bool clear =
           std::all_of(field.environment.obstacles.begin(), field.environment.obstacles.end(),
@@ -140,7 +145,7 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
   const double cap = spec.view.cap.value_or(highest_clear > lowest ? highest_clear : lowest + 1.0);
   mesh.z_min = std::min(lowest, cap - 1e-6);
   mesh.z_max = cap;
-  for (const Vec2& p : points) mesh.heights.push_back(log_potential(field, p, cap));
+  for (double value : log_values) mesh.heights.push_back(std::min(value, cap));
   if (spec.shows(FigureElement::contours)) mesh.contour_levels = spec.contour_levels;
 
   const double lift = 0.015 * (mesh.z_max - mesh.z_min);
