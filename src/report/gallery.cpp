@@ -1,6 +1,6 @@
 #include "gallery.h"
 
-#include <cstdio>
+#include "apfield/ticks.h"
 
 namespace apfield::detail {
 namespace {
@@ -27,23 +27,17 @@ th:first-child, td:first-child { text-align: left; }
 code { font-size: 0.85rem; }
 )";
 
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
-
 std::string metrics_row(const RunRecord& run) {
   const RunMetrics& m = run.metrics;
   std::string clearance;
-  for (double c : m.min_clearance) clearance += (clearance.empty() ? "" : ", ") + fixed(c, 3);
+  for (double c : m.min_clearance) clearance += (clearance.empty() ? "" : ", ") + format_tick(c, 3);
   const std::string outcome(to_string(run.outcome));
   return "<tr><td>" + escape_html(run.label.empty() ? "the run" : run.label) + "</td><td class=\"" +
          outcome + "\">" + outcome + "</td><td>" + std::to_string(m.steps) + "</td><td>" +
-         fixed(m.final_distance, 3) + "</td><td>" +
-         (m.time_within_tolerance ? fixed(*m.time_within_tolerance, 2) : "never") + "</td><td>" +
-         (clearance.empty() ? "none" : clearance) + "</td><td>" + fixed(m.path_length, 3) +
-         "</td></tr>\n";
+         format_tick(m.final_distance, 3) + "</td><td>" +
+         (m.time_within_tolerance ? format_tick(*m.time_within_tolerance, 2) : "never") +
+         "</td><td>" + (clearance.empty() ? "none" : clearance) + "</td><td>" +
+         format_tick(m.path_length, 3) + "</td></tr>\n";
 }
 
 std::string figure_section(const ReportEntry& entry) {
