@@ -7,3 +7,6 @@ target_link_libraries(core_bench PRIVATE apfield::core benchmark::benchmark apfi
 add_executable(figure_bench figure_bench.cpp)
 target_link_libraries(figure_bench PRIVATE apfield::report benchmark::benchmark apfield::warnings)
 target_compile_definitions(figure_bench PRIVATE APFIELD_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(batch_bench batch_bench.cpp)
+target_link_libraries(batch_bench PRIVATE apfield::core benchmark::benchmark apfield::warnings)

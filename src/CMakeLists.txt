@@ -2,9 +2,15 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/apfield/version.h @O
 
 # The simulation core: Eigen and the standard library only.
 add_library(apfield_core
+  core/batch_kernel_avx2.cpp
+  core/batch_kernel_avx512.cpp
+  core/batch_kernel_baseline.cpp
+  core/batch_simulation.cpp
+  core/metric.cpp
   core/obstacle.cpp
   core/field_grid.cpp
   core/outcome.cpp
+  core/outcome_detection.cpp
   core/potential.cpp
   core/robot.cpp
   core/scenario.cpp
@@ -16,8 +22,19 @@ target_include_directories(apfield_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(apfield_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE apfield::warnings apfield::determinism)
+# The batch kernel alone is built for speed: fast-math lets GCC call glibc's vector cos, sin and
+# atan2 (libmvec), but glibc declares them only while __FAST_MATH__ is defined, and GCC stops
+# defining it once -fno-finite-math-only brings back the NaN and infinity semantics that the
+# divergence checks need, so the macro is set by hand. No FMA contraction, as everywhere else.
+set(apfield_kernel_options -O3 -ffast-math -fno-finite-math-only -D__FAST_MATH__ -ffp-contract=off)
+set_source_files_properties(core/batch_kernel_baseline.cpp PROPERTIES
+  COMPILE_OPTIONS "${apfield_kernel_options}")
+set_source_files_properties(core/batch_kernel_avx2.cpp PROPERTIES
+  COMPILE_OPTIONS "${apfield_kernel_options};-mavx2")
+set_source_files_properties(core/batch_kernel_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "${apfield_kernel_options};-march=x86-64-v4;-mprefer-vector-width=512")
 
 # The data-only figure description, its layout, and building it from scenarios and results.
 add_library(apfield_figure

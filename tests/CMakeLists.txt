@@ -20,8 +20,11 @@ function(apfield_add_test name)
 endfunction()
 
 apfield_add_test(core_tests
+  core/batch_simulation_test.cpp
   core/field_grid_test.cpp
   core/obstacle_test.cpp
+  core/metric_test.cpp
+  core/outcome_detection_test.cpp
   core/outcome_test.cpp
   core/potential_test.cpp
   core/robot_test.cpp

@@ -7,11 +7,12 @@ namespace apfield {
 
 /// How a run ended.
 enum class Outcome {
-  reached,    ///< the run ended within the goal tolerance
-  stalled,    ///< it ended far from the goal where the gradient vanishes: a local minimum
-  max_steps,  ///< it ran every step and ended neither at the goal nor at a minimum
-  collided,   ///< it stopped before the first step that would enter an obstacle
-  diverged,   ///< it stopped before the first step that would make the state non-finite
+  reached,      ///< the run ended within the goal tolerance, and stayed there from its settle step
+  stalled,      ///< it stopped moving far from the goal: a local minimum of the potential
+  oscillating,  ///< it kept moving far from the goal but made no progress towards it
+  max_steps,    ///< it ran every step and was still making progress
+  collided,     ///< it stopped before the first step that would enter an obstacle
+  diverged,     ///< it stopped before the first step that would make the state non-finite
 };
 
 /// The outcome's name as scenario files, CSV and JSON spell it ("reached", "max_steps", ...).

@@ -25,6 +25,7 @@ struct WrittenFile {
 struct RunRecord {
   std::string label;  ///< empty for a file that varies nothing
   Outcome outcome = Outcome::max_steps;
+  double outcome_time = 0.0;  ///< s
   RunMetrics metrics;
   std::string json;  ///< the run's outcome and metrics as `apfield simulate --json` writes them
 };

@@ -20,4 +20,11 @@ std::string run_json(const Scenario& scenario, const std::string& scenario_file,
 std::string run_summary(const Scenario& scenario, const std::string& scenario_file,
                         const SimulationResult& result);
 
+/// The columns a CSV row of one run's summary has: `outcome`, then every metric by name.
+std::string summary_csv_header();
+
+/// One run's summary as those columns: numbers in shortest round-trip form, a metric the run does
+/// not have left empty.
+std::string summary_csv_cells(const RunSummary& run, double dt);
+
 }  // namespace apfield

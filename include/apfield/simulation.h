@@ -14,13 +14,20 @@ namespace apfield {
 /// bounds one trajectory at about 50 MB.
 inline constexpr int kMaxSteps = 1'000'000;
 
-/// How to integrate and when to call a run finished. Defaults are the lab's.
+/// How to integrate and how to judge a run. Defaults are the lab's; the outcome thresholds are
+/// apfield's (README.md, "Outcomes").
 struct SimulationSettings {
-  double dt = 0.01;              ///< Euler step, s, > 0
-  int steps = 299;               ///< steps to run (the lab's 300 iterations), 1..kMaxSteps
-  double goal_tolerance = 0.1;   ///< distance to the goal that counts as reached, m, > 0
-  bool stop_at_goal = false;     ///< end at the first step within the tolerance
-  double stall_gradient = 0.05;  ///< |grad U| below which a run ended far from the goal is stalled
+  double dt = 0.01;             ///< Euler step, s, > 0
+  int steps = 299;              ///< steps to run (the lab's 300 iterations), 1..kMaxSteps
+  double goal_tolerance = 0.1;  ///< distance to the goal that counts as reached, m, > 0
+  bool stop_at_goal = false;    ///< end at the first step within the tolerance
+  double stall_gradient =
+      0.05;                     ///< |grad U| below which a still robot far from the goal is stalled
+  double stall_speed = 0.05;    ///< speed below which a step counts as standing still, m/s
+  double outcome_window = 1.0;  ///< the span over which stalls and oscillations are judged, s
+  double oscillation_progress = 0.05;  ///< least approach to the goal per window that counts as
+                                       ///< progress, m
+  double safety_distance = 0.5;        ///< clearance under which time counts as near an obstacle, m
 };
 
 /// Everything a run needs: the field, the robot and where it starts.
@@ -31,22 +38,38 @@ struct SimulationInput {
   SimulationSettings settings;
 };
 
-/// Numbers that summarise a run.
+/// Numbers that summarise a run. Times are from the start, s.
 struct RunMetrics {
-  int steps = 0;                                ///< Euler steps taken
-  double duration = 0.0;                        ///< steps * dt, s
-  double final_distance = 0.0;                  ///< distance from the last state to the goal, m
-  double final_gradient_norm = 0.0;             ///< |grad U| at the last state
-  double path_length = 0.0;                     ///< m
-  std::vector<double> min_clearance;            ///< per obstacle: least distance to its rim, m
-  std::optional<double> time_within_tolerance;  ///< first t within the goal tolerance, s
+  int steps = 0;                         ///< Euler steps taken
+  double duration = 0.0;                 ///< steps * dt, s
+  double final_distance = 0.0;           ///< distance from the last state to the goal, m
+  double final_gradient_norm = 0.0;      ///< |grad U| at the last state
+  double path_length = 0.0;              ///< m
+  std::optional<double> path_ratio;      ///< path length over the start's distance to the goal;
+                                         ///< empty when the robot starts on the goal
+  std::optional<double> time_to_reach;   ///< first time within the goal tolerance
+  std::optional<double> time_to_settle;  ///< time from which it stayed within the tolerance
+  std::vector<double> min_clearance;     ///< per obstacle: least distance to its rim, m (empty
+                                         ///< from simulate_batch)
+  double least_clearance = 0.0;          ///< least distance to any rim, m; infinite without
+                                         ///< obstacles
+  double time_near_obstacles = 0.0;      ///< time spent closer than the safety distance to a rim
+  double control_effort = 0.0;           ///< integral of |u|^2 dt, u the control input
+  std::optional<double> turn_effort;     ///< unicycle: integral of |omega| dt, rad
+  double revolutions = 0.0;              ///< net turns of the robot around the goal, >= 0
 };
 
-/// What a run produced.
-struct SimulationResult {
-  Trajectory trajectory;
+/// How a run ended and what it measured: all a batch of runs keeps of each.
+struct RunSummary {
   Outcome outcome = Outcome::max_steps;
+  int outcome_step = 0;  ///< when the outcome happened: the settle step, the first still step
+                         ///< of a stall, the start of the oscillation, the refused step
   RunMetrics metrics;
+};
+
+/// What a run produced: its summary and every state.
+struct SimulationResult : RunSummary {
+  Trajectory trajectory;
 };
 
 /// Runs explicit Euler steps of the robot following -grad U. Stops early at the first step that

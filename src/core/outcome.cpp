@@ -6,9 +6,10 @@
 namespace apfield {
 namespace {
 
-constexpr std::array<std::pair<Outcome, std::string_view>, 5> kNames{{
+constexpr std::array<std::pair<Outcome, std::string_view>, 6> kNames{{
     {Outcome::reached, "reached"},
     {Outcome::stalled, "stalled"},
+    {Outcome::oscillating, "oscillating"},
     {Outcome::max_steps, "max_steps"},
     {Outcome::collided, "collided"},
     {Outcome::diverged, "diverged"},

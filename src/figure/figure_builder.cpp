@@ -279,6 +279,8 @@ std::string outcome_words(Outcome outcome) {
       return "reached";
     case Outcome::stalled:
       return "stalled";
+    case Outcome::oscillating:
+      return "oscillating";
     case Outcome::max_steps:
       return "not reached";
     case Outcome::collided:

@@ -22,7 +22,7 @@ th, td { border: 1px solid #ccc; padding: 0.25rem 0.6rem; text-align: right; }
 th:first-child, td:first-child { text-align: left; }
 .reached { color: #1a7f1a; font-weight: bold; }
 .stalled, .collided, .diverged { color: #b21f1f; font-weight: bold; }
-.max_steps { color: #a36200; font-weight: bold; }
+.max_steps, .oscillating { color: #a36200; font-weight: bold; }
 .files { font-size: 0.9rem; }
 code { font-size: 0.85rem; }
 )";
@@ -33,11 +33,12 @@ std::string metrics_row(const RunRecord& run) {
   for (double c : m.min_clearance) clearance += (clearance.empty() ? "" : ", ") + format_tick(c, 3);
   const std::string outcome(to_string(run.outcome));
   return "<tr><td>" + escape_html(run.label.empty() ? "the run" : run.label) + "</td><td class=\"" +
-         outcome + "\">" + outcome + "</td><td>" + std::to_string(m.steps) + "</td><td>" +
+         outcome + "\">" + outcome + "</td><td>" + format_tick(run.outcome_time, 2) + "</td><td>" +
          format_tick(m.final_distance, 3) + "</td><td>" +
-         (m.time_within_tolerance ? format_tick(*m.time_within_tolerance, 2) : "never") +
-         "</td><td>" + (clearance.empty() ? "none" : clearance) + "</td><td>" +
-         format_tick(m.path_length, 3) + "</td></tr>\n";
+         (m.time_to_reach ? format_tick(*m.time_to_reach, 2) : "never") + "</td><td>" +
+         (m.time_to_settle ? format_tick(*m.time_to_settle, 2) : "–") + "</td><td>" +
+         (clearance.empty() ? "none" : clearance) + "</td><td>" + format_tick(m.path_length, 3) +
+         "</td><td>" + format_tick(m.revolutions, 2) + "</td></tr>\n";
 }
 
 std::string figure_section(const ReportEntry& entry) {
@@ -56,10 +57,9 @@ std::string figure_section(const ReportEntry& entry) {
   html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
   html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
   html +=
-      "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>steps</th><th>final "
-      "distance [m]</th>"
-      "<th>first within tolerance [s]</th><th>min clearance [m]</th><th>path length [m]</th>"
-      "</tr>\n";
+      "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>at t [s]</th><th>final "
+      "distance [m]</th><th>reached at [s]</th><th>settled at [s]</th><th>min clearance "
+      "[m]</th><th>path length [m]</th><th>turns around the goal</th></tr>\n";
   for (const RunRecord& run : figure.runs) html += metrics_row(run);
   html += "</table></div>\n<p class=\"files\">Scenario <code>" +
           escape_html(figure.scenario_file.filename().string()) + "</code> (SHA-256 <code>" +

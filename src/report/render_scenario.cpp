@@ -43,7 +43,9 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   for (std::size_t i = 0; i < document.runs.size(); ++i) {
     figure_runs.push_back({document.runs[i].label, &document.runs[i].scenario, &results[i]});
     rendered.runs.push_back(
-        {document.runs[i].label, results[i].outcome, results[i].metrics,
+        {document.runs[i].label, results[i].outcome,
+         results[i].outcome_step * document.runs[i].scenario.simulation.settings.dt,
+         results[i].metrics,
          run_json(document.runs[i].scenario, scenario_file.string(), results[i])});
   }
   if (document.figure.kind == FigureKind::surface) {

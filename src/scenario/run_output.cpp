@@ -6,6 +6,8 @@
 #include "number_format.h"
 #include <nlohmann/json.hpp>
 
+#include "apfield/metric.h"
+
 namespace apfield {
 namespace {
 
@@ -74,13 +76,21 @@ std::string run_json(const Scenario& scenario, const std::string& scenario_file,
       {"final_state", state_json(scenario, result.trajectory.states.back())},
       {"final_distance", finite_or_null(m.final_distance)},
       {"goal_tolerance", scenario.simulation.settings.goal_tolerance},
-      {"time_within_tolerance",
-       m.time_within_tolerance ? nlohmann::ordered_json(*m.time_within_tolerance) : nullptr},
+      {"outcome_step", result.outcome_step},
       {"final_gradient_norm", finite_or_null(m.final_gradient_norm)},
-      {"path_length", finite_or_null(m.path_length)},
       {"min_clearance", clearances},
   };
-  return json.dump(2) + "\n";
+  nlohmann::ordered_json with_metrics = json;
+  for (Metric metric : all_metrics()) {
+    if (metric == Metric::steps || metric == Metric::final_distance ||
+        metric == Metric::final_gradient_norm) {
+      continue;
+    }
+    const std::optional<double> value =
+        metric_value(result, scenario.simulation.settings.dt, metric);
+    with_metrics[std::string(to_string(metric))] = value ? finite_or_null(*value) : nullptr;
+  }
+  return with_metrics.dump(2) + "\n";
 }
 
 std::string run_summary(const Scenario& scenario, const std::string& scenario_file,
@@ -92,20 +102,47 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
   text += "  final position " + point_text(result.trajectory.states.back().position) + ", " +
           fixed(m.final_distance, 4) + " m from the goal (tolerance " +
           shortest(settings.goal_tolerance) + " m)\n";
-  if (m.time_within_tolerance) {
-    text += "  first within tolerance at t = " + fixed(*m.time_within_tolerance, 2) + " s\n";
+  const double dt = settings.dt;
+  if (m.time_to_reach) {
+    text += "  first within tolerance at t = " + fixed(*m.time_to_reach, 2) + " s";
+    text += m.time_to_settle ? ", settled from t = " + fixed(*m.time_to_settle, 2) + " s\n" : "\n";
   }
   if (result.outcome == Outcome::stalled) {
-    text += "  |grad U| = " + shortest(m.final_gradient_norm) +
+    text += "  stood still from t = " + fixed(result.outcome_step * dt, 2) +
+            " s, |grad U| = " + shortest(m.final_gradient_norm) +
             " at the end: a local minimum of the potential\n";
+  }
+  if (result.outcome == Outcome::oscillating) {
+    text += "  moving without approaching the goal from t = " + fixed(result.outcome_step * dt, 2) +
+            " s\n";
   }
   const std::vector<Disc>& obstacles = scenario.simulation.field.environment.obstacles;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     text += "  min clearance " + fixed(m.min_clearance[i], 4) + " m to obstacles[" +
             std::to_string(i) + "] at " + point_text(obstacles[i].center) + "\n";
   }
-  text += "  path length " + fixed(m.path_length, 4) + " m\n";
+  text += "  path length " + fixed(m.path_length, 4) + " m";
+  text += m.path_ratio ? " (" + fixed(*m.path_ratio, 3) + " x the straight line)\n" : "\n";
+  text += "  control effort " + fixed(m.control_effort, 3);
+  if (m.turn_effort) text += ", turning " + fixed(*m.turn_effort, 3) + " rad";
+  text += ", " + fixed(m.revolutions, 2) + " revolutions around the goal\n";
   return text;
+}
+
+std::string summary_csv_header() {
+  std::string header = "outcome";
+  for (Metric metric : all_metrics()) header += "," + std::string(to_string(metric));
+  return header;
+}
+
+std::string summary_csv_cells(const RunSummary& run, double dt) {
+  std::string cells(to_string(run.outcome));
+  for (Metric metric : all_metrics()) {
+    const std::optional<double> value = metric_value(run, dt, metric);
+    cells += ',';
+    if (value) cells += shortest(*value);
+  }
+  return cells;
 }
 
 }  // namespace apfield

@@ -184,7 +184,8 @@ class ScenarioReader {
 
   SimulationSettings read_settings(const YAML::Node& node) const {
     yaml_.expect_keys(node, "simulation",
-                      {"dt", "steps", "goal_tolerance", "stop_at_goal", "stall_gradient"});
+                      {"dt", "steps", "goal_tolerance", "stop_at_goal", "stall_gradient",
+                       "stall_speed", "outcome_window", "oscillation_progress", "safety_distance"});
     SimulationSettings settings;
     if (node["dt"]) settings.dt = yaml_.positive(node["dt"], "simulation.dt");
     if (node["steps"]) {
@@ -200,6 +201,20 @@ class ScenarioReader {
     }
     if (node["stall_gradient"]) {
       settings.stall_gradient = yaml_.positive(node["stall_gradient"], "simulation.stall_gradient");
+    }
+    if (node["stall_speed"]) {
+      settings.stall_speed = yaml_.positive(node["stall_speed"], "simulation.stall_speed");
+    }
+    if (node["outcome_window"]) {
+      settings.outcome_window = yaml_.positive(node["outcome_window"], "simulation.outcome_window");
+    }
+    if (node["oscillation_progress"]) {
+      settings.oscillation_progress =
+          yaml_.positive(node["oscillation_progress"], "simulation.oscillation_progress");
+    }
+    if (node["safety_distance"]) {
+      settings.safety_distance =
+          yaml_.non_negative(node["safety_distance"], "simulation.safety_distance");
     }
     return settings;
   }

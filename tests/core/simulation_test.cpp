@@ -112,14 +112,14 @@ TEST(Simulate, StopAtGoalEndsAtTheFirstStateWithinTolerance) {
   const Vec2 goal = input.field.environment.goal;
   EXPECT_LE((states.back().position - goal).norm(), 0.1);
   EXPECT_GT((states[states.size() - 2].position - goal).norm(), 0.1);
-  EXPECT_DOUBLE_EQ(*result.metrics.time_within_tolerance, result.metrics.duration);
+  EXPECT_DOUBLE_EQ(*result.metrics.time_to_reach, result.metrics.duration);
 }
 
 TEST(Simulate, ByDefaultRunsEveryStepLikeTheLab) {
   const SimulationResult result = simulate(lab_integrator_one_point_obstacle());
   EXPECT_EQ(result.outcome, Outcome::reached);
   EXPECT_EQ(result.metrics.steps, 299);
-  EXPECT_LT(*result.metrics.time_within_tolerance, result.metrics.duration);
+  EXPECT_LT(*result.metrics.time_to_reach, result.metrics.duration);
 }
 
 /// The report's beta = 20 alpha case: the only minimum lies on the line from the obstacle
@@ -167,6 +167,116 @@ TEST(Simulate, IsDeterministic) {
     EXPECT_EQ(first.trajectory.states[k].position, second.trajectory.states[k].position);
     EXPECT_EQ(first.trajectory.states[k].heading, second.trajectory.states[k].heading);
   }
+}
+
+TEST(Simulate, ReportsTheFirstStillStepOfAStall) {
+  SimulationInput input = lab_unicycle_two_disc_obstacles();
+  input.robot = IntegratorRobot{};
+  input.field.environment.obstacles = {{.center = {5, 5}, .radius = 0}};
+  input.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{20.0}};
+  input.settings.steps = 3000;
+  const SimulationResult result = simulate(input);
+  ASSERT_EQ(result.outcome, Outcome::stalled);
+  const std::vector<RobotState>& states = result.trajectory.states;
+  const auto first_still = static_cast<std::size_t>(result.outcome_step);
+  ASSERT_GT(first_still, 0u);
+  const double still_step = input.settings.stall_speed * input.settings.dt;
+  EXPECT_GT((states[first_still].position - states[first_still - 1].position).norm(), still_step);
+  for (std::size_t k = first_still + 1; k < states.size(); ++k) {
+    ASSERT_LE((states[k].position - states[k - 1].position).norm(), still_step) << k;
+  }
+}
+
+/// With dt = 1/alpha an Euler step of the quadratic attraction mirrors the robot through the
+/// goal: p -> 2g - p, forever at the same distance.
+TEST(Simulate, DetectsMotionWithoutProgressAsOscillating) {
+  SimulationInput input;
+  input.field = {.environment = {.goal = {5, 5}, .obstacles = {}},
+                 .terms = {QuadraticAttraction{1.0}}};
+  input.start.position = {7, 5};
+  input.settings = {.dt = 1.0, .steps = 20, .outcome_window = 2.0};
+  const SimulationResult result = simulate(input);
+  EXPECT_EQ(result.outcome, Outcome::oscillating);
+  EXPECT_EQ(result.outcome_step, 0);
+  EXPECT_DOUBLE_EQ(result.metrics.final_distance, 2.0);
+  EXPECT_DOUBLE_EQ(result.metrics.path_length, 20 * 4.0);
+}
+
+TEST(Simulate, ReportsTheSettleStepOfAReachedRun) {
+  const SimulationInput input = lab_integrator_one_point_obstacle();
+  const SimulationResult result = simulate(input);
+  ASSERT_EQ(result.outcome, Outcome::reached);
+  const std::vector<RobotState>& states = result.trajectory.states;
+  const Vec2 goal = input.field.environment.goal;
+  const auto settle = static_cast<std::size_t>(result.outcome_step);
+  EXPECT_GT((states[settle - 1].position - goal).norm(), 0.1);
+  for (std::size_t k = settle; k < states.size(); ++k) {
+    ASSERT_LE((states[k].position - goal).norm(), 0.1) << k;
+  }
+  EXPECT_DOUBLE_EQ(*result.metrics.time_to_settle, static_cast<double>(settle) * 0.01);
+}
+
+/// Without obstacles the integrator moves straight at the goal: p_k - g = r^k (p0 - g) with
+/// r = 1 - 2 alpha dt, u_k = -2 alpha (p_k - g), so the effort is a geometric sum.
+TEST(Simulate, MeasuresTheStraightRunAgainstItsClosedForm) {
+  const double alpha = 1.0;
+  const double dt = 0.01;
+  const int steps = 299;
+  SimulationInput input;
+  input.field = {.environment = {.goal = {6, 6}, .obstacles = {}},
+                 .terms = {QuadraticAttraction{alpha}}};
+  input.start.position = {2, 3};
+  input.settings = {.dt = dt, .steps = steps};
+  const RunMetrics m = simulate(input).metrics;
+  const double r = 1 - 2 * alpha * dt;
+  const double d0 = 5.0;
+  EXPECT_NEAR(m.path_length, d0 * (1 - std::pow(r, steps)), 1e-12);
+  EXPECT_NEAR(*m.path_ratio, 1 - std::pow(r, steps), 1e-12);
+  const double effort =
+      4 * alpha * alpha * d0 * d0 * dt * (1 - std::pow(r, 2 * steps)) / (1 - r * r);
+  EXPECT_NEAR(m.control_effort, effort, 1e-9);
+  EXPECT_NEAR(m.revolutions, 0.0, 1e-12);
+  EXPECT_FALSE(m.turn_effort);
+  EXPECT_TRUE(std::isinf(m.least_clearance));
+  EXPECT_EQ(m.time_near_obstacles, 0.0);
+}
+
+TEST(Simulate, MeasuresTimeNearObstaclesAndTurning) {
+  SimulationInput input = lab_unicycle_two_disc_obstacles();
+  input.settings.safety_distance = 1.0;
+  const SimulationResult result = simulate(input);
+  const std::vector<RobotState>& states = result.trajectory.states;
+  const std::vector<Disc>& obstacles = input.field.environment.obstacles;
+  int near = 0;
+  double turning = 0.0;
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    const double least = std::min(clearance(obstacles[0], states[k].position),
+                                  clearance(obstacles[1], states[k].position));
+    if (least < 1.0) ++near;
+    turning += std::abs(states[k + 1].heading - states[k].heading);
+  }
+  EXPECT_GT(near, 0);
+  EXPECT_DOUBLE_EQ(result.metrics.time_near_obstacles, near * 0.01);
+  EXPECT_NEAR(*result.metrics.turn_effort, turning, 1e-9);
+  EXPECT_EQ(result.metrics.least_clearance,
+            std::min(result.metrics.min_clearance[0], result.metrics.min_clearance[1]));
+}
+
+/// The lab's unicycle ends circling the goal: its angle around the goal, unwrapped, is the count.
+TEST(Simulate, CountsTurnsAroundTheGoal) {
+  const SimulationInput input = lab_unicycle_two_disc_obstacles();
+  const SimulationResult result = simulate(input);
+  const Vec2 goal = input.field.environment.goal;
+  double unwrapped = 0.0;
+  const std::vector<RobotState>& states = result.trajectory.states;
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    const Vec2 a = states[k - 1].position - goal;
+    const Vec2 b = states[k].position - goal;
+    unwrapped +=
+        std::remainder(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()), 2 * std::numbers::pi);
+  }
+  EXPECT_GT(result.metrics.revolutions, 1.0);
+  EXPECT_NEAR(result.metrics.revolutions, std::abs(unwrapped) / (2 * std::numbers::pi), 1e-9);
 }
 
 }  // namespace

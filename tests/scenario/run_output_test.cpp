@@ -51,7 +51,7 @@ TEST(RunJson, CarriesTheOutcomeAndMetrics) {
   EXPECT_EQ(json["path_length"].get<double>(), result.metrics.path_length);
   ASSERT_EQ(json["min_clearance"].size(), 2u);
   EXPECT_EQ(json["min_clearance"][1].get<double>(), result.metrics.min_clearance[1]);
-  EXPECT_EQ(json["time_within_tolerance"].get<double>(), *result.metrics.time_within_tolerance);
+  EXPECT_EQ(json["time_to_reach"].get<double>(), *result.metrics.time_to_reach);
 }
 
 TEST(RunJson, WritesNullForAGoalNeverReached) {
@@ -59,7 +59,7 @@ TEST(RunJson, WritesNullForAGoalNeverReached) {
   input.settings.steps = 5;
   const Scenario scenario = scenario_of(input);
   const auto json = nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input)));
-  EXPECT_TRUE(json["time_within_tolerance"].is_null());
+  EXPECT_TRUE(json["time_to_reach"].is_null());
   EXPECT_EQ(json["outcome"], "max_steps");
 }
 

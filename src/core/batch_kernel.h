@@ -1,0 +1,59 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "apfield/simulation.h"
+
+namespace apfield::detail {
+
+/// Robots simulated side by side in one block: a multiple of every vector width, so that each robot
+/// always goes through the same vector code whatever block it lands in and however many threads
+/// share the work (which keeps batch results independent of the thread count).
+inline constexpr std::size_t kLanes = 64;
+
+/// One potential term as the kernel sees it: attraction terms by kind, repulsion as a weight on the
+/// sum over all discs.
+struct KernelTerm {
+  enum class Kind { quadratic, conic, inverse } kind = Kind::quadratic;
+  double weight = 1.0;
+};
+
+/// The scenario the whole batch shares, flattened into plain arrays.
+struct KernelProblem {
+  double goal_x = 0.0;
+  double goal_y = 0.0;
+  std::vector<KernelTerm> terms;
+  std::vector<double> disc_x, disc_y, disc_radius;
+  bool unicycle = false;
+  double speed_gain = 1.0;
+  double heading_gain = 10.0;
+  SimulationSettings settings;
+};
+
+/// A block of robots as structure of arrays: their states on entry, and on return their final
+/// states with everything the outcome and metrics are made from.
+struct LaneBlock {
+  using Lanes = std::array<double, kLanes>;
+  // State: the start on entry, the last state on return.
+  Lanes x{}, y{}, speed{}, heading{};
+  // Filled by the kernel.
+  Lanes status{};  ///< 0 ran every step, 1 collided, 2 diverged, 3 stopped at the goal
+  Lanes steps{};   ///< steps taken
+  Lanes path_length{}, control_effort{}, turn_effort{}, winding{};
+  Lanes least_clearance{}, time_near{};
+  Lanes first_inside{};  ///< first state index within tolerance, or -1
+  Lanes settled_from{}, still_from{};
+  Lanes oscillating_from{};  ///< -1 when the trailing windows show progress
+  Lanes final_distance{}, final_gradient_norm{};
+};
+
+/// Runs the block's robots through every step, each lane exactly as simulate() would (up to
+/// floating-point rounding). Three builds of the same code, each with glibc's vector maths for its
+/// instruction set: the x86-64 baseline, AVX2, and AVX-512 (x86-64-v4).
+void run_lanes_baseline(const KernelProblem& problem, LaneBlock& block);
+void run_lanes_avx2(const KernelProblem& problem, LaneBlock& block);
+void run_lanes_avx512(const KernelProblem& problem, LaneBlock& block);
+
+}  // namespace apfield::detail

@@ -1,0 +1,181 @@
+#include "apfield/batch_simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <numbers>
+#include <thread>
+
+#include "batch_kernel.h"
+
+#include "apfield/outcome_detection.h"
+
+namespace apfield {
+namespace {
+
+using detail::KernelProblem;
+using detail::KernelTerm;
+using detail::kLanes;
+using detail::LaneBlock;
+
+KernelProblem flatten(const SimulationInput& input) {
+  KernelProblem problem;
+  const Environment& environment = input.field.environment;
+  problem.goal_x = environment.goal.x();
+  problem.goal_y = environment.goal.y();
+  for (const PotentialTerm& term : input.field.terms) {
+    struct Visitor {
+      KernelTerm operator()(const QuadraticAttraction& t) const {
+        return {KernelTerm::Kind::quadratic, t.weight};
+      }
+      KernelTerm operator()(const ConicAttraction& t) const {
+        return {KernelTerm::Kind::conic, t.weight};
+      }
+      KernelTerm operator()(const InverseRepulsion& t) const {
+        return {KernelTerm::Kind::inverse, t.weight};
+      }
+    };
+    problem.terms.push_back(std::visit(Visitor{}, term));
+  }
+  for (const Disc& disc : environment.obstacles) {
+    problem.disc_x.push_back(disc.center.x());
+    problem.disc_y.push_back(disc.center.y());
+    problem.disc_radius.push_back(disc.radius);
+  }
+  if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {
+    problem.unicycle = true;
+    problem.speed_gain = unicycle->speed_gain;
+    problem.heading_gain = unicycle->heading_gain;
+  }
+  problem.settings = input.settings;
+  return problem;
+}
+
+using LaneFunction = void (*)(const KernelProblem&, LaneBlock&);
+
+LaneFunction choose_kernel(BatchKernel kernel) {
+  switch (kernel) {
+    case BatchKernel::automatic:
+      if (__builtin_cpu_supports("x86-64-v4")) return detail::run_lanes_avx512;
+      if (__builtin_cpu_supports("avx2")) return detail::run_lanes_avx2;
+      return detail::run_lanes_baseline;
+    case BatchKernel::avx2:
+      return __builtin_cpu_supports("avx2") ? detail::run_lanes_avx2 : detail::run_lanes_baseline;
+    case BatchKernel::baseline:
+      return detail::run_lanes_baseline;
+  }
+  return detail::run_lanes_baseline;
+}
+
+std::optional<int> lane_index(double value) {
+  if (value < 0.0) return std::nullopt;
+  return static_cast<int>(value);
+}
+
+RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start, const LaneBlock& b,
+                          std::size_t lane) {
+  const SimulationSettings& settings = problem.settings;
+  const double dt = settings.dt;
+  OutcomeEvidence evidence;
+  if (b.status[lane] == 1.0) evidence.stopped = Outcome::collided;
+  if (b.status[lane] == 2.0) evidence.stopped = Outcome::diverged;
+  evidence.steps = static_cast<int>(b.steps[lane]);
+  evidence.final_distance = b.final_distance[lane];
+  evidence.final_gradient_norm = b.final_gradient_norm[lane];
+  evidence.settled_from = static_cast<int>(b.settled_from[lane]);
+  evidence.still_from = static_cast<int>(b.still_from[lane]);
+  evidence.oscillating_from = lane_index(b.oscillating_from[lane]);
+  const OutcomeDecision decision = decide_outcome(evidence, settings);
+
+  RunSummary run{.outcome = decision.outcome, .outcome_step = decision.step};
+  RunMetrics& m = run.metrics;
+  m.steps = evidence.steps;
+  m.duration = m.steps * dt;
+  m.final_distance = evidence.final_distance;
+  m.final_gradient_norm = evidence.final_gradient_norm;
+  m.path_length = b.path_length[lane];
+  const double straight = (start.position - Vec2{problem.goal_x, problem.goal_y}).norm();
+  if (straight > 0.0) m.path_ratio = m.path_length / straight;
+  if (const std::optional<int> first = lane_index(b.first_inside[lane])) {
+    m.time_to_reach = *first * dt;
+  }
+  if (decision.outcome == Outcome::reached) m.time_to_settle = decision.step * dt;
+  m.least_clearance = b.least_clearance[lane];
+  m.time_near_obstacles = b.time_near[lane];
+  m.control_effort = b.control_effort[lane];
+  if (problem.unicycle) m.turn_effort = b.turn_effort[lane];
+  m.revolutions = std::abs(b.winding[lane]) / (2.0 * std::numbers::pi);
+  return run;
+}
+
+/// Runs block `index` of the starts into `results`.
+void run_block(const KernelProblem& problem, LaneFunction kernel,
+               std::span<const RobotState> starts, std::size_t index,
+               std::vector<RunSummary>& results) {
+  const std::size_t first = index * kLanes;
+  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
+  LaneBlock block;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    // Padding lanes repeat the block's first start; their results are dropped.
+    const RobotState& start = starts[first + (i < count ? i : 0)];
+    block.x[i] = start.position.x();
+    block.y[i] = start.position.y();
+    block.speed[i] = start.speed;
+    block.heading[i] = start.heading;
+  }
+  kernel(problem, block);
+  for (std::size_t i = 0; i < count; ++i) {
+    results[first + i] = summarise_lane(problem, starts[first + i], block, i);
+  }
+}
+
+}  // namespace
+
+std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
+                                                      std::span<const RobotState> starts,
+                                                      const BatchOptions& options) {
+  const KernelProblem problem = flatten(prototype);
+  const LaneFunction kernel = choose_kernel(options.kernel);
+  std::vector<RunSummary> results(starts.size());
+  const std::size_t blocks = (starts.size() + kLanes - 1) / kLanes;
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const auto threads = static_cast<std::size_t>(
+      std::clamp<long long>(options.threads > 0 ? options.threads : static_cast<int>(hardware), 1,
+                            static_cast<long long>(std::max<std::size_t>(blocks, 1))));
+
+  std::atomic<std::size_t> next_block{0};
+  std::atomic<std::size_t> done_blocks{0};
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::size_t running = threads;
+  auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
+  auto work = [&] {
+    for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
+      run_block(problem, kernel, starts, b, results);
+      ++done_blocks;
+    }
+    const std::lock_guard lock(mutex);
+    if (--running == 0) finished.notify_all();
+  };
+  std::vector<std::jthread> workers;
+  workers.reserve(threads);
+  for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
+  {
+    std::unique_lock lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) {
+      if (options.progress) {
+        lock.unlock();
+        options.progress(std::min(done_blocks.load() * kLanes, starts.size()), starts.size());
+        lock.lock();
+      }
+    }
+  }
+  workers.clear();
+  if (stopped()) return std::nullopt;
+  if (options.progress) options.progress(starts.size(), starts.size());
+  return results;
+}
+
+}  // namespace apfield

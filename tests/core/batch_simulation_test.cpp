@@ -1,0 +1,174 @@
+#include "apfield/batch_simulation.h"
+
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "support/lab_fixtures.h"
+#include <gtest/gtest.h>
+
+namespace apfield {
+namespace {
+
+using testing::lab_integrator_one_point_obstacle;
+using testing::lab_unicycle_two_disc_obstacles;
+
+/// Starts at the centres of an n x n grid over [0, 10]^2, with the prototype's speed and heading.
+std::vector<RobotState> grid_starts(const SimulationInput& prototype, int n) {
+  std::vector<RobotState> starts;
+  for (int row = 0; row < n; ++row) {
+    for (int column = 0; column < n; ++column) {
+      RobotState start = prototype.start;
+      start.position = {(column + 0.5) * 10.0 / n, (row + 0.5) * 10.0 / n};
+      starts.push_back(start);
+    }
+  }
+  return starts;
+}
+
+void expect_near_optional(const std::optional<double>& a, const std::optional<double>& b,
+                          double tolerance, const char* what, std::size_t i) {
+  ASSERT_EQ(a.has_value(), b.has_value()) << what << " at start " << i;
+  if (a) {
+    EXPECT_NEAR(*a, *b, tolerance) << what << " at start " << i;
+  }
+}
+
+/// The batch must give what simulate() gives for every start: the same outcome at the same step,
+/// and metrics equal up to the rounding that vectorised maths and reassociation bring. Starts
+/// whose outcome flips on such rounding would be a threshold tie; none occur on these grids.
+void expect_batch_matches_exact(const SimulationInput& prototype, int n, BatchKernel kernel,
+                                std::size_t least_outcomes = 3) {
+  const std::vector<RobotState> starts = grid_starts(prototype, n);
+  const std::optional<std::vector<RunSummary>> batch =
+      simulate_batch(prototype, starts, {.kernel = kernel});
+  ASSERT_TRUE(batch);
+  ASSERT_EQ(batch->size(), starts.size());
+  std::map<Outcome, int> seen;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    SimulationInput input = prototype;
+    input.start = starts[i];
+    const SimulationResult exact = simulate(input);
+    const RunSummary& fast = (*batch)[i];
+    ++seen[exact.outcome];
+    ASSERT_EQ(fast.outcome, exact.outcome) << "start " << i;
+    ASSERT_EQ(fast.outcome_step, exact.outcome_step) << "start " << i;
+    const RunMetrics& a = fast.metrics;
+    const RunMetrics& b = exact.metrics;
+    EXPECT_EQ(a.steps, b.steps) << i;
+    EXPECT_NEAR(a.final_distance, b.final_distance, 1e-9) << i;
+    EXPECT_NEAR(a.path_length, b.path_length, 1e-9) << i;
+    EXPECT_NEAR(a.control_effort, b.control_effort, 1e-6 * (1 + b.control_effort)) << i;
+    EXPECT_NEAR(a.time_near_obstacles, b.time_near_obstacles, 1e-12) << i;
+    EXPECT_NEAR(a.revolutions, b.revolutions, 1e-9) << i;
+    EXPECT_NEAR(a.least_clearance, b.least_clearance, 1e-9) << i;
+    if (std::isfinite(b.final_gradient_norm)) {
+      EXPECT_NEAR(a.final_gradient_norm, b.final_gradient_norm, 1e-9 * (1 + b.final_gradient_norm))
+          << i;
+    }
+    expect_near_optional(a.path_ratio, b.path_ratio, 1e-9, "path_ratio", i);
+    expect_near_optional(a.time_to_reach, b.time_to_reach, 1e-12, "time_to_reach", i);
+    expect_near_optional(a.time_to_settle, b.time_to_settle, 1e-12, "time_to_settle", i);
+    expect_near_optional(a.turn_effort, b.turn_effort, 1e-6, "turn_effort", i);
+    EXPECT_TRUE(a.min_clearance.empty());
+  }
+  EXPECT_GE(seen.size(), least_outcomes) << "the grid should exercise several outcomes";
+}
+
+TEST(SimulateBatch, MatchesTheExactUnicycleRunAtEveryStart) {
+  expect_batch_matches_exact(lab_unicycle_two_disc_obstacles(), 24, BatchKernel::automatic);
+}
+
+TEST(SimulateBatch, EveryKernelBuildMatchesTheExactUnicycleRun) {
+  for (BatchKernel kernel : {BatchKernel::avx2, BatchKernel::baseline}) {
+    expect_batch_matches_exact(lab_unicycle_two_disc_obstacles(), 12, kernel);
+  }
+}
+
+TEST(SimulateBatch, MatchesTheExactIntegratorRunWithAStall) {
+  SimulationInput prototype = lab_integrator_one_point_obstacle();
+  prototype.field.environment.obstacles = {{.center = {5, 5}, .radius = 0.0},
+                                           {.center = {3, 7}, .radius = 0.5}};
+  prototype.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{20.0}};
+  prototype.settings.steps = 600;
+  expect_batch_matches_exact(prototype, 20, BatchKernel::automatic);
+}
+
+TEST(SimulateBatch, MatchesConicAttractionAndStopAtGoal) {
+  SimulationInput prototype = lab_unicycle_two_disc_obstacles();
+  prototype.field.terms = {ConicAttraction{2.0}, InverseRepulsion{0.5}};
+  prototype.settings.stop_at_goal = true;
+  prototype.settings.steps = 800;
+  expect_batch_matches_exact(prototype, 16, BatchKernel::automatic, 2);
+}
+
+TEST(SimulateBatch, EndsDivergingRunsBeforeTheirStateIsNotFinite) {
+  SimulationInput prototype = lab_integrator_one_point_obstacle();
+  prototype.field.terms = {QuadraticAttraction{1e200}};
+  prototype.field.environment.obstacles.clear();
+  const std::vector<RobotState> starts = grid_starts(prototype, 3);
+  const auto batch = simulate_batch(prototype, starts);
+  ASSERT_TRUE(batch);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    SimulationInput input = prototype;
+    input.start = starts[i];
+    const SimulationResult exact = simulate(input);
+    EXPECT_EQ((*batch)[i].outcome, exact.outcome) << i;
+    EXPECT_EQ((*batch)[i].metrics.steps, exact.metrics.steps) << i;
+    EXPECT_EQ((*batch)[i].metrics.final_distance, exact.metrics.final_distance) << i;
+  }
+  EXPECT_EQ((*batch)[0].outcome, Outcome::diverged);
+}
+
+TEST(SimulateBatch, ResultsDoNotDependOnTheThreadCount) {
+  const SimulationInput prototype = lab_unicycle_two_disc_obstacles();
+  const std::vector<RobotState> starts = grid_starts(prototype, 30);
+  const auto one = simulate_batch(prototype, starts, {.threads = 1});
+  const auto three = simulate_batch(prototype, starts, {.threads = 3});
+  ASSERT_TRUE(one && three);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    ASSERT_EQ((*one)[i].outcome, (*three)[i].outcome);
+    ASSERT_EQ((*one)[i].metrics.path_length, (*three)[i].metrics.path_length);
+    ASSERT_EQ((*one)[i].metrics.control_effort, (*three)[i].metrics.control_effort);
+  }
+}
+
+/// A robot's result depends on it alone, not on where in a block of lanes it lands.
+TEST(SimulateBatch, ResultsDoNotDependOnTheOtherStartsInTheBatch) {
+  const SimulationInput prototype = lab_unicycle_two_disc_obstacles();
+  const std::vector<RobotState> starts = grid_starts(prototype, 10);
+  const auto all = simulate_batch(prototype, starts);
+  const std::span<const RobotState> tail(starts.begin() + 37, starts.end());
+  const auto shifted = simulate_batch(prototype, tail);
+  ASSERT_TRUE(all && shifted);
+  for (std::size_t i = 0; i < tail.size(); ++i) {
+    ASSERT_EQ((*all)[i + 37].metrics.path_length, (*shifted)[i].metrics.path_length) << i;
+    ASSERT_EQ((*all)[i + 37].metrics.revolutions, (*shifted)[i].metrics.revolutions) << i;
+  }
+}
+
+TEST(SimulateBatch, StopsWhenAskedAndReportsProgress) {
+  const SimulationInput prototype = lab_unicycle_two_disc_obstacles();
+  const std::vector<RobotState> starts = grid_starts(prototype, 20);
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(simulate_batch(prototype, starts, {.stop = &stop}));
+  std::size_t last_done = 0;
+  const auto done =
+      simulate_batch(prototype, starts, {.progress = [&](std::size_t d, std::size_t total) {
+                       EXPECT_EQ(total, starts.size());
+                       EXPECT_GE(d, last_done);
+                       last_done = d;
+                     }});
+  ASSERT_TRUE(done);
+  EXPECT_EQ(last_done, starts.size());
+}
+
+TEST(SimulateBatch, HandlesAnEmptyBatch) {
+  const auto none = simulate_batch(lab_unicycle_two_disc_obstacles(), {});
+  ASSERT_TRUE(none);
+  EXPECT_TRUE(none->empty());
+}
+
+}  // namespace
+}  // namespace apfield
