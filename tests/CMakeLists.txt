@@ -50,7 +50,9 @@ apfield_add_test(figure_tests
   figure/ticks_test.cpp
   LIBRARIES apfield::figure)
 
-apfield_add_test(render2d_tests render2d/render2d_test.cpp LIBRARIES apfield::render2d)
+# libpng decodes rendered PNGs so that tests can check the colours of pixels.
+apfield_add_test(render2d_tests render2d/render2d_test.cpp
+  LIBRARIES apfield::render2d PkgConfig::Png)
 
 apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::render3d)
 
@@ -127,6 +129,10 @@ set_tests_properties(render_fig07_all_formats PROPERTIES FIXTURES_REQUIRED rende
                                                          FIXTURES_SETUP rendered_fig07)
 find_program(XMLLINT xmllint)
 find_program(PDFFONTS pdffonts)
+if(XMLLINT)
+  # render2d_tests parse the SVG of figures that no scenario file draws (yet) with it too.
+  target_compile_definitions(render2d_tests PRIVATE APFIELD_XMLLINT="${XMLLINT}")
+endif()
 if(XMLLINT AND PDFFONTS)
   add_test(NAME svg_parses_as_xml
            COMMAND ${XMLLINT} --noout ${rendered_dir}/fig07_unicycle_beta20_trajectory.svg)

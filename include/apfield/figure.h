@@ -11,8 +11,9 @@
 
 namespace apfield {
 
-// A Figure is plain data in data units (metres) and points (1/72 in). It is built from a scenario
-// and its results by figure_builder.h and drawn by render2d.h; neither side knows the other.
+// A Figure is plain data in data units (metres on a workspace plot; a parameter and a metric on a
+// Series plot) and points (1/72 in). It is built from a scenario and its results by
+// figure_builder.h and drawn by render2d.h; neither side knows the other.
 
 /// How a line is drawn.
 struct Stroke {
@@ -115,8 +116,44 @@ struct Texts {
   Color color{0.15, 0.15, 0.15};
 };
 
+/// The cell value of a CategoryMap that has no category: the cell is left transparent.
+inline constexpr std::uint8_t kNoCategory = 255;
+
+/// One class of a CategoryMap's cells: its colour and its legend entry.
+struct Category {
+  Color color;
+  std::string label;  ///< legend entry, shown only when some cell has this category; empty for none
+};
+
+/// A regular grid of cells, each coloured by its category (a basin map: which start points reach
+/// the goal). Cells are drawn crisp, without smoothing or seams between them; a map with fewer
+/// than columns * rows cells, or a spacing that is not positive, draws nothing.
+struct CategoryMap {
+  Vec2 origin;           ///< centre of cell (0, 0), data units
+  double spacing = 0.1;  ///< cell size, data units, the same along x and y
+  int columns = 0;
+  int rows = 0;
+  /// columns * rows indices into `categories`, row-major from the bottom row; kNoCategory (or any
+  /// index without a category) leaves its cell transparent.
+  std::vector<std::uint8_t> cells;
+  std::vector<Category> categories;  ///< at most 255
+};
+
+/// A line through data points with a marker at each: a metric against a parameter. A point whose
+/// x or y is NaN (or infinite) is a missing value: it breaks the line and has no marker. Markers
+/// are drawn whole even on the frame's edge; points outside the axes' range have none.
+struct Series {
+  std::vector<Vec2> points;  ///< data units, in drawing order
+  Stroke stroke;
+  MarkerShape marker = MarkerShape::circle;
+  double marker_size = 6.0;          ///< pt, the glyph's diameter; 0 for no markers
+  std::optional<Color> marker_fill;  ///< the markers' inside; the stroke colour when not set
+  std::string label;
+};
+
 /// One thing drawn on an axes; drawn in the order given.
-using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture, Texts>;
+using Layer =
+    std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture, Texts, CategoryMap, Series>;
 
 /// An axis' range and label.
 struct Axis {

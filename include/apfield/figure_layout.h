@@ -3,6 +3,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apfield/figure.h"
@@ -44,7 +45,16 @@ struct Typography {
 };
 
 /// What a legend entry shows beside its label.
-enum class LegendSymbol { line, marker, disc, arrow, outline, pose };
+enum class LegendSymbol {
+  line,
+  marker,
+  disc,
+  arrow,
+  outline,
+  pose,
+  patch,   ///< a filled swatch with a thin darker edge: a CategoryMap's category
+  series,  ///< the line with its marker in the middle: a Series
+};
 
 /// One legend entry, taken from a labelled layer.
 struct LegendItem {
@@ -65,7 +75,9 @@ struct AxesLayout {
   Ticks y_ticks;
   std::optional<Rect> colorbar;
   Ticks colorbar_ticks;
-  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;  ///< data range of the frame
+  /// Data range of the frame: the axes' range, made drawable (see drawable_range()).
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  double colorbar_min = 0.0, colorbar_max = 1.0;  ///< the colour bar's range, made drawable
 
   /// A data point's position on the page.
   Vec2 to_page(const Vec2& p) const;
@@ -96,15 +108,24 @@ inline constexpr double kLegendSymbolWidth = 24.0;
 inline constexpr double kLegendGap = 12.0;
 inline constexpr double kLegendColumnGap = 14.0;
 
-/// The legend's entries: one per distinct label over all panels' layers, in order of appearance.
+/// The legend's entries: one per distinct label over all panels' layers, in order of appearance
+/// (a CategoryMap gives one per labelled category that some cell uses), then sorted by kind.
 std::vector<LegendItem> legend_items(const Figure& figure);
 
+/// An axis range as layout and drawing use it, always with min < max so that ticks and the
+/// data-to-page mapping never divide by zero: an empty range (min == max, e.g. a Series whose
+/// points share one y, or a single point) is widened by 5 % of the value each way (by 0.5 about
+/// 0), a reversed one is swapped, and a non-finite one becomes [0, 1].
+std::pair<double, double> drawable_range(double min, double max);
+
 /// Places titles, axes, ticks, colour bars and the legend so that all text fits inside the page
-/// and nothing overlaps. Precondition: the figure has at least one panel and positive size.
+/// and nothing overlaps. Precondition: the figure has at least one panel and positive size. Axis
+/// and colour bar ranges pass through drawable_range(), so any range can be laid out.
 FigureLayout layout_figure(const Figure& figure, const MeasureText& measure);
 
-/// The page rectangles that a panel's data occupies (arrows, path segments, markers, discs,
-/// the whole frame for a heat map): what an inside legend must not cover.
+/// The page rectangles that a panel's data occupies (arrows, path and series segments, markers,
+/// discs, the whole frame for a heat map, the grid's rectangle for a category map): what an
+/// inside legend must not cover.
 std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout);
 
 }  // namespace apfield

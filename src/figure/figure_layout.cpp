@@ -4,7 +4,12 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <set>
+#include <tuple>
+#include <utility>
 
 namespace apfield {
 namespace {
@@ -25,6 +30,20 @@ int tick_budget(double length, double spacing) {
   return std::clamp(static_cast<int>(length / spacing), 2, 11);
 }
 
+/// Ticks along a horizontal axis `length` pt long whose labels do not run into each other: wide
+/// labels (large or many-decimal values of an arbitrary axis) thin the ticks out, down to two.
+Ticks spaced_ticks(double min, double max, double length, double label_size,
+                   const MeasureText& measure) {
+  for (int budget = tick_budget(length, 60.0);; --budget) {
+    Ticks ticks = nice_ticks(min, max, budget);
+    const double widest_label = widest(ticks, label_size, measure).width;
+    const double pitch = ticks.values.size() < 2
+                             ? length
+                             : (ticks.values[1] - ticks.values[0]) * length / (max - min);
+    if (budget <= 2 || pitch >= widest_label + 6.0) return ticks;
+  }
+}
+
 /// Margins around a frame, pt.
 struct Margins {
   double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;
@@ -38,15 +57,17 @@ class PanelLayouter {
   AxesLayout place(const Rect& cell, bool lettered) const {
     AxesLayout layout;
     layout.cell = cell;
-    layout.x_min = axes_.x.min;
-    layout.x_max = axes_.x.max;
-    layout.y_min = axes_.y.min;
-    layout.y_max = axes_.y.max;
+    std::tie(layout.x_min, layout.x_max) = drawable_range(axes_.x.min, axes_.x.max);
+    std::tie(layout.y_min, layout.y_max) = drawable_range(axes_.y.min, axes_.y.max);
+    if (axes_.colorbar) {
+      std::tie(layout.colorbar_min, layout.colorbar_max) =
+          drawable_range(axes_.colorbar->min, axes_.colorbar->max);
+    }
     // Ticks depend on the frame's size and the margins on the ticks' labels: two rounds settle it.
     Rect frame{cell.x, cell.y, cell.width * 0.8, cell.height * 0.8};
     for (int round = 0; round < 2; ++round) {
       set_ticks(layout, frame);
-      frame = fit_frame(cell, margins(layout, lettered));
+      frame = fit_frame(layout, cell, margins(layout, lettered));
     }
     set_ticks(layout, frame);
     layout.frame = frame;
@@ -61,11 +82,12 @@ class PanelLayouter {
 
  private:
   void set_ticks(AxesLayout& layout, const Rect& frame) const {
-    layout.x_ticks = nice_ticks(axes_.x.min, axes_.x.max, tick_budget(frame.width, 60.0));
-    layout.y_ticks = nice_ticks(axes_.y.min, axes_.y.max, tick_budget(frame.height, 45.0));
+    layout.x_ticks =
+        spaced_ticks(layout.x_min, layout.x_max, frame.width, type_.tick_label, measure_);
+    layout.y_ticks = nice_ticks(layout.y_min, layout.y_max, tick_budget(frame.height, 45.0));
     if (axes_.colorbar) {
       layout.colorbar_ticks =
-          nice_ticks(axes_.colorbar->min, axes_.colorbar->max, tick_budget(frame.height, 40.0));
+          nice_ticks(layout.colorbar_min, layout.colorbar_max, tick_budget(frame.height, 40.0));
     }
   }
 
@@ -82,7 +104,9 @@ class PanelLayouter {
       m.bottom += kLabelGap + measure_(axes_.x.label, type_.axis_label).height();
     }
     // The outermost tick labels are centred on the frame's edges and must not leave the cell.
+    const double first_x_label = measure_(layout.x_ticks.labels.front(), type_.tick_label).width;
     const double last_x_label = measure_(layout.x_ticks.labels.back(), type_.tick_label).width;
+    m.left = std::max(m.left, first_x_label / 2 + 2.0);
     m.right = last_x_label / 2 + 2.0;
     m.top = y_labels.height() / 2 + 2.0;
     if (!axes_.title.empty() || lettered) {
@@ -117,13 +141,13 @@ class PanelLayouter {
     return m;
   }
 
-  Rect fit_frame(const Rect& cell, const Margins& m) const {
+  Rect fit_frame(const AxesLayout& layout, const Rect& cell, const Margins& m) const {
     Rect frame{cell.x + m.left, cell.y + m.top, cell.width - m.left - m.right,
                cell.height - m.top - m.bottom};
     frame.width = std::max(frame.width, 1.0);
     frame.height = std::max(frame.height, 1.0);
     if (axes_.equal_aspect) {
-      const double data_ratio = (axes_.y.max - axes_.y.min) / (axes_.x.max - axes_.x.min);
+      const double data_ratio = (layout.y_max - layout.y_min) / (layout.x_max - layout.x_min);
       if (frame.height / frame.width > data_ratio) {
         const double height = frame.width * data_ratio;
         frame.y += (frame.height - height) / 2;
@@ -228,6 +252,53 @@ Rect segment_box(const Vec2& a, const Vec2& b, double width) {
   return {left, top, std::abs(a.x() - b.x()) + width, std::abs(a.y() - b.y()) + width};
 }
 
+bool is_point(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+/// The page rectangle a category map's cells cover, within the frame.
+std::optional<Rect> grid_box(const CategoryMap& map, const AxesLayout& layout) {
+  if (map.columns <= 0 || map.rows <= 0 || !(map.spacing > 0) || !is_point(map.origin))
+    return std::nullopt;
+  const Vec2 half(map.spacing / 2, map.spacing / 2);
+  const Vec2 far(map.spacing * (map.columns - 1), map.spacing * (map.rows - 1));
+  const Vec2 a = layout.to_page(map.origin - half);
+  const Vec2 b = layout.to_page(map.origin + far + half);
+  const double left = std::max(std::min(a.x(), b.x()), layout.frame.x);
+  const double right = std::min(std::max(a.x(), b.x()), layout.frame.right());
+  const double top = std::max(std::min(a.y(), b.y()), layout.frame.y);
+  const double bottom = std::min(std::max(a.y(), b.y()), layout.frame.bottom());
+  if (right <= left || bottom <= top) return std::nullopt;
+  return Rect{left, top, right - left, bottom - top};
+}
+
+void add_series_areas(const Series& series, const AxesLayout& layout, std::vector<Rect>& areas) {
+  for (std::size_t k = 0; k < series.points.size(); ++k) {
+    if (!is_point(series.points[k])) continue;
+    const Vec2 page = layout.to_page(series.points[k]);
+    if (series.marker_size > 0) areas.push_back(marker_box(page, series.marker_size));
+    if (k > 0 && is_point(series.points[k - 1])) {
+      areas.push_back(segment_box(layout.to_page(series.points[k - 1]), page, series.stroke.width));
+    }
+  }
+}
+
+/// Legend entries for the labelled categories that some cell uses, in category order.
+std::vector<LegendItem> category_items(const CategoryMap& map) {
+  std::vector<bool> used(map.categories.size(), false);
+  for (const std::uint8_t cell : map.cells) {
+    if (cell != kNoCategory && cell < used.size()) used[cell] = true;
+  }
+  std::vector<LegendItem> items;
+  for (std::size_t k = 0; k < map.categories.size(); ++k) {
+    const Category& category = map.categories[k];
+    if (!used[k] || category.label.empty()) continue;
+    const Color& c = category.color;
+    const Color edge{0.6 * c.red, 0.6 * c.green, 0.6 * c.blue};
+    items.push_back(
+        {.label = category.label, .symbol = LegendSymbol::patch, .stroke = {edge, 0.6}, .fill = c});
+  }
+  return items;
+}
+
 /// A colour drawn on the legend's white box: light or translucent colours (arrows drawn over a
 /// heat map) would vanish there, so they become a mid grey.
 Color on_white(const Color& color) {
@@ -266,6 +337,16 @@ Rect extent_of(const std::vector<AxesLayout>& panels) {
 }
 
 }  // namespace
+
+std::pair<double, double> drawable_range(double min, double max) {
+  if (!std::isfinite(min) || !std::isfinite(max)) return {0.0, 1.0};
+  if (min > max) std::swap(min, max);
+  // Also nearly empty: a span lost in the values' rounding would give ticks no step can count.
+  if (max - min > 1e-9 * std::max(std::abs(min), std::abs(max))) return {min, max};
+  const double middle = min / 2 + max / 2;
+  const double half = middle == 0.0 ? 0.5 : 0.05 * std::abs(middle);
+  return {middle - half, middle + half};
+}
 
 bool Rect::contains(const Rect& inner) const {
   return inner.x >= x - 1e-9 && inner.y >= y - 1e-9 && inner.right() <= right() + 1e-9 &&
@@ -310,6 +391,10 @@ std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
     } else if (const auto* markers = std::get_if<Markers>(&layer)) {
       for (const Vec2& p : markers->positions)
         areas.push_back(marker_box(layout.to_page(p), markers->size));
+    } else if (const auto* map = std::get_if<CategoryMap>(&layer)) {
+      if (const auto box = grid_box(*map, layout)) areas.push_back(*box);
+    } else if (const auto* series = std::get_if<Series>(&layer)) {
+      add_series_areas(*series, layout, areas);
     }
   }
   return areas;
@@ -345,19 +430,30 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
                              .fill = markers->fill,
                              .shape = markers->shape,
                              .marker_size = std::min(markers->size, 12.0)});
+      } else if (const auto* series = std::get_if<Series>(&layer)) {
+        add(series->label, {.symbol = LegendSymbol::series,
+                            .stroke = series->stroke,
+                            .fill = series->marker_fill.value_or(series->stroke.color),
+                            .shape = series->marker,
+                            .marker_size = std::min(series->marker_size, 12.0)});
+      } else if (const auto* map = std::get_if<CategoryMap>(&layer)) {
+        for (const LegendItem& item : category_items(*map)) add(item.label, item);
       }
     }
   }
-  // Trajectories first, then markers, then shapes, the field last: what readers look for first.
+  // Trajectories and series first, then markers, then shapes and categories, the field last: what
+  // readers look for first.
   auto rank = [](const LegendItem& item) {
     switch (item.symbol) {
       case LegendSymbol::line:
+      case LegendSymbol::series:
         return 0;
       case LegendSymbol::marker:
         return 1;
       case LegendSymbol::outline:
       case LegendSymbol::pose:
       case LegendSymbol::disc:
+      case LegendSymbol::patch:
         return 2;
       case LegendSymbol::arrow:
         return 3;

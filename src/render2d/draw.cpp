@@ -1,6 +1,7 @@
 #include "draw.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -49,10 +50,48 @@ Color scale_color(const ColorScale& scale, double value) {
   return color_at(scale.map, span > 0 ? (value - scale.min) / span : 0.5);
 }
 
+bool is_point(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+/// A colour as a pixel of Cairo's ARGB32 image surfaces: premultiplied, native-endian.
+std::uint32_t argb32(const Color& c) {
+  auto channel = [](double x) {
+    return static_cast<std::uint32_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255));
+  };
+  const double alpha = std::clamp(c.alpha, 0.0, 1.0);
+  return channel(alpha) << 24 | channel(c.red * alpha) << 16 | channel(c.green * alpha) << 8 |
+         channel(c.blue * alpha);
+}
+
+// Which layers draw an image: the drawing functions and crisp_images() must agree.
+bool draws_image(const Heatmap& map) { return map.columns > 0 && map.rows > 0; }
+bool draws_image(const Picture& picture) { return picture.width > 0 && picture.height > 0; }
+bool draws_image(const CategoryMap& map) {
+  return map.columns > 0 && map.rows > 0 && map.spacing > 0 && is_point(map.origin) &&
+         map.cells.size() >=
+             static_cast<std::size_t>(map.columns) * static_cast<std::size_t>(map.rows);
+}
+
+/// Fills a grid's cells with `image` (one pixel a cell, rows from the top), clipped to the frame.
+void paint_cells(cairo_t* cr, cairo_surface_t* image, const Vec2& origin, double spacing, int rows,
+                 const AxesLayout& layout, cairo_filter_t filter) {
+  const int columns = cairo_image_surface_get_width(image);
+  const Vec2 top_left = layout.to_page(origin + Vec2(-spacing / 2, spacing * (rows - 0.5)));
+  const double cell_width = layout.to_page_length(spacing);
+  const double cell_height = spacing * layout.frame.height / (layout.y_max - layout.y_min);
+  FrameClip clip(cr, layout.frame);
+  cairo_translate(cr, top_left.x(), top_left.y());
+  cairo_scale(cr, cell_width, cell_height);
+  cairo_set_source_surface(cr, image, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), filter);
+  cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
+  cairo_rectangle(cr, 0, 0, columns, rows);
+  cairo_fill(cr);
+}
+
 // --- layers -------------------------------------------------------------------------------
 
 void draw_heatmap(cairo_t* cr, const Heatmap& map, const AxesLayout& layout) {
-  if (map.columns <= 0 || map.rows <= 0) return;
+  if (!draws_image(map)) return;
   cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, map.columns, map.rows);
   unsigned char* data = cairo_image_surface_get_data(image);
   const int stride = cairo_image_surface_get_stride(image);
@@ -76,18 +115,30 @@ void draw_heatmap(cairo_t* cr, const Heatmap& map, const AxesLayout& layout) {
     }
   }
   cairo_surface_mark_dirty(image);
-  const Vec2 top_left =
-      layout.to_page(map.origin + Vec2(-map.spacing / 2, map.spacing * (map.rows - 0.5)));
-  const double cell_width = layout.to_page_length(map.spacing);
-  const double cell_height = map.spacing * layout.frame.height / (layout.y_max - layout.y_min);
-  FrameClip clip(cr, layout.frame);
-  cairo_translate(cr, top_left.x(), top_left.y());
-  cairo_scale(cr, cell_width, cell_height);
-  cairo_set_source_surface(cr, image, 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_BILINEAR);
-  cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
-  cairo_rectangle(cr, 0, 0, map.columns, map.rows);
-  cairo_fill(cr);
+  paint_cells(cr, image, map.origin, map.spacing, map.rows, layout, CAIRO_FILTER_BILINEAR);
+  cairo_surface_destroy(image);
+}
+
+/// One pixel a cell, scaled up without smoothing: crisp cells, no seams between them (as
+/// rectangles would have), and one small image in SVG and PDF however many cells there are.
+void draw_category_map(cairo_t* cr, const CategoryMap& map, const AxesLayout& layout) {
+  if (!draws_image(map)) return;
+  std::array<std::uint32_t, 256> palette{};  // transparent unless a category says otherwise
+  for (std::size_t k = 0; k < map.categories.size() && k < kNoCategory; ++k)
+    palette[k] = argb32(map.categories[k].color);
+  cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, map.columns, map.rows);
+  unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  const auto columns = static_cast<std::size_t>(map.columns);
+  for (int j = 0; j < map.rows; ++j) {
+    // Image rows run top-down; the map's rows bottom-up.
+    auto* row = reinterpret_cast<std::uint32_t*>(
+        data + static_cast<std::ptrdiff_t>(map.rows - 1 - j) * stride);
+    const std::uint8_t* cells = map.cells.data() + static_cast<std::size_t>(j) * columns;
+    for (std::size_t i = 0; i < columns; ++i) row[i] = palette[cells[i]];
+  }
+  cairo_surface_mark_dirty(image);
+  paint_cells(cr, image, map.origin, map.spacing, map.rows, layout, CAIRO_FILTER_NEAREST);
   cairo_surface_destroy(image);
 }
 
@@ -300,9 +351,54 @@ void draw_markers(cairo_t* cr, const Markers& markers, const AxesLayout& layout)
   }
 }
 
+/// A series' marker: filled, edged in the line's colour when the fill differs from it.
+void draw_series_marker(cairo_t* cr, const Series& series, double x, double y, double size) {
+  const Color fill = series.marker_fill.value_or(series.stroke.color);
+  const Stroke edge{series.stroke.color, fill == series.stroke.color ? 0.0 : 0.8};
+  draw_marker(cr, series.marker, x, y, size, fill, edge);
+}
+
+void draw_series(cairo_t* cr, const Series& series, const AxesLayout& layout) {
+  cairo_save(cr);
+  {
+    FrameClip clip(cr, layout.frame);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_new_path(cr);
+    bool drawing = false;  // a missing value lifts the pen
+    for (const Vec2& p : series.points) {
+      if (!is_point(p)) {
+        drawing = false;
+        continue;
+      }
+      const Vec2 page = layout.to_page(p);
+      if (drawing) {
+        cairo_line_to(cr, page.x(), page.y());
+      } else {
+        cairo_move_to(cr, page.x(), page.y());
+      }
+      drawing = true;
+    }
+    set_stroke(cr, series.stroke);
+    if (series.stroke.width > 0) cairo_stroke(cr);
+    cairo_new_path(cr);
+  }
+  // Markers are not clipped, so that one on the frame's edge shows whole; those whose point lies
+  // outside the frame are left out.
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  const Rect& f = layout.frame;
+  for (const Vec2& p : series.points) {
+    if (!is_point(p) || series.marker_size <= 0) continue;
+    const Vec2 page = layout.to_page(p);
+    if (!f.contains({page.x(), page.y(), 0.0, 0.0})) continue;
+    draw_series_marker(cr, series, page.x(), page.y(), series.marker_size);
+  }
+  cairo_restore(cr);
+}
+
 /// Straight RGBA rows in Cairo's premultiplied native-endian ARGB32, scaled into the frame.
 void draw_picture(cairo_t* cr, const Picture& picture, const AxesLayout& layout) {
-  if (picture.width <= 0 || picture.height <= 0) return;
+  if (!draws_image(picture)) return;
   cairo_surface_t* image =
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, picture.width, picture.height);
   unsigned char* data = cairo_image_surface_get_data(image);
@@ -357,6 +453,8 @@ void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
   if (const auto* path = std::get_if<Path>(&layer)) draw_path(cr, *path, layout);
   if (const auto* markers = std::get_if<Markers>(&layer)) draw_markers(cr, *markers, layout);
   if (const auto* picture = std::get_if<Picture>(&layer)) draw_picture(cr, *picture, layout);
+  if (const auto* map = std::get_if<CategoryMap>(&layer)) draw_category_map(cr, *map, layout);
+  if (const auto* series = std::get_if<Series>(&layer)) draw_series(cr, *series, layout);
 }
 
 // --- axes furniture -----------------------------------------------------------------------
@@ -434,7 +532,8 @@ void draw_colorbar(cairo_t* cr, cairo_font_face_t* font, const ColorScale& scale
   double widest = 0.0;
   use_figure_font(cr, font, type.tick_label);
   for (std::size_t i = 0; i < layout.colorbar_ticks.values.size(); ++i) {
-    const double t = (layout.colorbar_ticks.values[i] - scale.min) / (scale.max - scale.min);
+    const double t = (layout.colorbar_ticks.values[i] - layout.colorbar_min) /
+                     (layout.colorbar_max - layout.colorbar_min);
     const double y = bar.bottom() - t * bar.height;
     set_color(cr, kFrame);
     cairo_move_to(cr, bar.right(), y);
@@ -542,6 +641,28 @@ void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y)
       set_stroke(cr, item.stroke);
       cairo_stroke(cr);
       break;
+    case LegendSymbol::patch:
+      cairo_new_path(cr);
+      cairo_rectangle(cr, x + w / 2 - 8.0, y - 5.0, 16.0, 10.0);
+      set_color(cr, item.fill);
+      cairo_fill_preserve(cr);
+      set_stroke(cr, item.stroke);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+      cairo_stroke(cr);
+      break;
+    case LegendSymbol::series: {
+      set_stroke(cr, item.stroke);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+      cairo_move_to(cr, x + 2, y);
+      cairo_line_to(cr, x + w - 2, y);
+      if (item.stroke.width > 0) cairo_stroke(cr);
+      cairo_new_path(cr);
+      const Series marker{
+          .stroke = {item.stroke.color}, .marker = item.shape, .marker_fill = item.fill};
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+      if (item.marker_size > 0) draw_series_marker(cr, marker, x + w / 2, y, item.marker_size);
+      break;
+    }
   }
 }
 
@@ -570,6 +691,21 @@ std::string panel_letter(std::size_t index) {
 }
 
 }  // namespace
+
+std::vector<bool> crisp_images(const Figure& figure) {
+  std::vector<bool> crisp;
+  for (const Axes& axes : figure.panels) {
+    for (const Layer& layer : axes.layers) {
+      if (const auto* map = std::get_if<Heatmap>(&layer); map && draws_image(*map))
+        crisp.push_back(false);
+      if (const auto* picture = std::get_if<Picture>(&layer); picture && draws_image(*picture))
+        crisp.push_back(false);
+      if (const auto* map = std::get_if<CategoryMap>(&layer); map && draws_image(*map))
+        crisp.push_back(true);
+    }
+  }
+  return crisp;
+}
 
 void draw_text(cairo_t* cr, cairo_font_face_t* font, const std::string& text, double size, double x,
                double y, Align align, const Color& color, double angle) {

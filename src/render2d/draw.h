@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include <cairo.h>
 
 #include "apfield/figure.h"
@@ -10,6 +12,11 @@ namespace apfield::detail {
 /// Draws a laid-out figure on `cr`, whose user space is the figure's page in pt.
 void draw_figure(cairo_t* cr, const Figure& figure, const FigureLayout& layout,
                  cairo_font_face_t* font);
+
+/// For each image draw_figure() puts on the page, in drawing order: whether it is to be shown
+/// without smoothing (a CategoryMap's cells) rather than smoothed (a Heatmap, a Picture). Cairo's
+/// SVG writer drops the pattern filter, so render_figure() marks the crisp ones in the SVG text.
+std::vector<bool> crisp_images(const Figure& figure);
 
 /// How a line of text sits on its anchor point.
 enum class Align { left, center, right };

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <memory>
 #include <regex>
+#include <string_view>
+#include <vector>
 
 #include "draw.h"
 #include "font.h"
@@ -54,6 +56,28 @@ std::string renumber_svg_ids(const std::string& svg) {
     last = match[0].second;
   }
   out.append(last, svg.cend());
+  return out;
+}
+
+/// Asks SVG viewers to scale the crisp images (`crisp`: one flag per image, in drawing order)
+/// without smoothing, as the PNG and PDF show them. Cairo writes one <image> per image drawn; when
+/// the count differs (a fallback image Cairo added) the text is left as it is rather than guessed.
+std::string mark_crisp_images(const std::string& svg, const std::vector<bool>& crisp) {
+  static constexpr std::string_view kImage = "<image ";
+  std::vector<std::size_t> images;
+  for (std::size_t at = svg.find(kImage); at != std::string::npos; at = svg.find(kImage, at + 1))
+    images.push_back(at + kImage.size());
+  if (images.size() != crisp.size()) return svg;
+  std::string out;
+  out.reserve(svg.size() + 80 * crisp.size());
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    if (!crisp[k]) continue;
+    out.append(svg, last, images[k] - last);
+    out += R"(image-rendering="optimizeSpeed" style="image-rendering:pixelated" )";
+    last = images[k];
+  }
+  out.append(svg, last);
   return out;
 }
 
@@ -119,7 +143,8 @@ Result<std::string, RenderError> render_vector(const Figure& figure, ImageFormat
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
     return cairo_problem(cairo_surface_status(surface.get()));
   }
-  return format == ImageFormat::svg ? renumber_svg_ids(bytes) : bytes;
+  if (format == ImageFormat::pdf) return bytes;
+  return mark_crisp_images(renumber_svg_ids(bytes), detail::crisp_images(figure));
 }
 
 /// Breaks `text` into lines no wider than `width` pt.

@@ -1,5 +1,9 @@
 #include "apfield/figure_layout.h"
 
+#include <cmath>
+#include <limits>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 namespace apfield {
@@ -156,6 +160,221 @@ TEST(LayoutFigure, MakesRoomForAColorbar) {
   EXPECT_GT(panel.colorbar->x, panel.frame.right());
   EXPECT_TRUE(kPage.contains(panel.extent));
   EXPECT_GE(panel.colorbar_ticks.values.size(), 2u);
+}
+
+// --- category maps and series --------------------------------------------------------------
+
+const Color kRed{0.9, 0.1, 0.1};
+const Color kBlue{0.1, 0.2, 0.9};
+
+/// A 4 x 3 map over [2, 6] x [2, 5] using categories 0 and 3, with an empty and a stray cell.
+CategoryMap basin_map() {
+  CategoryMap map{.origin = {2.5, 2.5}, .spacing = 1, .columns = 4, .rows = 3};
+  map.cells = {0, 0, 3, 3, 0, kNoCategory, 3, 2, 0, 0, 9, 3};
+  map.categories = {{kRed, "reaches the goal"},
+                    {kBlue, "never used"},
+                    {{0.5, 0.5, 0.5}, ""},
+                    {{0.2, 0.7, 0.3}, "stalls"}};
+  return map;
+}
+
+/// Axes for a metric against a parameter: no equal aspect, ranges far from a workspace's.
+Axes metric_axes() {
+  Axes axes;
+  axes.x = {1, 20, "β/α"};
+  axes.y = {0, 30, "path length [m]"};
+  axes.equal_aspect = false;
+  return axes;
+}
+
+double lightness(const Color& c) { return 0.2126 * c.red + 0.7152 * c.green + 0.0722 * c.blue; }
+
+TEST(LegendItems, GiveAPatchForEachUsedLabelledCategory) {
+  Axes axes = workspace_axes();
+  axes.layers.emplace_back(basin_map());
+  const std::vector<LegendItem> items = legend_items(single(axes));
+  ASSERT_EQ(items.size(), 2u);  // not the unused one, not the unlabelled one
+  EXPECT_EQ(items[0].label, "reaches the goal");
+  EXPECT_EQ(items[1].label, "stalls");
+  for (const LegendItem& item : items) EXPECT_EQ(item.symbol, LegendSymbol::patch);
+  EXPECT_EQ(items[0].fill, kRed);
+  EXPECT_LT(lightness(items[0].stroke.color), lightness(kRed));  // a darker edge
+  EXPECT_GT(items[0].stroke.width, 0.0);
+  EXPECT_LE(items[0].stroke.width, 1.0);
+}
+
+TEST(LegendItems, ShowASeriesAsItsLineWithItsMarker) {
+  Axes axes = metric_axes();
+  axes.layers.emplace_back(Markers{.positions = {{2, 2}}, .label = "reference"});
+  Series dashed{.points = {{1, 10}, {20, 12}},
+                .stroke = {kBlue, 1.5},
+                .marker = MarkerShape::square,
+                .marker_size = 20,
+                .label = "integrator"};
+  Series hollow{.points = {{1, 15}, {20, 17}}, .stroke = {kRed, 1.5}, .label = "unicycle"};
+  dashed.stroke.dash = {4, 2};  // set apart: GCC 12 misreads the nested initialiser's vector
+  hollow.marker_fill = Color{1, 1, 1};
+  axes.layers.emplace_back(std::move(dashed));
+  axes.layers.emplace_back(std::move(hollow));
+  const std::vector<LegendItem> items = legend_items(single(axes));
+  ASSERT_EQ(items.size(), 3u);
+  EXPECT_EQ(items[0].label, "integrator");  // the data before the markers around it
+  EXPECT_EQ(items[0].symbol, LegendSymbol::series);
+  EXPECT_EQ(items[0].stroke.color, kBlue);
+  EXPECT_EQ(items[0].stroke.dash, (std::vector<double>{4, 2}));
+  EXPECT_EQ(items[0].shape, MarkerShape::square);
+  EXPECT_EQ(items[0].fill, kBlue);  // no marker fill: the line's colour
+  EXPECT_EQ(items[0].marker_size, 12.0);
+  EXPECT_EQ(items[1].label, "unicycle");
+  EXPECT_EQ(items[1].fill, (Color{1, 1, 1}));
+  EXPECT_EQ(items[1].marker_size, 6.0);
+  EXPECT_EQ(items[2].label, "reference");
+}
+
+TEST(OccupiedAreas, ACategoryMapOccupiesItsGridWithinTheFrame) {
+  Axes axes = workspace_axes();
+  axes.layers.emplace_back(basin_map());
+  CategoryMap overhanging = basin_map();
+  overhanging.origin = {8.5, 8.5};  // [8, 12] x [8, 11]: partly outside the axes
+  axes.layers.emplace_back(overhanging);
+  const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
+  const std::vector<Rect> areas = occupied_areas(axes, panel);
+  ASSERT_EQ(areas.size(), 2u);
+  const Vec2 top_left = panel.to_page({2, 5});
+  const Vec2 bottom_right = panel.to_page({6, 2});
+  EXPECT_NEAR(areas[0].x, top_left.x(), 1e-9);
+  EXPECT_NEAR(areas[0].y, top_left.y(), 1e-9);
+  EXPECT_NEAR(areas[0].right(), bottom_right.x(), 1e-9);
+  EXPECT_NEAR(areas[0].bottom(), bottom_right.y(), 1e-9);
+  EXPECT_TRUE(panel.frame.contains(areas[1]));
+  EXPECT_NEAR(areas[1].x, panel.to_page({8, 0}).x(), 1e-9);
+  EXPECT_NEAR(areas[1].right(), panel.frame.right(), 1e-9);
+  EXPECT_NEAR(areas[1].y, panel.frame.y, 1e-9);
+}
+
+TEST(OccupiedAreas, ASeriesOccupiesItsSegmentsAndMarkersButNotItsGaps) {
+  Axes axes = metric_axes();
+  const double missing = std::nan("");
+  axes.layers.emplace_back(Series{.points = {{2, 5}, {6, missing}, {10, 25}, {14, 20}},
+                                  .stroke = {kBlue, 2},
+                                  .marker_size = 8});
+  const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
+  const std::vector<Rect> areas = occupied_areas(axes, panel);
+  ASSERT_EQ(areas.size(), 4u);  // three markers, one segment
+  for (const Rect& area : areas) {
+    EXPECT_TRUE(std::isfinite(area.x) && std::isfinite(area.y) && std::isfinite(area.width) &&
+                std::isfinite(area.height));
+  }
+  // Where the line from (2, 5) to (10, 25) would run, had the missing value not broken it.
+  const Vec2 gap = panel.to_page({6, 15});
+  const Rect probe{gap.x() - 1, gap.y() - 1, 2, 2};
+  for (const Rect& area : areas) EXPECT_FALSE(area.intersects(probe));
+  const Vec2 marker = panel.to_page({10, 25});
+  EXPECT_EQ(areas[1].width, 8.0);
+  EXPECT_NEAR(areas[1].x + 4, marker.x(), 1e-9);
+  EXPECT_NEAR(areas[1].y + 4, marker.y(), 1e-9);
+}
+
+/// Every x tick label's box, centred under its tick, pt.
+std::vector<Rect> x_tick_label_boxes(const AxesLayout& panel) {
+  std::vector<Rect> boxes;
+  for (std::size_t i = 0; i < panel.x_ticks.values.size(); ++i) {
+    const TextSize text = fake_measure(panel.x_ticks.labels[i], Typography{}.tick_label);
+    const double x = panel.to_page({panel.x_ticks.values[i], panel.y_min}).x();
+    boxes.push_back({x - text.width / 2, panel.frame.bottom() + kTickLength + kTickLabelGap,
+                     text.width, text.height()});
+  }
+  return boxes;
+}
+
+TEST(LayoutFigure, FillsTheCellWithAMetricAgainstAParameter) {
+  Axes axes = metric_axes();
+  axes.layers.emplace_back(Series{.points = {{1, 12}, {5, 14}, {10, 19}, {20, 28}},
+                                  .stroke = {kBlue, 1.5},
+                                  .label = "path length"});
+  const FigureLayout layout = layout_figure(single(axes), fake_measure);
+  expect_inside_page(layout, kPage);
+  const AxesLayout& panel = layout.panels[0];
+  // No equal aspect: the frame takes what the labels leave of the cell in both directions.
+  EXPECT_GT(panel.frame.width, 0.8 * panel.cell.width);
+  EXPECT_GT(panel.frame.height, 0.8 * panel.cell.height);
+  EXPECT_NEAR(panel.extent.x, panel.cell.x, 1e-9);
+  EXPECT_NEAR(panel.extent.bottom(), panel.cell.bottom(), 1e-9);
+  EXPECT_EQ(panel.x_min, 1.0);
+  EXPECT_EQ(panel.y_max, 30.0);
+  EXPECT_GE(panel.x_ticks.values.size(), 3u);
+  EXPECT_GE(panel.y_ticks.values.size(), 3u);
+  for (double value : panel.x_ticks.values) EXPECT_TRUE(value >= 1.0 && value <= 20.0) << value;
+  for (double value : panel.y_ticks.values) EXPECT_TRUE(value >= 0.0 && value <= 30.0) << value;
+  EXPECT_EQ(panel.y_ticks.labels.back(), "30");
+}
+
+/// Axes with narrow y tick labels and no y axis label (a narrow left margin), no equal aspect.
+Axes wide_x_axes(double x_min, double x_max) {
+  Axes axes;
+  axes.x = {x_min, x_max, ""};
+  axes.y = {0, 1, ""};
+  axes.equal_aspect = false;
+  return axes;
+}
+
+TEST(LayoutFigure, ThinsOutXTicksWhoseLabelsWouldRunIntoEachOther) {
+  const Axes axes = wide_x_axes(0, 7e15);  // labels of up to 16 digits
+  const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
+  const std::vector<Rect> boxes = x_tick_label_boxes(panel);
+  ASSERT_GE(boxes.size(), 2u);
+  for (std::size_t i = 1; i < boxes.size(); ++i) {
+    EXPECT_LT(boxes[i - 1].right(), boxes[i].x) << panel.x_ticks.labels[i];
+  }
+  for (const Rect& box : boxes) EXPECT_TRUE(panel.cell.contains(box)) << box.x;
+}
+
+TEST(LayoutFigure, KeepsTheFirstXTickLabelInsideTheCell) {
+  const Axes axes = wide_x_axes(1e9, 2e9);  // "1000000000" centred on the frame's left edge
+  const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
+  ASSERT_EQ(panel.x_ticks.values.front(), 1e9);
+  const std::vector<Rect> boxes = x_tick_label_boxes(panel);
+  for (const Rect& box : boxes) EXPECT_TRUE(panel.cell.contains(box)) << box.x;
+}
+
+TEST(LayoutFigure, LaysOutEmptyAndBrokenRangesWithoutDividingByZero) {
+  Axes axes = metric_axes();
+  axes.x = {5, 5, "β/α"};      // a single point
+  axes.y = {12, 12, "t [s]"};  // every point at one y
+  axes.layers.emplace_back(Series{.points = {{5, 12}}, .label = "one run"});
+  axes.colorbar = ColorScale{.min = 0, .max = 0};
+  const FigureLayout layout = layout_figure(single(axes), fake_measure);
+  const AxesLayout& panel = layout.panels[0];
+  EXPECT_LT(panel.x_min, 5.0);
+  EXPECT_GT(panel.x_max, 5.0);
+  EXPECT_LT(panel.y_min, 12.0);
+  EXPECT_GT(panel.y_max, 12.0);
+  EXPECT_LT(panel.colorbar_min, panel.colorbar_max);
+  const Vec2 point = panel.to_page({5, 12});
+  EXPECT_NEAR(point.x(), panel.frame.x + panel.frame.width / 2, 1e-6);
+  EXPECT_NEAR(point.y(), panel.frame.y + panel.frame.height / 2, 1e-6);
+  for (const Ticks* ticks : {&panel.x_ticks, &panel.y_ticks, &panel.colorbar_ticks}) {
+    EXPECT_GE(ticks->values.size(), 2u);
+    for (double value : ticks->values) EXPECT_TRUE(std::isfinite(value));
+  }
+  expect_inside_page(layout, kPage);
+}
+
+TEST(DrawableRange, KeepsAUsableRangeAndRepairsTheRest) {
+  EXPECT_EQ(drawable_range(1, 20), std::make_pair(1.0, 20.0));  // untouched, bit for bit
+  EXPECT_EQ(drawable_range(-0.3, 1e-9), std::make_pair(-0.3, 1e-9));
+  const auto [low, high] = drawable_range(12, 12);
+  EXPECT_NEAR(low, 11.4, 1e-12);
+  EXPECT_NEAR(high, 12.6, 1e-12);
+  EXPECT_EQ(drawable_range(0, 0), std::make_pair(-0.5, 0.5));
+  EXPECT_DOUBLE_EQ(drawable_range(-4, -4).first, -4.2);
+  EXPECT_EQ(drawable_range(3, 1), std::make_pair(1.0, 3.0));
+  EXPECT_EQ(drawable_range(std::nan(""), 1), std::make_pair(0.0, 1.0));
+  EXPECT_EQ(drawable_range(0, std::numeric_limits<double>::infinity()), std::make_pair(0.0, 1.0));
+  // A span lost in the values' rounding counts as empty.
+  const auto [near_low, near_high] = drawable_range(1e10, 1e10 + 1e-6);
+  EXPECT_LT(near_low, 1e10 - 1);
+  EXPECT_GT(near_high, 1e10 + 1);
 }
 
 TEST(ToPage, MapsDataCornersToTheFrame) {

@@ -1,8 +1,19 @@
 #include "apfield/render2d.h"
 
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
+#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
+#include <png.h>
+
+#include "apfield/figure_layout.h"
 
 namespace apfield {
 namespace {
@@ -93,6 +104,262 @@ TEST(RenderDocument, PutsOneFigureOnEachPage) {
                                    "Two figures");
   ASSERT_TRUE(pdf.ok()) << pdf.error().message;
   EXPECT_NE(pdf.value().find("/Count 2"), std::string::npos);
+}
+
+// --- category maps and series --------------------------------------------------------------
+
+/// An 8-bit RGB pixel.
+using Rgb = std::array<int, 3>;
+
+/// A decoded PNG: 8-bit RGB rows from the top.
+struct Pixels {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;
+
+  /// The pixel covering page point `p` of a figure drawn at 72 dpi (1 px = 1 pt).
+  Rgb at(const Vec2& p) const {
+    const auto x = static_cast<std::size_t>(std::floor(p.x()));
+    const auto y = static_cast<std::size_t>(std::floor(p.y()));
+    const std::size_t k = 3 * (y * static_cast<std::size_t>(width) + x);
+    if (k + 2 >= rgb.size()) return {-1, -1, -1};  // off the image: matches no colour
+    return {rgb[k], rgb[k + 1], rgb[k + 2]};
+  }
+};
+
+/// The PNG's pixels, or no pixels (a failed expectation) when libpng cannot read it.
+Pixels decode_png(const std::string& bytes) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()) == 0) {
+    ADD_FAILURE() << "libpng: " << image.message;
+    return {};
+  }
+  image.format = PNG_FORMAT_RGB;
+  std::vector<unsigned char> rgb(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr) == 0) {
+    ADD_FAILURE() << "libpng: " << image.message;
+    return {};
+  }
+  return {static_cast<int>(image.width), static_cast<int>(image.height), std::move(rgb)};
+}
+
+/// `color` as 8-bit RGB, composited over white.
+Rgb on_white(const Color& color) {
+  auto channel = [&color](double c) {
+    return static_cast<int>(std::lround(255 * (color.alpha * c + 1 - color.alpha)));
+  };
+  return {channel(color.red), channel(color.green), channel(color.blue)};
+}
+
+void expect_color(const Rgb& actual, const Rgb& expected, const std::string& where) {
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_NEAR(actual[c], expected[c], 1) << where << ", channel " << c;
+  }
+}
+
+const Color kCategoryColors[] = {{1, 0, 0}, {0, 0.6, 0}, {0, 0, 1}, {0.4, 0.2, 0.8, 0.5}};
+
+/// A 4 x 3 map filling axes [0, 4] x [0, 3]: cell (i, j) has category (i + j) % 4, except cell
+/// (3, 2) (none) and cell (0, 2) (an index without a category).
+CategoryMap four_by_three() {
+  CategoryMap map{.origin = {0.5, 0.5}, .spacing = 1, .columns = 4, .rows = 3};
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 4; ++i) map.cells.push_back(static_cast<std::uint8_t>((i + j) % 4));
+  }
+  map.cells[11] = kNoCategory;
+  map.cells[8] = 7;
+  for (const Color& color : kCategoryColors) map.categories.push_back({color, "category"});
+  return map;
+}
+
+/// A 140 x 110 pt figure with one undecorated axes over [0, 4] x [0, 3] and nothing else, so that
+/// its layout needs no font: the frame is the page less 10 pt a side.
+Figure bare_figure(Layer layer) {
+  Figure figure{.width = 140, .height = 110, .legend = LegendPlacement::none};
+  Axes axes{.x = {0, 4, ""}, .y = {0, 3, ""}, .equal_aspect = false, .decorations = false};
+  axes.layers.push_back(std::move(layer));
+  figure.panels.push_back(std::move(axes));
+  return figure;
+}
+
+/// The renderer's layout of a bare figure (any text measurer will do: it measures no text).
+AxesLayout bare_layout(const Figure& figure) {
+  const AxesLayout panel =
+      layout_figure(figure, [](const std::string&, double) { return TextSize{}; }).panels[0];
+  EXPECT_EQ(panel.frame.x, 10.0);
+  EXPECT_EQ(panel.frame.width, 120.0);
+  return panel;
+}
+
+/// The colour four_by_three() gives cell (i, j) on the white frame.
+Rgb cell_color(int i, int j) {
+  if ((i == 3 && j == 2) || (i == 0 && j == 2)) return {255, 255, 255};
+  return on_white(kCategoryColors[static_cast<std::size_t>((i + j) % 4)]);
+}
+
+std::string cell_name(int i, int j) {
+  return "cell (" + std::to_string(i) + ", " + std::to_string(j) + ")";
+}
+
+TEST(RenderCategoryMap, ColoursEachCellByItsCategoryInAPng) {
+  const Figure figure = bare_figure(four_by_three());
+  const AxesLayout layout = bare_layout(figure);
+  const auto png = render_figure(figure, ImageFormat::png, 72.0);
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  const Pixels pixels = decode_png(png.value());
+  ASSERT_EQ(pixels.width, 140);
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      expect_color(pixels.at(layout.to_page({i + 0.5, j + 0.5})), cell_color(i, j),
+                   cell_name(i, j));
+    }
+  }
+}
+
+TEST(RenderCategoryMap, DrawsCellsCrispWithoutSeams) {
+  const Figure figure = bare_figure(four_by_three());
+  const AxesLayout layout = bare_layout(figure);
+  const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
+  // Cells are 30 px; the pixels either side of each boundary have their own cell's colour, with
+  // neither a blend (smoothing) nor a lighter line (a seam) between them.
+  for (int j = 0; j < 2; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 corner = layout.to_page({i + 1.0, j + 1.0});
+      const Vec2 left = corner + Vec2(-0.5, 12), right = corner + Vec2(0.5, 12);
+      const Vec2 below = corner + Vec2(-12, 0.5), above = corner + Vec2(-12, -0.5);
+      expect_color(pixels.at(left), cell_color(i, j), cell_name(i, j) + " at its right edge");
+      expect_color(pixels.at(below), cell_color(i, j), cell_name(i, j) + " at its top edge");
+      expect_color(pixels.at(right), cell_color(i + 1, j), cell_name(i + 1, j) + " at its left");
+      expect_color(pixels.at(above), cell_color(i, j + 1), cell_name(i, j + 1) + " at its bottom");
+    }
+  }
+}
+
+/// How many times `part` occurs in `text`.
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
+    ++count;
+  return count;
+}
+
+/// A 400 x 400 basin map of four sectors about its centre.
+CategoryMap large_basin_map() {
+  CategoryMap map{.origin = {0.005, 0.005}, .spacing = 0.01, .columns = 400, .rows = 400};
+  for (int j = 0; j < 400; ++j) {
+    for (int i = 0; i < 400; ++i) {
+      const double angle = std::atan2(j - 199.5, i - 199.5 + 0.3 * (j - 199.5));
+      map.cells.push_back(static_cast<std::uint8_t>(std::lround(angle / 1.6 + 2) % 4));
+    }
+  }
+  for (const Color& color : kCategoryColors) map.categories.push_back({color, ""});
+  return map;
+}
+
+TEST(RenderCategoryMap, IsOneSmallImageInSvgAndPdf) {
+  Figure figure = bare_figure(large_basin_map());
+  figure.panels[0].x = {0, 4, ""};
+  for (ImageFormat format : {ImageFormat::svg, ImageFormat::pdf}) {
+    const auto bytes = render_figure(figure, format);
+    ASSERT_TRUE(bytes.ok()) << bytes.error().message;
+    EXPECT_LT(bytes.value().size(), 50'000u) << to_string(format);  // 160 000 cells: about 6 kB
+  }
+  const std::string svg = render_figure(figure, ImageFormat::svg).value();
+  EXPECT_EQ(svg.find("<image "), svg.rfind("<image "));
+  // The page, the frame's background, the frame's clip and the cells' one rectangle: no shape
+  // for each cell.
+  EXPECT_LE(occurrences(svg, "<rect") + occurrences(svg, "<path"), 4u);
+}
+
+TEST(RenderCategoryMap, AsksSvgViewersForCrispCellsAndLeavesHeatMapsSmooth) {
+  Figure figure = small_figure("heat map and categories");  // a 10 x 10 heat map
+  figure.panels[0].layers.emplace_back(four_by_three());
+  const std::string svg = render_figure(figure, ImageFormat::svg).value();
+  ASSERT_EQ(occurrences(svg, "<image "), 2u);
+  ASSERT_EQ(occurrences(svg, "image-rendering=\"optimizeSpeed\""), 1u);
+  const std::size_t crisp = svg.find("image-rendering");
+  const std::size_t tag = svg.rfind("<image ", crisp);
+  EXPECT_EQ(svg.find("width=\"4\" height=\"3\"", tag), svg.find("width=", tag));
+  EXPECT_EQ(render_figure(small_figure("heat map"), ImageFormat::svg).value().find("rendering"),
+            std::string::npos);
+  // PDF viewers are told not to interpolate the cells, and still to interpolate the heat map.
+  const std::string pdf = render_figure(figure, ImageFormat::pdf).value();
+  EXPECT_GE(occurrences(pdf, "/Interpolate false"), 1u);  // the cells (and their mask)
+  EXPECT_EQ(occurrences(pdf, "/Interpolate true"), 1u);   // the heat map
+}
+
+const Color kLine{0, 0, 1};
+const Color kMarker{1, 0, 0};
+
+TEST(RenderSeries, DrawsMarkersOnTheLineAndBreaksItAtMissingValues) {
+  Series series{.points = {{1, 1}, {2, std::nan("")}, {3, 2}, {4, 2}},
+                .stroke = {kLine, 2},
+                .marker_size = 10};
+  series.marker_fill = kMarker;
+  const Figure figure = bare_figure(series);
+  const AxesLayout layout = bare_layout(figure);
+  const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
+  expect_color(pixels.at(layout.to_page({1, 1})), on_white(kMarker), "marker at (1, 1)");
+  expect_color(pixels.at(layout.to_page({3, 2})), on_white(kMarker), "marker at (3, 2)");
+  expect_color(pixels.at(layout.to_page({3.5, 2})), on_white(kLine), "line from (3, 2) to (4, 2)");
+  // No line from (1, 1) to (3, 2) across the missing value, and no marker for it.
+  expect_color(pixels.at(layout.to_page({2, 1.5})), {255, 255, 255}, "the gap");
+  // A marker on the frame's edge is drawn whole.
+  expect_color(pixels.at(layout.to_page({4, 2}) + Vec2(2.5, 0)), on_white(kMarker),
+               "marker at (4, 2), outside the frame");
+}
+
+TEST(RenderSeries, FillsMarkersWithTheLineColourByDefault) {
+  const Color green{0, 0.6, 0};
+  const Figure figure = bare_figure(Series{.points = {{2, 1.5}}, .stroke = {green, 1}});
+  const AxesLayout layout = bare_layout(figure);
+  const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
+  expect_color(pixels.at(layout.to_page({2, 1.5})), on_white(green), "a single point's marker");
+  expect_color(pixels.at(layout.to_page({2, 1.5}) + Vec2(5, 0)), {255, 255, 255},
+               "beyond the 6 pt marker");
+}
+
+/// Both new layers with their legend on metric axes, with labels.
+Figure series_and_categories() {
+  Figure figure{.width = 360, .height = 260, .title = "β/α against path length"};
+  Axes axes{.x = {1, 20, "β/α"}, .y = {0, 30, "path length [m]"}, .equal_aspect = false};
+  CategoryMap map = four_by_three();
+  map.origin = {2, 2};
+  map.spacing = 2;
+  map.categories[0].label = "reaches the goal";
+  map.categories[1].label = "stalls";
+  axes.layers.emplace_back(std::move(map));
+  axes.layers.emplace_back(Series{.points = {{1, 12}, {5, std::nan("")}, {10, 16}, {20, 27}},
+                                  .stroke = {kLine, 1.5},
+                                  .marker = MarkerShape::square,
+                                  .label = "integrator"});
+  figure.panels.push_back(std::move(axes));
+  return figure;
+}
+
+TEST(RenderSeries, GivesTheSameBytesEveryTimeInEveryFormat) {
+  for (ImageFormat format : {ImageFormat::png, ImageFormat::svg, ImageFormat::pdf}) {
+    const std::string first = render_figure(series_and_categories(), format).value();
+    ASSERT_TRUE(render_figure(small_figure("something else"), format).ok());
+    const std::string second = render_figure(series_and_categories(), format).value();
+    EXPECT_EQ(first, second) << to_string(format);
+  }
+}
+
+using RenderFiles = testing::TemporaryDirectoryTest;
+
+TEST_F(RenderFiles, SeriesAndCategoryMapSvgParsesAsXml) {
+#ifdef APFIELD_XMLLINT
+  const auto svg = render_figure(series_and_categories(), ImageFormat::svg);
+  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  const std::filesystem::path path = dir_ / "figure.svg";
+  std::ofstream(path, std::ios::binary) << svg.value();
+  const std::string command = std::string(APFIELD_XMLLINT) + " --noout '" + path.string() + "'";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+#else
+  GTEST_SKIP() << "xmllint not found (scripts/setup installs it)";
+#endif
 }
 
 TEST(ImageFormatNames, RoundTrip) {
