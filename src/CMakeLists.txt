@@ -2,6 +2,7 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/apfield/version.h @O
 
 # The simulation core: Eigen and the standard library only.
 add_library(apfield_core
+  core/basin.cpp
   core/batch_kernel_avx2.cpp
   core/batch_kernel_avx512.cpp
   core/batch_kernel_baseline.cpp
@@ -14,6 +15,7 @@ add_library(apfield_core
   core/potential.cpp
   core/robot.cpp
   core/scenario.cpp
+  core/sweep_simulation.cpp
   core/simulation.cpp
   core/trajectory.cpp)
 add_library(apfield::core ALIAS apfield_core)
@@ -38,12 +40,14 @@ set_source_files_properties(core/batch_kernel_avx512.cpp PROPERTIES
 
 # The data-only figure description, its layout, and building it from scenarios and results.
 add_library(apfield_figure
+  figure/basin_figure.cpp
   figure/color.cpp
   figure/colormap_data.cpp
   figure/contours.cpp
   figure/figure_builder.cpp
   figure/figure_layout.cpp
   figure/image_format.cpp
+  figure/sweep_figure.cpp
   figure/ticks.cpp)
 add_library(apfield::figure ALIAS apfield_figure)
 target_link_libraries(apfield_figure
@@ -67,6 +71,9 @@ target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD
 add_library(apfield_scenario
   scenario/atomic_file.cpp
   scenario/figure_section.cpp
+  scenario/key_path.cpp
+  scenario/study_output.cpp
+  scenario/sweep_section.cpp
   scenario/input_error.cpp
   scenario/number_format.cpp
   scenario/run_output.cpp
@@ -112,10 +119,12 @@ target_link_libraries(apfield_compare
 
 add_executable(apfield
   cli/compare_command.cpp
+  cli/long_run.cpp
   cli/main.cpp
   cli/render_command.cpp
   cli/report_command.cpp
-  cli/simulate_command.cpp)
+  cli/simulate_command.cpp
+  cli/study_commands.cpp)
 target_link_libraries(apfield PRIVATE apfield::report apfield::compare CLI11::CLI11
                                       nlohmann_json::nlohmann_json apfield::warnings)
 if(APFIELD_STATIC_DEPS)

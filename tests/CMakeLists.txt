@@ -20,6 +20,7 @@ function(apfield_add_test name)
 endfunction()
 
 apfield_add_test(core_tests
+  core/basin_test.cpp
   core/batch_simulation_test.cpp
   core/field_grid_test.cpp
   core/obstacle_test.cpp
@@ -40,6 +41,7 @@ apfield_add_test(scenario_tests
   scenario/input_error_test.cpp
   scenario/run_output_test.cpp
   scenario/scenario_file_test.cpp
+  scenario/study_sections_test.cpp
   LIBRARIES apfield::scenario nlohmann_json::nlohmann_json)
 
 apfield_add_test(figure_tests
@@ -47,6 +49,7 @@ apfield_add_test(figure_tests
   figure/contours_test.cpp
   figure/figure_builder_test.cpp
   figure/figure_layout_test.cpp
+  figure/study_figures_test.cpp
   figure/ticks_test.cpp
   LIBRARIES apfield::figure)
 

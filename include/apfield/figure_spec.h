@@ -48,11 +48,12 @@ struct SurfaceView {
 
 /// The `figure:` section of a scenario file, with its defaults.
 struct FigureSpec {
-  std::string title;    ///< empty: the scenario's title
-  std::string caption;  ///< shown under the figure in the gallery and the report
-  int width = 800;      ///< px (at `dpi`)
-  int height = 800;     ///< px
-  double dpi = 100.0;   ///< pixels per inch; SVG and PDF are width/dpi by height/dpi inches
+  std::string title;        ///< empty: the scenario's title
+  std::string caption;      ///< shown under the figure in the gallery and the report
+  int width = 800;          ///< px (at `dpi`)
+  int height = 800;         ///< px
+  bool size_given = false;  ///< the file set the size; otherwise a figure may pick its own shape
+  double dpi = 100.0;       ///< pixels per inch; SVG and PDF are width/dpi by height/dpi inches
   std::vector<ImageFormat> formats{ImageFormat::png};
   std::vector<FigureElement> show{FigureElement::field, FigureElement::obstacles,
                                   FigureElement::goal,  FigureElement::start,

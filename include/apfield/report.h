@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apfield/atomic_file.h"
+#include "apfield/basin_figure.h"
 #include "apfield/figure.h"
 #include "apfield/image_format.h"
 #include "apfield/result.h"
@@ -40,7 +41,8 @@ struct RenderedScenario {
   std::string parameters;  ///< the parameter line
   std::string varied_key;  ///< empty when the file varies nothing
   std::vector<RunRecord> runs;
-  std::vector<FileContent> outputs;  ///< the drawn files (out_dir/STEM.EXT)
+  std::vector<std::string> notes;    ///< sentences for the gallery (a basin map's outcome shares)
+  std::vector<FileContent> outputs;  ///< the drawn files (out_dir/STEM.EXT), a sweep's CSV first
   Figure figure;                     ///< what was drawn (for the report document)
   double dpi = 100.0;                ///< the figure section's: PNG pixels per inch
 };
@@ -56,6 +58,17 @@ struct RenderFailure {
 Result<RenderedScenario, RenderFailure> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+
+/// The figure in each format as out_dir/STEM.EXT, in memory.
+Result<std::vector<FileContent>, RenderFailure> render_figure_files(
+    const Figure& figure, const std::filesystem::path& out_dir, const std::string& stem,
+    const std::vector<ImageFormat>& formats, double dpi);
+
+/// What a basin map draws of each run, cells in the runs' order.
+BasinMap basin_map(int grid, const std::vector<RunSummary>& runs);
+
+/// "Of 160000 starts: reached 27355, max_steps 131287, collided 1358."
+std::string outcome_shares(const BasinMap& map);
 
 /// render_scenario, then writes all of its files or none.
 Result<RenderedScenario, RenderFailure> render_scenario_file(

@@ -4,10 +4,12 @@
 #include <string>
 #include <string_view>
 
+#include "apfield/basin.h"
 #include "apfield/figure_spec.h"
 #include "apfield/input_error.h"
 #include "apfield/result.h"
 #include "apfield/scenario.h"
+#include "apfield/sweep_plan.h"
 
 namespace apfield {
 
@@ -31,15 +33,20 @@ struct ScenarioDocument {
   FigureSpec figure;
   std::string varied_key;  ///< the key path `figure.vary` changes, empty for none
   std::vector<ScenarioRun> runs;
+  std::optional<SweepPlan> sweep;  ///< the `sweep:` section (or the command line's --set)
+  std::optional<BasinSpec> basin;  ///< the `basin:` section
   std::string text;  ///< the file's text as read, for what records its provenance (hashes)
 };
 
-/// Reads and checks a whole scenario file, figure section and variations included.
-Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path);
+/// Reads and checks a whole scenario file, figure section, variations, sweep and basin sections
+/// included; `sweep` adds the command line's sweep (and makes the document a sweep).
+Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path,
+                                                            const SweepRequest& sweep = {});
 
 /// The same for YAML text in memory; `file_name` is used in error messages only.
 Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
-                                                             const std::string& file_name);
+                                                             const std::string& file_name,
+                                                             const SweepRequest& sweep = {});
 
 /// Reads and checks a scenario file (YAML, schema in README.md). Every error names the file, line
 /// and column, what is wrong and what is allowed.

@@ -7,15 +7,18 @@
 #include "render_command.h"
 #include "report_command.h"
 #include "simulate_command.h"
+#include "study_commands.h"
 #include <CLI/CLI.hpp>
 
+#include "apfield/basin.h"
 #include "apfield/version.h"
 
 namespace {
 
 constexpr const char* kExitCodesHelp =
     "Exit codes: 0 success; 1 runtime failure (an output could not be written); "
-    "2 bad input or usage (the message names the file, line and column).\n";
+    "2 bad input or usage (the message names the file, line and column); 130 stopped by "
+    "Ctrl-C, nothing written.\n";
 
 }  // namespace
 
@@ -100,6 +103,85 @@ int main(int argc, char** argv) {
       "differing pixels are counted as pixelmatch counts them (YIQ distance over the "
       "threshold), anti-aliased edge pixels recognised and not counted.\n");
 
+  BasinOptions basin;
+  CLI::App* basin_command = app.add_subcommand(
+      "basin",
+      "Simulate from the centre of every cell of an N x N grid and draw which starts reach the "
+      "goal.");
+  auto add_basin_options = [&basin](CLI::App* command) {
+    command->add_option("--heading", basin.heading, "unicycle start heading, rad")
+        ->option_text("RAD");
+    command
+        ->add_option("--headings", basin.headings,
+                     "the worst case over H evenly spaced headings (unicycle)")
+        ->check(CLI::Range(2, apfield::kMaxBasinHeadings))
+        ->option_text("H");
+    command->add_option("--color", basin.color, "colour cells by outcome or by time to the goal")
+        ->check(CLI::IsMember({"outcome", "time"}))
+        ->option_text("outcome|time");
+    command->add_option("--out", basin.out_dir, "output directory for the figure (default: .)")
+        ->option_text("DIR");
+    command->add_option("--csv", basin.csv, "write one row per start: x,y,outcome, the metrics")
+        ->option_text("FILE");
+    command
+        ->add_option("--format", basin.formats,
+                     "figure formats, e.g. png,svg,pdf (default: the figure section's)")
+        ->delimiter(',')
+        ->option_text("LIST");
+    command->add_flag("--quiet", basin.quiet, "no progress bar or timing on stderr");
+    command->footer(kExitCodesHelp);
+  };
+  basin_command->add_option("SCENARIO", basin.scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  basin_command
+      ->add_option("--grid", basin.grid, "cells along each side (default: the basin: section's)")
+      ->check(CLI::Range(2, apfield::kMaxBasinGrid))
+      ->option_text("N");
+  basin_command
+      ->add_option("--shard", basin.shard,
+                   "compute only slice K of N (1-based) into --csv; combine with apfield merge")
+      ->option_text("K/N");
+  add_basin_options(basin_command);
+
+  CLI::App* merge_command = app.add_subcommand(
+      "merge", "Combine the CSV files of apfield basin --shard runs into one CSV and figure.");
+  merge_command->add_option("SCENARIO", basin.scenario, "the scenario file the shards ran")
+      ->required()
+      ->option_text("FILE");
+  merge_command->add_option("SHARDS", basin.shard_files, "the shards' CSV files, in any order")
+      ->required()
+      ->option_text("CSV...");
+  merge_command->add_option("--grid", basin.grid, "check that the shards hold an N x N map")
+      ->check(CLI::Range(2, apfield::kMaxBasinGrid))
+      ->option_text("N");
+  add_basin_options(merge_command);
+
+  SweepOptions sweep;
+  CLI::App* sweep_command = app.add_subcommand(
+      "sweep", "Run a scenario for every combination of values and plot a metric against them.");
+  sweep_command->add_option("SCENARIO", sweep.scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  sweep_command
+      ->add_option("--set", sweep.sets,
+                   "vary a value by its key path: potential.repulsive.weight=1,5,20 or "
+                   "obstacles[0].center=[3,3]:[7,7]:9 (FROM:TO:COUNT); several form a grid")
+      ->option_text("PATH=VALUES");
+  sweep_command->add_option("--metric", sweep.metric, "the metric to plot (default: path_length)")
+      ->option_text("NAME");
+  sweep_command->add_option("--out", sweep.out_dir, "output directory for the figure (default: .)")
+      ->option_text("DIR");
+  sweep_command->add_option("--csv", sweep.csv, "write one row per run: the values, the metrics")
+      ->option_text("FILE");
+  sweep_command
+      ->add_option("--format", sweep.formats,
+                   "figure formats, e.g. png,svg,pdf (default: the figure section's)")
+      ->delimiter(',')
+      ->option_text("LIST");
+  sweep_command->add_flag("--quiet", sweep.quiet, "no progress bar on stderr");
+  sweep_command->footer(kExitCodesHelp);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -110,6 +192,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand(render_command)) return run_render(render);
     if (app.got_subcommand(report_command)) return run_report(report);
     if (app.got_subcommand(compare_command)) return run_compare(compare);
+    if (app.got_subcommand(basin_command)) return run_basin(basin);
+    if (app.got_subcommand(merge_command)) return run_merge(basin);
+    if (app.got_subcommand(sweep_command)) return run_sweep(sweep);
   } catch (const std::exception& error) {
     std::cerr << "apfield: " << error.what() << '\n';
     return kExitRuntimeFailure;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "exit_codes.h"
+#include "long_run.h"
 
 #include "apfield/report.h"
 
@@ -12,15 +13,8 @@ namespace apfield::cli {
 int run_render(const RenderOptions& options) {
   std::optional<std::vector<ImageFormat>> formats;
   if (!options.formats.empty()) {
-    formats.emplace();
-    for (const std::string& name : options.formats) {
-      const auto format = image_format_from_string(name);
-      if (!format) {
-        std::cerr << "apfield: --format: '" << name << "' is not one of png, svg, pdf\n";
-        return kExitBadInput;
-      }
-      formats->push_back(*format);
-    }
+    formats = parse_formats(options.formats);
+    if (!formats) return kExitBadInput;
   }
   if (!std::filesystem::is_directory(options.out_dir)) {
     std::cerr << "apfield: --out: '" << options.out_dir << "' is not a directory\n";

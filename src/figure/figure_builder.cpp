@@ -4,6 +4,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "map_layers.h"
+
 #include "apfield/contours.h"
 #include "apfield/field_grid.h"
 #include "apfield/figure_spec.h"
@@ -330,6 +332,29 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
 }
 
 }  // namespace
+
+namespace detail {
+
+Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario) {
+  return FigureBuilder(spec, 1).base_axes(scenario);
+}
+
+void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& scenario) {
+  FigureBuilder(spec, 1).add_obstacles(axes, scenario);
+}
+
+void add_goal_layer(const FigureSpec& spec, Axes& axes, const Scenario& scenario) {
+  FigureBuilder(spec, 1).add_goal(axes, scenario);
+}
+
+Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& runs) {
+  const FigureBuilder builder(spec, 1);
+  return runs.size() == 1 ? single_run_axes(builder, runs.front()) : overlay_axes(builder, runs);
+}
+
+Color series_color(std::size_t index, std::size_t count) { return run_color(index, count); }
+
+}  // namespace detail
 
 bool FigureSpec::shows(FigureElement element) const {
   return std::find(show.begin(), show.end(), element) != show.end();

@@ -1,5 +1,7 @@
 #include "gallery.h"
 
+#include <algorithm>
+
 #include "apfield/ticks.h"
 
 namespace apfield::detail {
@@ -41,6 +43,9 @@ std::string metrics_row(const RunRecord& run) {
          "</td><td>" + format_tick(m.revolutions, 2) + "</td></tr>\n";
 }
 
+/// The most runs a figure's table lists; a large sweep's runs are all in its CSV file.
+constexpr std::size_t kMaxGalleryRuns = 30;
+
 std::string figure_section(const ReportEntry& entry) {
   const RenderedScenario& figure = entry.figure;
   std::string image;
@@ -56,12 +61,21 @@ std::string figure_section(const ReportEntry& entry) {
   html += "<img src=\"" + escape_html(image) + "\" alt=\"" + escape_html(figure.title) + "\">\n";
   html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
   html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
-  html +=
-      "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>at t [s]</th><th>final "
-      "distance [m]</th><th>reached at [s]</th><th>settled at [s]</th><th>min clearance "
-      "[m]</th><th>path length [m]</th><th>turns around the goal</th></tr>\n";
-  for (const RunRecord& run : figure.runs) html += metrics_row(run);
-  html += "</table></div>\n<p class=\"files\">Scenario <code>" +
+  for (const std::string& note : figure.notes) html += "<p>" + escape_html(note) + "</p>\n";
+  if (!figure.runs.empty()) {
+    html +=
+        "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>at t [s]</th>"
+        "<th>final distance [m]</th><th>reached at [s]</th><th>settled at [s]</th><th>min "
+        "clearance [m]</th><th>path length [m]</th><th>turns around the goal</th></tr>\n";
+    const std::size_t shown = std::min(figure.runs.size(), kMaxGalleryRuns);
+    for (std::size_t r = 0; r < shown; ++r) html += metrics_row(figure.runs[r]);
+    html += "</table></div>\n";
+    if (shown < figure.runs.size()) {
+      html += "<p>… and " + std::to_string(figure.runs.size() - shown) +
+              " more runs in the CSV file.</p>\n";
+    }
+  }
+  html += "<p class=\"files\">Scenario <code>" +
           escape_html(figure.scenario_file.filename().string()) + "</code> (SHA-256 <code>" +
           figure.scenario_sha256.substr(0, 12) + "…</code>). Files:" + links + "</p>\n</figure>\n";
   return html;

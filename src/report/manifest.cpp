@@ -48,6 +48,7 @@ std::string manifest_json(const Report& report, const std::filesystem::path& out
                        {"title", figure.title},
                        {"caption", figure.caption},
                        {"parameters", figure.parameters},
+                       {"notes", figure.notes},
                        {"varied_key", figure.varied_key},
                        {"runs", runs},
                        {"files", files}});

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 
 #include "surface_figure.h"
@@ -10,6 +11,9 @@
 #include "apfield/report.h"
 #include "apfield/run_output.h"
 #include "apfield/scenario_file.h"
+#include "apfield/study_output.h"
+#include "apfield/sweep_figure.h"
+#include "apfield/sweep_simulation.h"
 
 namespace apfield {
 
@@ -20,6 +24,98 @@ std::string sha256_hex(const std::string& bytes) {
   std::array<char, SHA256_DIGEST_STRING_LENGTH> hex{};
   SHA256End(&context, hex.data());
   return hex.data();
+}
+
+namespace {
+
+RunRecord run_record(const std::string& label, const Scenario& scenario,
+                     const std::filesystem::path& scenario_file, const SimulationResult& result) {
+  return {label, result.outcome, result.outcome_step * scenario.simulation.settings.dt,
+          result.metrics, run_json(scenario, scenario_file.string(), result)};
+}
+
+/// The file's runs (one, or one per figure.vary value), drawn as a map or a surface.
+Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
+                                        const std::filesystem::path& scenario_file,
+                                        RenderedScenario& rendered) {
+  std::vector<SimulationResult> results;
+  results.reserve(document.runs.size());
+  for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
+  std::vector<FigureRun> figure_runs;
+  for (std::size_t i = 0; i < document.runs.size(); ++i) {
+    const ScenarioRun& run = document.runs[i];
+    figure_runs.push_back({run.label, &run.scenario, &results[i]});
+    rendered.runs.push_back(run_record(run.label, run.scenario, scenario_file, results[i]));
+  }
+  rendered.parameters = common_parameter_line(figure_runs);
+  if (document.figure.kind == FigureKind::surface) {
+    auto surface = detail::build_surface_figure(document.figure, figure_runs);
+    if (!surface) return RenderFailure{false, scenario_file.string() + ": " + surface.error()};
+    return std::move(surface).value();
+  }
+  return build_figure(document.figure, figure_runs);
+}
+
+Figure draw_sweep(const ScenarioDocument& document, const std::filesystem::path& scenario_file,
+                  RenderedScenario& rendered) {
+  const SweepPlan& plan = *document.sweep;
+  const std::vector<SimulationResult> results =
+      *simulate_sweep(plan, sweep_draws_trajectories(plan));
+  std::vector<FigureRun> figure_runs;
+  for (std::size_t r = 0; r < plan.runs.size(); ++r) {
+    const SweepRun& run = plan.runs[r];
+    figure_runs.push_back({run.label, &run.scenario, &results[r]});
+    rendered.runs.push_back(run_record(run.label, run.scenario, scenario_file, results[r]));
+  }
+  rendered.parameters = common_parameter_line(figure_runs);
+  rendered.outputs.push_back({{}, sweep_csv(plan, results)});
+  return build_sweep_figure(document.figure, plan, results);
+}
+
+Figure draw_basin(const ScenarioDocument& document, RenderedScenario& rendered) {
+  const BasinSpec& spec = *document.basin;
+  const auto cells = static_cast<std::size_t>(spec.grid) * static_cast<std::size_t>(spec.grid);
+  const std::vector<RunSummary> runs = *simulate_basin(document.scenario, spec, {0, cells});
+  const BasinMap map = basin_map(spec.grid, runs);
+  rendered.parameters = parameter_line(document.scenario);
+  rendered.notes.push_back(outcome_shares(map));
+  return build_basin_figure(document.figure, document.scenario, spec, map);
+}
+
+}  // namespace
+
+BasinMap basin_map(int grid, const std::vector<RunSummary>& runs) {
+  BasinMap map{.grid = grid};
+  map.cells.reserve(runs.size());
+  for (const RunSummary& run : runs) map.cells.push_back({run.outcome, run.metrics.time_to_reach});
+  return map;
+}
+
+std::string outcome_shares(const BasinMap& map) {
+  std::string text;
+  for (Outcome outcome : {Outcome::reached, Outcome::stalled, Outcome::oscillating,
+                          Outcome::max_steps, Outcome::collided, Outcome::diverged}) {
+    const auto count = static_cast<std::size_t>(
+        std::count_if(map.cells.begin(), map.cells.end(),
+                      [outcome](const BasinCell& cell) { return cell.outcome == outcome; }));
+    if (count == 0) continue;
+    text +=
+        (text.empty() ? "" : ", ") + std::string(to_string(outcome)) + " " + std::to_string(count);
+  }
+  return "Of " + std::to_string(map.cells.size()) + " starts: " + text + ".";
+}
+
+Result<std::vector<FileContent>, RenderFailure> render_figure_files(
+    const Figure& figure, const std::filesystem::path& out_dir, const std::string& stem,
+    const std::vector<ImageFormat>& formats, double dpi) {
+  std::vector<FileContent> files;
+  for (ImageFormat format : formats) {
+    auto bytes = render_figure(figure, format, dpi);
+    if (!bytes) return RenderFailure{false, stem + ": " + bytes.error().message};
+    files.push_back(
+        {out_dir / (stem + "." + std::string(to_string(format))), std::move(bytes).value()});
+  }
+  return files;
 }
 
 Result<RenderedScenario, RenderFailure> render_scenario(
@@ -35,37 +131,23 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   rendered.scenario_sha256 = sha256_hex(document.text);
   rendered.caption = document.figure.caption;
   rendered.varied_key = document.varied_key;
-
-  std::vector<SimulationResult> results;
-  results.reserve(document.runs.size());
-  for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
-  std::vector<FigureRun> figure_runs;
-  for (std::size_t i = 0; i < document.runs.size(); ++i) {
-    figure_runs.push_back({document.runs[i].label, &document.runs[i].scenario, &results[i]});
-    rendered.runs.push_back(
-        {document.runs[i].label, results[i].outcome,
-         results[i].outcome_step * document.runs[i].scenario.simulation.settings.dt,
-         results[i].metrics,
-         run_json(document.runs[i].scenario, scenario_file.string(), results[i])});
-  }
-  if (document.figure.kind == FigureKind::surface) {
-    auto surface = detail::build_surface_figure(document.figure, figure_runs);
-    if (!surface) return RenderFailure{false, scenario_file.string() + ": " + surface.error()};
-    rendered.figure = std::move(surface).value();
+  if (document.basin) {
+    rendered.figure = draw_basin(document, rendered);
+  } else if (document.sweep) {
+    rendered.figure = draw_sweep(document, scenario_file, rendered);
   } else {
-    rendered.figure = build_figure(document.figure, figure_runs);
+    auto figure = draw_runs(document, scenario_file, rendered);
+    if (!figure) return figure.error();
+    rendered.figure = std::move(figure).value();
   }
-  rendered.parameters = common_parameter_line(figure_runs);
+  for (FileContent& table : rendered.outputs) table.path = out_dir / (rendered.stem + ".csv");
   rendered.title = rendered.figure.title;
   rendered.dpi = document.figure.dpi;
 
-  for (ImageFormat format : formats.value_or(document.figure.formats)) {
-    auto bytes = render_figure(rendered.figure, format, document.figure.dpi);
-    if (!bytes) return RenderFailure{false, scenario_file.string() + ": " + bytes.error().message};
-    const std::filesystem::path path =
-        out_dir / (rendered.stem + "." + std::string(to_string(format)));
-    rendered.outputs.push_back({path, std::move(bytes).value()});
-  }
+  auto files = render_figure_files(rendered.figure, out_dir, rendered.stem,
+                                   formats.value_or(document.figure.formats), document.figure.dpi);
+  if (!files) return RenderFailure{false, scenario_file.string() + ": " + files.error().message};
+  for (FileContent& file : std::move(files).value()) rendered.outputs.push_back(std::move(file));
   return rendered;
 }
 

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
+
+#include "key_path.h"
 
 namespace apfield::detail {
 namespace {
@@ -29,77 +30,6 @@ std::string element_names() {
   for (const ElementName& entry : kElements)
     names += (names.empty() ? "" : ", ") + std::string(entry.name);
   return names;
-}
-
-/// A key path component: a mapping key, or a list index.
-struct PathStep {
-  std::string key;
-  std::optional<std::size_t> index;
-};
-
-std::vector<PathStep> parse_key_path(const std::string& path) {
-  static const std::regex step(R"(([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*))");
-  static const std::regex index(R"(\[(\d+)\])");
-  std::vector<PathStep> steps;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t end = std::min(path.find('.', start), path.size());
-    const std::string part = path.substr(start, end - start);
-    std::smatch match;
-    if (!std::regex_match(part, match, step)) return {};
-    steps.push_back({match[1].str(), std::nullopt});
-    const std::string indices = match[2].str();
-    for (std::sregex_iterator it(indices.begin(), indices.end(), index), last; it != last; ++it) {
-      steps.push_back({"", std::stoul((*it)[1].str())});
-    }
-    start = end + 1;
-  }
-  return steps;
-}
-
-/// Sets the value at `steps` below `root`. Missing mappings on the way are created (a section the
-/// file leaves to its defaults can still be varied); list indices must exist.
-void set_at_path(const YamlReader& yaml, const YAML::Node& key_node, YAML::Node& root,
-                 const std::vector<PathStep>& steps, const YAML::Node& value) {
-  const std::string key = key_node.Scalar();
-  auto not_a_value = [&] {
-    yaml.fail(key_node, "figure.vary.key", "'" + key + "' does not name a value in this scenario");
-  };
-  YAML::Node parent;
-  parent.reset(root);
-  for (std::size_t s = 0; s < steps.size(); ++s) {
-    const bool last = s + 1 == steps.size();
-    if (steps[s].index) {
-      const std::size_t index = *steps[s].index;
-      if (!parent.IsSequence()) not_a_value();
-      if (index >= parent.size()) {
-        yaml.fail(key_node, "figure.vary.key",
-                  "'" + key + "' indexes past the end of its list (" +
-                      std::to_string(parent.size()) + " items)");
-      }
-      if (last) {
-        parent[index] = value;
-        return;
-      }
-      YAML::Node child = parent[index];
-      parent.reset(child);
-      continue;
-    }
-    if (!parent.IsMap() && !parent.IsNull()) not_a_value();
-    if (last) {
-      parent[steps[s].key] = value;
-      return;
-    }
-    YAML::Node child = parent[steps[s].key];
-    if (!child.IsDefined() || child.IsNull()) child = YAML::Node(YAML::NodeType::Map);
-    parent.reset(child);
-  }
-}
-
-std::string flow_text(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
 }
 
 std::vector<ImageFormat> read_formats(const YamlReader& yaml, const YAML::Node& node) {
@@ -150,6 +80,7 @@ void read_size(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec)
   }
   spec.width = static_cast<int>(size[0]);
   spec.height = static_cast<int>(size[1]);
+  spec.size_given = true;
 }
 
 void read_field(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
@@ -336,7 +267,9 @@ std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
   for (std::size_t v = 0; v < values.size(); ++v) {
     YAML::Node copy = YAML::Clone(root);
     copy.remove("figure");
-    set_at_path(yaml, key_node, copy, steps, values[v]);
+    if (const auto error = set_at_path(copy, steps, values[v], key)) {
+      yaml.fail(key_node, "figure.vary.key", *error);
+    }
     const std::string label =
         labels ? yaml.text(labels[v], "figure.vary.labels") : name + " = " + flow_text(values[v]);
     documents.emplace_back(label, copy);

@@ -6,6 +6,7 @@
 
 #include "figure_section.h"
 #include "number_format.h"
+#include "sweep_section.h"
 #include "yaml_reader.h"
 
 namespace apfield {
@@ -33,9 +34,9 @@ class ScenarioReader {
                     "the file is empty; a scenario is a mapping with keys workspace, goal, "
                     "obstacles and robot (see README.md)");
     }
-    yaml_.expect_keys(
-        root, "",
-        {"title", "workspace", "goal", "obstacles", "robot", "potential", "simulation", "figure"});
+    yaml_.expect_keys(root, "",
+                      {"title", "workspace", "goal", "obstacles", "robot", "potential",
+                       "simulation", "figure", "sweep", "basin"});
     Scenario scenario;
     if (root["title"]) scenario.title = yaml_.text(root["title"], "title");
     scenario.workspace = read_workspace(yaml_.required(root, "", "workspace"));
@@ -222,6 +223,54 @@ class ScenarioReader {
   YamlReader yaml_;
 };
 
+BasinSpec read_basin(const YamlReader& yaml, const YAML::Node& node, const Scenario& scenario) {
+  yaml.expect_keys(node, "basin", {"grid", "heading", "headings", "color"});
+  const Workspace& w = scenario.workspace;
+  if (w.x_max - w.x_min != w.y_max - w.y_min) {
+    yaml.fail(node, "basin",
+              "a basin map needs a square workspace (its N x N cells are square), got " +
+                  describe_workspace(w));
+  }
+  BasinSpec spec;
+  spec.grid =
+      static_cast<int>(yaml.whole_number(yaml.required(node, "basin", "grid"), "basin.grid", 2,
+                                         kMaxBasinGrid, "each cell is a full simulation"));
+  const bool unicycle = std::holds_alternative<UnicycleRobot>(scenario.simulation.robot);
+  for (const char* key : {"heading", "headings"}) {
+    if (node[key] && !unicycle) {
+      yaml.fail(node[key], std::string("basin.") + key, "only a unicycle has a heading");
+    }
+  }
+  if (node["heading"] && node["headings"]) {
+    yaml.fail(node["headings"], "basin.headings",
+              "give one heading, or a number of headings for the worst case, not both");
+  }
+  if (node["heading"]) spec.heading = yaml.number(node["heading"], "basin.heading");
+  if (node["headings"]) {
+    spec.headings = static_cast<int>(yaml.whole_number(
+        node["headings"], "basin.headings", 2, kMaxBasinHeadings, "each heading is a whole map"));
+  }
+  if (node["color"]) {
+    spec.coloring = yaml.choice(node["color"], "basin.color", {"outcome", "time"}) == "time"
+                        ? BasinColoring::time
+                        : BasinColoring::outcome;
+  }
+  return spec;
+}
+
+/// Fails when the file asks for two ways of running at once.
+void check_one_study(const YamlReader& yaml, const YAML::Node& root, bool sweep) {
+  const YAML::Node figure = root["figure"];
+  const YAML::Node vary = figure ? figure["vary"] : YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node basin = root["basin"];
+  if (sweep && vary) yaml.fail(vary, "figure.vary", "a sweep varies its keys in sweep.set");
+  if (sweep && basin) yaml.fail(basin, "basin", "a file is a sweep or a basin map, not both");
+  if (basin && vary) yaml.fail(vary, "figure.vary", "a basin map draws one scenario");
+  if ((sweep || basin) && figure && figure["kind"] && figure["kind"].Scalar() == "surface") {
+    yaml.fail(figure["kind"], "figure.kind", "a sweep or basin map is drawn as a map");
+  }
+}
+
 /// Reads one varied copy of the document. A problem at a node the variation created has no place
 /// in the file: it is reported at `figure.vary.key`, which caused it.
 Scenario read_variant(const YamlReader& yaml, const YAML::Node& vary, const YAML::Node& variant,
@@ -243,13 +292,16 @@ InputError file_error(const std::filesystem::path& path, const std::string& mess
 }  // namespace
 
 Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
-                                                             const std::string& file_name) {
+                                                             const std::string& file_name,
+                                                             const SweepRequest& sweep) {
   try {
     const YAML::Node root = YAML::Load(std::string(yaml));
     const YamlReader yaml_reader(file_name);
     ScenarioDocument document;
     document.text = std::string(yaml);
     document.scenario = ScenarioReader(file_name).read(root);
+    const bool sweeps = root["sweep"] || !sweep.sets.empty();
+    check_one_study(yaml_reader, root, sweeps);
     const YAML::Node absent(YAML::NodeType::Undefined);
     const YAML::Node figure = root["figure"];
     if (figure)
@@ -265,6 +317,12 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     } else {
       document.runs.push_back({"", document.scenario});
     }
+    if (sweeps) {
+      document.sweep = detail::read_sweep(yaml_reader, root, sweep, [&](const YAML::Node& variant) {
+        return ScenarioReader(file_name).read(variant);
+      });
+    }
+    if (root["basin"]) document.basin = read_basin(yaml_reader, root["basin"], document.scenario);
     return document;
   } catch (const detail::ReadFailure& failure) {
     return failure.error;
@@ -275,7 +333,8 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
   }
 }
 
-Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path) {
+Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path,
+                                                            const SweepRequest& sweep) {
   std::error_code status;
   if (!std::filesystem::exists(path, status)) return file_error(path, "no such file");
   if (!std::filesystem::is_regular_file(path, status)) {
@@ -292,7 +351,7 @@ Result<ScenarioDocument, InputError> load_scenario_document(const std::filesyste
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) return file_error(path, "cannot read the file");
-  return parse_scenario_document(text.str(), path.string());
+  return parse_scenario_document(text.str(), path.string(), sweep);
 }
 
 Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -186,6 +187,100 @@ TEST_F(Cli, ReportRendersTheFigureSet) {
   EXPECT_TRUE(fs::exists(dir_ / "report" / "index.html"));
   EXPECT_TRUE(fs::exists(dir_ / "report" / "manifest.json"));
   EXPECT_TRUE(fs::exists(dir_ / "report" / "report.pdf"));
+}
+
+TEST_F(Cli, BasinWritesTheMapAndOneCsvRowPerStart) {
+  const CommandRun run = apfield("basin " + figure("fig10_unicycle_two_discs_trajectory") +
+                                 " --grid 20 --format png,svg --quiet --out " + path("") +
+                                 " --csv " + path("map.csv"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.err.empty()) << run.err;
+  EXPECT_NE(run.out.find("Of 400 starts: reached"), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::exists(dir_ / "fig10_unicycle_two_discs_trajectory.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "fig10_unicycle_two_discs_trajectory.svg"));
+  std::istringstream csv(read_file(dir_ / "map.csv"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 401u);
+  EXPECT_EQ(lines[0].rfind("x,y,outcome,outcome_time,steps,", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("0.25,0.25,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[22].rfind("0.75,0.75,", 0), 0u) << lines[22];
+}
+
+TEST_F(Cli, MergedShardsAreTheUnshardedMapByteForByte) {
+  const std::string scenario = figure("fig10_unicycle_two_discs_trajectory");
+  fs::create_directories(dir_ / "whole");
+  fs::create_directories(dir_ / "merged");
+  ASSERT_EQ(apfield("basin " + scenario + " --grid 30 --quiet --format png --out " + path("whole") +
+                    " --csv " + path("whole/map.csv"))
+                .exit_code,
+            0);
+  for (const char* shard : {"1/3", "2/3", "3/3"}) {
+    const std::string name = std::string("shard") + shard[0] + ".csv";
+    const CommandRun run = apfield("basin " + scenario + " --grid 30 --quiet --shard " + shard +
+                                   " --csv " + path(name));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  const CommandRun merged =
+      apfield("merge " + scenario + " " + path("shard3.csv") + " " + path("shard1.csv") + " " +
+              path("shard2.csv") + " --format png --out " + path("merged") + " --csv " +
+              path("merged/map.csv"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(read_file(dir_ / "merged" / "map.csv"), read_file(dir_ / "whole" / "map.csv"));
+  const std::string png = "fig10_unicycle_two_discs_trajectory.png";
+  EXPECT_EQ(read_file(dir_ / "merged" / png), read_file(dir_ / "whole" / png));
+
+  const CommandRun missing = apfield("merge " + scenario + " " + path("shard1.csv") + " " +
+                                     path("shard2.csv") + " --out " + path("merged"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("a shard is missing or given twice"), std::string::npos);
+  const CommandRun other =
+      apfield("merge " + figure("fig03_integrator_trajectory") + " " + path("shard1.csv") + " " +
+              path("shard2.csv") + " " + path("shard3.csv") + " --out " + path("merged"));
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("another scenario"), std::string::npos) << other.err;
+}
+
+TEST_F(Cli, BasinRejectsBadOptionsWithoutWriting) {
+  const std::string scenario = figure("fig10_unicycle_two_discs_trajectory");
+  EXPECT_EQ(apfield("basin " + scenario + " --out " + path("")).exit_code, 2);  // no grid
+  EXPECT_EQ(apfield("basin " + scenario + " --grid 1 --out " + path("")).exit_code, 2);
+  EXPECT_EQ(
+      apfield("basin " + scenario + " --grid 10 --shard 0/2 --csv " + path("a.csv")).exit_code, 2);
+  EXPECT_EQ(apfield("basin " + scenario + " --grid 10 --shard 1/2").exit_code, 2);  // no csv
+  EXPECT_EQ(apfield("basin " + figure("fig03_integrator_trajectory") + " --grid 10 --heading 1 " +
+                    "--out " + path(""))
+                .exit_code,
+            2);
+  EXPECT_TRUE(dir_is_empty());
+}
+
+TEST_F(Cli, SweepWritesItsFigureAndOneRowPerRun) {
+  const CommandRun run =
+      apfield("sweep " + figure("fig03_integrator_trajectory") +
+              " --set potential.repulsive.weight=1,20 --set 'obstacles[0].center=[3,3]:[4,4]:3'" +
+              " --metric final_distance --quiet --format png --out " + path("") + " --csv " +
+              path("sweep.csv"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("6 runs:"), std::string::npos) << run.out;
+  const std::string csv = read_file(dir_ / "sweep.csv");
+  EXPECT_EQ(csv.rfind("potential.repulsive.weight,obstacles[0].center,outcome,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\n20,\"[3.5, 3.5]\","), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_TRUE(fs::exists(dir_ / "fig03_integrator_trajectory.png"));
+}
+
+TEST_F(Cli, SweepErrorsNameTheSetAndWriteNothing) {
+  const CommandRun unknown = apfield("sweep " + figure("fig03_integrator_trajectory") +
+                                     " --set potential.repulsive.wieght=1,2 --out " + path(""));
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("--set potential.repulsive.wieght=1,2"), std::string::npos)
+      << unknown.err;
+  const CommandRun nothing =
+      apfield("sweep " + figure("fig03_integrator_trajectory") + " --out " + path(""));
+  EXPECT_EQ(nothing.exit_code, 2);
+  EXPECT_NE(nothing.err.find("nothing to sweep"), std::string::npos);
+  EXPECT_TRUE(dir_is_empty());
 }
 
 }  // namespace

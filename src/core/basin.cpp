@@ -1,0 +1,79 @@
+#include "apfield/basin.h"
+
+#include <array>
+#include <cassert>
+#include <numbers>
+
+namespace apfield {
+namespace {
+
+int severity(Outcome outcome) {
+  constexpr std::array<Outcome, 6> kBestToWorst{Outcome::reached,     Outcome::max_steps,
+                                                Outcome::oscillating, Outcome::stalled,
+                                                Outcome::diverged,    Outcome::collided};
+  for (std::size_t i = 0; i < kBestToWorst.size(); ++i) {
+    if (kBestToWorst[i] == outcome) return static_cast<int>(i);
+  }
+  return 0;
+}
+
+}  // namespace
+
+IndexRange shard_range(std::size_t total, Shard shard) {
+  assert(shard.count > 0 && shard.index >= 0 && shard.index < shard.count);
+  const auto count = static_cast<std::size_t>(shard.count);
+  const auto index = static_cast<std::size_t>(shard.index);
+  return {total / count * index + std::min(index, total % count),
+          total / count * (index + 1) + std::min(index + 1, total % count)};
+}
+
+Vec2 cell_center(const Workspace& workspace, int size, std::size_t index) {
+  const auto n = static_cast<std::size_t>(size);
+  const double width = (workspace.x_max - workspace.x_min) / size;
+  const double height = (workspace.y_max - workspace.y_min) / size;
+  return {workspace.x_min + (static_cast<double>(index % n) + 0.5) * width,
+          workspace.y_min + (static_cast<double>(index / n) + 0.5) * height};
+}
+
+std::vector<double> basin_headings(const BasinSpec& spec, const Scenario& scenario) {
+  if (spec.headings <= 1) return {spec.heading.value_or(scenario.simulation.start.heading)};
+  std::vector<double> headings;
+  for (int k = 0; k < spec.headings; ++k) {
+    headings.push_back(-std::numbers::pi + 2.0 * std::numbers::pi * k / spec.headings);
+  }
+  return headings;
+}
+
+bool is_worse(const RunSummary& a, const RunSummary& b) {
+  if (severity(a.outcome) != severity(b.outcome)) return severity(a.outcome) > severity(b.outcome);
+  return a.outcome == Outcome::reached && a.outcome_step > b.outcome_step;
+}
+
+std::optional<std::vector<RunSummary>> simulate_basin(const Scenario& scenario,
+                                                      const BasinSpec& spec, IndexRange cells,
+                                                      const BatchOptions& options) {
+  const std::vector<double> headings = basin_headings(spec, scenario);
+  std::vector<RobotState> starts;
+  starts.reserve(cells.size() * headings.size());
+  for (double heading : headings) {
+    for (std::size_t cell = cells.begin; cell < cells.end; ++cell) {
+      RobotState start = scenario.simulation.start;
+      start.position = cell_center(scenario.workspace, spec.grid, cell);
+      start.heading = heading;
+      starts.push_back(start);
+    }
+  }
+  auto runs = simulate_batch(scenario.simulation, starts, options);
+  if (!runs) return std::nullopt;
+  std::vector<RunSummary> worst(runs->begin(),
+                                runs->begin() + static_cast<std::ptrdiff_t>(cells.size()));
+  for (std::size_t h = 1; h < headings.size(); ++h) {
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      RunSummary& candidate = (*runs)[h * cells.size() + c];
+      if (is_worse(candidate, worst[c])) worst[c] = std::move(candidate);
+    }
+  }
+  return worst;
+}
+
+}  // namespace apfield

@@ -1,0 +1,125 @@
+#include "apfield/basin_figure.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "map_layers.h"
+
+namespace apfield {
+namespace {
+
+constexpr std::array<Outcome, 6> kOutcomes{Outcome::reached,     Outcome::stalled,
+                                           Outcome::oscillating, Outcome::max_steps,
+                                           Outcome::collided,    Outcome::diverged};
+
+std::string outcome_label(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::reached:
+      return "reached";
+    case Outcome::stalled:
+      return "stalled (local minimum)";
+    case Outcome::oscillating:
+      return "oscillating";
+    case Outcome::max_steps:
+      return "not there in time";
+    case Outcome::collided:
+      return "collided";
+    case Outcome::diverged:
+      return "diverged";
+  }
+  return "";
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+  const double share = 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), share < 0.1 && part > 0 ? "%.2f" : "%.1f", share);
+  return std::string(text.data()) + " %";
+}
+
+std::string heading_words(const BasinSpec& spec, const Scenario& scenario) {
+  if (!std::holds_alternative<UnicycleRobot>(scenario.simulation.robot)) return "";
+  if (spec.headings > 1) return " · worst of " + std::to_string(spec.headings) + " headings";
+  std::array<char, 32> heading{};
+  std::snprintf(heading.data(), heading.size(), "%.3g",
+                spec.heading.value_or(scenario.simulation.start.heading));
+  return " · θ₀ = " + std::string(heading.data()) + " rad";
+}
+
+}  // namespace
+
+Color outcome_color(Outcome outcome) {
+  // Okabe–Ito colours, which stay apart for colour-blind readers; "not there in time" is a
+  // neutral grey because it is no verdict on the method.
+  switch (outcome) {
+    case Outcome::reached:
+      return {0.34, 0.71, 0.91};
+    case Outcome::stalled:
+      return {0.84, 0.37, 0.0};
+    case Outcome::oscillating:
+      return {0.90, 0.62, 0.0};
+    case Outcome::max_steps:
+      return {0.83, 0.83, 0.83};
+    case Outcome::collided:
+      return {0.80, 0.47, 0.65};
+    case Outcome::diverged:
+      return {0.35, 0.2, 0.45};
+  }
+  return {};
+}
+
+Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, const BasinSpec& spec,
+                          const BasinMap& map) {
+  const Workspace& w = scenario.workspace;
+  Axes axes = detail::workspace_axes(figure, scenario);
+  const double cell_width = (w.x_max - w.x_min) / map.grid;
+  const double cell_height = (w.y_max - w.y_min) / map.grid;
+  // Cells are square on the page only for a square workspace; the map is drawn in x cells.
+  CategoryMap categories{.origin = {w.x_min + 0.5 * cell_width, w.y_min + 0.5 * cell_height},
+                         .spacing = cell_width,
+                         .columns = map.grid,
+                         .rows = map.grid};
+  std::array<std::size_t, kOutcomes.size()> counts{};
+  for (const BasinCell& cell : map.cells) ++counts[static_cast<std::size_t>(cell.outcome)];
+  const bool by_time = spec.coloring == BasinColoring::time;
+  for (Outcome outcome : kOutcomes) {
+    const std::size_t count = counts[static_cast<std::size_t>(outcome)];
+    std::string label = outcome_label(outcome) + " · " + percent(count, map.cells.size());
+    if (by_time && outcome == Outcome::reached) label.clear();
+    categories.categories.push_back({outcome_color(outcome), label});
+  }
+  std::vector<double> times;
+  double latest = 0.0;
+  for (const BasinCell& cell : map.cells) {
+    const bool timed = by_time && cell.outcome == Outcome::reached && cell.time_to_reach;
+    categories.cells.push_back(timed ? kNoCategory : static_cast<std::uint8_t>(cell.outcome));
+    times.push_back(timed ? *cell.time_to_reach : std::numeric_limits<double>::quiet_NaN());
+    if (timed) latest = std::max(latest, *cell.time_to_reach);
+  }
+  if (by_time) {
+    const ColorScale scale{ColorMap::viridis, 0.0, latest > 0.0 ? latest : 1.0,
+                           "time to reach the goal [s]"};
+    axes.layers.emplace_back(
+        Heatmap{categories.origin, cell_width, map.grid, map.grid, std::move(times), scale});
+    axes.colorbar = scale;
+  }
+  axes.layers.emplace_back(std::move(categories));
+  detail::add_obstacle_layers(figure, axes, scenario);
+  detail::add_goal_layer(figure, axes, scenario);
+
+  Figure result;
+  result.width = figure.width * 72.0 / figure.dpi;
+  result.height = figure.height * 72.0 / figure.dpi;
+  result.title = figure.title.empty() ? scenario.title : figure.title;
+  if (figure.parameters) {
+    result.subtitle = parameter_line(scenario) + " · " + std::to_string(map.grid) + " × " +
+                      std::to_string(map.grid) + " starts" + heading_words(spec, scenario);
+  }
+  result.legend = figure.legend;
+  result.panels.push_back(std::move(axes));
+  return result;
+}
+
+}  // namespace apfield

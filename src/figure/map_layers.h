@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "apfield/figure.h"
+#include "apfield/figure_spec.h"
+
+namespace apfield::detail {
+
+// The pieces of a workspace map that figure_builder.cpp draws, for the other figures drawn over a
+// workspace (basin maps, sweeps), so that all of them look alike.
+
+/// Axes over the scenario's workspace, labelled in metres.
+Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario);
+
+/// The obstacles as discs and point markers, when the spec shows them.
+void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& scenario);
+
+/// The goal ring, when the spec shows it; drawn last.
+void add_goal_layer(const FigureSpec& spec, Axes& axes, const Scenario& scenario);
+
+/// One run, or several overlaid, as build_figure draws them.
+Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& runs);
+
+/// The colour of run `index` of `count` overlaid runs.
+Color series_color(std::size_t index, std::size_t count);
+
+}  // namespace apfield::detail

@@ -1,0 +1,127 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "apfield/basin_figure.h"
+#include "apfield/figure_layout.h"
+#include "apfield/sweep_figure.h"
+
+namespace apfield {
+namespace {
+
+Scenario lab_scenario() {
+  Scenario scenario;
+  scenario.title = "two discs";
+  scenario.simulation.field = {
+      .environment = {.goal = {6, 6}, .obstacles = {{.center = {4, 4}, .radius = 0.2}}},
+      .terms = {QuadraticAttraction{1.0}, InverseRepulsion{1.0}}};
+  scenario.simulation.robot = UnicycleRobot{};
+  return scenario;
+}
+
+template <typename Layer>
+const Layer* find_layer(const Axes& axes) {
+  for (const auto& layer : axes.layers) {
+    if (const auto* found = std::get_if<Layer>(&layer)) return found;
+  }
+  return nullptr;
+}
+
+BasinMap two_by_two() {
+  return {.grid = 2,
+          .cells = {{Outcome::reached, 1.5},
+                    {Outcome::stalled, std::nullopt},
+                    {Outcome::reached, 0.5},
+                    {Outcome::collided, std::nullopt}}};
+}
+
+TEST(BasinFigure, ColoursCellsByOutcomeWithEachSharedOutcomeInTheLegend) {
+  const Figure figure = build_basin_figure({}, lab_scenario(), {.grid = 2}, two_by_two());
+  ASSERT_EQ(figure.panels.size(), 1u);
+  const auto* map = find_layer<CategoryMap>(figure.panels[0]);
+  ASSERT_NE(map, nullptr);
+  EXPECT_EQ(map->origin, Vec2(2.5, 2.5));
+  EXPECT_EQ(map->spacing, 5.0);
+  EXPECT_EQ(map->cells, (std::vector<std::uint8_t>{0, 1, 0, 4}));
+  EXPECT_EQ(map->categories[0].color, outcome_color(Outcome::reached));
+  EXPECT_EQ(map->categories[0].label, "reached · 50.0 %");
+  EXPECT_EQ(map->categories[4].label, "collided · 25.0 %");
+  std::vector<std::string> labels;
+  for (const LegendItem& item : legend_items(figure)) labels.push_back(item.label);
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "stalled (local minimum) · 25.0 %"),
+            labels.end());
+  EXPECT_EQ(std::find(labels.begin(), labels.end(), "oscillating · 0.0 %"), labels.end());
+  EXPECT_NE(figure.subtitle.find("2 × 2 starts · θ₀ = 0 rad"), std::string::npos)
+      << figure.subtitle;
+  EXPECT_FALSE(figure.panels[0].colorbar);
+}
+
+TEST(BasinFigure, ByTimeShadesReachedCellsAndKeepsTheRestByOutcome) {
+  const Figure figure =
+      build_basin_figure({}, lab_scenario(),
+                         {.grid = 2, .headings = 8, .coloring = BasinColoring::time}, two_by_two());
+  const auto* times = find_layer<Heatmap>(figure.panels[0]);
+  const auto* map = find_layer<CategoryMap>(figure.panels[0]);
+  ASSERT_NE(times, nullptr);
+  ASSERT_NE(map, nullptr);
+  EXPECT_EQ(times->values[0], 1.5);
+  EXPECT_TRUE(std::isnan(times->values[1]));
+  EXPECT_EQ(map->cells[0], kNoCategory);
+  EXPECT_EQ(map->cells[1], 1);
+  ASSERT_TRUE(figure.panels[0].colorbar);
+  EXPECT_EQ(figure.panels[0].colorbar->max, 1.5);
+  EXPECT_NE(figure.subtitle.find("worst of 8 headings"), std::string::npos);
+}
+
+SweepPlan beta_sweep(std::size_t values) {
+  SweepPlan plan;
+  plan.axes.push_back({.key = "potential.repulsive.weight", .label = "β"});
+  for (std::size_t v = 0; v < values; ++v) {
+    plan.axes[0].values.push_back(std::to_string(v + 1));
+    plan.axes[0].positions.push_back(static_cast<double>(v + 1));
+    plan.runs.push_back(
+        {.value_index = {v}, .label = "β = " + std::to_string(v + 1), .scenario = lab_scenario()});
+  }
+  plan.axes[0].position_label = "β";
+  plan.metric = Metric::time_to_reach;
+  return plan;
+}
+
+std::vector<SimulationResult> results_for(const SweepPlan& plan) {
+  std::vector<SimulationResult> results(plan.runs.size());
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    results[r].trajectory.states = {RobotState{}, RobotState{.position = {1, 1}}};
+    if (r != 1) results[r].metrics.time_to_reach = 2.0 * static_cast<double>(r);
+  }
+  return results;
+}
+
+TEST(SweepFigure, DrawsTrajectoriesBesideTheMetricWithGapsForMissingValues) {
+  const SweepPlan plan = beta_sweep(3);
+  const Figure figure = build_sweep_figure({}, plan, results_for(plan));
+  ASSERT_EQ(figure.panels.size(), 2u);
+  EXPECT_TRUE(figure.panels[0].equal_aspect);
+  const Axes& metric = figure.panels[1];
+  EXPECT_FALSE(metric.equal_aspect);
+  EXPECT_EQ(metric.x.label, "β");
+  EXPECT_EQ(metric.y.label, "time to reach the goal [s]");
+  const auto* series = find_layer<Series>(metric);
+  ASSERT_NE(series, nullptr);
+  ASSERT_EQ(series->points.size(), 3u);
+  EXPECT_EQ(series->points[2], Vec2(3, 4));
+  EXPECT_TRUE(std::isnan(series->points[1].y()));
+  EXPECT_EQ(metric.y.min, 0.0);
+  EXPECT_GT(metric.y.max, 4.0);
+  EXPECT_LT(metric.x.min, 1.0);
+}
+
+TEST(SweepFigure, BeyondTheTrajectoryLimitDrawsOnlyTheMetric) {
+  const SweepPlan plan = beta_sweep(kMaxSweepTrajectories + 1);
+  EXPECT_FALSE(sweep_draws_trajectories(plan));
+  const Figure figure = build_sweep_figure({}, plan, results_for(plan));
+  ASSERT_EQ(figure.panels.size(), 1u);
+  EXPECT_FALSE(figure.panels[0].equal_aspect);
+}
+
+}  // namespace
+}  // namespace apfield
