@@ -55,12 +55,24 @@ inline bool moves_without_progress(const WindowMotion& w, const SimulationSettin
   return moved && no_approach && (came_back || went_round);
 }
 
-/// The winding of the robot around the goal over one step, rad: the signed angle from
-/// `from_goal_before` to `from_goal_after` (both relative to the goal), zero when either is zero.
-inline double winding_angle(double x0, double y0, double x1, double y1) {
+// The winding around the goal is counted without an angle per step: the polar angle of the
+// robot's offset from the goal, unwrapped by counting the steps that cross the ray behind the goal
+// (negative x). A straight step sweeps less than a half turn, so this is the sum of the steps'
+// angles, at the cost of one comparison a step instead of an atan2.
+
+/// +1 when the step from offset (x0, y0) to (x1, y1), both relative to the goal, crosses the ray
+/// behind the goal counterclockwise, -1 clockwise, 0 otherwise.
+inline double ray_crossing(double x0, double y0, double x1, double y1) {
   const double cross = x0 * y1 - y0 * x1;
-  const double dot = x0 * x1 + y0 * y1;
-  return (cross == 0.0 && dot == 0.0) ? 0.0 : std::atan2(cross, dot);
+  const bool down = (y0 >= 0.0) & (y1 < 0.0) & (cross > 0.0);
+  const bool up = (y0 < 0.0) & (y1 >= 0.0) & (cross < 0.0);
+  return down ? 1.0 : up ? -1.0 : 0.0;
+}
+
+/// The angle turned around the goal from a start offset at polar angle `start_angle` to offset
+/// (x, y) after `crossings` net crossings of the ray behind the goal, rad.
+inline double unwrapped_angle(double x, double y, double start_angle, double crossings) {
+  return std::atan2(y, x) - start_angle + 2.0 * std::numbers::pi * crossings;
 }
 
 /// What a run's outcome is decided from, gathered while it ran.

@@ -233,8 +233,9 @@ int run_basin(const BasinOptions& options) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double dt = job.document.scenario.simulation.settings.dt;
-  std::string csv = basin_csv_header() + '\n';
-  for (std::size_t i = 0; i < runs->size(); ++i) {
+  std::string csv;
+  if (!options.csv.empty()) csv = basin_csv_header() + '\n';
+  for (std::size_t i = 0; i < runs->size() && !options.csv.empty(); ++i) {
     csv +=
         basin_csv_row(cell_center(job.document.scenario.workspace, job.spec.grid, cells.begin + i),
                       (*runs)[i], dt);

@@ -65,15 +65,15 @@ std::optional<std::vector<RunSummary>> simulate_basin(const Scenario& scenario,
   }
   auto runs = simulate_batch(scenario.simulation, starts, options);
   if (!runs) return std::nullopt;
-  std::vector<RunSummary> worst(runs->begin(),
-                                runs->begin() + static_cast<std::ptrdiff_t>(cells.size()));
+  // The first heading's runs become the result; later headings replace the cells they do worse in.
   for (std::size_t h = 1; h < headings.size(); ++h) {
     for (std::size_t c = 0; c < cells.size(); ++c) {
       RunSummary& candidate = (*runs)[h * cells.size() + c];
-      if (is_worse(candidate, worst[c])) worst[c] = std::move(candidate);
+      if (is_worse(candidate, (*runs)[c])) (*runs)[c] = std::move(candidate);
     }
   }
-  return worst;
+  runs->resize(cells.size());
+  return runs;
 }
 
 }  // namespace apfield

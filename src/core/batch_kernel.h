@@ -41,7 +41,8 @@ struct LaneBlock {
   // Filled by the kernel.
   Lanes status{};  ///< 0 ran every step, 1 collided, 2 diverged, 3 stopped at the goal
   Lanes steps{};   ///< steps taken
-  Lanes path_length{}, control_effort{}, turn_effort{}, winding{};
+  Lanes path_length{}, control_effort{}, turn_effort{};
+  Lanes start_angle{}, crossings{};  ///< for the winding around the goal (outcome_detection.h)
   Lanes least_clearance{}, time_near{};
   Lanes first_inside{};  ///< first state index within tolerance, or -1
   Lanes settled_from{}, still_from{};

@@ -204,17 +204,12 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     active[i] = take[i];
   }
   for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool taken = take[i] != 0.0;
     const double bx = b.x[i] - gx;
     const double by = b.y[i] - gy;
     const double ax = s.next_x[i] - gx;
     const double ay = s.next_y[i] - gy;
-    const double cross = bx * ay - by * ax;
-    const double dot = bx * ax + by * ay;
-    const double winding = (cross == 0.0) & (dot == 0.0) ? 0.0 : std::atan2(cross, dot);
-    b.winding[i] += take[i] != 0.0 ? winding : 0.0;
-  }
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool taken = take[i] != 0.0;
+    b.crossings[i] += taken ? ray_crossing(bx, by, ax, ay) : 0.0;
     const double dx = s.next_x[i] - b.x[i];
     const double dy = s.next_y[i] - b.y[i];
     const double length = std::sqrt(dx * dx + dy * dy);
@@ -240,6 +235,12 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
 struct WindowAnchor {
   bool set = false;
   Lanes x{}, y{}, distance{}, path{}, winding{};
+
+  /// Each lane's angle turned around the goal so far, rad.
+  static double winding_of(const KernelProblem& problem, const LaneBlock& b, std::size_t i) {
+    return unwrapped_angle(b.x[i] - problem.goal_x, b.y[i] - problem.goal_y, b.start_angle[i],
+                           b.crossings[i]);
+  }
 };
 
 void close_window(const KernelProblem& problem, int state_index, const Lanes& active,
@@ -255,7 +256,7 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
           .distance_after = distance,
           .path = b.path_length[i] - anchor.path[i],
           .displacement = distance_between(b.x[i], b.y[i], anchor.x[i], anchor.y[i]),
-          .winding = b.winding[i] - anchor.winding[i]};
+          .winding = WindowAnchor::winding_of(problem, b, i) - anchor.winding[i]};
       if (moves_without_progress(motion, settings)) {
         if (b.oscillating_from[i] < 0.0) b.oscillating_from[i] = state_index - window;
       } else {
@@ -266,7 +267,7 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
     anchor.y[i] = b.y[i];
     anchor.distance[i] = distance;
     anchor.path[i] = b.path_length[i];
-    anchor.winding[i] = b.winding[i];
+    anchor.winding[i] = WindowAnchor::winding_of(problem, b, i);
   }
   anchor.set = true;
 }
@@ -287,7 +288,8 @@ void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
     b.path_length[i] = 0.0;
     b.control_effort[i] = 0.0;
     b.turn_effort[i] = 0.0;
-    b.winding[i] = 0.0;
+    b.crossings[i] = 0.0;
+    b.start_angle[i] = std::atan2(b.y[i] - problem.goal_y, b.x[i] - problem.goal_x);
     b.least_clearance[i] = kInfinity;
     b.time_near[i] = 0.0;
     b.first_inside[i] = distance <= tolerance ? 0.0 : -1.0;

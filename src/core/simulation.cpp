@@ -64,6 +64,8 @@ class RunMeasurer {
     m.min_clearance.assign(obstacles_.size(), std::numeric_limits<double>::infinity());
     m.least_clearance = std::numeric_limits<double>::infinity();
     OutcomeEvidence evidence{.stopped = stopped, .steps = m.steps};
+    const Vec2 start_offset = states.front().position - goal_;
+    start_angle_ = std::atan2(start_offset.y(), start_offset.x());
     for (int k = 0; k <= m.steps; ++k) {
       const Vec2& p = states[static_cast<std::size_t>(k)].position;
       const double least = observe_clearance(p, m);
@@ -84,7 +86,9 @@ class RunMeasurer {
         final_gradient ? final_gradient->norm() : std::numeric_limits<double>::infinity();
     const double straight = (states.front().position - goal_).norm();
     if (straight > 0.0) m.path_ratio = m.path_length / straight;
-    m.revolutions = std::abs(winding_) / (2.0 * std::numbers::pi);
+    const Vec2 offset = last.position - goal_;
+    m.revolutions = std::abs(unwrapped_angle(offset.x(), offset.y(), start_angle_, crossings_)) /
+                    (2.0 * std::numbers::pi);
     if (std::holds_alternative<UnicycleRobot>(input_.robot)) m.turn_effort = turn_effort_;
     evidence.final_distance = m.final_distance;
     evidence.final_gradient_norm = m.final_gradient_norm;
@@ -119,7 +123,12 @@ class RunMeasurer {
     const Control& u = trajectory.controls[index - 1];
     m.control_effort += u.squaredNorm() * settings_.dt;
     turn_effort_ += std::abs(u.y()) * settings_.dt;
-    winding_ += winding_angle(before.x(), before.y(), after.x(), after.y());
+    crossings_ += ray_crossing(before.x(), before.y(), after.x(), after.y());
+  }
+
+  /// The angle turned around the goal by the time the robot is at p, rad.
+  double winding(const Vec2& p) const {
+    return unwrapped_angle(p.x() - goal_.x(), p.y() - goal_.y(), start_angle_, crossings_);
   }
 
   void close_window(int k, const Vec2& p, double distance, double path_length,
@@ -129,7 +138,7 @@ class RunMeasurer {
                                 .distance_after = distance,
                                 .path = path_length - window_path_,
                                 .displacement = (p - window_position_).norm(),
-                                .winding = winding_ - window_winding_};
+                                .winding = winding(p) - window_winding_};
       if (moves_without_progress(motion, settings_)) {
         if (!evidence.oscillating_from) evidence.oscillating_from = k - window_steps(settings_);
       } else {
@@ -140,14 +149,15 @@ class RunMeasurer {
     window_position_ = p;
     window_distance_ = distance;
     window_path_ = path_length;
-    window_winding_ = winding_;
+    window_winding_ = winding(p);
   }
 
   const SimulationInput& input_;
   const SimulationSettings& settings_;
   const std::vector<Disc>& obstacles_;
   Vec2 goal_;
-  double winding_ = 0.0;
+  double start_angle_ = 0.0;
+  double crossings_ = 0.0;
   double turn_effort_ = 0.0;
   bool window_open_ = false;
   Vec2 window_position_ = Vec2::Zero();

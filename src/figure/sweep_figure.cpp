@@ -12,6 +12,12 @@ namespace {
 
 const Color kSeries{0.04, 0.24, 0.55};
 
+/// "path length [m]" without its " [m]".
+std::string without_unit(const std::string& label) {
+  const std::size_t bracket = label.rfind(" [");
+  return bracket == std::string::npos ? label : label.substr(0, bracket);
+}
+
 /// [low, high] with a margin, never empty.
 std::pair<double, double> padded(double low, double high, bool from_zero) {
   if (!(low <= high)) return {0.0, 1.0};
@@ -46,7 +52,7 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
   const SweepAxis& axis = plan.axes.front();
   Axes axes;
   axes.equal_aspect = false;
-  axes.title = std::string(axis_label(plan.metric));
+  axes.title = without_unit(std::string(axis_label(plan.metric))) + " against " + axis.label;
   const auto [x_low, x_high] = std::minmax_element(axis.positions.begin(), axis.positions.end());
   const auto [x_min, x_max] = padded(*x_low, *x_high, false);
   axes.x = {x_min, x_max, axis.position_label};

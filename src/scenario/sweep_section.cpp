@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <regex>
 
 #include "key_path.h"
@@ -92,6 +94,14 @@ YAML::Node number_node(const std::vector<double>& numbers, bool list) {
   return node;
 }
 
+/// x rounded to 12 significant digits, so that 0.1:0.8:8 gives 0.3 rather than the
+/// 0.30000000000000004 that its arithmetic lands on.
+double tidy(double x) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.12g", x);
+  return std::strtod(text.data(), nullptr);
+}
+
 /// "FROM:TO:COUNT": COUNT values evenly from FROM to TO, both ends included.
 std::vector<YAML::Node> expand_range(const Origin& origin, const std::string& text) {
   const std::vector<std::string> parts = split_top_level(text, ':');
@@ -116,7 +126,7 @@ std::vector<YAML::Node> expand_range(const Origin& origin, const std::string& te
     const double t = static_cast<double>(i) / static_cast<double>(count - 1);
     std::vector<double> point(from.size());
     for (std::size_t c = 0; c < from.size(); ++c) {
-      point[c] = i == count - 1 ? to[c] : from[c] + (to[c] - from[c]) * t;
+      point[c] = i == count - 1 ? to[c] : tidy(from[c] + (to[c] - from[c]) * t);
     }
     values.push_back(number_node(point, list));
   }
@@ -176,6 +186,12 @@ void describe_axis(SweepAxis& axis, const std::vector<YAML::Node>& values) {
       axis.label = entry.symbol;
       unit = entry.unit;
     }
+  }
+  static const std::regex obstacle(R"(obstacles\[(\d+)\]\.(radius|center))");
+  std::smatch match;
+  if (std::regex_match(axis.key, match, obstacle)) {
+    const std::string which = match[1].str() == "0" ? "" : " of obstacles[" + match[1].str() + "]";
+    axis.label = (match[2].str() == "radius" ? "R" : "centre") + which;
   }
   static const std::regex metres(R"(.*(radius|center|position|goal)$)");
   if (unit.empty() && std::regex_match(axis.key, metres)) unit = " [m]";

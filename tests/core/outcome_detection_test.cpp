@@ -31,10 +31,31 @@ TEST(OutcomeWindows, MotionWithoutProgressMeansMovingYetGoingNowhere) {
   EXPECT_FALSE(moves_without_progress(window(0.2, 0.19, 0.3, 0.29, 0.3), s));  // creeping one way
 }
 
-TEST(WindingAngle, IsTheSignedAngleBetweenTheTwoOffsets) {
-  EXPECT_DOUBLE_EQ(winding_angle(1, 0, 0, 1), std::numbers::pi / 2);
-  EXPECT_DOUBLE_EQ(winding_angle(0, 1, 1, 0), -std::numbers::pi / 2);
-  EXPECT_DOUBLE_EQ(winding_angle(0, 0, 1, 0), 0.0);
+TEST(Winding, CountsCrossingsOfTheRayBehindTheGoal) {
+  EXPECT_EQ(ray_crossing(-1, 0.5, -1, -0.5), 1.0);   // counterclockwise past pi
+  EXPECT_EQ(ray_crossing(-1, -0.5, -1, 0.5), -1.0);  // clockwise
+  EXPECT_EQ(ray_crossing(1, 0.5, 1, -0.5), 0.0);     // in front of the goal
+  EXPECT_EQ(ray_crossing(-1, 0.5, -1, 0.25), 0.0);
+}
+
+/// Four quarter turns counterclockwise around the goal, and one and a half back.
+TEST(Winding, UnwrapsTheAngleOverWholeTurns) {
+  const double pi = std::numbers::pi;
+  double crossings = 0.0;
+  double x = 1.0;
+  double y = 0.0;
+  const double start = std::atan2(y, x);
+  auto step = [&](double angle) {
+    const double nx = std::cos(angle);
+    const double ny = std::sin(angle);
+    crossings += ray_crossing(x, y, nx, ny);
+    x = nx;
+    y = ny;
+  };
+  for (int k = 1; k <= 8; ++k) step(k * pi / 2);
+  EXPECT_NEAR(unwrapped_angle(x, y, start, crossings), 4 * pi, 1e-12);
+  for (int k = 7; k >= 5; --k) step(k * pi / 2);
+  EXPECT_NEAR(unwrapped_angle(x, y, start, crossings), 2.5 * pi, 1e-12);
 }
 
 struct DecisionCase {

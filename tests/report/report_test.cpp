@@ -22,7 +22,9 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
     const auto rendered = render_scenario_file(
         entry.path(), dir_, std::vector{ImageFormat::png, ImageFormat::svg, ImageFormat::pdf});
     ASSERT_TRUE(rendered.ok()) << rendered.error().message;
-    ASSERT_EQ(rendered.value().outputs.size(), 3u);
+    // The three formats, and a sweep's table of runs.
+    const bool sweep = entry.path().stem().string().starts_with("sweep_");
+    ASSERT_EQ(rendered.value().outputs.size(), sweep ? 4u : 3u) << entry.path();
     for (const FileContent& file : rendered.value().outputs) {
       EXPECT_EQ(read_file(file.path), file.content) << file.path;
       EXPECT_FALSE(file.content.empty());
@@ -57,7 +59,8 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
   for (const auto& figure : manifest["figures"]) {
     const std::string name = figure["name"];
     EXPECT_NE(gallery.find("id=\"" + name + "\""), std::string::npos) << name;
-    EXPECT_FALSE(figure["runs"].empty());
+    // A basin map records its outcome shares instead of runs.
+    EXPECT_TRUE(!figure["runs"].empty() || !figure["notes"].empty()) << name;
     EXPECT_EQ(figure["scenario_sha256"].get<std::string>().size(), 64u);
   }
   EXPECT_EQ(gallery.find("<script"), std::string::npos);

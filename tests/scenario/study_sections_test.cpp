@@ -38,10 +38,10 @@ TEST(SweepSection, ReadsListsAndRangesFirstKeyFastest) {
   EXPECT_EQ(plan.axes[0].positions, (std::vector<double>{1, 5, 20}));
   EXPECT_EQ(plan.axes[1].values, (std::vector<std::string>{"[3, 3]", "[3.5, 3.5]", "[4, 4]"}));
   EXPECT_NEAR(plan.axes[1].positions[2], std::sqrt(2.0), 1e-15);
-  EXPECT_EQ(plan.axes[1].position_label, "obstacles[0].center: distance from [3, 3] [m]");
+  EXPECT_EQ(plan.axes[1].position_label, "centre: distance from [3, 3] [m]");
   EXPECT_EQ(plan.metric, Metric::revolutions);
   ASSERT_EQ(plan.runs.size(), 9u);
-  EXPECT_EQ(plan.runs[1].label, "β = 5, obstacles[0].center = [3, 3]");
+  EXPECT_EQ(plan.runs[1].label, "β = 5, centre = [3, 3]");
   EXPECT_EQ(repulsion(plan.runs[1].scenario), 5.0);
   EXPECT_EQ(plan.runs[7].scenario.simulation.field.environment.obstacles[0].center, Vec2(4, 4));
   EXPECT_EQ(repulsion(plan.runs[7].scenario), 5.0);
