@@ -16,7 +16,10 @@ simulation: {dt: 0.01, steps: 299}
 basin: {grid: 200}
 figure:
   caption: >-
-    Basin map of Figure 10's scenario over the lab's 2.99 s: the unicycle from the centre of
-    each of 200 × 200 cells, all starting at 1 m/s heading π/4. Starts near the goal overshoot and
-    circle it; starts on the diagonal below the discs run into the first one at full speed.
+    Basin map of Figure 10's scenario over the lab's 2.99 s: the unicycle from the centre of each
+    of 200 × 200 cells, all starting at 1 m/s heading π/4. Most runs are still on their way (grey)
+    or circling the goal without closing in (orange). "Reached" only means within 0.1 m at the
+    last step: the discs move the minimum of U 0.18 m off the goal, so a circling robot passes
+    through the tolerance, as Figure 10's own run does. Starts on the diagonal below the first
+    disc run into it at full speed.
   formats: [png, svg, pdf]

@@ -16,7 +16,8 @@ simulation: {dt: 0.01, steps: 1000, goal_tolerance: 0.25}
 basin: {grid: 120, headings: 8}
 figure:
   caption: >-
-    Figure 10's scenario over 10 s, each of 120 × 120 starts tried with 8 headings (every 45°)
-    at 1 m/s and coloured by the worst of them. Starts near a disc collide for some heading;
-    elsewhere every heading reaches the goal.
+    Figure 10's scenario over 10 s, each of 120 × 120 starts tried with 8 headings (every 45°) at
+    1 m/s and coloured by the worst of them (arrival within 0.25 m, as the minimum of U lies
+    0.18 m off the goal). Starts beside a disc collide for some heading, and so do the stripes to
+    the lower left, from which one of the eight headings aims the robot at the first disc.
   formats: [png, svg, pdf]

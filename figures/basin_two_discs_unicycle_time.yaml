@@ -16,7 +16,8 @@ simulation: {dt: 0.01, steps: 1000, goal_tolerance: 0.25}
 basin: {grid: 200, color: time}
 figure:
   caption: >-
-    Figure 10's scenario given 10 s: each reached start coloured by when the robot first came
-    within 0.1 m of the goal. Given the time, most starts get there; the lobes of slow arrivals
-    are the starts that first circle the goal.
+    Figure 10's scenario given 10 s: each start shaded by when the robot first came within 0.25 m
+    of the goal (the discs move the minimum of U 0.18 m off the goal, so no run settles within
+    the lab's 0.1 m). Starts below the discs take longest, about 3 s, as the robot swings round
+    them; starts on the diagonal towards the first disc run into it at full speed.
   formats: [png, svg, pdf]
