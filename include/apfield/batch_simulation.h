@@ -29,7 +29,9 @@ struct BatchOptions {
 };
 
 /// Simulates one run from each start with the field, robot and settings of `prototype` (its own
-/// start is ignored), robots side by side in vectorised blocks on every core. Each summary is the
+/// start is ignored), robots side by side in vectorised blocks on every core (a scenario with
+/// terms, controllers or an integrator the kernel does not have runs simulate() per start, on
+/// every core). Each summary is the
 /// one simulate() gives for that start, up to rounding in the last bits, without per-obstacle
 /// clearances (`min_clearance` stays empty; `least_clearance` is filled). Empty when stopped.
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,

@@ -26,9 +26,45 @@ struct InverseRepulsion {
   double weight = 1.0;  ///< beta, >= 0
 };
 
-/// One additive term of the potential. New shapes (influence distances, goal-distance factors)
-/// are new alternatives here; the simulator only ever asks for the summed sample.
-using PotentialTerm = std::variant<QuadraticAttraction, ConicAttraction, InverseRepulsion>;
+/// Choset et al., Principles of Robot Motion, ch. 4: quadratic within d* of the goal, conic
+/// beyond, so that the pull stops growing far away. U = zeta d^2 / 2 for d <= d*,
+/// d* zeta d - zeta d*^2 / 2 beyond; continuous with its gradient at d*.
+struct HybridAttraction {
+  double weight = 1.0;     ///< zeta, >= 0
+  double threshold = 1.0;  ///< d*, m, > 0
+};
+
+/// Khatib's FIRAS: per obstacle U = eta (1/rho - 1/rho0)^2 / 2 within the influence distance
+/// rho0 of its rim and 0 beyond, rho the distance to the rim.
+struct KhatibRepulsion {
+  double weight = 1.0;     ///< eta, >= 0
+  double influence = 1.0;  ///< rho0, m, > 0
+};
+
+/// Ge and Cui (IEEE Trans. Robotics and Automation, 2000): FIRAS times |p - g|^n, which vanishes
+/// at the goal, so that the goal is the minimum however close an obstacle is (no GNRON). Its
+/// gradient has a part towards the goal.
+struct GeCuiRepulsion {
+  double weight = 1.0;     ///< eta, >= 0
+  double influence = 1.0;  ///< rho0, m, > 0
+  double exponent = 2.0;   ///< n, > 0
+};
+
+/// Rimon and Koditschek's navigation function for a world of discs inside a bounding disc:
+/// phi = gamma / (gamma^k + beta)^(1/k), gamma = |p - g|^2, beta the product of
+/// beta_0 = R0^2 - |p - c0|^2 and beta_i = |p - c_i|^2 - r_i^2. For k large enough its only
+/// minimum is the goal. It is a whole potential: it takes no other terms. U is infinite (no
+/// sample) outside the bounding disc.
+struct NavigationFunction {
+  double k = 4.0;  ///< > 0; larger flattens the basins of the obstacles
+  Disc bound;      ///< the world's boundary, containing the goal and every obstacle
+};
+
+/// One additive term of the potential. New shapes are new alternatives here; the simulator only
+/// ever asks for the summed sample.
+using PotentialTerm =
+    std::variant<QuadraticAttraction, ConicAttraction, InverseRepulsion, HybridAttraction,
+                 KhatibRepulsion, GeCuiRepulsion, NavigationFunction>;
 
 /// Where the robot is going and what it must avoid: what every potential term is evaluated against.
 struct Environment {

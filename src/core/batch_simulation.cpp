@@ -22,24 +22,34 @@ using detail::KernelTerm;
 using detail::kLanes;
 using detail::LaneBlock;
 
-KernelProblem flatten(const SimulationInput& input) {
+/// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
+/// the batch runs simulate() for each start instead.
+std::optional<KernelProblem> flatten(const SimulationInput& input) {
   KernelProblem problem;
   const Environment& environment = input.field.environment;
   problem.goal_x = environment.goal.x();
   problem.goal_y = environment.goal.y();
   for (const PotentialTerm& term : input.field.terms) {
     struct Visitor {
-      KernelTerm operator()(const QuadraticAttraction& t) const {
-        return {KernelTerm::Kind::quadratic, t.weight};
+      std::optional<KernelTerm> operator()(const QuadraticAttraction& t) const {
+        return KernelTerm{KernelTerm::Kind::quadratic, t.weight};
       }
-      KernelTerm operator()(const ConicAttraction& t) const {
-        return {KernelTerm::Kind::conic, t.weight};
+      std::optional<KernelTerm> operator()(const ConicAttraction& t) const {
+        return KernelTerm{KernelTerm::Kind::conic, t.weight};
       }
-      KernelTerm operator()(const InverseRepulsion& t) const {
-        return {KernelTerm::Kind::inverse, t.weight};
+      std::optional<KernelTerm> operator()(const InverseRepulsion& t) const {
+        return KernelTerm{KernelTerm::Kind::inverse, t.weight};
+      }
+      std::optional<KernelTerm> operator()(const HybridAttraction&) const { return std::nullopt; }
+      std::optional<KernelTerm> operator()(const KhatibRepulsion&) const { return std::nullopt; }
+      std::optional<KernelTerm> operator()(const GeCuiRepulsion&) const { return std::nullopt; }
+      std::optional<KernelTerm> operator()(const NavigationFunction&) const {
+        return std::nullopt;
       }
     };
-    problem.terms.push_back(std::visit(Visitor{}, term));
+    const std::optional<KernelTerm> flat = std::visit(Visitor{}, term);
+    if (!flat) return std::nullopt;
+    problem.terms.push_back(*flat);
   }
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());
@@ -123,6 +133,20 @@ RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start,
   return run;
 }
 
+/// Runs block `index` of the starts into `results` with the exact simulator, one start at a time.
+void run_block_exactly(const SimulationInput& prototype, std::span<const RobotState> starts,
+                       std::size_t index, std::vector<RunSummary>& results) {
+  const std::size_t first = index * kLanes;
+  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
+  SimulationInput input = prototype;
+  for (std::size_t i = first; i < first + count; ++i) {
+    input.start = starts[i];
+    SimulationResult result = simulate(input);
+    result.metrics.min_clearance.clear();
+    results[i] = std::move(static_cast<RunSummary&>(result));
+  }
+}
+
 /// Runs block `index` of the starts into `results`.
 void run_block(const KernelProblem& problem, LaneFunction kernel,
                std::span<const RobotState> starts, std::size_t index,
@@ -149,7 +173,7 @@ void run_block(const KernelProblem& problem, LaneFunction kernel,
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
                                                       std::span<const RobotState> starts,
                                                       const BatchOptions& options) {
-  const KernelProblem problem = flatten(prototype);
+  const std::optional<KernelProblem> problem = flatten(prototype);
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
@@ -169,7 +193,11 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
-      run_block(problem, kernel, starts, b, results);
+      if (problem) {
+        run_block(*problem, kernel, starts, b, results);
+      } else {
+        run_block_exactly(prototype, starts, b, results);
+      }
       ++done_blocks;
     }
     const std::lock_guard lock(mutex);

@@ -1,6 +1,7 @@
 #include "apfield/potential.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace apfield {
 namespace {
@@ -32,6 +33,84 @@ std::optional<FieldSample> sample_inverse(const InverseRepulsion& term,
   return FieldSample{term.weight * sum.value, term.weight * sum.gradient};
 }
 
+FieldSample sample_hybrid(const HybridAttraction& term, const Environment& environment,
+                          const Vec2& p) {
+  const Vec2 to_goal = p - environment.goal;
+  const double distance = to_goal.norm();
+  const double zeta = term.weight;
+  const double d_star = term.threshold;
+  if (distance <= d_star) return {0.5 * zeta * distance * distance, zeta * to_goal};
+  return {d_star * zeta * distance - 0.5 * zeta * d_star * d_star,
+          d_star * zeta * (to_goal / distance)};
+}
+
+/// The distance to a disc's rim and its gradient, the unit vector away from the centre.
+struct RimDistance {
+  double rho = 0.0;
+  Vec2 direction = Vec2::Zero();
+};
+
+RimDistance rim_distance(const Disc& disc, const Vec2& p) {
+  const Vec2 from_center = p - disc.center;
+  const double n = from_center.norm();
+  return {n - disc.radius, from_center / n};
+}
+
+/// FIRAS of every obstacle, each times `factor` with its gradient `factor_gradient`: Khatib's
+/// with factor 1, Ge and Cui's with |p - g|^n.
+FieldSample sample_firas(double eta, double influence, const Environment& environment,
+                         const Vec2& p, double factor, const Vec2& factor_gradient) {
+  FieldSample sum;
+  for (const Disc& disc : environment.obstacles) {
+    const RimDistance d = rim_distance(disc, p);
+    if (d.rho > influence) continue;
+    const double excess = 1.0 / d.rho - 1.0 / influence;
+    const double firas = 0.5 * eta * excess * excess;
+    const Vec2 firas_gradient = -eta * excess / (d.rho * d.rho) * d.direction;
+    sum.value += firas * factor;
+    sum.gradient += firas_gradient * factor + firas * factor_gradient;
+  }
+  return sum;
+}
+
+FieldSample sample_ge_cui(const GeCuiRepulsion& term, const Environment& environment,
+                          const Vec2& p) {
+  const Vec2 to_goal = p - environment.goal;
+  const double distance = to_goal.norm();
+  const double n = term.exponent;
+  const double factor = std::pow(distance, n);
+  // d/dp |p - g|^n = n |p - g|^(n - 2) (p - g), zero at the goal for n > 1 and taken as zero there
+  // for any n (the robot has arrived).
+  const Vec2 factor_gradient =
+      distance > 0.0 ? Vec2(n * std::pow(distance, n - 2.0) * to_goal) : Vec2::Zero();
+  return sample_firas(term.weight, term.influence, environment, p, factor, factor_gradient);
+}
+
+std::optional<FieldSample> sample_navigation(const NavigationFunction& term,
+                                             const Environment& environment, const Vec2& p) {
+  const Vec2 to_goal = p - environment.goal;
+  const double gamma = to_goal.squaredNorm();
+  const Vec2 gamma_gradient = 2.0 * to_goal;
+  const Vec2 from_bound = p - term.bound.center;
+  const double beta_0 = term.bound.radius * term.bound.radius - from_bound.squaredNorm();
+  if (beta_0 <= 0.0) return std::nullopt;
+  // beta and its gradient as a running product: (f g)' = f' g + f g'.
+  double beta = beta_0;
+  Vec2 beta_gradient = -2.0 * from_bound;
+  for (const Disc& disc : environment.obstacles) {
+    const Vec2 from_center = p - disc.center;
+    const double beta_i = from_center.squaredNorm() - disc.radius * disc.radius;
+    beta_gradient = beta_gradient * beta_i + beta * (2.0 * from_center);
+    beta *= beta_i;
+  }
+  const double k = term.k;
+  const double s = std::pow(gamma, k) + beta;
+  const double root = std::pow(s, 1.0 / k);
+  const Vec2 s_gradient = k * std::pow(gamma, k - 1.0) * gamma_gradient + beta_gradient;
+  const double phi = gamma / root;
+  return FieldSample{phi, gamma_gradient / root - phi / (k * s) * s_gradient};
+}
+
 }  // namespace
 
 bool touches_any(std::span<const Disc> obstacles, const Vec2& p) {
@@ -52,6 +131,18 @@ std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environm
     }
     std::optional<FieldSample> operator()(const InverseRepulsion& t) const {
       return sample_inverse(t, environment, p);
+    }
+    std::optional<FieldSample> operator()(const HybridAttraction& t) const {
+      return sample_hybrid(t, environment, p);
+    }
+    std::optional<FieldSample> operator()(const KhatibRepulsion& t) const {
+      return sample_firas(t.weight, t.influence, environment, p, 1.0, Vec2::Zero());
+    }
+    std::optional<FieldSample> operator()(const GeCuiRepulsion& t) const {
+      return sample_ge_cui(t, environment, p);
+    }
+    std::optional<FieldSample> operator()(const NavigationFunction& t) const {
+      return sample_navigation(t, environment, p);
     }
   };
   return std::visit(Visitor{environment, p}, term);

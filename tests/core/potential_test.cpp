@@ -71,6 +71,64 @@ TEST(Gradient, TheLabsSumMatchesFiniteDifferences) {
       {kTwoDiscs, {QuadraticAttraction{1.0}, InverseRepulsion{20.0}}});
 }
 
+TEST(Gradient, HybridAttractionMatchesFiniteDifferencesOnBothSidesOfTheThreshold) {
+  expect_gradient_matches_finite_differences({kTwoDiscs, {HybridAttraction{1.5, 2.0}}});
+}
+
+TEST(Gradient, KhatibRepulsionMatchesFiniteDifferences) {
+  expect_gradient_matches_finite_differences({kTwoDiscs, {KhatibRepulsion{2.0, 1.5}}});
+  expect_gradient_matches_finite_differences({kPointObstacle, {KhatibRepulsion{1.0, 3.0}}});
+}
+
+TEST(Gradient, GeCuiRepulsionMatchesFiniteDifferences) {
+  for (double n : {0.5, 1.0, 2.0, 3.0}) {
+    expect_gradient_matches_finite_differences({kTwoDiscs, {GeCuiRepulsion{2.0, 1.5, n}}});
+  }
+}
+
+TEST(Gradient, NavigationFunctionMatchesFiniteDifferences) {
+  const NavigationFunction nf{.k = 3.0, .bound = {.center = {5, 5}, .radius = 7.5}};
+  expect_gradient_matches_finite_differences({kTwoDiscs, {nf}});
+}
+
+TEST(Sample, HybridAttractionIsContinuousWithItsGradientAtTheThreshold) {
+  const PotentialField field{kPointObstacle, {HybridAttraction{2.0, 1.0}}};
+  const FieldSample inside = sample(field, {6, 5.0 + 1e-9}).value();
+  const FieldSample outside = sample(field, {6, 5.0 - 1e-9}).value();
+  EXPECT_NEAR(inside.value, 1.0, 1e-8);
+  EXPECT_NEAR(outside.value, 1.0, 1e-8);
+  EXPECT_NEAR((inside.gradient - outside.gradient).norm(), 0.0, 1e-8);
+  // Far away the pull is capped at zeta d*.
+  EXPECT_NEAR(sample(field, {6, -94}).value().gradient.norm(), 2.0, 1e-12);
+}
+
+TEST(Sample, FirasVanishesBeyondItsInfluence) {
+  const PotentialField khatib{kTwoDiscs, {KhatibRepulsion{5.0, 1.0}}};
+  const FieldSample far = sample(khatib, {9, 9}).value();
+  EXPECT_EQ(far.value, 0.0);
+  EXPECT_EQ(far.gradient, Vec2::Zero());
+  const FieldSample near = sample(khatib, {4, 3.5}).value();  // 0.3 m from the first rim
+  EXPECT_NEAR(near.value, 0.5 * 5.0 * std::pow(1 / 0.3 - 1.0, 2), 1e-9);
+}
+
+/// Ge and Cui's factor makes the goal a zero of the repulsion, whatever the obstacle's distance.
+TEST(Sample, GeCuiRepulsionVanishesAtTheGoal) {
+  const Environment close{.goal = {6, 6}, .obstacles = {{.center = {5, 5}, .radius = 0}}};
+  const FieldSample at_goal = sample({close, {GeCuiRepulsion{20.0, 2.0, 2.0}}}, {6, 6}).value();
+  EXPECT_EQ(at_goal.value, 0.0);
+  EXPECT_EQ(at_goal.gradient, Vec2::Zero());
+  EXPECT_GT(sample({close, {KhatibRepulsion{20.0, 2.0}}}, {6, 6}).value().gradient.norm(), 1.0);
+}
+
+TEST(Sample, NavigationFunctionRunsFromZeroAtTheGoalToOneOnTheBoundary) {
+  const NavigationFunction nf{.k = 4.0, .bound = {.center = {5, 5}, .radius = 7.5}};
+  const PotentialField field{kTwoDiscs, {nf}};
+  EXPECT_EQ(sample(field, {6, 6}).value().value, 0.0);
+  EXPECT_NEAR(sample(field, {5, 12.5 - 1e-9}).value().value, 1.0, 1e-6);
+  EXPECT_FALSE(sample(field, {5, 12.6}));  // outside the world
+  EXPECT_NEAR(sample(field, {4, 4.2 + 1e-10}).value().value, 1.0, 1e-6);  // on a rim
+}
+
 TEST(Sample, QuadraticAttractionHasTheLabsValueAndGradient) {
   const PotentialField field{kPointObstacle, {QuadraticAttraction{2.0}}};
   const FieldSample at = sample(field, {2, 1}).value();

@@ -279,5 +279,26 @@ TEST(Simulate, CountsTurnsAroundTheGoal) {
   EXPECT_NEAR(result.metrics.revolutions, std::abs(unwrapped) / (2 * std::numbers::pi), 1e-9);
 }
 
+/// The report's beta = 20 alpha case (GNRON: goal nonreachable with obstacles nearby): with the
+/// lab's repulsion and with Khatib's FIRAS the minimum of U lies off the goal and the robot stalls
+/// there; Ge and Cui's factor |p - g|^2 puts the minimum back on the goal.
+TEST(Simulate, GeCuiRepulsionReachesTheGoalWhereInverseAndFirasStall) {
+  SimulationInput input = lab_integrator_one_point_obstacle();
+  input.field.environment.obstacles = {{.center = {5, 5}, .radius = 0}};
+  input.settings.steps = 3000;
+  const auto run = [&](PotentialTerm repulsion) {
+    input.field.terms = {QuadraticAttraction{1.0}, repulsion};
+    return simulate(input);
+  };
+  const SimulationResult inverse = run(InverseRepulsion{20.0});
+  const SimulationResult firas = run(KhatibRepulsion{20.0, 2.0});
+  const SimulationResult ge_cui = run(GeCuiRepulsion{20.0, 2.0, 2.0});
+  EXPECT_EQ(inverse.outcome, Outcome::stalled);
+  EXPECT_EQ(firas.outcome, Outcome::stalled);
+  EXPECT_GT(firas.metrics.final_distance, 0.25);
+  EXPECT_EQ(ge_cui.outcome, Outcome::reached);
+  EXPECT_LT(ge_cui.metrics.final_distance, 1e-3);
+}
+
 }  // namespace
 }  // namespace apfield
