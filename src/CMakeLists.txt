@@ -9,6 +9,7 @@ add_library(apfield_core
   core/batch_simulation.cpp
   core/metric.cpp
   core/obstacle.cpp
+  core/controller.cpp
   core/field_grid.cpp
   core/outcome.cpp
   core/outcome_detection.cpp

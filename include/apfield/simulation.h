@@ -14,6 +14,18 @@ namespace apfield {
 /// bounds one trajectory at about 50 MB.
 inline constexpr int kMaxSteps = 1'000'000;
 
+/// How a run's state is advanced from step to step.
+enum class Integrator {
+  euler,  ///< explicit Euler, every term at the start of the step (the lab's)
+  rk4,    ///< the classic fourth-order Runge-Kutta, the controller re-evaluated at each stage
+};
+
+/// How a step is checked against the obstacles.
+enum class CollisionCheck {
+  endpoint,  ///< the state the step ends in (the lab's)
+  swept,     ///< the whole segment the step moves along, so a long step cannot jump a disc
+};
+
 /// How to integrate and how to judge a run. Defaults are the lab's; the outcome thresholds are
 /// apfield's (README.md, "Outcomes").
 struct SimulationSettings {
@@ -28,6 +40,10 @@ struct SimulationSettings {
   double oscillation_progress = 0.05;  ///< least approach to the goal per window that counts as
                                        ///< progress, m
   double safety_distance = 0.5;        ///< clearance under which time counts as near an obstacle, m
+  Integrator integrator = Integrator::euler;
+  CollisionCheck collision = CollisionCheck::endpoint;
+  std::optional<double> max_step_fraction;  ///< caps a step's displacement at this fraction of
+                                            ///< the clearance it starts from, (0, 1]
 };
 
 /// Everything a run needs: the field, the robot and where it starts.

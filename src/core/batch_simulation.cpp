@@ -25,6 +25,18 @@ using detail::LaneBlock;
 /// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
 /// the batch runs simulate() for each start instead.
 std::optional<KernelProblem> flatten(const SimulationInput& input) {
+  const SimulationSettings& settings = input.settings;
+  if (settings.integrator != Integrator::euler || settings.collision != CollisionCheck::endpoint ||
+      settings.max_step_fraction) {
+    return std::nullopt;
+  }
+  if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {
+    const UnicycleLimits& limits = unicycle->limits;
+    if (unicycle->controller != UnicycleController::lab || std::isfinite(limits.speed) ||
+        std::isfinite(limits.turn_rate) || std::isfinite(limits.acceleration)) {
+      return std::nullopt;
+    }
+  }
   KernelProblem problem;
   const Environment& environment = input.field.environment;
   problem.goal_x = environment.goal.x();
@@ -43,9 +55,7 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
       std::optional<KernelTerm> operator()(const HybridAttraction&) const { return std::nullopt; }
       std::optional<KernelTerm> operator()(const KhatibRepulsion&) const { return std::nullopt; }
       std::optional<KernelTerm> operator()(const GeCuiRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const NavigationFunction&) const {
-        return std::nullopt;
-      }
+      std::optional<KernelTerm> operator()(const NavigationFunction&) const { return std::nullopt; }
     };
     const std::optional<KernelTerm> flat = std::visit(Visitor{}, term);
     if (!flat) return std::nullopt;

@@ -1,5 +1,6 @@
 #include "apfield/robot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -9,21 +10,12 @@ namespace {
 Control unicycle_control(const UnicycleRobot& robot, const RobotState& state,
                          const Vec2& gradient) {
   const Vec2 reference = -gradient;
-  const double reference_speed = reference.norm();
+  const double reference_speed = std::min(reference.norm(), robot.limits.speed);
   const double reference_heading = std::atan2(reference.y(), reference.x());
   const double acceleration = -robot.speed_gain * (state.speed - reference_speed);
   const double turn_rate =
       -robot.heading_gain * half_heading_error(state.heading, reference_heading);
   return {acceleration, turn_rate};
-}
-
-RobotState unicycle_step(const RobotState& state, const Control& control, double dt) {
-  RobotState next;
-  next.position.x() = state.position.x() + dt * (state.speed * std::cos(state.heading));
-  next.position.y() = state.position.y() + dt * (state.speed * std::sin(state.heading));
-  next.speed = state.speed + dt * control.x();
-  next.heading = state.heading + dt * control.y();
-  return next;
 }
 
 }  // namespace
@@ -39,11 +31,25 @@ Control control(const Robot& robot, const RobotState& state, const Vec2& gradien
   return -gradient;
 }
 
-RobotState step(const Robot& robot, const RobotState& state, const Control& control, double dt) {
-  if (std::holds_alternative<UnicycleRobot>(robot)) return unicycle_step(state, control, dt);
-  RobotState next = state;
-  next.position = state.position + dt * control;
+StateRate rate(const Robot& robot, const RobotState& state, const Control& control) {
+  if (!std::holds_alternative<UnicycleRobot>(robot)) return {.velocity = control};
+  return {
+      .velocity = {state.speed * std::cos(state.heading), state.speed * std::sin(state.heading)},
+      .acceleration = control.x(),
+      .turn_rate = control.y()};
+}
+
+RobotState advance(const RobotState& state, const StateRate& rate, double h) {
+  RobotState next;
+  next.position.x() = state.position.x() + h * rate.velocity.x();
+  next.position.y() = state.position.y() + h * rate.velocity.y();
+  next.speed = state.speed + h * rate.acceleration;
+  next.heading = state.heading + h * rate.turn_rate;
   return next;
+}
+
+RobotState step(const Robot& robot, const RobotState& state, const Control& control, double dt) {
+  return advance(state, rate(robot, state, control), dt);
 }
 
 bool is_finite(const RobotState& state) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "apfield/controller.h"
 #include "apfield/outcome_detection.h"
 
 namespace apfield {
@@ -25,7 +26,60 @@ std::optional<Outcome> check_start(const SimulationInput& input) {
   return std::nullopt;
 }
 
-/// Runs the Euler steps into `trajectory`; returns the outcome when a step was refused.
+/// True when the segment from a to b passes through or touches any obstacle.
+bool segment_touches_any(std::span<const Disc> obstacles, const Vec2& a, const Vec2& b) {
+  const Vec2 along = b - a;
+  const double length_squared = along.squaredNorm();
+  return std::any_of(obstacles.begin(), obstacles.end(), [&](const Disc& disc) {
+    const double t = length_squared > 0.0
+                         ? std::clamp((disc.center - a).dot(along) / length_squared, 0.0, 1.0)
+                         : 0.0;
+    return touches(disc, a + t * along);
+  });
+}
+
+/// The classic RK4 step: the controller is evaluated at the four stages, so the step follows the
+/// closed loop. Empty when a stage lands inside an obstacle.
+std::optional<RobotState> rk4_step(const SimulationInput& input, const RobotState& state,
+                                   const Control& first, double dt) {
+  const StateRate k1 = rate(input.robot, state, first);
+  auto stage = [&](const RobotState& at) -> std::optional<StateRate> {
+    const std::optional<Control> u = command(input.robot, at, input.field);
+    if (!u) return std::nullopt;
+    return rate(input.robot, at, *u);
+  };
+  const auto k2 = stage(advance(state, k1, dt / 2));
+  if (!k2) return std::nullopt;
+  const auto k3 = stage(advance(state, *k2, dt / 2));
+  if (!k3) return std::nullopt;
+  const auto k4 = stage(advance(state, *k3, dt));
+  if (!k4) return std::nullopt;
+  const StateRate mean{
+      .velocity = (k1.velocity + 2.0 * k2->velocity + 2.0 * k3->velocity + k4->velocity) / 6.0,
+      .acceleration =
+          (k1.acceleration + 2.0 * k2->acceleration + 2.0 * k3->acceleration + k4->acceleration) /
+          6.0,
+      .turn_rate =
+          (k1.turn_rate + 2.0 * k2->turn_rate + 2.0 * k3->turn_rate + k4->turn_rate) / 6.0};
+  return advance(state, mean, dt);
+}
+
+/// The step's displacement shortened to at most `fraction` of the clearance it starts from.
+RobotState capped(const SimulationInput& input, const RobotState& from, RobotState to,
+                  double fraction) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Disc& disc : input.field.environment.obstacles) {
+    least = std::min(least, clearance(disc, from.position));
+  }
+  const Vec2 displacement = to.position - from.position;
+  const double allowed = fraction * least;
+  if (displacement.norm() > allowed) {
+    to.position = from.position + displacement * (allowed / displacement.norm());
+  }
+  return to;
+}
+
+/// Runs the steps into `trajectory`; returns the outcome when a step was refused.
 std::optional<Outcome> integrate(const SimulationInput& input, Trajectory& trajectory) {
   const SimulationSettings& settings = input.settings;
   const std::span<const Disc> obstacles = input.field.environment.obstacles;
@@ -34,14 +88,22 @@ std::optional<Outcome> integrate(const SimulationInput& input, Trajectory& traje
     if (settings.stop_at_goal && distance_to_goal(input, current) <= settings.goal_tolerance) {
       return std::nullopt;
     }
-    const std::optional<Vec2> gradient_here = gradient(input.field, current.position);
-    if (!gradient_here) return Outcome::collided;
-    const Control command = control(input.robot, current, *gradient_here);
-    const RobotState next = step(input.robot, current, command, settings.dt);
-    if (!command.allFinite() || !is_finite(next)) return Outcome::diverged;
-    if (touches_any(obstacles, next.position)) return Outcome::collided;
-    trajectory.controls.push_back(command);
-    trajectory.states.push_back(next);
+    const std::optional<Control> command_here = command(input.robot, current, input.field);
+    if (!command_here) return Outcome::collided;
+    std::optional<RobotState> next = step(input.robot, current, *command_here, settings.dt);
+    if (settings.integrator == Integrator::rk4) {
+      next = rk4_step(input, current, *command_here, settings.dt);
+      if (!next) return Outcome::collided;
+    }
+    if (settings.max_step_fraction)
+      *next = capped(input, current, *next, *settings.max_step_fraction);
+    if (!command_here->allFinite() || !is_finite(*next)) return Outcome::diverged;
+    const bool hits = settings.collision == CollisionCheck::swept
+                          ? segment_touches_any(obstacles, current.position, next->position)
+                          : touches_any(obstacles, next->position);
+    if (hits) return Outcome::collided;
+    trajectory.controls.push_back(*command_here);
+    trajectory.states.push_back(*next);
   }
   return std::nullopt;
 }

@@ -365,7 +365,12 @@ std::string parameter_line(const Scenario& scenario) {
   std::string line;
   if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {
     line = "unicycle (K₁ = " + number(unicycle->speed_gain) +
-           ", K₂ = " + number(unicycle->heading_gain) + ")";
+           ", K₂ = " + number(unicycle->heading_gain);
+    if (unicycle->controller == UnicycleController::saturated) line += ", saturated";
+    if (unicycle->controller == UnicycleController::offset_point) {
+      line += ", offset point ℓ = " + number(unicycle->offset) + " m";
+    }
+    line += ")";
   } else {
     line = "single integrator";
   }
@@ -376,7 +381,21 @@ std::string parameter_line(const Scenario& scenario) {
       line += " · α = " + number(c->weight) + " (conic)";
     }
     if (const auto* r = std::get_if<InverseRepulsion>(&term)) line += " · β = " + number(r->weight);
+    if (const auto* h = std::get_if<HybridAttraction>(&term)) {
+      line += " · ζ = " + number(h->weight) + " (hybrid, d* = " + number(h->threshold) + " m)";
+    }
+    if (const auto* f = std::get_if<KhatibRepulsion>(&term)) {
+      line += " · η = " + number(f->weight) + " (FIRAS, ρ₀ = " + number(f->influence) + " m)";
+    }
+    if (const auto* g = std::get_if<GeCuiRepulsion>(&term)) {
+      line += " · η = " + number(g->weight) + " (Ge–Cui, ρ₀ = " + number(g->influence) +
+              " m, n = " + number(g->exponent) + ")";
+    }
+    if (const auto* nf = std::get_if<NavigationFunction>(&term)) {
+      line += " · navigation function (k = " + number(nf->k) + ")";
+    }
   }
+  if (input.settings.integrator == Integrator::rk4) line += " · RK4";
   return line + " · dt = " + number(input.settings.dt) + " s · " +
          std::to_string(input.settings.steps) + " steps";
 }

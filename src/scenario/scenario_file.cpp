@@ -46,7 +46,7 @@ class ScenarioReader {
     environment.goal = yaml_.point(goal, "goal");
     check_free(goal, "goal", environment.goal, scenario);
     read_robot(yaml_.required(root, "", "robot"), scenario);
-    scenario.simulation.field.terms = read_potential(root["potential"]);
+    scenario.simulation.field.terms = read_potential(root["potential"], scenario);
     if (root["simulation"]) scenario.simulation.settings = read_settings(root["simulation"]);
     return scenario;
   }
@@ -105,7 +105,8 @@ class ScenarioReader {
   }
 
   void read_robot(const YAML::Node& node, Scenario& scenario) const {
-    yaml_.expect_keys(node, "robot", {"model", "start", "gains"});
+    yaml_.expect_keys(node, "robot",
+                      {"model", "start", "gains", "controller", "limits", "dead_band", "offset"});
     const std::string model = yaml_.choice(yaml_.required(node, "robot", "model"), "robot.model",
                                            {"integrator", "unicycle"});
     const bool unicycle = model == "unicycle";
@@ -114,7 +115,13 @@ class ScenarioReader {
                scenario.simulation.start.position, scenario);
     const YAML::Node gains = node["gains"];
     if (!unicycle) {
-      if (gains) yaml_.fail(gains, "robot.gains", "only the unicycle model has gains");
+      for (const char* key : {"gains", "controller", "limits", "dead_band", "offset"}) {
+        if (node[key]) {
+          yaml_.fail(node[key], std::string("robot.") + key,
+                     std::string("only the unicycle model has ") + key +
+                         "; remove it or set robot.model: unicycle");
+        }
+      }
       scenario.simulation.robot = IntegratorRobot{};
       return;
     }
@@ -126,7 +133,42 @@ class ScenarioReader {
         robot.heading_gain = yaml_.positive(gains["heading"], "robot.gains.heading");
       }
     }
+    read_controller(node, robot);
     scenario.simulation.robot = robot;
+  }
+
+  void read_controller(const YAML::Node& node, UnicycleRobot& robot) const {
+    if (node["controller"]) {
+      const std::string name = yaml_.choice(node["controller"], "robot.controller",
+                                            {"lab", "saturated", "offset_point"});
+      robot.controller = name == "saturated"      ? UnicycleController::saturated
+                         : name == "offset_point" ? UnicycleController::offset_point
+                                                  : UnicycleController::lab;
+    }
+    if (const YAML::Node limits = node["limits"]) {
+      yaml_.expect_keys(limits, "robot.limits", {"speed", "turn_rate", "acceleration"});
+      if (limits["speed"])
+        robot.limits.speed = yaml_.positive(limits["speed"], "robot.limits.speed");
+      if (limits["turn_rate"]) {
+        robot.limits.turn_rate = yaml_.positive(limits["turn_rate"], "robot.limits.turn_rate");
+      }
+      if (limits["acceleration"]) {
+        robot.limits.acceleration =
+            yaml_.positive(limits["acceleration"], "robot.limits.acceleration");
+      }
+    }
+    if (node["dead_band"]) {
+      if (robot.controller != UnicycleController::saturated) {
+        yaml_.fail(node["dead_band"], "robot.dead_band", "only the saturated controller has one");
+      }
+      robot.dead_band = yaml_.non_negative(node["dead_band"], "robot.dead_band");
+    }
+    if (node["offset"]) {
+      if (robot.controller != UnicycleController::offset_point) {
+        yaml_.fail(node["offset"], "robot.offset", "only the offset_point controller has one");
+      }
+      robot.offset = yaml_.positive(node["offset"], "robot.offset");
+    }
   }
 
   RobotState read_start(const YAML::Node& node, bool unicycle) const {
@@ -150,13 +192,21 @@ class ScenarioReader {
     return start;
   }
 
-  std::vector<PotentialTerm> read_potential(const YAML::Node& node) const {
+  std::vector<PotentialTerm> read_potential(const YAML::Node& node,
+                                            const Scenario& scenario) const {
     PotentialTerm attractive = QuadraticAttraction{};
     PotentialTerm repulsive = InverseRepulsion{};
     if (node) {
       yaml_.expect_keys(node, "potential", {"attractive", "repulsive"});
-      if (node["attractive"]) attractive = read_attractive(node["attractive"]);
+      if (node["attractive"]) attractive = read_attractive(node["attractive"], scenario);
       if (node["repulsive"]) repulsive = read_repulsive(node["repulsive"]);
+    }
+    if (std::holds_alternative<NavigationFunction>(attractive)) {
+      if (node["repulsive"]) {
+        yaml_.fail(node["repulsive"], "potential.repulsive",
+                   "a navigation function holds the obstacles itself: remove the repulsive term");
+      }
+      return {attractive};
     }
     return {attractive, repulsive};
   }
@@ -165,28 +215,83 @@ class ScenarioReader {
     return node["weight"] ? yaml_.non_negative(node["weight"], path + ".weight") : 1.0;
   }
 
-  PotentialTerm read_attractive(const YAML::Node& node) const {
+  PotentialTerm read_attractive(const YAML::Node& node, const Scenario& scenario) const {
     const std::string path = "potential.attractive";
-    yaml_.expect_keys(node, path, {"shape", "weight"});
-    const double weight = read_weight(node, path);
-    if (node["shape"] &&
-        yaml_.choice(node["shape"], path + ".shape", {"quadratic", "conic"}) == "conic") {
-      return ConicAttraction{weight};
+    if (!node.IsMap()) yaml_.expect_keys(node, path, {"shape"});
+    const std::string shape =
+        node["shape"] ? yaml_.choice(node["shape"], path + ".shape",
+                                     {"quadratic", "conic", "hybrid", "navigation_function"})
+                      : "quadratic";
+    if (shape == "hybrid") {
+      yaml_.expect_keys(node, path, {"shape", "weight", "threshold"});
+      return HybridAttraction{
+          read_weight(node, path),
+          yaml_.positive(yaml_.required(node, path, "threshold"), path + ".threshold")};
     }
-    return QuadraticAttraction{weight};
+    if (shape == "navigation_function") {
+      yaml_.expect_keys(node, path, {"shape", "k", "bound"});
+      return read_navigation_function(node, path, scenario);
+    }
+    yaml_.expect_keys(node, path, {"shape", "weight"});
+    if (shape == "conic") return ConicAttraction{read_weight(node, path)};
+    return QuadraticAttraction{read_weight(node, path)};
+  }
+
+  NavigationFunction read_navigation_function(const YAML::Node& node, const std::string& path,
+                                              const Scenario& scenario) const {
+    NavigationFunction nf;
+    if (node["k"]) nf.k = yaml_.positive(node["k"], path + ".k");
+    const YAML::Node bound = yaml_.required(node, path, "bound");
+    yaml_.expect_keys(bound, path + ".bound", {"center", "radius"});
+    nf.bound = {
+        yaml_.point(yaml_.required(bound, path + ".bound", "center"), path + ".bound.center"),
+        yaml_.positive(yaml_.required(bound, path + ".bound", "radius"), path + ".bound.radius")};
+    const Environment& environment = scenario.simulation.field.environment;
+    auto inside = [&](const Vec2& p, double margin) {
+      return (p - nf.bound.center).norm() + margin < nf.bound.radius;
+    };
+    if (!inside(environment.goal, 0.0) || !inside(scenario.simulation.start.position, 0.0)) {
+      yaml_.fail(bound, path + ".bound",
+                 "the goal and the start must lie inside the bounding disc");
+    }
+    for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
+      if (!inside(environment.obstacles[i].center, environment.obstacles[i].radius)) {
+        yaml_.fail(bound, path + ".bound",
+                   "obstacles[" + std::to_string(i) + "] is not inside the bounding disc");
+      }
+    }
+    return nf;
   }
 
   PotentialTerm read_repulsive(const YAML::Node& node) const {
     const std::string path = "potential.repulsive";
-    yaml_.expect_keys(node, path, {"shape", "weight"});
-    if (node["shape"]) yaml_.choice(node["shape"], path + ".shape", {"inverse"});
-    return InverseRepulsion{read_weight(node, path)};
+    if (!node.IsMap()) yaml_.expect_keys(node, path, {"shape"});
+    const std::string shape = node["shape"] ? yaml_.choice(node["shape"], path + ".shape",
+                                                           {"inverse", "khatib", "ge_cui"})
+                                            : "inverse";
+    if (shape == "inverse") {
+      yaml_.expect_keys(node, path, {"shape", "weight"});
+      return InverseRepulsion{read_weight(node, path)};
+    }
+    if (shape == "khatib") {
+      yaml_.expect_keys(node, path, {"shape", "weight", "influence"});
+    } else {
+      yaml_.expect_keys(node, path, {"shape", "weight", "influence", "exponent"});
+    }
+    const double weight = read_weight(node, path);
+    const double influence =
+        yaml_.positive(yaml_.required(node, path, "influence"), path + ".influence");
+    if (shape == "khatib") return KhatibRepulsion{weight, influence};
+    const double exponent =
+        node["exponent"] ? yaml_.positive(node["exponent"], path + ".exponent") : 2.0;
+    return GeCuiRepulsion{weight, influence, exponent};
   }
 
   SimulationSettings read_settings(const YAML::Node& node) const {
     yaml_.expect_keys(node, "simulation",
                       {"dt", "steps", "goal_tolerance", "stop_at_goal", "stall_gradient",
-                       "stall_speed", "outcome_window", "oscillation_progress", "safety_distance"});
+                       "stall_speed", "outcome_window", "oscillation_progress", "safety_distance",
+                       "integrator", "collision", "max_step_fraction"});
     SimulationSettings settings;
     if (node["dt"]) settings.dt = yaml_.positive(node["dt"], "simulation.dt");
     if (node["steps"]) {
@@ -216,6 +321,27 @@ class ScenarioReader {
     if (node["safety_distance"]) {
       settings.safety_distance =
           yaml_.non_negative(node["safety_distance"], "simulation.safety_distance");
+    }
+    if (node["integrator"]) {
+      settings.integrator =
+          yaml_.choice(node["integrator"], "simulation.integrator", {"euler", "rk4"}) == "rk4"
+              ? Integrator::rk4
+              : Integrator::euler;
+    }
+    if (node["collision"]) {
+      settings.collision =
+          yaml_.choice(node["collision"], "simulation.collision", {"endpoint", "swept"}) == "swept"
+              ? CollisionCheck::swept
+              : CollisionCheck::endpoint;
+    }
+    if (node["max_step_fraction"]) {
+      const double fraction =
+          yaml_.positive(node["max_step_fraction"], "simulation.max_step_fraction");
+      if (fraction > 1.0) {
+        yaml_.fail(node["max_step_fraction"], "simulation.max_step_fraction",
+                   "must be at most 1 (a step may go as far as the clearance it starts from)");
+      }
+      settings.max_step_fraction = fraction;
     }
     return settings;
   }

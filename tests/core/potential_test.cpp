@@ -125,7 +125,7 @@ TEST(Sample, NavigationFunctionRunsFromZeroAtTheGoalToOneOnTheBoundary) {
   const PotentialField field{kTwoDiscs, {nf}};
   EXPECT_EQ(sample(field, {6, 6}).value().value, 0.0);
   EXPECT_NEAR(sample(field, {5, 12.5 - 1e-9}).value().value, 1.0, 1e-6);
-  EXPECT_FALSE(sample(field, {5, 12.6}));  // outside the world
+  EXPECT_FALSE(sample(field, {5, 12.6}));                                 // outside the world
   EXPECT_NEAR(sample(field, {4, 4.2 + 1e-10}).value().value, 1.0, 1e-6);  // on a rim
 }
 

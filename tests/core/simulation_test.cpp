@@ -300,5 +300,103 @@ TEST(Simulate, GeCuiRepulsionReachesTheGoalWhereInverseAndFirasStall) {
   EXPECT_LT(ge_cui.metrics.final_distance, 1e-3);
 }
 
+/// The report's Figure 5 scenario (the unicycle, point obstacle at (4, 4)), run for 10 s.
+SimulationInput figure5_unicycle(UnicycleController controller) {
+  SimulationInput input = lab_unicycle_two_disc_obstacles();
+  input.field.environment.obstacles = {{.center = {4, 4}, .radius = 0}};
+  input.settings.steps = 1000;
+  UnicycleRobot robot;
+  robot.controller = controller;
+  robot.limits.speed = 1.0;
+  robot.limits.turn_rate = 6.0;
+  robot.dead_band = 0.1;
+  robot.offset = 0.05;
+  input.robot = robot;
+  return input;
+}
+
+/// The lab's unicycle circles the goal before it stops; the remedies do not.
+TEST(Controllers, SaturatedAndOffsetPointStopWithoutCirclingTheGoal) {
+  SimulationInput lab = lab_unicycle_two_disc_obstacles();
+  lab.field.environment.obstacles = {{.center = {4, 4}, .radius = 0}};
+  lab.settings.steps = 1000;
+  const SimulationResult circling = simulate(lab);
+  EXPECT_GT(circling.metrics.revolutions, 2.0);
+  for (UnicycleController controller :
+       {UnicycleController::saturated, UnicycleController::offset_point}) {
+    const SimulationResult result = simulate(figure5_unicycle(controller));
+    EXPECT_EQ(result.outcome, Outcome::reached) << static_cast<int>(controller);
+    EXPECT_LT(result.metrics.revolutions, 1.0) << static_cast<int>(controller);
+    EXPECT_LT(result.metrics.final_distance, 0.1) << static_cast<int>(controller);
+  }
+}
+
+TEST(Controllers, KeepTheirCommandsWithinTheLimits) {
+  for (UnicycleController controller :
+       {UnicycleController::lab, UnicycleController::saturated, UnicycleController::offset_point}) {
+    SimulationInput input = figure5_unicycle(controller);
+    auto& robot = std::get<UnicycleRobot>(input.robot);
+    robot.limits.acceleration = 1.5;
+    const SimulationResult result = simulate(input);
+    for (const Control& u : result.trajectory.controls) {
+      ASSERT_LE(std::abs(u.x()), 1.5);
+      ASSERT_LE(std::abs(u.y()), 6.0);
+    }
+  }
+}
+
+/// RK4 on p' = -2 alpha (p - g), whose solution is g + exp(-2 alpha t) (p0 - g): halving dt
+/// divides the error at t = 2 s by 2^4.
+TEST(Integrators, RungeKuttaConvergesAtFourthOrder) {
+  auto error_at_two_seconds = [](double dt) {
+    SimulationInput input;
+    input.field = {.environment = {.goal = {6, 6}, .obstacles = {}},
+                   .terms = {QuadraticAttraction{1.0}}};
+    input.start.position = {2, 1};
+    input.settings = {
+        .dt = dt, .steps = static_cast<int>(std::lround(2.0 / dt)), .integrator = Integrator::rk4};
+    const Vec2 exact = Vec2{6, 6} + std::exp(-4.0) * (Vec2{2, 1} - Vec2{6, 6});
+    return (simulate(input).trajectory.states.back().position - exact).norm();
+  };
+  const double coarse = error_at_two_seconds(0.1);
+  const double fine = error_at_two_seconds(0.05);
+  const double finer = error_at_two_seconds(0.025);
+  EXPECT_NEAR(std::log2(coarse / fine), 4.0, 0.15);
+  EXPECT_NEAR(std::log2(fine / finer), 4.0, 0.15);
+  EXPECT_GT(coarse, 1e-9);  // the ratios are of errors, not of rounding noise
+}
+
+/// With dt = 0.4 one Euler step takes the robot from (2, 2) to (5.2, 5.2), straight through the
+/// disc at (4, 4): the end-point check misses it, the swept check does not.
+TEST(Collisions, SweptChecksCatchAStepThatJumpsAnObstacle) {
+  SimulationInput input;
+  input.field = {.environment = {.goal = {6, 6}, .obstacles = {{.center = {4, 4}, .radius = 0.3}}},
+                 .terms = {QuadraticAttraction{1.0}}};
+  input.start.position = {2, 2};
+  input.settings = {.dt = 0.4, .steps = 5};
+  const SimulationResult jumped = simulate(input);
+  EXPECT_NE(jumped.outcome, Outcome::collided);
+  EXPECT_GT(jumped.trajectory.states[1].position.x(), 4.3);
+  input.settings.collision = CollisionCheck::swept;
+  const SimulationResult caught = simulate(input);
+  EXPECT_EQ(caught.outcome, Outcome::collided);
+  EXPECT_EQ(caught.metrics.steps, 0);
+}
+
+TEST(Collisions, AStepCapKeepsTheRobotOffTheRim) {
+  SimulationInput input;
+  input.field = {.environment = {.goal = {6, 6}, .obstacles = {{.center = {4, 4}, .radius = 0.3}}},
+                 .terms = {QuadraticAttraction{1.0}}};
+  input.start.position = {2, 2};
+  input.settings = {.dt = 0.4, .steps = 50, .max_step_fraction = 0.5};
+  const SimulationResult result = simulate(input);
+  const std::vector<RobotState>& states = result.trajectory.states;
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    const double before = clearance(input.field.environment.obstacles[0], states[k - 1].position);
+    ASSERT_LE((states[k].position - states[k - 1].position).norm(), 0.5 * before + 1e-12) << k;
+  }
+  EXPECT_NE(result.outcome, Outcome::collided);
+}
+
 }  // namespace
 }  // namespace apfield

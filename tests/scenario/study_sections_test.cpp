@@ -240,3 +240,82 @@ TEST(BasinCsv, RefusesWhatIsNoBasinCsv) {
 
 }  // namespace
 }  // namespace apfield
+
+namespace apfield {
+namespace {
+
+const std::string kRemedies = R"(workspace: [0, 10, 0, 10]
+goal: [6, 6]
+obstacles:
+  - {center: [5, 5], radius: 0.2}
+robot:
+  model: unicycle
+  start: {position: [2, 1], speed: 1, heading: 0.785}
+  controller: saturated
+  limits: {speed: 1, turn_rate: 6, acceleration: 2}
+  dead_band: 0.1
+)";
+
+TEST(RemedySchema, ReadsPotentialsControllersAndIntegration) {
+  const auto scenario = parse_scenario(
+      kRemedies +
+          "potential:\n  attractive: {shape: hybrid, weight: 2, threshold: 1.5}\n"
+          "  repulsive: {shape: ge_cui, weight: 20, influence: 2, exponent: 3}\n"
+          "simulation: {integrator: rk4, collision: swept, max_step_fraction: 0.5}\n",
+      "r.yaml");
+  ASSERT_TRUE(scenario.ok()) << to_string(scenario.error());
+  const SimulationInput& input = scenario.value().simulation;
+  const auto& hybrid = std::get<HybridAttraction>(input.field.terms[0]);
+  EXPECT_EQ(hybrid.threshold, 1.5);
+  const auto& ge_cui = std::get<GeCuiRepulsion>(input.field.terms[1]);
+  EXPECT_EQ(ge_cui.influence, 2.0);
+  EXPECT_EQ(ge_cui.exponent, 3.0);
+  const auto& robot = std::get<UnicycleRobot>(input.robot);
+  EXPECT_EQ(robot.controller, UnicycleController::saturated);
+  EXPECT_EQ(robot.limits.acceleration, 2.0);
+  EXPECT_EQ(robot.dead_band, 0.1);
+  EXPECT_EQ(input.settings.integrator, Integrator::rk4);
+  EXPECT_EQ(input.settings.collision, CollisionCheck::swept);
+  EXPECT_EQ(input.settings.max_step_fraction, 0.5);
+}
+
+TEST(RemedySchema, ANavigationFunctionIsTheWholePotential) {
+  const auto scenario = parse_scenario(
+      kRemedies +
+          "potential:\n  attractive: {shape: navigation_function, k: 5, bound: {center: "
+          "[5, 5], radius: 7}}\n",
+      "r.yaml");
+  ASSERT_TRUE(scenario.ok()) << to_string(scenario.error());
+  ASSERT_EQ(scenario.value().simulation.field.terms.size(), 1u);
+  EXPECT_EQ(std::get<NavigationFunction>(scenario.value().simulation.field.terms[0]).k, 5.0);
+}
+
+TEST(RemedySchema, RejectsKeysTheShapeOrControllerDoesNotTake) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"potential:\n  attractive: {shape: quadratic, threshold: 1}\n", "threshold"},
+      {"potential:\n  attractive: {shape: hybrid}\n", "missing required key 'threshold'"},
+      {"potential:\n  repulsive: {shape: khatib, weight: 1}\n", "missing required key 'influence'"},
+      {"potential:\n  repulsive: {shape: khatib, influence: 1, exponent: 2}\n", "exponent"},
+      {"potential:\n  attractive: {shape: navigation_function, bound: {center: [5, 5], radius: "
+       "2}}\n",
+       "inside the bounding disc"},
+      {"potential:\n  attractive: {shape: navigation_function, bound: {center: [5, 5], radius: "
+       "9}}\n  repulsive: {shape: inverse}\n",
+       "holds the obstacles itself"},
+      {"simulation: {max_step_fraction: 1.5}\n", "at most 1"},
+      {"simulation: {integrator: verlet}\n", "'verlet' is not one of euler, rk4"},
+  };
+  for (const auto& [extra, says] : cases) {
+    const auto scenario = parse_scenario(kRemedies + extra, "r.yaml");
+    ASSERT_FALSE(scenario.ok()) << extra;
+    EXPECT_NE(to_string(scenario.error()).find(says), std::string::npos)
+        << to_string(scenario.error());
+  }
+  const auto offset_on_saturated = parse_scenario(kRemedies + "  offset: 0.1\n", "r.yaml");
+  ASSERT_FALSE(offset_on_saturated.ok());
+  EXPECT_NE(to_string(offset_on_saturated.error()).find("only the offset_point controller"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace apfield
