@@ -20,6 +20,7 @@ figure:
   caption: >-
     Question 2.4 as a sweep: the point obstacle moved along y = 3.5 from x = 3 to x = 5, across
     the start–goal line at (4, 3.5). Off the line the robot slips past the obstacle on the far
-    side and reaches the goal; exactly on the line it runs into the field's saddle in front of
-    the obstacle and is still creeping there, 1.4 m from the goal, when the 299 steps end.
+    side and reaches the goal; exactly on the line it is held at the field's saddle in front of
+    the obstacle for 2.3 s before it slips past, and is still 1.4 m from the goal when the 299
+    steps end.
   formats: [png, svg, pdf]

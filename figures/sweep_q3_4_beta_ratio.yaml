@@ -19,7 +19,7 @@ sweep:
 figure:
   caption: >-
     Question 3.4 as a sweep: the unicycle with the obstacle at (5, 5), α = 1 and β from 0.5 to
-    20, after the lab's 299 steps. The final distance to the goal grows steadily with β: the
+    20, after the lab's 299 steps. Beyond β = 1 the final distance to the goal grows with β: the
     repulsion moves the minimum of U away from the goal, which is unreachable well before
-    β = 20.
+    β = 20. (Below β = 1 the robot is still circling the goal when the steps end.)
   formats: [png, svg, pdf]

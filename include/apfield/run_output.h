@@ -23,8 +23,8 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
 /// The columns a CSV row of one run's summary has: `outcome`, then every metric by name.
 std::string summary_csv_header();
 
-/// One run's summary as those columns: numbers in shortest round-trip form, a metric the run does
-/// not have left empty.
+/// One run's summary as those columns: numbers to 12 significant digits in their shortest form (a
+/// time of 191 steps of 0.01 s is 1.91), a metric the run does not have left empty.
 std::string summary_csv_cells(const RunSummary& run, double dt);
 
 }  // namespace apfield

@@ -22,6 +22,7 @@ int run_report(const ReportCommandOptions& options) {
   for (const ReportEntry& entry : report.value().entries) {
     std::cout << entry.figure.stem << ":";
     for (const RunRecord& run : entry.figure.runs) std::cout << ' ' << to_string(run.outcome);
+    for (const std::string& note : entry.figure.notes) std::cout << ' ' << note;
     std::cout << '\n';
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;

@@ -35,7 +35,7 @@ std::string outcome_label(Outcome outcome) {
 std::string percent(std::size_t part, std::size_t whole) {
   const double share = 100.0 * static_cast<double>(part) / static_cast<double>(whole);
   std::array<char, 32> text{};
-  std::snprintf(text.data(), text.size(), share < 0.1 && part > 0 ? "%.2f" : "%.1f", share);
+  std::snprintf(text.data(), text.size(), share < 0.1 && part > 0 ? "%.1g" : "%.1f", share);
   return std::string(text.data()) + " %";
 }
 
@@ -91,15 +91,18 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
     categories.categories.push_back({outcome_color(outcome), label});
   }
   std::vector<double> times;
-  double latest = 0.0;
+  std::vector<double> reached_times;
   for (const BasinCell& cell : map.cells) {
     const bool timed = by_time && cell.outcome == Outcome::reached && cell.time_to_reach;
     categories.cells.push_back(timed ? kNoCategory : static_cast<std::uint8_t>(cell.outcome));
     times.push_back(timed ? *cell.time_to_reach : std::numeric_limits<double>::quiet_NaN());
-    if (timed) latest = std::max(latest, *cell.time_to_reach);
+    if (timed) reached_times.push_back(*cell.time_to_reach);
   }
   if (by_time) {
-    const ColorScale scale{ColorMap::viridis, 0.0, latest > 0.0 ? latest : 1.0,
+    // The scale ends at the 99th percentile: a few very slow starts would otherwise squeeze every
+    // other cell into the dark end of the map.
+    const double top = detail::percentile(reached_times, 0.99);
+    const ColorScale scale{ColorMap::viridis, 0.0, top > 0.0 ? top : 1.0,
                            "time to reach the goal [s]"};
     axes.layers.emplace_back(
         Heatmap{categories.origin, cell_width, map.grid, map.grid, std::move(times), scale});

@@ -29,18 +29,12 @@ std::string number(double x) {
   return text.str();
 }
 
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
-}
-
 /// A scale over the bulk of `values` (2nd to 98th percentile, or 0th to 97th for a potential whose
 /// spikes at point obstacles would otherwise flatten everything else).
 ColorScale bulk_scale(const std::vector<double>& values, double low, double high, ColorMap map,
                       std::string label) {
-  ColorScale scale{map, percentile(values, low), percentile(values, high), std::move(label)};
+  ColorScale scale{map, detail::percentile(values, low), detail::percentile(values, high),
+                   std::move(label)};
   if (!(scale.max > scale.min)) scale.max = scale.min + 1.0;
   return scale;
 }
@@ -334,6 +328,13 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
 }  // namespace
 
 namespace detail {
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
 
 Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario) {
   return FigureBuilder(spec, 1).base_axes(scenario);

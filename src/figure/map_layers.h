@@ -11,6 +11,9 @@ namespace apfield::detail {
 // The pieces of a workspace map that figure_builder.cpp draws, for the other figures drawn over a
 // workspace (basin maps, sweeps), so that all of them look alike.
 
+/// The value a `fraction` of the way up the sorted values; 0 for none.
+double percentile(std::vector<double> values, double fraction);
+
 /// Axes over the scenario's workspace, labelled in metres.
 Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario);
 

@@ -64,8 +64,9 @@ std::string figure_section(const ReportEntry& entry) {
   for (const std::string& note : figure.notes) html += "<p>" + escape_html(note) + "</p>\n";
   if (!figure.runs.empty()) {
     html +=
-        "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>at t [s]</th>"
-        "<th>final distance [m]</th><th>reached at [s]</th><th>settled at [s]</th><th>min "
+        "<div class=\"metrics\"><table>\n<tr><th>run</th><th>outcome</th><th>from t [s]</th>"
+        "<th>final distance [m]</th><th>first within tolerance [s]</th><th>settled at "
+        "[s]</th><th>min "
         "clearance [m]</th><th>path length [m]</th><th>turns around the goal</th></tr>\n";
     const std::size_t shown = std::min(figure.runs.size(), kMaxGalleryRuns);
     for (std::size_t r = 0; r < shown; ++r) html += metrics_row(figure.runs[r]);
@@ -112,10 +113,12 @@ std::string gallery_html(const std::vector<ReportEntry>& entries) {
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>apfield figure set</title>\n<style>" +
       std::string(kStyle) + "</style>\n</head>\n<body>\n";
-  html += "<h1>apfield figure set</h1>\n<p class=\"lead\">" + std::to_string(entries.size()) +
-          " figures of the reference lab report, each simulated from its scenario file. "
-          "<a href=\"report.pdf\">All figures as one PDF</a> · "
-          "<a href=\"manifest.json\">manifest</a></p>\n<nav><ol>\n";
+  html +=
+      "<h1>apfield figure set</h1>\n<p class=\"lead\">" + std::to_string(entries.size()) +
+      " figures: the reference lab report's Figures 1–10 and studies, and the basin maps, sweeps "
+      "and 3D views that go beyond it, each simulated from its scenario file. "
+      "<a href=\"report.pdf\">All figures as one PDF</a> · "
+      "<a href=\"manifest.json\">manifest</a></p>\n<nav><ol>\n";
   for (const ReportEntry& entry : entries) {
     html += "<li><a href=\"#" + escape_html(entry.figure.stem) + "\">" +
             escape_html(entry.figure.title) + "</a></li>\n";

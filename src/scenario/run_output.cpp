@@ -140,7 +140,7 @@ std::string summary_csv_cells(const RunSummary& run, double dt) {
   for (Metric metric : all_metrics()) {
     const std::optional<double> value = metric_value(run, dt, metric);
     cells += ',';
-    if (value) cells += shortest(*value);
+    if (value) cells += shortest(detail::tidy(*value));
   }
   return cells;
 }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <regex>
 
 #include "key_path.h"
@@ -92,14 +90,6 @@ YAML::Node number_node(const std::vector<double>& numbers, bool list) {
   node.SetStyle(YAML::EmitterStyle::Flow);
   for (double x : numbers) node.push_back(YAML::Node(shortest(x)));
   return node;
-}
-
-/// x rounded to 12 significant digits, so that 0.1:0.8:8 gives 0.3 rather than the
-/// 0.30000000000000004 that its arithmetic lands on.
-double tidy(double x) {
-  std::array<char, 32> text{};
-  std::snprintf(text.data(), text.size(), "%.12g", x);
-  return std::strtod(text.data(), nullptr);
 }
 
 /// "FROM:TO:COUNT": COUNT values evenly from FROM to TO, both ends included.

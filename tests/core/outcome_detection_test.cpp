@@ -65,6 +65,9 @@ struct DecisionCase {
   int step;
 };
 
+/// Names the case in test output rather than the struct's bytes.
+void PrintTo(const DecisionCase& c, std::ostream* os) { *os << c.name; }
+
 class DecideOutcome : public ::testing::TestWithParam<DecisionCase> {};
 
 TEST_P(DecideOutcome, FollowsTheRulesInOrder) {

@@ -69,7 +69,8 @@ TEST(BasinFigure, ByTimeShadesReachedCellsAndKeepsTheRestByOutcome) {
   EXPECT_EQ(map->cells[0], kNoCategory);
   EXPECT_EQ(map->cells[1], 1);
   ASSERT_TRUE(figure.panels[0].colorbar);
-  EXPECT_EQ(figure.panels[0].colorbar->max, 1.5);
+  // The scale ends at the 99th percentile of the times, rank rounded down: of two, the smaller.
+  EXPECT_EQ(figure.panels[0].colorbar->max, 0.5);
   EXPECT_NE(figure.subtitle.find("worst of 8 headings"), std::string::npos);
 }
 

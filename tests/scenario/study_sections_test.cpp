@@ -76,6 +76,10 @@ struct BadSweep {
   std::string says;   ///< a phrase the message must contain
 };
 
+/// Names the case in test output; without it GoogleTest prints the struct's bytes, pointers
+/// included, and the test's name changes from run to run.
+void PrintTo(const BadSweep& c, std::ostream* os) { *os << c.name; }
+
 class SweepErrors : public ::testing::TestWithParam<BadSweep> {};
 
 TEST_P(SweepErrors, NameWhereAndWhat) {
