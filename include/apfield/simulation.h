@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,27 @@ enum class CollisionCheck {
   swept,     ///< the whole segment the step moves along, so a long step cannot jump a disc
 };
 
+/// What a run does when it stalls away from the goal.
+enum class EscapeMethod {
+  none,              ///< nothing: the stall is the run's outcome (the lab's)
+  random_walk,       ///< drive in random directions for a while, then follow -grad U again
+                     ///< (Barraquand and Latombe's randomised planner)
+  virtual_obstacle,  ///< add a repulsive point beside the minimum, which lifts it and pushes the
+                     ///< robot sideways
+};
+
+/// How a stalled run tries to get out.
+struct EscapeSettings {
+  EscapeMethod method = EscapeMethod::none;
+  int max_escapes = 10;    ///< escapes tried before the stall is accepted
+  double duration = 1.0;   ///< random walk: how long the first walk lasts, s (each next one
+                           ///< twice as long)
+  double speed = 1.0;      ///< random walk: its speed, m/s
+  std::uint64_t seed = 1;  ///< random walk: the directions' seed (runs are reproducible)
+  double offset = 0.1;     ///< virtual obstacle: how far beside the minimum (to the left of
+                           ///< the way to the goal), m
+};
+
 /// How to integrate and how to judge a run. Defaults are the lab's; the outcome thresholds are
 /// apfield's (README.md, "Outcomes").
 struct SimulationSettings {
@@ -44,6 +66,7 @@ struct SimulationSettings {
   CollisionCheck collision = CollisionCheck::endpoint;
   std::optional<double> max_step_fraction;  ///< caps a step's displacement at this fraction of
                                             ///< the clearance it starts from, (0, 1]
+  EscapeSettings escape;
 };
 
 /// Everything a run needs: the field, the robot and where it starts.
@@ -83,9 +106,16 @@ struct RunSummary {
   RunMetrics metrics;
 };
 
-/// What a run produced: its summary and every state.
+/// One escape from a stall.
+struct Escape {
+  int step = 0;                  ///< the step at which the stall was detected
+  Vec2 position = Vec2::Zero();  ///< where the robot stood still
+};
+
+/// What a run produced: its summary, every state and the escapes it made.
 struct SimulationResult : RunSummary {
   Trajectory trajectory;
+  std::vector<Escape> escapes;
 };
 
 /// Runs explicit Euler steps of the robot following -grad U. Stops early at the first step that

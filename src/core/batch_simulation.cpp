@@ -27,7 +27,7 @@ using detail::LaneBlock;
 std::optional<KernelProblem> flatten(const SimulationInput& input) {
   const SimulationSettings& settings = input.settings;
   if (settings.integrator != Integrator::euler || settings.collision != CollisionCheck::endpoint ||
-      settings.max_step_fraction) {
+      settings.max_step_fraction || settings.escape.method != EscapeMethod::none) {
     return std::nullopt;
   }
   if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "apfield/controller.h"
 #include "apfield/outcome_detection.h"
@@ -40,13 +41,13 @@ bool segment_touches_any(std::span<const Disc> obstacles, const Vec2& a, const V
 
 /// The classic RK4 step: the controller is evaluated at the four stages, so the step follows the
 /// closed loop. Empty when a stage lands inside an obstacle.
-std::optional<RobotState> rk4_step(const SimulationInput& input, const RobotState& state,
-                                   const Control& first, double dt) {
-  const StateRate k1 = rate(input.robot, state, first);
+std::optional<RobotState> rk4_step(const Robot& robot, const PotentialField& field,
+                                   const RobotState& state, const Control& first, double dt) {
+  const StateRate k1 = rate(robot, state, first);
   auto stage = [&](const RobotState& at) -> std::optional<StateRate> {
-    const std::optional<Control> u = command(input.robot, at, input.field);
+    const std::optional<Control> u = command(robot, at, field);
     if (!u) return std::nullopt;
-    return rate(input.robot, at, *u);
+    return rate(robot, at, *u);
   };
   const auto k2 = stage(advance(state, k1, dt / 2));
   if (!k2) return std::nullopt;
@@ -65,12 +66,10 @@ std::optional<RobotState> rk4_step(const SimulationInput& input, const RobotStat
 }
 
 /// The step's displacement shortened to at most `fraction` of the clearance it starts from.
-RobotState capped(const SimulationInput& input, const RobotState& from, RobotState to,
+RobotState capped(std::span<const Disc> obstacles, const RobotState& from, RobotState to,
                   double fraction) {
   double least = std::numeric_limits<double>::infinity();
-  for (const Disc& disc : input.field.environment.obstacles) {
-    least = std::min(least, clearance(disc, from.position));
-  }
+  for (const Disc& disc : obstacles) least = std::min(least, clearance(disc, from.position));
   const Vec2 displacement = to.position - from.position;
   const double allowed = fraction * least;
   if (displacement.norm() > allowed) {
@@ -79,34 +78,117 @@ RobotState capped(const SimulationInput& input, const RobotState& from, RobotSta
   return to;
 }
 
-/// Runs the steps into `trajectory`; returns the outcome when a step was refused.
-std::optional<Outcome> integrate(const SimulationInput& input, Trajectory& trajectory) {
-  const SimulationSettings& settings = input.settings;
-  const std::span<const Disc> obstacles = input.field.environment.obstacles;
-  for (int k = 0; k < settings.steps; ++k) {
-    const RobotState& current = trajectory.states.back();
-    if (settings.stop_at_goal && distance_to_goal(input, current) <= settings.goal_tolerance) {
-      return std::nullopt;
+/// Runs the steps of one simulation, with its escapes from stalls.
+class Integration {
+ public:
+  explicit Integration(const SimulationInput& input)
+      : input_(input),
+        settings_(input.settings),
+        obstacles_(input.field.environment.obstacles),
+        field_(input.field),
+        random_(input.settings.escape.seed) {}
+
+  /// Runs the steps into `trajectory`; returns the outcome when a step was refused.
+  std::optional<Outcome> run(Trajectory& trajectory) {
+    for (int k = 0; k < settings_.steps; ++k) {
+      const RobotState& current = trajectory.states.back();
+      if (settings_.stop_at_goal && distance_to_goal(input_, current) <= settings_.goal_tolerance) {
+        return std::nullopt;
+      }
+      std::optional<Control> command_here =
+          walking_ > 0 ? walk_command(current) : command(input_.robot, current, field_);
+      if (!command_here) return Outcome::collided;
+      std::optional<RobotState> next = step(input_.robot, current, *command_here, settings_.dt);
+      if (settings_.integrator == Integrator::rk4 && walking_ == 0) {
+        next = rk4_step(input_.robot, field_, current, *command_here, settings_.dt);
+        if (!next) return Outcome::collided;
+      }
+      if (settings_.max_step_fraction) {
+        *next = capped(obstacles_, current, *next, *settings_.max_step_fraction);
+      }
+      if (!command_here->allFinite() || !is_finite(*next)) return Outcome::diverged;
+      const bool hits = settings_.collision == CollisionCheck::swept
+                            ? segment_touches_any(obstacles_, current.position, next->position)
+                            : touches_any(obstacles_, next->position);
+      if (hits && walking_ > 0) {
+        // A random step into an obstacle is not taken (Barraquand and Latombe check every random
+        // motion): the robot waits this step out and draws a new direction.
+        walk_step_ = 0;
+        *next = current;
+        next->speed = 0.0;
+      } else if (hits) {
+        return Outcome::collided;
+      }
+      trajectory.controls.push_back(*command_here);
+      trajectory.states.push_back(*next);
+      watch_for_stall(k + 1, current, trajectory.states.back());
     }
-    const std::optional<Control> command_here = command(input.robot, current, input.field);
-    if (!command_here) return Outcome::collided;
-    std::optional<RobotState> next = step(input.robot, current, *command_here, settings.dt);
-    if (settings.integrator == Integrator::rk4) {
-      next = rk4_step(input, current, *command_here, settings.dt);
-      if (!next) return Outcome::collided;
-    }
-    if (settings.max_step_fraction)
-      *next = capped(input, current, *next, *settings.max_step_fraction);
-    if (!command_here->allFinite() || !is_finite(*next)) return Outcome::diverged;
-    const bool hits = settings.collision == CollisionCheck::swept
-                          ? segment_touches_any(obstacles, current.position, next->position)
-                          : touches_any(obstacles, next->position);
-    if (hits) return Outcome::collided;
-    trajectory.controls.push_back(*command_here);
-    trajectory.states.push_back(*next);
+    return std::nullopt;
   }
-  return std::nullopt;
-}
+
+  std::vector<Escape> escapes() && { return std::move(escapes_); }
+
+ private:
+  /// Counts the still steps away from the goal; after a window of them, escapes if it may.
+  void watch_for_stall(int k, const RobotState& before, const RobotState& after) {
+    if (walking_ > 0) {
+      --walking_;
+      return;
+    }
+    const bool still = is_still((after.position - before.position).norm(), settings_);
+    const bool away = distance_to_goal(input_, after) > settings_.goal_tolerance;
+    still_steps_ = still && away ? still_steps_ + 1 : 0;
+    const EscapeSettings& escape = settings_.escape;
+    if (escape.method == EscapeMethod::none || still_steps_ < window_steps(settings_) ||
+        static_cast<int>(escapes_.size()) >= escape.max_escapes) {
+      return;
+    }
+    escapes_.push_back({k, after.position});
+    still_steps_ = 0;
+    if (escape.method == EscapeMethod::random_walk) {
+      // Each walk lasts twice as long as the one before, as in Barraquand and Latombe's planner:
+      // a deep trap needs a long walk, a shallow one no more than a short one.
+      const double duration =
+          escape.duration * std::ldexp(1.0, static_cast<int>(escapes_.size()) - 1);
+      walking_ = std::max(1, static_cast<int>(std::lround(duration / settings_.dt)));
+      walk_step_ = 0;
+      return;
+    }
+    // A repulsive point beside the minimum, to the left of the way to the goal: it lifts the
+    // minimum and pushes the robot sideways, off the line of symmetry that held it, so that it
+    // goes round the trap on the right. It repels but is not solid.
+    const Vec2 to_goal = (input_.field.environment.goal - after.position).normalized();
+    const Vec2 left{-to_goal.y(), to_goal.x()};
+    field_.environment.obstacles.push_back({after.position + escape.offset * left, 0.0});
+  }
+
+  /// A walk step: a heading drawn afresh every half second, at the walk's speed.
+  std::optional<Control> walk_command(const RobotState& state) {
+    const int redraw = std::max(1, static_cast<int>(std::lround(0.5 / settings_.dt)));
+    if (walk_step_++ % redraw == 0) {
+      // The top 53 bits as a fraction of a turn: std::mt19937_64's output is the same everywhere,
+      // unlike the standard distributions'.
+      walk_heading_ = 2.0 * std::numbers::pi * static_cast<double>(random_() >> 11) * 0x1p-53;
+    }
+    const double speed = settings_.escape.speed;
+    if (const auto* unicycle = std::get_if<UnicycleRobot>(&input_.robot)) {
+      return Control{-unicycle->speed_gain * (state.speed - speed),
+                     -unicycle->heading_gain * half_heading_error(state.heading, walk_heading_)};
+    }
+    return Control{speed * std::cos(walk_heading_), speed * std::sin(walk_heading_)};
+  }
+
+  const SimulationInput& input_;
+  const SimulationSettings& settings_;
+  std::span<const Disc> obstacles_;  ///< the real ones, for collisions
+  PotentialField field_;             ///< the field followed, with any virtual obstacles
+  std::mt19937_64 random_;
+  std::vector<Escape> escapes_;
+  int still_steps_ = 0;
+  int walking_ = 0;
+  int walk_step_ = 0;
+  double walk_heading_ = 0.0;
+};
 
 /// Walks a finished trajectory once, gathering its metrics and the evidence for its outcome.
 class RunMeasurer {
@@ -240,8 +322,11 @@ SimulationResult simulate(const SimulationInput& input) {
   trajectory.states.push_back(input.start);
 
   std::optional<Outcome> stopped = check_start(input);
-  if (!stopped) stopped = integrate(input, trajectory);
-  return RunMeasurer(input).measure(std::move(trajectory), stopped);
+  Integration integration(input);
+  if (!stopped) stopped = integration.run(trajectory);
+  SimulationResult result = RunMeasurer(input).measure(std::move(trajectory), stopped);
+  result.escapes = std::move(integration).escapes();
+  return result;
 }
 
 }  // namespace apfield

@@ -81,6 +81,14 @@ std::string run_json(const Scenario& scenario, const std::string& scenario_file,
       {"min_clearance", clearances},
   };
   nlohmann::ordered_json with_metrics = json;
+  nlohmann::ordered_json escapes = nlohmann::ordered_json::array();
+  for (const Escape& escape : result.escapes) {
+    escapes.push_back({{"step", escape.step},
+                       {"t", escape.step * scenario.simulation.settings.dt},
+                       {"x", escape.position.x()},
+                       {"y", escape.position.y()}});
+  }
+  with_metrics["escapes"] = escapes;
   for (Metric metric : all_metrics()) {
     if (metric == Metric::steps || metric == Metric::final_distance ||
         metric == Metric::final_gradient_norm) {
@@ -111,6 +119,10 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
     text += "  stood still from t = " + fixed(result.outcome_step * dt, 2) +
             " s, |grad U| = " + shortest(m.final_gradient_norm) +
             " at the end: a local minimum of the potential\n";
+  }
+  for (const Escape& escape : result.escapes) {
+    text += "  escaped a stall at " + point_text(escape.position) +
+            ", t = " + fixed(escape.step * dt, 2) + " s\n";
   }
   if (result.outcome == Outcome::oscillating) {
     text += "  moving without approaching the goal from t = " + fixed(result.outcome_step * dt, 2) +

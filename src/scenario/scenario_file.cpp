@@ -1,6 +1,7 @@
 #include "apfield/scenario_file.h"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -291,7 +292,7 @@ class ScenarioReader {
     yaml_.expect_keys(node, "simulation",
                       {"dt", "steps", "goal_tolerance", "stop_at_goal", "stall_gradient",
                        "stall_speed", "outcome_window", "oscillation_progress", "safety_distance",
-                       "integrator", "collision", "max_step_fraction"});
+                       "integrator", "collision", "max_step_fraction", "escape"});
     SimulationSettings settings;
     if (node["dt"]) settings.dt = yaml_.positive(node["dt"], "simulation.dt");
     if (node["steps"]) {
@@ -343,7 +344,31 @@ class ScenarioReader {
       }
       settings.max_step_fraction = fraction;
     }
+    if (node["escape"]) settings.escape = read_escape(node["escape"]);
     return settings;
+  }
+
+  EscapeSettings read_escape(const YAML::Node& node) const {
+    const std::string path = "simulation.escape";
+    yaml_.expect_keys(node, path, {"method", "max_escapes", "duration", "speed", "seed", "offset"});
+    EscapeSettings escape;
+    const std::string method = yaml_.choice(yaml_.required(node, path, "method"), path + ".method",
+                                            {"none", "random_walk", "virtual_obstacle"});
+    escape.method = method == "random_walk"        ? EscapeMethod::random_walk
+                    : method == "virtual_obstacle" ? EscapeMethod::virtual_obstacle
+                                                   : EscapeMethod::none;
+    if (node["max_escapes"]) {
+      escape.max_escapes = static_cast<int>(yaml_.whole_number(
+          node["max_escapes"], path + ".max_escapes", 1, 1000, "each escape adds work"));
+    }
+    if (node["duration"]) escape.duration = yaml_.positive(node["duration"], path + ".duration");
+    if (node["speed"]) escape.speed = yaml_.positive(node["speed"], path + ".speed");
+    if (node["seed"]) {
+      escape.seed = static_cast<std::uint64_t>(yaml_.whole_number(
+          node["seed"], path + ".seed", 0, std::numeric_limits<long long>::max(), "a seed"));
+    }
+    if (node["offset"]) escape.offset = yaml_.positive(node["offset"], path + ".offset");
+    return escape;
   }
 
   YamlReader yaml_;

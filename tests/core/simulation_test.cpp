@@ -398,5 +398,60 @@ TEST(Collisions, AStepCapKeepsTheRobotOffTheRim) {
   EXPECT_NE(result.outcome, Outcome::collided);
 }
 
+/// A pocket of discs between the start and the goal, open towards the start.
+SimulationInput disc_trap() {
+  SimulationInput input;
+  std::vector<Disc> trap;
+  for (int i = 0; i <= 6; ++i) trap.push_back({{6.0, 3.8 + 0.4 * i}, 0.25});
+  for (int i = 1; i <= 3; ++i) {
+    trap.push_back({{6.0 - 0.4 * i, 3.8}, 0.25});
+    trap.push_back({{6.0 - 0.4 * i, 6.2}, 0.25});
+  }
+  input.field = {.environment = {.goal = {8.5, 5}, .obstacles = trap},
+                 .terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.05}}};
+  input.start.position = {1.5, 5.05};
+  input.settings.steps = 3000;
+  return input;
+}
+
+TEST(Escapes, ARandomWalkGetsOutOfATrapOfDiscs) {
+  SimulationInput input = disc_trap();
+  const SimulationResult trapped = simulate(input);
+  EXPECT_EQ(trapped.outcome, Outcome::stalled);
+  EXPECT_TRUE(trapped.escapes.empty());
+  input.settings.escape = {.method = EscapeMethod::random_walk, .speed = 2.0};
+  const SimulationResult escaped = simulate(input);
+  EXPECT_EQ(escaped.outcome, Outcome::reached);
+  ASSERT_FALSE(escaped.escapes.empty());
+  EXPECT_LE(static_cast<int>(escaped.escapes.size()), input.settings.escape.max_escapes);
+  // The first escape starts where the plain run stalled, and the walk never enters a disc.
+  EXPECT_LT((escaped.escapes[0].position - trapped.trajectory.states.back().position).norm(), 0.05);
+  for (const RobotState& state : escaped.trajectory.states) {
+    ASSERT_FALSE(touches_any(input.field.environment.obstacles, state.position));
+  }
+  // The same seed, the same run; another seed, another walk.
+  EXPECT_EQ(simulate(input).trajectory.states.back().position,
+            escaped.trajectory.states.back().position);
+  input.settings.escape.seed = 7;
+  EXPECT_NE(simulate(input).trajectory.states.back().position,
+            escaped.trajectory.states.back().position);
+}
+
+TEST(Escapes, AVirtualObstacleLiftsTheMinimumTheRobotStalledIn) {
+  SimulationInput input = disc_trap();
+  input.settings.escape = {.method = EscapeMethod::virtual_obstacle, .max_escapes = 1};
+  const SimulationResult result = simulate(input);
+  ASSERT_EQ(result.escapes.size(), 1u);
+  const Escape& escape = result.escapes.front();
+  const RobotState& at_escape = result.trajectory.states[static_cast<std::size_t>(escape.step)];
+  EXPECT_EQ(at_escape.position, escape.position);
+  double farthest = 0.0;
+  for (std::size_t k = static_cast<std::size_t>(escape.step); k < result.trajectory.states.size();
+       ++k) {
+    farthest = std::max(farthest, (result.trajectory.states[k].position - escape.position).norm());
+  }
+  EXPECT_GT(farthest, 0.1);  // pushed off the minimum
+}
+
 }  // namespace
 }  // namespace apfield
