@@ -50,6 +50,17 @@ struct GeCuiRepulsion {
   double exponent = 2.0;   ///< n, > 0
 };
 
+/// A circulation round each obstacle: Khatib's FIRAS gradient within the influence distance,
+/// turned by 90 degrees, so that -grad U slides the robot round the obstacle instead of holding it
+/// in front. The sense is the one that takes the robot round towards the goal on its own side of
+/// the line from the obstacle to the goal (clockwise on the line itself), so it stays the same for
+/// the whole of an encounter that does not cross that line. Not the gradient of a potential: its
+/// value is 0.
+struct VortexTerm {
+  double weight = 1.0;     ///< eta, >= 0
+  double influence = 1.0;  ///< rho0, m, > 0
+};
+
 /// Rimon and Koditschek's navigation function for a world of discs inside a bounding disc:
 /// phi = gamma / (gamma^k + beta)^(1/k), gamma = |p - g|^2, beta the product of
 /// beta_0 = R0^2 - |p - c0|^2 and beta_i = |p - c_i|^2 - r_i^2. For k large enough its only
@@ -64,7 +75,7 @@ struct NavigationFunction {
 /// ever asks for the summed sample.
 using PotentialTerm =
     std::variant<QuadraticAttraction, ConicAttraction, InverseRepulsion, HybridAttraction,
-                 KhatibRepulsion, GeCuiRepulsion, NavigationFunction>;
+                 KhatibRepulsion, GeCuiRepulsion, VortexTerm, NavigationFunction>;
 
 /// Where the robot is going and what it must avoid: what every potential term is evaluated against.
 struct Environment {

@@ -55,6 +55,7 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
       std::optional<KernelTerm> operator()(const HybridAttraction&) const { return std::nullopt; }
       std::optional<KernelTerm> operator()(const KhatibRepulsion&) const { return std::nullopt; }
       std::optional<KernelTerm> operator()(const GeCuiRepulsion&) const { return std::nullopt; }
+      std::optional<KernelTerm> operator()(const VortexTerm&) const { return std::nullopt; }
       std::optional<KernelTerm> operator()(const NavigationFunction&) const { return std::nullopt; }
     };
     const std::optional<KernelTerm> flat = std::visit(Visitor{}, term);

@@ -73,6 +73,26 @@ FieldSample sample_firas(double eta, double influence, const Environment& enviro
   return sum;
 }
 
+FieldSample sample_vortex(const VortexTerm& term, const Environment& environment, const Vec2& p) {
+  FieldSample sum;
+  for (const Disc& disc : environment.obstacles) {
+    const RimDistance d = rim_distance(disc, p);
+    if (d.rho > term.influence) continue;
+    const double excess = 1.0 / d.rho - 1.0 / term.influence;
+    const Vec2 firas_gradient = -term.weight * excess / (d.rho * d.rho) * d.direction;
+    const Vec2 to_goal = environment.goal - disc.center;
+    const Vec2 to_robot = p - disc.center;
+    const double side = to_goal.x() * to_robot.y() - to_goal.y() * to_robot.x();
+    // A robot counterclockwise of the line to the goal (side > 0) gets there going clockwise
+    // round the obstacle, and the other way round. The gradient turned by -90 degrees sends the
+    // robot (along minus it) clockwise.
+    const Vec2 turned = side >= 0.0 ? Vec2(firas_gradient.y(), -firas_gradient.x())
+                                    : Vec2(-firas_gradient.y(), firas_gradient.x());
+    sum.gradient += turned;
+  }
+  return sum;
+}
+
 FieldSample sample_ge_cui(const GeCuiRepulsion& term, const Environment& environment,
                           const Vec2& p) {
   const Vec2 to_goal = p - environment.goal;
@@ -140,6 +160,9 @@ std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environm
     }
     std::optional<FieldSample> operator()(const GeCuiRepulsion& t) const {
       return sample_ge_cui(t, environment, p);
+    }
+    std::optional<FieldSample> operator()(const VortexTerm& t) const {
+      return sample_vortex(t, environment, p);
     }
     std::optional<FieldSample> operator()(const NavigationFunction& t) const {
       return sample_navigation(t, environment, p);

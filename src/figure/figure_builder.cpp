@@ -392,6 +392,9 @@ std::string parameter_line(const Scenario& scenario) {
       line += " · η = " + number(g->weight) + " (Ge–Cui, ρ₀ = " + number(g->influence) +
               " m, n = " + number(g->exponent) + ")";
     }
+    if (const auto* v = std::get_if<VortexTerm>(&term)) {
+      line += " · vortex η = " + number(v->weight) + " (ρ₀ = " + number(v->influence) + " m)";
+    }
     if (const auto* nf = std::get_if<NavigationFunction>(&term)) {
       line += " · navigation function (k = " + number(nf->k) + ")";
     }

@@ -198,7 +198,7 @@ class ScenarioReader {
     PotentialTerm attractive = QuadraticAttraction{};
     PotentialTerm repulsive = InverseRepulsion{};
     if (node) {
-      yaml_.expect_keys(node, "potential", {"attractive", "repulsive"});
+      yaml_.expect_keys(node, "potential", {"attractive", "repulsive", "vortex"});
       if (node["attractive"]) attractive = read_attractive(node["attractive"], scenario);
       if (node["repulsive"]) repulsive = read_repulsive(node["repulsive"]);
     }
@@ -207,7 +207,19 @@ class ScenarioReader {
         yaml_.fail(node["repulsive"], "potential.repulsive",
                    "a navigation function holds the obstacles itself: remove the repulsive term");
       }
+      if (node["vortex"]) {
+        yaml_.fail(node["vortex"], "potential.vortex",
+                   "a navigation function is the whole potential: remove the vortex");
+      }
       return {attractive};
+    }
+    if (node && node["vortex"]) {
+      const YAML::Node vortex = node["vortex"];
+      yaml_.expect_keys(vortex, "potential.vortex", {"weight", "influence"});
+      return {attractive, repulsive,
+              VortexTerm{read_weight(vortex, "potential.vortex"),
+                         yaml_.positive(yaml_.required(vortex, "potential.vortex", "influence"),
+                                        "potential.vortex.influence")}};
     }
     return {attractive, repulsive};
   }

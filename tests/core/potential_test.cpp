@@ -129,6 +129,21 @@ TEST(Sample, NavigationFunctionRunsFromZeroAtTheGoalToOneOnTheBoundary) {
   EXPECT_NEAR(sample(field, {4, 4.2 + 1e-10}).value().value, 1.0, 1e-6);  // on a rim
 }
 
+TEST(Vortex, IsTheFirasGradientTurnedAQuarterTowardsTheGoal) {
+  const Environment one{.goal = {6, 6}, .obstacles = {{.center = {4, 4}, .radius = 0.2}}};
+  for (const Vec2& p : {Vec2(3.5, 3.8), Vec2(4.3, 3.2), Vec2(3.2, 4.5), Vec2(4.6, 4.7)}) {
+    const Vec2 firas = gradient({one, {KhatibRepulsion{2.0, 1.5}}}, p).value();
+    const Vec2 vortex = gradient({one, {VortexTerm{2.0, 1.5}}}, p).value();
+    EXPECT_NEAR(vortex.norm(), firas.norm(), 1e-12);
+    EXPECT_NEAR(vortex.dot(firas), 0.0, 1e-12);
+  }
+  // Below the line from the obstacle to the goal, -grad sends the robot counterclockwise, round
+  // the obstacle's lower right towards the goal.
+  const Vec2 below = -gradient({one, {VortexTerm{2.0, 1.5}}}, {4.0, 3.5}).value();
+  EXPECT_GT(below.x(), 0.0);
+  EXPECT_EQ(gradient({one, {VortexTerm{2.0, 1.5}}}, {9, 9}).value(), Vec2::Zero());
+}
+
 TEST(Sample, QuadraticAttractionHasTheLabsValueAndGradient) {
   const PotentialField field{kPointObstacle, {QuadraticAttraction{2.0}}};
   const FieldSample at = sample(field, {2, 1}).value();

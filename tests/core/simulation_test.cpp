@@ -453,5 +453,19 @@ TEST(Escapes, AVirtualObstacleLiftsTheMinimumTheRobotStalledIn) {
   EXPECT_GT(farthest, 0.1);  // pushed off the minimum
 }
 
+/// The collinear saddle (report, Question 2.4): with the obstacle on the start-goal line the robot
+/// is held in front of it; the vortex slides it round.
+TEST(Vortex, SlidesTheRobotPastTheSaddleOnTheStartGoalLine) {
+  SimulationInput input = lab_integrator_one_point_obstacle();
+  input.field.environment.obstacles = {{.center = {4, 3.5}, .radius = 0.3}};
+  input.settings.steps = 600;
+  input.field.terms = {QuadraticAttraction{1.0}, KhatibRepulsion{2.0, 1.5}};
+  const SimulationResult held = simulate(input);
+  EXPECT_NE(held.outcome, Outcome::reached);
+  input.field.terms.push_back(VortexTerm{2.0, 1.5});
+  const SimulationResult slid = simulate(input);
+  EXPECT_EQ(slid.outcome, Outcome::reached);
+}
+
 }  // namespace
 }  // namespace apfield
