@@ -91,6 +91,7 @@ add_library(apfield_report
   report/gallery.cpp
   report/manifest.cpp
   report/render_scenario.cpp
+  report/sections.cpp
   report/report.cpp
   report/surface_figure.cpp)
 add_library(apfield::report ALIAS apfield_report)

@@ -19,7 +19,7 @@ std::string outcome_label(Outcome outcome) {
     case Outcome::reached:
       return "reached";
     case Outcome::stalled:
-      return "stalled at a minimum of U";
+      return "stalled where ∇U vanishes";
     case Outcome::oscillating:
       return "oscillating";
     case Outcome::max_steps:

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sections.h"
+
 #include "apfield/ticks.h"
 
 namespace apfield::detail {
@@ -56,8 +58,8 @@ std::string figure_section(const ReportEntry& entry) {
     links += " <a href=\"" + escape_html(name) + "\">" + escape_html(name) + "</a>";
   }
   if (image.empty() && !entry.files.empty()) image = entry.files.front().path.filename().string();
-  std::string html = "<figure id=\"" + escape_html(figure.stem) + "\">\n<h2>" +
-                     escape_html(figure.title) + "</h2>\n";
+  std::string html = "<figure id=\"" + escape_html(figure.stem) + "\">\n<h3>" +
+                     escape_html(figure.title) + "</h3>\n";
   html += "<img src=\"" + escape_html(image) + "\" alt=\"" + escape_html(figure.title) + "\">\n";
   html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
   html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
@@ -124,7 +126,15 @@ std::string gallery_html(const std::vector<ReportEntry>& entries) {
             escape_html(entry.figure.title) + "</a></li>\n";
   }
   html += "</ol></nav>\n";
-  for (const ReportEntry& entry : entries) html += figure_section(entry);
+  int section = -1;
+  for (const ReportEntry& entry : entries) {
+    const ReportSection here = report_section(entry.figure.stem);
+    if (here.rank != section) {
+      html += "<h2 class=\"section\">" + escape_html(std::string(here.heading)) + "</h2>\n";
+      section = here.rank;
+    }
+    html += figure_section(entry);
+  }
   return html + "</body>\n</html>\n";
 }
 

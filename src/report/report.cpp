@@ -6,6 +6,7 @@
 
 #include "gallery.h"
 #include "manifest.h"
+#include "sections.h"
 
 #include "apfield/render2d.h"
 
@@ -20,7 +21,11 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
       files.push_back(entry.path());
     }
   }
-  std::sort(files.begin(), files.end());
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) {
+    const int rank_a = detail::report_section(a.stem().string()).rank;
+    const int rank_b = detail::report_section(b.stem().string()).rank;
+    return rank_a != rank_b ? rank_a < rank_b : a < b;
+  });
   return files;
 }
 

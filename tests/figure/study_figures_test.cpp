@@ -48,7 +48,7 @@ TEST(BasinFigure, ColoursCellsByOutcomeWithEachSharedOutcomeInTheLegend) {
   EXPECT_EQ(map->categories[4].label, "collided · 25.0 %");
   std::vector<std::string> labels;
   for (const LegendItem& item : legend_items(figure)) labels.push_back(item.label);
-  EXPECT_NE(std::find(labels.begin(), labels.end(), "stalled at a minimum of U · 25.0 %"),
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "stalled where ∇U vanishes · 25.0 %"),
             labels.end());
   EXPECT_EQ(std::find(labels.begin(), labels.end(), "oscillating · 0.0 %"), labels.end());
   EXPECT_NE(figure.subtitle.find("2 × 2 starts · θ₀ = 0 rad"), std::string::npos)

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace apfield::detail {
+
+/// A part of the figure set: its place in the gallery and report.pdf, and its heading.
+struct ReportSection {
+  int rank = 0;
+  std::string_view heading;
+};
+
+/// The section a scenario file belongs to, by the start of its name: the reference report's
+/// figures and studies first (fig, study, potential), then its 3D views (surface), the studies at
+/// scale (sweep, basin), and the remedies beyond the lab (beyond).
+ReportSection report_section(std::string_view stem);
+
+}  // namespace apfield::detail
