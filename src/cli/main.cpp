@@ -20,6 +20,22 @@ constexpr const char* kExitCodesHelp =
     "2 bad input or usage (the message names the file, line and column); 130 stopped by "
     "Ctrl-C, nothing written.\n";
 
+/// The output options of the commands that simulate many runs: basin, merge and sweep.
+void add_output_options(CLI::App* command, std::string& out_dir, std::string& csv,
+                        std::vector<std::string>& formats, bool& quiet,
+                        const std::string& csv_help) {
+  command->add_option("--out", out_dir, "output directory for the figure (default: .)")
+      ->option_text("DIR");
+  command->add_option("--csv", csv, csv_help)->option_text("FILE");
+  command
+      ->add_option("--format", formats,
+                   "figure formats, e.g. png,svg,pdf (default: the figure section's)")
+      ->delimiter(',')
+      ->option_text("LIST");
+  command->add_flag("--quiet", quiet, "no progress bar or timing on stderr");
+  command->footer(kExitCodesHelp);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -119,17 +135,8 @@ int main(int argc, char** argv) {
     command->add_option("--color", basin.color, "colour cells by outcome or by time to the goal")
         ->check(CLI::IsMember({"outcome", "time"}))
         ->option_text("outcome|time");
-    command->add_option("--out", basin.out_dir, "output directory for the figure (default: .)")
-        ->option_text("DIR");
-    command->add_option("--csv", basin.csv, "write one row per start: x,y,outcome, the metrics")
-        ->option_text("FILE");
-    command
-        ->add_option("--format", basin.formats,
-                     "figure formats, e.g. png,svg,pdf (default: the figure section's)")
-        ->delimiter(',')
-        ->option_text("LIST");
-    command->add_flag("--quiet", basin.quiet, "no progress bar or timing on stderr");
-    command->footer(kExitCodesHelp);
+    add_output_options(command, basin.out_dir, basin.csv, basin.formats, basin.quiet,
+                       "write one row per start: x,y,outcome, the metrics");
   };
   basin_command->add_option("SCENARIO", basin.scenario, "scenario file (YAML)")
       ->required()
@@ -170,17 +177,8 @@ int main(int argc, char** argv) {
       ->option_text("PATH=VALUES");
   sweep_command->add_option("--metric", sweep.metric, "the metric to plot (default: path_length)")
       ->option_text("NAME");
-  sweep_command->add_option("--out", sweep.out_dir, "output directory for the figure (default: .)")
-      ->option_text("DIR");
-  sweep_command->add_option("--csv", sweep.csv, "write one row per run: the values, the metrics")
-      ->option_text("FILE");
-  sweep_command
-      ->add_option("--format", sweep.formats,
-                   "figure formats, e.g. png,svg,pdf (default: the figure section's)")
-      ->delimiter(',')
-      ->option_text("LIST");
-  sweep_command->add_flag("--quiet", sweep.quiet, "no progress bar on stderr");
-  sweep_command->footer(kExitCodesHelp);
+  add_output_options(sweep_command, sweep.out_dir, sweep.csv, sweep.formats, sweep.quiet,
+                     "write one row per run: the values, the metrics");
 
   try {
     app.parse(argc, argv);

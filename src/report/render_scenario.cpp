@@ -34,6 +34,22 @@ RunRecord run_record(const std::string& label, const Scenario& scenario,
           result.metrics, run_json(scenario, scenario_file.string(), result)};
 }
 
+/// The runs as a figure draws them, each recorded for the gallery and manifest; `Run` is a
+/// ScenarioRun or a SweepRun.
+template <typename Run>
+std::vector<FigureRun> record_runs(const std::vector<Run>& runs,
+                                   const std::vector<SimulationResult>& results,
+                                   const std::filesystem::path& scenario_file,
+                                   RenderedScenario& rendered) {
+  std::vector<FigureRun> figure_runs;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    figure_runs.push_back({runs[i].label, &runs[i].scenario, &results[i]});
+    rendered.runs.push_back(run_record(runs[i].label, runs[i].scenario, scenario_file, results[i]));
+  }
+  rendered.parameters = common_parameter_line(figure_runs);
+  return figure_runs;
+}
+
 /// The file's runs (one, or one per figure.vary value), drawn as a map or a surface.
 Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
                                         const std::filesystem::path& scenario_file,
@@ -41,13 +57,8 @@ Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
   std::vector<SimulationResult> results;
   results.reserve(document.runs.size());
   for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
-  std::vector<FigureRun> figure_runs;
-  for (std::size_t i = 0; i < document.runs.size(); ++i) {
-    const ScenarioRun& run = document.runs[i];
-    figure_runs.push_back({run.label, &run.scenario, &results[i]});
-    rendered.runs.push_back(run_record(run.label, run.scenario, scenario_file, results[i]));
-  }
-  rendered.parameters = common_parameter_line(figure_runs);
+  const std::vector<FigureRun> figure_runs =
+      record_runs(document.runs, results, scenario_file, rendered);
   if (document.figure.kind == FigureKind::surface) {
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
     if (!surface) return RenderFailure{false, scenario_file.string() + ": " + surface.error()};
@@ -61,13 +72,7 @@ Figure draw_sweep(const ScenarioDocument& document, const std::filesystem::path&
   const SweepPlan& plan = *document.sweep;
   const std::vector<SimulationResult> results =
       *simulate_sweep(plan, sweep_draws_trajectories(plan));
-  std::vector<FigureRun> figure_runs;
-  for (std::size_t r = 0; r < plan.runs.size(); ++r) {
-    const SweepRun& run = plan.runs[r];
-    figure_runs.push_back({run.label, &run.scenario, &results[r]});
-    rendered.runs.push_back(run_record(run.label, run.scenario, scenario_file, results[r]));
-  }
-  rendered.parameters = common_parameter_line(figure_runs);
+  record_runs(plan.runs, results, scenario_file, rendered);
   rendered.outputs.push_back({{}, sweep_csv(plan, results)});
   return build_sweep_figure(document.figure, plan, results);
 }
