@@ -16,6 +16,6 @@ figure:
   caption: >-
     Basin map of the β = 20α case: the single integrator started from the centre of each of
     200 × 200 cells, 10 s each. No start reaches the goal: the repulsion of the point obstacle at
-    (5, 5) moves the only minimum of U 1.2 m beyond the goal, and every run stalls there. This is
+    (5, 5) moves the only minimum of U about 1.3 m beyond the goal, and every run stalls there. This is
     the report's "the goal becomes inaccessible" for every start at once.
   formats: [png, svg, pdf]

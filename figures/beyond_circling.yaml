@@ -17,7 +17,7 @@ figure:
   caption: >-
     Figure 5's scenario (unicycle, K₁ = 1, K₂ = 10, α = β = 1, dt = 0.01 s) given 10 s. The lab's
     controller keeps the speed of −∇U while it turns, so
-    the robot overshoots and circles the goal 2.5 times before it settles. Capping the speed at
+    the robot overshoots and circles the goal four and a half times before it settles. Capping the speed at
     1 m/s, scaling it down while the heading is off and parking within 0.1 m of the goal
     (saturated) gets there with half a turn; steering a point 5 cm ahead of the axle (offset
     point) makes less than half a turn.

@@ -62,7 +62,9 @@ std::string figure_section(const ReportEntry& entry) {
                      escape_html(figure.title) + "</h3>\n";
   html += "<img src=\"" + escape_html(image) + "\" alt=\"" + escape_html(figure.title) + "\">\n";
   html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
-  html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
+  if (!figure.parameters.empty()) {
+    html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";
+  }
   for (const std::string& note : figure.notes) html += "<p>" + escape_html(note) + "</p>\n";
   if (!figure.runs.empty()) {
     html +=

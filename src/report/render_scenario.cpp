@@ -146,6 +146,8 @@ Result<RenderedScenario, RenderFailure> render_scenario(
     rendered.figure = std::move(figure).value();
   }
   for (FileContent& table : rendered.outputs) table.path = out_dir / (rendered.stem + ".csv");
+  // A figure that leaves its parameter line out (figure.parameters: false) does so everywhere.
+  if (!document.figure.parameters) rendered.parameters.clear();
   rendered.title = rendered.figure.title;
   rendered.dpi = document.figure.dpi;
 

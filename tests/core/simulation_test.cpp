@@ -321,7 +321,7 @@ TEST(Controllers, SaturatedAndOffsetPointStopWithoutCirclingTheGoal) {
   lab.field.environment.obstacles = {{.center = {4, 4}, .radius = 0}};
   lab.settings.steps = 1000;
   const SimulationResult circling = simulate(lab);
-  EXPECT_GT(circling.metrics.revolutions, 2.0);
+  EXPECT_GT(circling.metrics.revolutions, 4.0);
   for (UnicycleController controller :
        {UnicycleController::saturated, UnicycleController::offset_point}) {
     const SimulationResult result = simulate(figure5_unicycle(controller));
