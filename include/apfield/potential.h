@@ -53,13 +53,18 @@ struct GeCuiRepulsion {
 /// A circulation round each obstacle: Khatib's FIRAS gradient within the influence distance,
 /// turned by 90 degrees, so that -grad U slides the robot round the obstacle instead of holding it
 /// in front. The sense is the one that takes the robot round towards the goal on its own side of
-/// the line from the obstacle to the goal (clockwise on the line itself), so it stays the same for
-/// the whole of an encounter that does not cross that line. Not the gradient of a potential: its
-/// value is 0.
+/// the line from the obstacle to the goal (clockwise on the line itself). The simulator chooses it
+/// once per encounter: when the robot comes within the influence distance it records the sense in
+/// `senses`, and keeps it until the robot leaves. Not the gradient of a potential: its value is 0.
 struct VortexTerm {
-  double weight = 1.0;     ///< eta, >= 0
-  double influence = 1.0;  ///< rho0, m, > 0
+  double weight = 1.0;      ///< eta, >= 0
+  double influence = 1.0;   ///< rho0, m, > 0
+  std::vector<int> senses;  ///< per obstacle: +1 clockwise, -1 counterclockwise, 0 (or missing)
+                            ///< by the side of the line the point is on
 };
+
+/// The sense a vortex sends a robot at p round `disc`: +1 clockwise, -1 counterclockwise.
+int vortex_sense(const Disc& disc, const Vec2& goal, const Vec2& p);
 
 /// Rimon and Koditschek's navigation function for a world of discs inside a bounding disc:
 /// phi = gamma / (gamma^k + beta)^(1/k), gamma = |p - g|^2, beta the product of

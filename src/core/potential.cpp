@@ -75,19 +75,17 @@ FieldSample sample_firas(double eta, double influence, const Environment& enviro
 
 FieldSample sample_vortex(const VortexTerm& term, const Environment& environment, const Vec2& p) {
   FieldSample sum;
-  for (const Disc& disc : environment.obstacles) {
+  for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
+    const Disc& disc = environment.obstacles[i];
     const RimDistance d = rim_distance(disc, p);
     if (d.rho > term.influence) continue;
     const double excess = 1.0 / d.rho - 1.0 / term.influence;
     const Vec2 firas_gradient = -term.weight * excess / (d.rho * d.rho) * d.direction;
-    const Vec2 to_goal = environment.goal - disc.center;
-    const Vec2 to_robot = p - disc.center;
-    const double side = to_goal.x() * to_robot.y() - to_goal.y() * to_robot.x();
-    // A robot counterclockwise of the line to the goal (side > 0) gets there going clockwise
-    // round the obstacle, and the other way round. The gradient turned by -90 degrees sends the
-    // robot (along minus it) clockwise.
-    const Vec2 turned = side >= 0.0 ? Vec2(firas_gradient.y(), -firas_gradient.x())
-                                    : Vec2(-firas_gradient.y(), firas_gradient.x());
+    const int recorded = i < term.senses.size() ? term.senses[i] : 0;
+    const int sense = recorded != 0 ? recorded : vortex_sense(disc, environment.goal, p);
+    // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
+    const Vec2 turned = sense > 0 ? Vec2(firas_gradient.y(), -firas_gradient.x())
+                                  : Vec2(-firas_gradient.y(), firas_gradient.x());
     sum.gradient += turned;
   }
   return sum;
@@ -132,6 +130,14 @@ std::optional<FieldSample> sample_navigation(const NavigationFunction& term,
 }
 
 }  // namespace
+
+int vortex_sense(const Disc& disc, const Vec2& goal, const Vec2& p) {
+  const Vec2 to_goal = goal - disc.center;
+  const Vec2 to_robot = p - disc.center;
+  // A robot counterclockwise of the line to the goal gets there going clockwise round the
+  // obstacle, and the other way round.
+  return to_goal.x() * to_robot.y() - to_goal.y() * to_robot.x() >= 0.0 ? 1 : -1;
+}
 
 bool touches_any(std::span<const Disc> obstacles, const Vec2& p) {
   return std::any_of(obstacles.begin(), obstacles.end(),

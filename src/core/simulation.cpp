@@ -95,6 +95,7 @@ class Integration {
       if (settings_.stop_at_goal && distance_to_goal(input_, current) <= settings_.goal_tolerance) {
         return std::nullopt;
       }
+      record_vortex_senses(current.position);
       std::optional<Control> command_here =
           walking_ > 0 ? walk_command(current) : command(input_.robot, current, field_);
       if (!command_here) return Outcome::collided;
@@ -129,6 +130,25 @@ class Integration {
   std::vector<Escape> escapes() && { return std::move(escapes_); }
 
  private:
+  /// Fixes each vortex's sense round an obstacle when the robot comes within its influence, and
+  /// frees it when the robot leaves: one sense per encounter.
+  void record_vortex_senses(const Vec2& p) {
+    const Environment& environment = field_.environment;
+    for (PotentialTerm& term : field_.terms) {
+      auto* vortex = std::get_if<VortexTerm>(&term);
+      if (!vortex) continue;
+      vortex->senses.resize(environment.obstacles.size(), 0);
+      for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
+        const Disc& disc = environment.obstacles[i];
+        if (clearance(disc, p) > vortex->influence) {
+          vortex->senses[i] = 0;
+        } else if (vortex->senses[i] == 0) {
+          vortex->senses[i] = vortex_sense(disc, environment.goal, p);
+        }
+      }
+    }
+  }
+
   /// Counts the still steps away from the goal; after a window of them, escapes if it may.
   void watch_for_stall(int k, const RobotState& before, const RobotState& after) {
     if (walking_ > 0) {

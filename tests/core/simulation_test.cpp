@@ -467,5 +467,20 @@ TEST(Vortex, SlidesTheRobotPastTheSaddleOnTheStartGoalLine) {
   EXPECT_EQ(slid.outcome, Outcome::reached);
 }
 
+/// Behind the obstacle the robot crosses the line from the obstacle to the goal; a sense chosen
+/// by side would flip there, the encounter's sense does not.
+TEST(Vortex, KeepsItsSenseForTheWholeEncounter) {
+  const Disc disc{.center = {4, 4}, .radius = 0.3};
+  const Vec2 goal{6, 6};
+  EXPECT_EQ(vortex_sense(disc, goal, {3.9, 3.5}), -1);  // below the line: counterclockwise
+  EXPECT_EQ(vortex_sense(disc, goal, {3.5, 3.9}), 1);   // above it: clockwise
+  const Environment environment{.goal = goal, .obstacles = {disc}};
+  VortexTerm recorded{2.0, 1.5, {-1}};
+  const Vec2 above{3.5, 4.2};
+  const Vec2 by_side = gradient({environment, {VortexTerm{2.0, 1.5}}}, above).value();
+  const Vec2 kept = gradient({environment, {recorded}}, above).value();
+  EXPECT_NEAR((kept + by_side).norm(), 0.0, 1e-12);  // the recorded sense wins
+}
+
 }  // namespace
 }  // namespace apfield
