@@ -283,5 +283,27 @@ TEST_F(Cli, SweepErrorsNameTheSetAndWriteNothing) {
   EXPECT_TRUE(dir_is_empty());
 }
 
+/// Ctrl-C during a long map: the batch stops at its next block, says so, exits with 130 and
+/// writes nothing. (A signal that came before apfield set its handler would also end in 130, from
+/// the shell, but without the message.)
+TEST_F(Cli, InterruptedBasinExitsWith130AndWritesNothing) {
+  const std::string command = std::string("'") + APFIELD_EXECUTABLE + "' basin " +
+                              figure("fig10_unicycle_two_discs_trajectory") +
+                              " --grid 1500 --quiet --out " + path("") + " --csv " +
+                              path("map.csv") + " 2>&1";
+  const std::string script =
+      command + " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo \"exit $?\"";
+  FILE* pipe = ::popen(script.c_str(), "r");  // popen runs the script with sh -c
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 256> buffer{};
+  for (std::size_t n = 0; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    out.append(buffer.data(), n);
+  }
+  ::pclose(pipe);
+  EXPECT_EQ(out, "apfield: interrupted: nothing was written\nexit 130\n");
+  EXPECT_TRUE(dir_is_empty());
+}
+
 }  // namespace
 }  // namespace apfield
