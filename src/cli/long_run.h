@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apfield/image_format.h"
+#include "apfield/result.h"
 
 namespace apfield::cli {
 
@@ -45,8 +46,7 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// The formats named on the command line ("png", "svg", "pdf"); empty and an error message printed
-/// when one is unknown.
-std::optional<std::vector<ImageFormat>> parse_formats(const std::vector<std::string>& names);
+/// The formats named on the command line ("png", "svg", "pdf"), or what is wrong with them.
+Result<std::vector<ImageFormat>, std::string> parse_formats(const std::vector<std::string>& names);
 
 }  // namespace apfield::cli

@@ -13,8 +13,12 @@ namespace apfield::cli {
 int run_render(const RenderOptions& options) {
   std::optional<std::vector<ImageFormat>> formats;
   if (!options.formats.empty()) {
-    formats = parse_formats(options.formats);
-    if (!formats) return kExitBadInput;
+    auto parsed = parse_formats(options.formats);
+    if (!parsed) {
+      std::cerr << "apfield: " << parsed.error() << '\n';
+      return kExitBadInput;
+    }
+    formats = std::move(parsed).value();
   }
   if (!std::filesystem::is_directory(options.out_dir)) {
     std::cerr << "apfield: --out: '" << options.out_dir << "' is not a directory\n";

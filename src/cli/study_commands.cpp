@@ -109,8 +109,8 @@ std::variant<BasinJob, Failure> prepare_basin(const BasinOptions& options, bool 
   job.formats = job.document.figure.formats;
   if (!options.formats.empty()) {
     auto formats = parse_formats(options.formats);
-    if (!formats) return Failure{kExitBadInput, "see above"};
-    job.formats = *formats;
+    if (!formats) return Failure{kExitBadInput, formats.error()};
+    job.formats = std::move(formats).value();
   }
   return job;
 }
@@ -343,8 +343,8 @@ int run_sweep(const SweepOptions& options) {
   std::vector<ImageFormat> formats = document.figure.formats;
   if (!options.formats.empty()) {
     auto parsed = parse_formats(options.formats);
-    if (!parsed) return kExitBadInput;
-    formats = *parsed;
+    if (!parsed) return report({kExitBadInput, parsed.error()});
+    formats = std::move(parsed).value();
   }
   if (auto failure = check_out_dir(options.out_dir)) return report(*failure);
   const SweepPlan& plan = *document.sweep;
