@@ -17,6 +17,10 @@ namespace apfield {
 /// and the limit keeps a mistaken path (a log, an image) from being parsed at all.
 inline constexpr std::size_t kMaxScenarioFileBytes = 1 << 20;
 
+/// The longest Euler step a scenario may take, s: beyond it a step skips everything a robot in a
+/// 10 m workspace could do in a minute.
+inline constexpr double kMaxTimeStep = 60.0;
+
 /// The largest number of obstacles one scenario may hold: each costs work at every step.
 inline constexpr std::size_t kMaxObstacles = 10'000;
 

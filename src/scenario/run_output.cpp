@@ -31,8 +31,17 @@ nlohmann::ordered_json state_json(const Scenario& scenario, const RobotState& st
   return json;
 }
 
+/// x with `decimals` decimals; a number too large for that to read, or an infinite one (a run that
+/// diverged), in scientific notation or as a word.
 std::string fixed(double x, int decimals) {
+  if (std::isnan(x)) return "undefined";
+  if (std::isinf(x)) return x > 0 ? "infinite" : "-infinite";
   std::ostringstream text;
+  if (std::abs(x) >= 1e9) {
+    text.precision(4);
+    text << x;
+    return text.str();
+  }
   text.setf(std::ios::fixed);
   text.precision(decimals);
   text << x;

@@ -306,7 +306,15 @@ class ScenarioReader {
                        "stall_speed", "outcome_window", "oscillation_progress", "safety_distance",
                        "integrator", "collision", "max_step_fraction", "escape"});
     SimulationSettings settings;
-    if (node["dt"]) settings.dt = yaml_.positive(node["dt"], "simulation.dt");
+    if (node["dt"]) {
+      settings.dt = yaml_.positive(node["dt"], "simulation.dt");
+      if (settings.dt > kMaxTimeStep) {
+        yaml_.fail(node["dt"], "simulation.dt",
+                   "must be at most " + detail::shortest(kMaxTimeStep) +
+                       " s: an Euler step that long says nothing about the motion, got " +
+                       detail::shortest(settings.dt));
+      }
+    }
     if (node["steps"]) {
       settings.steps =
           static_cast<int>(yaml_.whole_number(node["steps"], "simulation.steps", 1, kMaxSteps,
@@ -448,6 +456,26 @@ Scenario read_variant(const YamlReader& yaml, const YAML::Node& vary, const YAML
   }
 }
 
+/// Where `text` stops being UTF-8, if it does (yaml-cpp would guess another encoding from a byte
+/// order mark, or take the bytes as Latin-1, and report nonsense).
+std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80           ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xE  ? 3
+                               : (lead >> 3) == 0x1E ? 4
+                                                     : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
+    }
+    i += length;
+  }
+  return std::nullopt;
+}
+
 InputError file_error(const std::filesystem::path& path, const std::string& message) {
   return {path.string(), 0, 0, message};
 }
@@ -514,6 +542,10 @@ Result<ScenarioDocument, InputError> load_scenario_document(const std::filesyste
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) return file_error(path, "cannot read the file");
+  if (const auto bad = first_invalid_utf8(text.str())) {
+    return file_error(path, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
+                                " is not part of a UTF-8 character); save it as UTF-8");
+  }
   return parse_scenario_document(text.str(), path.string(), sweep);
 }
 

@@ -68,7 +68,9 @@ void YamlReader::fail_at(const YAML::Mark& mark, const std::string& message) con
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path,
                       const std::string& message) const {
-  fail_at(node.IsDefined() ? node.Mark() : YAML::Mark::null_mark(), path + ": " + message);
+  // The document itself has no path: "the file: expected a mapping ..." rather than ": ...".
+  fail_at(node.IsDefined() ? node.Mark() : YAML::Mark::null_mark(),
+          (path.empty() ? std::string("the file") : path) + ": " + message);
 }
 
 void YamlReader::expect_keys(const YAML::Node& node, const std::string& path,

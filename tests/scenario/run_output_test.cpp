@@ -1,5 +1,7 @@
 #include "apfield/run_output.h"
 
+#include <regex>
+
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -72,6 +74,19 @@ TEST(RunSummary, SaysHowTheRunEndedAndWhere) {
             std::string::npos)
       << summary;
   EXPECT_EQ(summary.find("nan"), std::string::npos);
+}
+
+/// A run that blows up to 1e300 m: the summary stays readable, without "inf" or "nan".
+TEST(RunSummary, WritesHugeAndInfiniteNumbersReadably) {
+  SimulationInput input = testing::lab_integrator_one_point_obstacle();
+  input.settings.dt = 50.0;
+  const Scenario scenario = scenario_of(input);
+  const SimulationResult result = simulate(input);
+  ASSERT_EQ(result.outcome, Outcome::diverged);
+  const std::string summary = run_summary(scenario, "s.yaml", result);
+  EXPECT_FALSE(std::regex_search(summary, std::regex(R"(\b(inf|nan)\b)"))) << summary;
+  EXPECT_NE(summary.find("infinite m from the goal"), std::string::npos) << summary;
+  EXPECT_LT(summary.size(), 1000u) << summary;
 }
 
 }  // namespace

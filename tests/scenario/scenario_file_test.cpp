@@ -256,5 +256,42 @@ TEST(LoadScenario, ReadsAFileAndNamesItInErrors) {
             path.string() + ":5:10: robot.model: 'tank' is not one of integrator, unicycle");
 }
 
+/// A file whose bytes are not UTF-8 (here UTF-16 with its byte order mark) is refused as such,
+/// rather than decoded as something else and reported as nonsense.
+TEST(LoadScenario, RefusesAFileThatIsNotUtf8) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "apfield_utf16_scenario.yaml";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << std::string("\xff\xfew\0o\0r\0", 8);
+  }
+  const auto loaded = load_scenario(path);
+  std::filesystem::remove(path);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message.find("not UTF-8 text (byte 1"), std::string::npos)
+      << loaded.error().message;
+}
+
+TEST(ParseScenario, SurvivesHostileDocuments) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"[1, 2, 3]\n", "1:1: the file: expected a mapping"},
+      {"hello\n", "1:1: the file: expected a mapping"},
+      {"workspace: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
+       "not valid YAML"},
+      // Aliases of aliases: a billion laughs if anything expanded them.
+      {"a0: &a0 [x, x, x, x, x, x, x, x, x, x]\na1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]\n"
+       "a2: &a2 [*a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1]\nworkspace: *a2\n",
+       "unknown key"},
+      {std::string(kMinimal) + "simulation: {dt: 1e300}\n", "simulation.dt: must be at most 60 s"},
+      {std::string(kMinimal) + "simulation: {steps: 99999999999999999999999}\n",
+       "expected a whole number from 1 to 1000000"},
+  };
+  for (const auto& [yaml, says] : cases) {
+    const auto parsed = parse_scenario(yaml, "h.yaml");
+    ASSERT_FALSE(parsed.ok()) << yaml.substr(0, 60);
+    EXPECT_NE(to_string(parsed.error()).find(says), std::string::npos) << to_string(parsed.error());
+  }
+}
+
 }  // namespace
 }  // namespace apfield
