@@ -1,3 +1,4 @@
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -40,6 +41,10 @@ void add_output_options(CLI::App* command, std::string& out_dir, std::string& cs
 
 int main(int argc, char** argv) {
   using namespace apfield::cli;
+  // Past a file size limit (ulimit -f, a quota) the kernel would kill the process mid-write and
+  // leave a temporary file behind; ignored, the write fails with EFBIG and the atomic writer
+  // removes what it wrote.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"apfield: simulate robot navigation with artificial potential fields.", "apfield"};
   app.set_version_flag("--version", std::string("apfield ") + apfield::kVersion);
   app.footer(kExitCodesHelp);

@@ -305,5 +305,24 @@ TEST_F(Cli, InterruptedBasinExitsWith130AndWritesNothing) {
   EXPECT_TRUE(dir_is_empty());
 }
 
+/// A full disk, as a file size limit: the write fails, apfield says so, exits with 1 and leaves no
+/// file, not even a temporary one (the kernel's SIGXFSZ would kill it mid-write).
+TEST_F(Cli, AFullDiskLeavesNoFileBehind) {
+  const std::string script = "ulimit -f 20; '" + std::string(APFIELD_EXECUTABLE) + "' render " +
+                             figure("fig03_integrator_trajectory") +
+                             " --format png,svg,pdf --out " + path("") + " 2>&1; echo \"exit $?\"";
+  FILE* pipe = ::popen(script.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 256> buffer{};
+  for (std::size_t n = 0; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    out.append(buffer.data(), n);
+  }
+  ::pclose(pipe);
+  EXPECT_NE(out.find("write failed: File too large"), std::string::npos) << out;
+  EXPECT_NE(out.find("exit 1\n"), std::string::npos) << out;
+  EXPECT_TRUE(dir_is_empty());
+}
+
 }  // namespace
 }  // namespace apfield
