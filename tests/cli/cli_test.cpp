@@ -49,6 +49,19 @@ CommandRun apfield(const std::string& arguments) {
   return run;
 }
 
+/// What a shell script (run with sh -c) prints on standard output.
+std::string shell_output(const std::string& script) {
+  std::string out;
+  FILE* pipe = ::popen(script.c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::array<char, 4096> buffer{};
+  for (std::size_t n = 0; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    out.append(buffer.data(), n);
+  }
+  ::pclose(pipe);
+  return out;
+}
+
 std::string figure(const std::string& stem) {
   return "'" + (testing::figures_dir() / (stem + ".yaml")).string() + "'";
 }
@@ -293,14 +306,7 @@ TEST_F(Cli, InterruptedBasinExitsWith130AndWritesNothing) {
                               path("map.csv") + " 2>&1";
   const std::string script =
       command + " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo \"exit $?\"";
-  FILE* pipe = ::popen(script.c_str(), "r");  // popen runs the script with sh -c
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  std::array<char, 256> buffer{};
-  for (std::size_t n = 0; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
-    out.append(buffer.data(), n);
-  }
-  ::pclose(pipe);
+  const std::string out = shell_output(script);
   EXPECT_EQ(out, "apfield: interrupted: nothing was written\nexit 130\n");
   EXPECT_TRUE(dir_is_empty());
 }
@@ -311,14 +317,7 @@ TEST_F(Cli, AFullDiskLeavesNoFileBehind) {
   const std::string script = "ulimit -f 20; '" + std::string(APFIELD_EXECUTABLE) + "' render " +
                              figure("fig03_integrator_trajectory") +
                              " --format png,svg,pdf --out " + path("") + " 2>&1; echo \"exit $?\"";
-  FILE* pipe = ::popen(script.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  std::array<char, 256> buffer{};
-  for (std::size_t n = 0; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
-    out.append(buffer.data(), n);
-  }
-  ::pclose(pipe);
+  const std::string out = shell_output(script);
   EXPECT_NE(out.find("write failed: File too large"), std::string::npos) << out;
   EXPECT_NE(out.find("exit 1\n"), std::string::npos) << out;
   EXPECT_TRUE(dir_is_empty());
