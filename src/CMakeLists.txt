@@ -41,6 +41,7 @@ set_source_files_properties(core/batch_kernel_avx512.cpp PROPERTIES
 
 # The data-only figure description, its layout, and building it from scenarios and results.
 add_library(apfield_figure
+  figure/animation_builder.cpp
   figure/basin_figure.cpp
   figure/color.cpp
   figure/colormap_data.cpp
@@ -57,15 +58,20 @@ target_link_libraries(apfield_figure
 
 # Cairo: a Figure in, PNG / SVG / PDF bytes out. Knows nothing of scenarios or the simulator.
 add_library(apfield_render2d
+  render2d/animation.cpp
   render2d/draw.cpp
   render2d/font.cpp
+  render2d/gif_encoder.cpp
+  render2d/palette.cpp
   render2d/pixel_buffer.cpp
   render2d/png_writer.cpp
-  render2d/render2d.cpp)
+  render2d/render2d.cpp
+  render2d/webp_encoder.cpp)
 add_library(apfield::render2d ALIAS apfield_render2d)
 target_link_libraries(apfield_render2d
   PUBLIC apfield::figure
-  PRIVATE apfield::cairo PkgConfig::Freetype PkgConfig::Zlib Threads::Threads apfield::warnings apfield::determinism)
+  PRIVATE apfield::cairo PkgConfig::Freetype PkgConfig::Zlib PkgConfig::Gif PkgConfig::WebP
+          Threads::Threads apfield::warnings apfield::determinism)
 target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
 
 # Scenario files in (YAML), trajectories and metrics out (CSV, JSON).
@@ -93,6 +99,7 @@ add_library(apfield_report
   report/render_scenario.cpp
   report/sections.cpp
   report/report.cpp
+  report/scenario_animation.cpp
   report/surface_figure.cpp)
 add_library(apfield::report ALIAS apfield_report)
 target_link_libraries(apfield_report
@@ -120,6 +127,7 @@ target_link_libraries(apfield_compare
   PRIVATE PkgConfig::Png nlohmann_json::nlohmann_json apfield::warnings)
 
 add_executable(apfield
+  cli/animate_command.cpp
   cli/compare_command.cpp
   cli/long_run.cpp
   cli/main.cpp

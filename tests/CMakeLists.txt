@@ -45,6 +45,7 @@ apfield_add_test(scenario_tests
   LIBRARIES apfield::scenario nlohmann_json::nlohmann_json)
 
 apfield_add_test(figure_tests
+  figure/animation_builder_test.cpp
   figure/color_test.cpp
   figure/contours_test.cpp
   figure/figure_builder_test.cpp
@@ -54,8 +55,14 @@ apfield_add_test(figure_tests
   LIBRARIES apfield::figure)
 
 # libpng decodes rendered PNGs so that tests can check the colours of pixels.
-apfield_add_test(render2d_tests render2d/render2d_test.cpp
-  LIBRARIES apfield::render2d PkgConfig::Png)
+# giflib and libwebp's demuxer read animations back, frame by frame, with their timing.
+apfield_add_test(render2d_tests
+  render2d/animation_test.cpp
+  render2d/palette_test.cpp
+  render2d/png_pixels.cpp
+  render2d/render2d_test.cpp
+  LIBRARIES apfield::render2d PkgConfig::Png PkgConfig::Gif PkgConfig::WebP PkgConfig::WebPDemux)
+target_include_directories(render2d_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render2d)
 
 apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::render3d)
 

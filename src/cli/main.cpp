@@ -3,6 +3,7 @@
 #include <iostream>
 #include <string>
 
+#include "animate_command.h"
 #include "compare_command.h"
 #include "exit_codes.h"
 #include "render_command.h"
@@ -11,6 +12,7 @@
 #include "study_commands.h"
 #include <CLI/CLI.hpp>
 
+#include "apfield/animation.h"
 #include "apfield/basin.h"
 #include "apfield/version.h"
 
@@ -77,6 +79,43 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->option_text("LIST");
   render_command->footer(kExitCodesHelp);
+
+  AnimateOptions animate;
+  CLI::App* animate_command = app.add_subcommand(
+      "animate",
+      "Animate a scenario file's run: the robot moving over the field, into DIR/STEM.gif.");
+  animate_command->add_option("SCENARIO", animate.scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  animate_command->add_option("--out", animate.out_dir, "output directory (default: .)")
+      ->option_text("DIR");
+  animate_command->add_option("--format", animate.formats, "gif, webp or both (default: gif)")
+      ->delimiter(',')
+      ->option_text("LIST");
+  animate_command->add_option("--fps", animate.fps, "frames per second (default: 25)")
+      ->check(CLI::Range(1.0, apfield::kMaxAnimationFps))
+      ->option_text("N");
+  CLI::Option* duration =
+      animate_command
+          ->add_option("--duration", animate.duration,
+                       "seconds the motion plays (default: the simulated time, within 4 to 12 s)")
+          ->check(CLI::Range(0.1, apfield::kMaxAnimationSeconds))
+          ->option_text("S");
+  animate_command
+      ->add_option("--stride", animate.stride, "simulation steps per frame (instead of --duration)")
+      ->check(CLI::Range(1, 1'000'000))
+      ->excludes(duration)
+      ->option_text("N");
+  animate_command->add_option("--hold", animate.hold, "seconds the last frame stays (default: 2)")
+      ->check(CLI::Range(0.0, apfield::kMaxAnimationSeconds))
+      ->option_text("S");
+  animate_command
+      ->add_option("--size", animate.size,
+                   "frame width in px (the figure's shape kept), or WIDTHxHEIGHT (default: the "
+                   "figure's size)")
+      ->option_text("W[xH]");
+  animate_command->add_flag("--quiet", animate.quiet, "no progress bar on stderr");
+  animate_command->footer(kExitCodesHelp);
 
   ReportCommandOptions report;
   CLI::App* report_command = app.add_subcommand(
@@ -194,6 +233,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand(simulate_command)) return run_simulate(simulate);
     if (app.got_subcommand(render_command)) return run_render(render);
     if (app.got_subcommand(report_command)) return run_report(report);
+    if (app.got_subcommand(animate_command)) return run_animate(animate);
     if (app.got_subcommand(compare_command)) return run_compare(compare);
     if (app.got_subcommand(basin_command)) return run_basin(basin);
     if (app.got_subcommand(merge_command)) return run_merge(basin);

@@ -443,6 +443,8 @@ void draw_texts(cairo_t* cr, cairo_font_face_t* font, const Texts& texts,
   }
 }
 
+}  // namespace
+
 void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
                 const AxesLayout& layout) {
   if (const auto* texts = std::get_if<Texts>(&layer)) draw_texts(cr, font, *texts, layout);
@@ -456,6 +458,8 @@ void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
   if (const auto* map = std::get_if<CategoryMap>(&layer)) draw_category_map(cr, *map, layout);
   if (const auto* series = std::get_if<Series>(&layer)) draw_series(cr, *series, layout);
 }
+
+namespace {
 
 // --- axes furniture -----------------------------------------------------------------------
 
@@ -557,8 +561,8 @@ void draw_colorbar(cairo_t* cr, cairo_font_face_t* font, const ColorScale& scale
   }
 }
 
-/// The panel letter and title above the frame: "(b) title", left-aligned with a letter, centred
-/// without; shrunk to the panel's width when too long for it.
+}  // namespace
+
 void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title,
                   const std::string& letter, const AxesLayout& layout, double size) {
   const std::string heading = letter.empty()  ? title
@@ -575,6 +579,8 @@ void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title
   draw_text(cr, font, heading, fitted, x, f.y - kLabelGap,
             letter.empty() ? Align::center : Align::left, kInk);
 }
+
+namespace {
 
 void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const AxesLayout& layout,
                const Typography& type, const std::string& letter) {
@@ -686,11 +692,11 @@ void draw_legend(cairo_t* cr, cairo_font_face_t* font, const FigureLayout& layou
   }
 }
 
+}  // namespace
+
 std::string panel_letter(std::size_t index) {
   return "(" + std::string(1, static_cast<char>('a' + static_cast<int>(index % 26))) + ")";
 }
-
-}  // namespace
 
 std::vector<bool> crisp_images(const Figure& figure) {
   std::vector<bool> crisp;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <cairo.h>
@@ -17,6 +18,17 @@ void draw_figure(cairo_t* cr, const Figure& figure, const FigureLayout& layout,
 /// without smoothing (a CategoryMap's cells) rather than smoothed (a Heatmap, a Picture). Cairo's
 /// SVG writer drops the pattern filter, so render_figure() marks the crisp ones in the SVG text.
 std::vector<bool> crisp_images(const Figure& figure);
+
+/// Draws one layer over a laid-out axes.
+void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer, const AxesLayout& layout);
+
+/// The panel letter and title above the frame: "(b) title", left-aligned with a letter, centred
+/// without; shrunk to the panel's width when too long for it.
+void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title,
+                  const std::string& letter, const AxesLayout& layout, double size);
+
+/// "(a)" for panel 0, "(b)" for panel 1, ...
+std::string panel_letter(std::size_t index);
 
 /// How a line of text sits on its anchor point.
 enum class Align { left, center, right };

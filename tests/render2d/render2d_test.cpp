@@ -9,14 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "png_pixels.h"
 #include "support/temporary_directory.h"
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include "apfield/figure_layout.h"
 
 namespace apfield {
 namespace {
+
+using testing::decode_png;
+using testing::Pixels;
+using testing::Rgb;
 
 Figure small_figure(const std::string& title) {
   Figure figure{.width = 288, .height = 216, .title = title, .subtitle = "α = 1 · β = 20"};
@@ -107,42 +111,6 @@ TEST(RenderDocument, PutsOneFigureOnEachPage) {
 }
 
 // --- category maps and series --------------------------------------------------------------
-
-/// An 8-bit RGB pixel.
-using Rgb = std::array<int, 3>;
-
-/// A decoded PNG: 8-bit RGB rows from the top.
-struct Pixels {
-  int width = 0;
-  int height = 0;
-  std::vector<unsigned char> rgb;
-
-  /// The pixel covering page point `p` of a figure drawn at 72 dpi (1 px = 1 pt).
-  Rgb at(const Vec2& p) const {
-    const auto x = static_cast<std::size_t>(std::floor(p.x()));
-    const auto y = static_cast<std::size_t>(std::floor(p.y()));
-    const std::size_t k = 3 * (y * static_cast<std::size_t>(width) + x);
-    if (k + 2 >= rgb.size()) return {-1, -1, -1};  // off the image: matches no colour
-    return {rgb[k], rgb[k + 1], rgb[k + 2]};
-  }
-};
-
-/// The PNG's pixels, or no pixels (a failed expectation) when libpng cannot read it.
-Pixels decode_png(const std::string& bytes) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()) == 0) {
-    ADD_FAILURE() << "libpng: " << image.message;
-    return {};
-  }
-  image.format = PNG_FORMAT_RGB;
-  std::vector<unsigned char> rgb(PNG_IMAGE_SIZE(image));
-  if (png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr) == 0) {
-    ADD_FAILURE() << "libpng: " << image.message;
-    return {};
-  }
-  return {static_cast<int>(image.width), static_cast<int>(image.height), std::move(rgb)};
-}
 
 /// `color` as 8-bit RGB, composited over white.
 Rgb on_white(const Color& color) {

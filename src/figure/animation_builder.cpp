@@ -1,0 +1,260 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "figure_builder.h"
+
+#include "apfield/animation.h"
+
+namespace apfield {
+namespace {
+
+using detail::FigureBuilder;
+
+/// Without a duration, the animation plays the simulated time, kept within these bounds: the
+/// lab's 3-s runs would flash by, and a 100-s run would bore.
+constexpr double kShortestPlay = 4.0;
+constexpr double kLongestPlay = 12.0;
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+/// Enough decimals for the clock to move on every step of `dt`.
+int clock_decimals(double dt) {
+  int decimals = 0;
+  while (decimals < 4 && std::abs(std::round(dt * std::pow(10.0, decimals)) -
+                                  dt * std::pow(10.0, decimals)) > 1e-6) {
+    ++decimals;
+  }
+  return decimals;
+}
+
+std::string clock(std::size_t step, double dt) {
+  return "t = " + fixed(static_cast<double>(step) * dt, clock_decimals(dt)) + " s";
+}
+
+/// The steps of a run that can be drawn: up to its first position that is not finite (a run that
+/// diverged records the overflow that ended it).
+std::size_t drawable_states(const FigureRun& run) {
+  const auto& states = run.result->trajectory.states;
+  const auto bad = std::find_if(states.begin(), states.end(), [](const RobotState& state) {
+    return !std::isfinite(state.position.x()) || !std::isfinite(state.position.y()) ||
+           !std::isfinite(state.heading);
+  });
+  return static_cast<std::size_t>(bad - states.begin());
+}
+
+/// The runs' outcomes in a few words: "reached", or "2 reached, 1 collided".
+std::string outcomes_words(const std::vector<const FigureRun*>& runs) {
+  std::map<std::string, int> counts;
+  std::vector<std::string> order;
+  for (const FigureRun* run : runs) {
+    const std::string words = detail::outcome_words(run->result->outcome);
+    if (counts[words]++ == 0) order.push_back(words);
+  }
+  if (runs.size() == 1) return order.front();
+  if (order.size() == 1) return "all " + order.front();
+  std::string text;
+  for (const std::string& words : order) {
+    text += (text.empty() ? "" : ", ") + std::to_string(counts[words]) + " " + words;
+  }
+  return text;
+}
+
+class AnimationBuilder {
+ public:
+  AnimationBuilder(const FigureSpec& spec, int columns) : builder_(spec, columns) {}
+
+  /// The field, obstacles and furniture of a panel over `scenario`, and its empty overlay list.
+  Axes scene_axes(Animation& animation, const Scenario& scenario, bool obstacles) const {
+    Axes axes = builder_.base_axes(scenario);
+    builder_.add_background(axes, scenario);
+    if (obstacles) builder_.add_obstacles(axes, scenario);
+    animation.overlays.emplace_back();
+    return axes;
+  }
+
+  Track track(std::size_t panel, const FigureRun& run, const Color& color, const std::string& label,
+              Axes& axes, bool colorbar) const {
+    Track track{.panel = panel, .trail = builder_.path_layer(run, color, label)};
+    if (colorbar && track.trail.scale) axes.colorbar = track.trail.scale;
+    const std::size_t drawable = drawable_states(run);
+    track.trail.points.resize(drawable);
+    if (!track.trail.values.empty()) track.trail.values.resize(drawable);
+    const bool heading = std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot);
+    track.robot = Lines{.stroke = {detail::kPoseEdge, 1.1},
+                        .closed = true,
+                        .fill = detail::kPoseFill,
+                        .label = heading ? "robot pose" : "robot",
+                        .legend_outline = heading ? OutlineKind::pose : OutlineKind::circle};
+    const double size = builder_.pose_size(*run.scenario);
+    const auto& states = run.result->trajectory.states;
+    for (std::size_t k = 0; k < drawable; ++k) {
+      track.robot.polylines.push_back(heading ? FigureBuilder::pose_outline(states[k], size)
+                                              : ring(states[k].position, 0.2 * size));
+    }
+    return track;
+  }
+
+  /// Obstacles that differ between overlaid runs, as build_figure outlines them.
+  void add_outlines(Axes& axes, const Scenario& scenario, const Color& color) const {
+    builder_.add_obstacle_outlines(axes, scenario, color);
+  }
+
+  /// What is drawn over the tracks, in the static figure's order: the start pose, the start
+  /// marker, the ends (on the last frame) and the goal ring.
+  void add_overlays(Animation& animation, const std::vector<const FigureRun*>& runs) const {
+    const Scenario& scenario = *runs.front()->scenario;
+    std::vector<Overlay>& overlays = animation.overlays.back();
+    auto append = [&overlays](Axes& axes, bool last_frame_only) {
+      for (Layer& layer : axes.layers) overlays.push_back({std::move(layer), last_frame_only});
+    };
+    Axes start;
+    if (runs.size() == 1) builder_.add_start_pose(start, *runs.front());
+    builder_.add_start(start, scenario);
+    append(start, false);
+    Axes ends;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      builder_.add_end(ends, *runs[i],
+                       runs.size() == 1 ? detail::kEnd : detail::series_color(i, runs.size()));
+    }
+    append(ends, true);
+    Axes goal;
+    builder_.add_goal(goal, scenario);
+    append(goal, false);
+  }
+
+ private:
+  static std::vector<Vec2> ring(const Vec2& center, double radius) {
+    std::vector<Vec2> outline;
+    for (int k = 0; k < 24; ++k) {
+      const double angle = 2 * std::numbers::pi * k / 24;
+      outline.push_back(center + radius * Vec2(std::cos(angle), std::sin(angle)));
+    }
+    return outline;
+  }
+
+  FigureBuilder builder_;
+};
+
+}  // namespace
+
+bool animates(const FigureSpec& spec) {
+  return spec.kind == FigureKind::map && spec.shows(FigureElement::path);
+}
+
+Result<std::vector<AnimationFrame>, AnimationError> plan_frames(std::size_t steps, double dt,
+                                                                const AnimationTiming& timing) {
+  if (!(timing.fps > 0 && timing.fps <= kMaxAnimationFps)) {
+    return AnimationError{"the frame rate must be more than 0 and at most " +
+                          fixed(kMaxAnimationFps, 0) + " frames per second"};
+  }
+  if (timing.duration && !(*timing.duration > 0 && *timing.duration <= kMaxAnimationSeconds)) {
+    return AnimationError{"the duration must be more than 0 and at most " +
+                          fixed(kMaxAnimationSeconds, 0) + " s"};
+  }
+  if (!(timing.hold >= 0 && timing.hold <= kMaxAnimationSeconds)) {
+    return AnimationError{"the hold must be from 0 to " + fixed(kMaxAnimationSeconds, 0) + " s"};
+  }
+  if (timing.stride && *timing.stride < 1) {
+    return AnimationError{"the stride must be at least 1 step per frame"};
+  }
+  std::size_t stride = 1;
+  if (timing.stride) {
+    stride = static_cast<std::size_t>(*timing.stride);
+  } else {
+    const double play = timing.duration.value_or(
+        std::clamp(static_cast<double>(steps) * dt, kShortestPlay, kLongestPlay));
+    const double wanted = std::max(1.0, std::round(play * timing.fps));
+    stride = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(static_cast<double>(steps) / wanted)));
+  }
+  const std::size_t count = steps / stride + (steps % stride != 0 ? 1 : 0) + 1;
+  if (count > kMaxAnimationFrames) {
+    return AnimationError{std::to_string(count) + " frames is more than the " +
+                          std::to_string(kMaxAnimationFrames) +
+                          " an animation may have: take more steps per frame or a shorter "
+                          "duration"};
+  }
+  std::vector<AnimationFrame> frames(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    frames[k].step = std::min(k * stride, steps);
+    frames[k].duration = 1.0 / timing.fps;
+  }
+  frames[count - 1].duration += timing.hold;
+  return frames;
+}
+
+Result<Animation, AnimationError> build_animation(const FigureSpec& spec,
+                                                  const std::vector<FigureRun>& runs,
+                                                  const AnimationTiming& timing) {
+  std::size_t steps = 0;
+  for (const FigureRun& run : runs) {
+    steps = std::max(steps, std::max<std::size_t>(drawable_states(run), 1) - 1);
+  }
+  const double dt = runs.front().scenario->simulation.settings.dt;
+  auto frames = plan_frames(steps, dt, timing);
+  if (!frames) return frames.error();
+
+  const int columns = detail::panel_columns(spec, runs.size());
+  const bool panels = columns > 1 || (runs.size() > 1 && spec.layout == VariationLayout::panels);
+  const AnimationBuilder builder(spec, columns);
+  Animation animation;
+  Figure& scene = animation.scene;
+  scene.width = spec.width * 72.0 / spec.dpi;
+  scene.height = spec.height * 72.0 / spec.dpi;
+  scene.title = spec.title.empty() ? runs.front().scenario->title : spec.title;
+  if (spec.parameters) scene.subtitle = common_parameter_line(runs);
+  scene.legend = spec.legend;
+  animation.frames = std::move(frames).value();
+
+  // Each panel's runs, and the label its headings begin with.
+  std::vector<std::vector<const FigureRun*>> panel_runs;
+  std::vector<std::string> labels;
+  if (panels) {
+    scene.columns = columns;
+    scene.panel_letters = true;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      Axes axes = builder.scene_axes(animation, *runs[i].scenario, true);
+      animation.tracks.push_back(
+          builder.track(i, runs[i], detail::kPath, "trajectory", axes, true));
+      scene.panels.push_back(std::move(axes));
+      panel_runs.push_back({&runs[i]});
+      labels.push_back(runs[i].label);
+      builder.add_overlays(animation, panel_runs.back());
+    }
+  } else {
+    const bool shared = detail::same_obstacles(runs);
+    Axes axes = builder.scene_axes(animation, *runs.front().scenario, shared);
+    std::vector<const FigureRun*> all;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const bool alone = runs.size() == 1;
+      const Color color = alone ? detail::kPath : detail::series_color(i, runs.size());
+      if (!shared) builder.add_outlines(axes, *runs[i].scenario, color);
+      animation.tracks.push_back(
+          builder.track(0, runs[i], color, alone ? "trajectory" : runs[i].label, axes, i == 0));
+      all.push_back(&runs[i]);
+    }
+    scene.panels.push_back(std::move(axes));
+    panel_runs.push_back(all);
+    labels.emplace_back();
+    builder.add_overlays(animation, all);
+  }
+
+  for (std::size_t p = 0; p < panel_runs.size(); ++p) {
+    const double panel_dt = panel_runs[p].front()->scenario->simulation.settings.dt;
+    const std::string prefix = labels[p].empty() ? "" : labels[p] + ": ";
+    for (AnimationFrame& frame : animation.frames) {
+      frame.headings.push_back(prefix + clock(frame.step, panel_dt));
+    }
+    animation.frames.back().headings.back() += " · " + outcomes_words(panel_runs[p]);
+  }
+  return animation;
+}
+
+}  // namespace apfield

@@ -1,0 +1,81 @@
+#include "apfield/scenario_animation.h"
+
+#include <cmath>
+
+#include "apfield/scenario_file.h"
+
+namespace apfield {
+namespace {
+
+/// What stops a scenario file from being animated, if anything does.
+std::optional<std::string> not_animated(const ScenarioDocument& document) {
+  if (document.basin) return "a basin map has no single run to animate";
+  if (document.sweep)
+    return "a sweep has no single run to animate (animate the scenario without its sweep: section)";
+  if (document.figure.kind == FigureKind::surface) {
+    return "a surface figure is not animated (animate the map of the same scenario)";
+  }
+  if (!animates(document.figure)) {
+    return "its figure does not show the path (add `path` to figure.show to animate it)";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<std::vector<FileContent>, RenderFailure> animation_files(
+    const FigureSpec& spec, const std::vector<FigureRun>& runs,
+    const std::filesystem::path& out_dir, const std::string& stem, const AnimationOptions& options,
+    const FrameProgress& progress) {
+  FigureSpec shaped = spec;
+  const int width = options.width.value_or(spec.width);
+  // The page keeps its width in pt, so text and lines keep their size relative to the figure;
+  // only the resolution changes, and with a height, the page's shape.
+  const double dpi = spec.dpi * width / spec.width;
+  if (options.height) {
+    shaped.height =
+        static_cast<int>(std::lround(spec.width * *options.height / static_cast<double>(width)));
+  }
+  auto animation = build_animation(shaped, runs, options.timing);
+  if (!animation) return RenderFailure{true, animation.error().message};
+  std::vector<FileContent> files;
+  for (std::size_t f = 0; f < options.formats.size(); ++f) {
+    const AnimationFormat format = options.formats[f];
+    const std::size_t formats = options.formats.size();
+    const FrameProgress overall = [&progress, f, formats](std::size_t done, std::size_t total) {
+      if (progress) progress(f * total + done, formats * total);
+    };
+    auto bytes = render_animation(animation.value(), format, dpi, overall);
+    if (!bytes) return RenderFailure{false, bytes.error().message};
+    files.push_back(
+        {out_dir / (stem + "." + std::string(to_string(format))), std::move(bytes).value()});
+  }
+  return files;
+}
+
+Result<std::vector<FileContent>, RenderFailure> animate_scenario(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const AnimationOptions& options, const FrameProgress& progress) {
+  const auto loaded = load_scenario_document(scenario_file);
+  if (!loaded) return RenderFailure{true, to_string(loaded.error())};
+  const ScenarioDocument& document = loaded.value();
+  if (const auto reason = not_animated(document)) {
+    return RenderFailure{true, scenario_file.string() + ": cannot animate: " + *reason};
+  }
+  std::vector<SimulationResult> results;
+  results.reserve(document.runs.size());
+  std::vector<FigureRun> runs;
+  for (const ScenarioRun& run : document.runs) {
+    results.push_back(simulate(run.scenario.simulation));
+    runs.push_back({run.label, &run.scenario, &results.back()});
+  }
+  auto files = animation_files(document.figure, runs, out_dir, scenario_file.stem().string(),
+                               options, progress);
+  if (!files) {
+    return RenderFailure{files.error().bad_input,
+                         scenario_file.string() + ": " + files.error().message};
+  }
+  return files;
+}
+
+}  // namespace apfield
