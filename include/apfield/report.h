@@ -54,10 +54,11 @@ struct RenderFailure {
 };
 
 /// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format
-/// (the figure section's `formats` unless `formats` is given).
+/// (the figure section's `formats` unless `formats` is given); with `animate`, a trajectory
+/// figure's animation too, as out_dir/STEM.gif after the figure's files.
 Result<RenderedScenario, RenderFailure> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt, bool animate = false);
 
 /// The figure in each format as out_dir/STEM.EXT, in memory.
 Result<std::vector<FileContent>, RenderFailure> render_figure_files(
@@ -94,7 +95,8 @@ struct Report {
   std::vector<WrittenFile> files;    ///< every file written, the manifest included
 };
 
-/// Renders every .yaml file of figures_dir in parallel into out_dir (created if missing), with
+/// Renders every .yaml file of figures_dir in parallel into out_dir (created if missing), each
+/// trajectory figure with its animation (STEM.gif), with
 /// out_dir/index.html (an offline gallery), out_dir/report.pdf (every figure and its caption)
 /// and out_dir/manifest.json (every file's SHA-256 and size, outcomes, metrics, versions).
 /// Writes everything or nothing.

@@ -167,10 +167,12 @@ class FigureBuilder {
   /// The pose at the start only, as add_poses draws it: what an animation keeps in view.
   void add_start_pose(Axes& axes, const FigureRun& run) const { add_pose_glyphs(axes, run, false); }
 
-  /// The pose glyph's size, m: the same share of every panel.
+  /// The pose glyph's size, m: 5.5 % of the workspace in a panel 576 pt (8 in) wide, the lab's
+  /// figure, and the same size on the page in narrower or wider panels.
   double pose_size(const Scenario& scenario) const {
     const Workspace& w = scenario.workspace;
-    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * columns_;
+    const double panel_width = spec_.width * 72.0 / spec_.dpi / columns_;
+    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width;
   }
 
   /// The lab's draw_robot: an outline pointing along the heading, nose ahead of the axle.

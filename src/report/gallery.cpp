@@ -20,6 +20,7 @@ nav ol { columns: 2; }
 figure { margin: 2.5rem 0; padding-bottom: 1.5rem; border-bottom: 1px solid #ddd; }
 figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
 figcaption { margin: 0.6rem 0; line-height: 1.4; }
+details.animation summary { cursor: pointer; color: #0a3d8c; margin: 0.4rem 0; }
 .parameters { color: #555; font-size: 0.9rem; }
 table { border-collapse: collapse; font-size: 0.9rem; margin: 0.5rem 0; }
 th, td { border: 1px solid #ccc; padding: 0.25rem 0.6rem; text-align: right; }
@@ -52,15 +53,25 @@ std::string figure_section(const ReportEntry& entry) {
   const RenderedScenario& figure = entry.figure;
   std::string image;
   std::string links;
+  const WrittenFile* animation = nullptr;
   for (const WrittenFile& file : entry.files) {
     const std::string name = file.path.filename().string();
     if (image.empty() && file.path.extension() == ".png") image = name;
+    if (animation == nullptr && file.path.extension() == ".gif") animation = &file;
     links += " <a href=\"" + escape_html(name) + "\">" + escape_html(name) + "</a>";
   }
   if (image.empty() && !entry.files.empty()) image = entry.files.front().path.filename().string();
   std::string html = "<figure id=\"" + escape_html(figure.stem) + "\">\n<h3>" +
                      escape_html(figure.title) + "</h3>\n";
   html += "<img src=\"" + escape_html(image) + "\" alt=\"" + escape_html(figure.title) + "\">\n";
+  if (animation != nullptr) {
+    // Folded away and loaded only when opened: a page of moving figures would be hard to read.
+    const std::string name = animation->path.filename().string();
+    html += "<details class=\"animation\"><summary>Watch the run (animated GIF, " +
+            format_tick(static_cast<double>(animation->size) / 1e6, 2) +
+            " MB)</summary>\n<img src=\"" + escape_html(name) + "\" loading=\"lazy\" alt=\"" +
+            escape_html("Animation: " + figure.title) + "\">\n</details>\n";
+  }
   html += "<figcaption>" + escape_html(figure.caption) + "</figcaption>\n";
   if (!figure.parameters.empty()) {
     html += "<p class=\"parameters\">" + escape_html(figure.parameters) + "</p>\n";

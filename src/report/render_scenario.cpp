@@ -10,6 +10,7 @@
 #include "apfield/render2d.h"
 #include "apfield/report.h"
 #include "apfield/run_output.h"
+#include "apfield/scenario_animation.h"
 #include "apfield/scenario_file.h"
 #include "apfield/study_output.h"
 #include "apfield/sweep_figure.h"
@@ -50,10 +51,13 @@ std::vector<FigureRun> record_runs(const std::vector<Run>& runs,
   return figure_runs;
 }
 
-/// The file's runs (one, or one per figure.vary value), drawn as a map or a surface.
+/// The file's runs (one, or one per figure.vary value), drawn as a map or a surface, and with
+/// `animate` the map's animation as a GIF into `animations`.
 Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
                                         const std::filesystem::path& scenario_file,
-                                        RenderedScenario& rendered) {
+                                        const std::filesystem::path& out_dir, bool animate,
+                                        RenderedScenario& rendered,
+                                        std::vector<FileContent>& animations) {
   std::vector<SimulationResult> results;
   results.reserve(document.runs.size());
   for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
@@ -63,6 +67,14 @@ Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
     if (!surface) return RenderFailure{false, scenario_file.string() + ": " + surface.error()};
     return std::move(surface).value();
+  }
+  if (animate && animates(document.figure)) {
+    auto files = animation_files(document.figure, figure_runs, out_dir, rendered.stem, {});
+    if (!files) {
+      return RenderFailure{files.error().bad_input,
+                           scenario_file.string() + ": " + files.error().message};
+    }
+    animations = std::move(files).value();
   }
   return build_figure(document.figure, figure_runs);
 }
@@ -125,12 +137,13 @@ Result<std::vector<FileContent>, RenderFailure> render_figure_files(
 
 Result<RenderedScenario, RenderFailure> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const std::optional<std::vector<ImageFormat>>& formats) {
+    const std::optional<std::vector<ImageFormat>>& formats, bool animate) {
   const auto loaded = load_scenario_document(scenario_file);
   if (!loaded) return RenderFailure{true, to_string(loaded.error())};
   const ScenarioDocument& document = loaded.value();
 
   RenderedScenario rendered;
+  std::vector<FileContent> animations;
   rendered.stem = scenario_file.stem().string();
   rendered.scenario_file = scenario_file;
   rendered.scenario_sha256 = sha256_hex(document.text);
@@ -141,7 +154,7 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   } else if (document.sweep) {
     rendered.figure = draw_sweep(document, scenario_file, rendered);
   } else {
-    auto figure = draw_runs(document, scenario_file, rendered);
+    auto figure = draw_runs(document, scenario_file, out_dir, animate, rendered, animations);
     if (!figure) return figure.error();
     rendered.figure = std::move(figure).value();
   }
@@ -155,6 +168,7 @@ Result<RenderedScenario, RenderFailure> render_scenario(
                                    formats.value_or(document.figure.formats), document.figure.dpi);
   if (!files) return RenderFailure{false, scenario_file.string() + ": " + files.error().message};
   for (FileContent& file : std::move(files).value()) rendered.outputs.push_back(std::move(file));
+  for (FileContent& file : animations) rendered.outputs.push_back(std::move(file));
   return rendered;
 }
 

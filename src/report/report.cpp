@@ -37,7 +37,7 @@ std::vector<Result<RenderedScenario, RenderFailure>> render_all(
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i = next++; i < files.size(); i = next++) {
-      slots[i] = render_scenario(files[i], out_dir);
+      slots[i] = render_scenario(files[i], out_dir, std::nullopt, true);
     }
   };
   std::vector<std::thread> workers;

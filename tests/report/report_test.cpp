@@ -64,6 +64,14 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
     EXPECT_EQ(figure["scenario_sha256"].get<std::string>().size(), 64u);
   }
   EXPECT_EQ(gallery.find("<script"), std::string::npos);
+  // Every trajectory figure has its animation in the gallery; a basin map or a field has none.
+  EXPECT_TRUE(fs::exists(out / "fig05_unicycle_trajectory.gif"));
+  EXPECT_NE(gallery.find("<img src=\"fig05_unicycle_trajectory.gif\" loading=\"lazy\""),
+            std::string::npos);
+  EXPECT_NE(gallery.find("<img src=\"beyond_circling.gif\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "basin_two_discs_unicycle.gif"));
+  EXPECT_FALSE(fs::exists(out / "fig01_integrator_field_initial.gif"));
+  EXPECT_FALSE(fs::exists(out / "surface_two_discs.gif"));
   const std::string pdf = read_file(out / "report.pdf");
   EXPECT_NE(pdf.find("/Count " + std::to_string(manifest["figures"].size())), std::string::npos);
 }
