@@ -163,6 +163,51 @@ TEST_F(Cli, RenderRejectsAnUnknownFormatAndAMissingFolder) {
   EXPECT_TRUE(dir_is_empty());
 }
 
+TEST_F(Cli, AnimateWritesAGifAndAWebpTheSameEveryTime) {
+  const std::string arguments = "animate " + figure("fig03_integrator_trajectory") +
+                                " --format gif,webp --size 300 --fps 10 --out ";
+  const CommandRun run = apfield(arguments + path(""));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("fig03_integrator_trajectory.gif ("), std::string::npos) << run.out;
+  const std::string gif = read_file(dir_ / "fig03_integrator_trajectory.gif");
+  EXPECT_EQ(gif.substr(0, 6), "GIF89a");
+  // Logical screen width and height, little-endian: 300 x 300 px, the figure's shape.
+  EXPECT_EQ(static_cast<unsigned char>(gif[6]) | static_cast<unsigned char>(gif[7]) << 8, 300);
+  EXPECT_EQ(static_cast<unsigned char>(gif[8]) | static_cast<unsigned char>(gif[9]) << 8, 300);
+  const std::string webp = read_file(dir_ / "fig03_integrator_trajectory.webp");
+  EXPECT_EQ(webp.substr(0, 4), "RIFF");
+  EXPECT_EQ(webp.substr(8, 4), "WEBP");
+  fs::create_directory(dir_ / "again");
+  ASSERT_EQ(apfield(arguments + path("again")).exit_code, 0);
+  EXPECT_EQ(read_file(dir_ / "again" / "fig03_integrator_trajectory.gif"), gif);
+  EXPECT_EQ(read_file(dir_ / "again" / "fig03_integrator_trajectory.webp"), webp);
+}
+
+TEST_F(Cli, AnimateRefusesWhatItCannotAnimateAndWritesNothing) {
+  const std::string trajectory = figure("fig05_unicycle_trajectory");
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"animate " + figure("basin_two_discs_unicycle"), "a basin map has no single run"},
+      {"animate " + figure("sweep_q3_4_beta_ratio"), "a sweep has no single run"},
+      {"animate " + figure("surface_two_discs"), "a surface figure is not animated"},
+      {"animate " + figure("fig01_integrator_field_initial"), "does not show the path"},
+      {"animate " + trajectory + " --format gif,apng", "'apng' is not an animation format"},
+      {"animate " + trajectory + " --size 20", "from 100 to 4000"},
+      {"animate " + trajectory + " --size 600x", "the height '' is not"},
+      {"animate " + trajectory + " --fps 0", "--fps"},
+      {"animate " + trajectory + " --fps 100", "--fps"},
+      {"animate " + trajectory + " --duration 5 --stride 2", "excludes"},
+      {"animate " + trajectory + " --stride 1 --fps 1 --hold 601", "--hold"},
+  };
+  for (const auto& [arguments, words] : bad) {
+    const CommandRun run = apfield(arguments + " --out " + path(""));
+    EXPECT_EQ(run.exit_code, 2) << arguments;
+    EXPECT_NE(run.err.find(words), std::string::npos) << arguments << ": " << run.err;
+  }
+  const CommandRun folder = apfield("animate " + trajectory + " --out " + path("nowhere"));
+  EXPECT_EQ(folder.exit_code, 1);
+  EXPECT_TRUE(dir_is_empty());
+}
+
 TEST_F(Cli, CompareExitsZeroOneOrTwo) {
   const std::string golden =
       "'" + (fs::path(APFIELD_SNAPSHOTS_DIR) / "fig05_unicycle_trajectory.png").string() + "'";
