@@ -76,10 +76,20 @@ int run_animate(const AnimateOptions& command) {
     std::cerr << "apfield: --out: '" << command.out_dir << "' is not a directory\n";
     return kExitRuntimeFailure;
   }
-  ProgressBar bar("animating", command.quiet);
-  auto files =
-      animate_scenario(command.scenario, command.out_dir, options,
-                       [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+  const InterruptGuard guard;
+  auto files = [&] {
+    // Erased when it goes out of scope, before anything else is printed.
+    ProgressBar bar("animating", command.quiet);
+    return animate_scenario(command.scenario, command.out_dir, options,
+                            [&bar](std::size_t done, std::size_t total) {
+                              bar.update(done, total);
+                              return !interrupted();
+                            });
+  }();
+  if (!files && interrupted()) {
+    std::cerr << "apfield: " << kInterruptedMessage << '\n';
+    return kExitInterrupted;
+  }
   if (!files) {
     std::cerr << "apfield: " << files.error().message << '\n';
     return files.error().bad_input ? kExitBadInput : kExitRuntimeFailure;

@@ -28,6 +28,9 @@ const std::atomic<bool>& interrupted();
 /// The exit code of a command stopped by Ctrl-C, as shells report a SIGINT.
 inline constexpr int kExitInterrupted = 130;
 
+/// What a command stopped by Ctrl-C says.
+inline constexpr const char* kInterruptedMessage = "interrupted: nothing was written";
+
 /// A progress bar on standard error: drawn only when standard error is a terminal, the command is
 /// not quiet, and the work has already taken a second; erased when done.
 class ProgressBar {

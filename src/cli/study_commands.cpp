@@ -145,8 +145,6 @@ int write_basin(const BasinOptions& options, const BasinJob& job, const BasinMap
   return kExitOk;
 }
 
-std::string interrupted_message() { return "interrupted: nothing was written"; }
-
 /// The field of a basin CSV row under the header's column `name`.
 std::string field(const std::string& row, std::string_view name) {
   std::istringstream header(basin_csv_header());
@@ -229,7 +227,7 @@ int run_basin(const BasinOptions& options) {
         {.stop = &interrupted(),
          .progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); }});
   }
-  if (!runs) return report({kExitInterrupted, interrupted_message()});
+  if (!runs) return report({kExitInterrupted, kInterruptedMessage});
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double dt = job.document.scenario.simulation.settings.dt;
@@ -357,7 +355,7 @@ int run_sweep(const SweepOptions& options) {
         {.stop = &interrupted(),
          .progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); }});
   }
-  if (!results) return report({kExitInterrupted, interrupted_message()});
+  if (!results) return report({kExitInterrupted, kInterruptedMessage});
   const Figure figure = build_sweep_figure(document.figure, plan, *results);
   auto files = render_figure_files(figure, options.out_dir, stem_of(options.scenario), formats,
                                    document.figure.dpi);

@@ -254,7 +254,7 @@ Result<std::string, RenderError> render_animation(const Animation& animation,
                                     animation.frames[k].duration)) {
       return RenderError{*problem};
     }
-    if (progress) progress(k + 1, animation.frames.size());
+    if (progress && !progress(k + 1, animation.frames.size())) return RenderError{"stopped"};
   }
   return encoder->finish();
 }

@@ -43,7 +43,7 @@ Result<std::vector<FileContent>, RenderFailure> animation_files(
     const AnimationFormat format = options.formats[f];
     const std::size_t formats = options.formats.size();
     const FrameProgress overall = [&progress, f, formats](std::size_t done, std::size_t total) {
-      if (progress) progress(f * total + done, formats * total);
+      return !progress || progress(f * total + done, formats * total);
     };
     auto bytes = render_animation(animation.value(), format, dpi, overall);
     if (!bytes) return RenderFailure{false, bytes.error().message};

@@ -269,9 +269,14 @@ TEST_F(AnimationRender, ReportsProgressFrameByFrame) {
                                       [&reported](std::size_t done, std::size_t total) {
                                         EXPECT_EQ(total, 7u);
                                         reported.push_back(done);
+                                        return true;
                                       });
   ASSERT_TRUE(bytes);
   EXPECT_EQ(reported, (std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7}));
+  const auto stopped = render_animation(a, AnimationFormat::gif, 30.0,
+                                        [](std::size_t done, std::size_t) { return done < 3; });
+  ASSERT_FALSE(stopped);
+  EXPECT_EQ(stopped.error().message, "stopped");
 }
 
 TEST_F(AnimationRender, RefusesSizesAndWorkBeyondTheLimits) {
