@@ -31,7 +31,10 @@ target_link_libraries(apfield_core
 # atan2 (libmvec), but glibc declares them only while __FAST_MATH__ is defined, and GCC stops
 # defining it once -fno-finite-math-only brings back the NaN and infinity semantics that the
 # divergence checks need, so the macro is set by hand. No FMA contraction, as everywhere else.
-set(apfield_kernel_options -O3 -ffast-math -fno-finite-math-only -D__FAST_MATH__ -ffp-contract=off)
+# glibc offers the vector declarations to GCC only; under Clang (the sanitize build) the kernel
+# calls the scalar functions: slower, and as fast-math allows, different in the last bits.
+set(apfield_kernel_options -O3 -ffast-math -fno-finite-math-only -ffp-contract=off
+    $<$<CXX_COMPILER_ID:GNU>:-D__FAST_MATH__>)
 set_source_files_properties(core/batch_kernel_baseline.cpp PROPERTIES
   COMPILE_OPTIONS "${apfield_kernel_options}")
 set_source_files_properties(core/batch_kernel_avx2.cpp PROPERTIES

@@ -29,10 +29,17 @@ inline double distance_between(double x, double y, double gx, double gy) {
   return std::sqrt(dx * dx + dy * dy);
 }
 
-/// Fast-math may assume away NaN and infinity in arithmetic tests; the bits cannot lie.
-inline bool is_finite_bits(double value) {
+/// 1 when `value` is neither NaN nor infinite, else 0. Fast-math may assume away NaN and infinity
+/// in arithmetic tests; the bits cannot lie.
+inline unsigned finite_bit(double value) {
   constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
-  return (std::bit_cast<std::uint64_t>(value) & exponent) != exponent;
+  return (std::bit_cast<std::uint64_t>(value) & exponent) != exponent ? 1u : 0u;
+}
+
+/// Whether every one of `values` is finite, their bits joined with a bitwise & (see below).
+template <typename... Doubles>
+inline bool all_finite_bits(Doubles... values) {
+  return (... & finite_bit(values)) != 0u;
 }
 
 /// grad U, the least clearance and whether the point touches a disc, at every lane's position.
@@ -150,9 +157,8 @@ void unicycle_step(const KernelProblem& problem, const LaneBlock& b, const Field
 
 void check_step(const KernelProblem& problem, StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool finite = is_finite_bits(s.control_x[i]) & is_finite_bits(s.control_y[i]) &
-                        is_finite_bits(s.next_x[i]) & is_finite_bits(s.next_y[i]) &
-                        is_finite_bits(s.next_speed[i]) & is_finite_bits(s.next_heading[i]);
+    const bool finite = all_finite_bits(s.control_x[i], s.control_y[i], s.next_x[i], s.next_y[i],
+                                        s.next_speed[i], s.next_heading[i]);
     s.finite[i] = finite ? 1.0 : 0.0;
     s.hits[i] = 0.0;
   }
@@ -198,7 +204,7 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     const bool taken = live & !stop & finite & (s.hits[i] == 0.0);
     const double status = stop ? 3.0 : finite ? 1.0 : 2.0;
     take[i] = taken ? 1.0 : 0.0;
-    b.status[i] = live & !taken ? status : b.status[i];
+    b.status[i] = (live & !taken) ? status : b.status[i];
     b.least_clearance[i] =
         live ? std::min(b.least_clearance[i], field.least_clearance[i]) : b.least_clearance[i];
     active[i] = take[i];
@@ -215,13 +221,14 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     const double length = std::sqrt(dx * dx + dy * dy);
     const double effort = (s.control_x[i] * s.control_x[i] + s.control_y[i] * s.control_y[i]) * dt;
     const bool inside = distance_between(s.next_x[i], s.next_y[i], gx, gy) <= tolerance;
-    b.time_near[i] += taken & (field.least_clearance[i] < safety) ? dt : 0.0;
+    b.time_near[i] += (taken & (field.least_clearance[i] < safety)) ? dt : 0.0;
     b.path_length[i] += taken ? length : 0.0;
-    b.still_from[i] = taken & (length > still_length) ? step + 1.0 : b.still_from[i];
+    b.still_from[i] = (taken & (length > still_length)) ? step + 1.0 : b.still_from[i];
     b.control_effort[i] += taken ? effort : 0.0;
     b.turn_effort[i] += taken ? turning * std::abs(s.control_y[i]) * dt : 0.0;
-    b.first_inside[i] = taken & inside & (b.first_inside[i] < 0.0) ? step + 1.0 : b.first_inside[i];
-    b.settled_from[i] = taken & !inside ? step + 2.0 : b.settled_from[i];
+    b.first_inside[i] =
+        (taken & inside & (b.first_inside[i] < 0.0)) ? step + 1.0 : b.first_inside[i];
+    b.settled_from[i] = (taken & !inside) ? step + 2.0 : b.settled_from[i];
     b.steps[i] = taken ? step + 1.0 : b.steps[i];
     b.x[i] = taken ? s.next_x[i] : b.x[i];
     b.y[i] = taken ? s.next_y[i] : b.y[i];
@@ -278,8 +285,7 @@ void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
   field_at_lanes(problem, b.x, b.y, field);
   const double tolerance = problem.settings.goal_tolerance;
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool finite = is_finite_bits(b.x[i]) && is_finite_bits(b.y[i]) &&
-                        is_finite_bits(b.speed[i]) && is_finite_bits(b.heading[i]);
+    const bool finite = all_finite_bits(b.x[i], b.y[i], b.speed[i], b.heading[i]);
     const bool touching = field.touching[i] != 0.0;
     b.status[i] = !finite ? 2.0 : touching ? 1.0 : 0.0;
     active[i] = b.status[i] == 0.0 ? 1.0 : 0.0;

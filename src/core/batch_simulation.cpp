@@ -87,10 +87,20 @@ void advise_huge_pages(void* data, std::size_t bytes) {
 
 using LaneFunction = void (*)(const KernelProblem&, LaneBlock&);
 
+/// What batch_kernel_avx512.cpp is built for (-march=x86-64-v4), feature by feature: Clang 14
+/// knows no level names in __builtin_cpu_supports.
+bool supports_x86_64_v4() {
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi") &&
+         __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("fma") &&
+         __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+         __builtin_cpu_supports("avx512vl");
+}
+
 LaneFunction choose_kernel(BatchKernel kernel) {
   switch (kernel) {
     case BatchKernel::automatic:
-      if (__builtin_cpu_supports("x86-64-v4")) return detail::run_lanes_avx512;
+      if (supports_x86_64_v4()) return detail::run_lanes_avx512;
       if (__builtin_cpu_supports("avx2")) return detail::run_lanes_avx2;
       return detail::run_lanes_baseline;
     case BatchKernel::avx2:

@@ -585,8 +585,8 @@ Eigen::Vector2d project(const Scene3d& scene, int width, int height, const Vec3&
   const Vector3f q = box_of(scene)(point);
   const Eigen::Vector4f clip =
       view_projection(scene, width, height) * Eigen::Vector4f(q.x(), q.y(), q.z(), 1.0f);
-  const double x = clip.x() / clip.w();
-  const double y = clip.y() / clip.w();
+  const auto x = static_cast<double>(clip.x() / clip.w());
+  const auto y = static_cast<double>(clip.y() / clip.w());
   return {(x + 1) / 2 * width, (1 - y) / 2 * height};
 }
 
