@@ -4,6 +4,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
@@ -229,28 +230,27 @@ TEST(LoadScenario, RefusesADirectory) {
   EXPECT_NE(loaded.error().message.find("not a regular file"), std::string::npos);
 }
 
-TEST(LoadScenario, RefusesAFileOverTheSizeLimit) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "apfield_oversized_scenario.yaml";
+/// Scenario files written for the test, each in a folder of its own.
+using LoadScenarioFile = testing::TemporaryDirectoryTest;
+
+TEST_F(LoadScenarioFile, RefusesAFileOverTheSizeLimit) {
+  const std::filesystem::path path = dir_ / "oversized_scenario.yaml";
   {
     std::ofstream out(path);
     out << kMinimal << "# " << std::string(kMaxScenarioFileBytes, 'x') << "\n";
   }
   const auto loaded = load_scenario(path);
-  std::filesystem::remove(path);
   ASSERT_FALSE(loaded.ok());
   EXPECT_NE(loaded.error().message.find("more than the limit"), std::string::npos);
 }
 
-TEST(LoadScenario, ReadsAFileAndNamesItInErrors) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "apfield_bad_model.yaml";
+TEST_F(LoadScenarioFile, ReadsAFileAndNamesItInErrors) {
+  const std::filesystem::path path = dir_ / "bad_model.yaml";
   {
     std::ofstream out(path);
     out << minimal_with(5, "  model: tank");
   }
   const auto loaded = load_scenario(path);
-  std::filesystem::remove(path);
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(to_string(loaded.error()),
             path.string() + ":5:10: robot.model: 'tank' is not one of integrator, unicycle");
@@ -258,15 +258,13 @@ TEST(LoadScenario, ReadsAFileAndNamesItInErrors) {
 
 /// A file whose bytes are not UTF-8 (here UTF-16 with its byte order mark) is refused as such,
 /// rather than decoded as something else and reported as nonsense.
-TEST(LoadScenario, RefusesAFileThatIsNotUtf8) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "apfield_utf16_scenario.yaml";
+TEST_F(LoadScenarioFile, RefusesAFileThatIsNotUtf8) {
+  const std::filesystem::path path = dir_ / "utf16_scenario.yaml";
   {
     std::ofstream out(path, std::ios::binary);
     out << std::string("\xff\xfew\0o\0r\0", 8);
   }
   const auto loaded = load_scenario(path);
-  std::filesystem::remove(path);
   ASSERT_FALSE(loaded.ok());
   EXPECT_NE(loaded.error().message.find("not UTF-8 text (byte 1"), std::string::npos)
       << loaded.error().message;

@@ -7,8 +7,8 @@
 
 namespace apfield::testing {
 
-/// A fixture with a fresh, empty folder of its own, named after the test (test cases run in
-/// parallel processes) and removed afterwards.
+/// A fixture with a fresh, empty folder of its own, named after the test and the process (test
+/// cases run in parallel processes) and removed afterwards.
 class TemporaryDirectoryTest : public ::testing::Test {
  protected:
   void SetUp() override;
