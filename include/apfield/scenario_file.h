@@ -47,7 +47,8 @@ struct ScenarioDocument {
 Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path,
                                                             const SweepRequest& sweep = {});
 
-/// The same for YAML text in memory; `file_name` is used in error messages only.
+/// The same for text in memory, checked as a file's is (at most kMaxScenarioFileBytes, UTF-8);
+/// `file_name` is used in error messages only.
 Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
                                                              const std::string& file_name,
                                                              const SweepRequest& sweep = {});

@@ -480,11 +480,22 @@ InputError file_error(const std::filesystem::path& path, const std::string& mess
   return {path.string(), 0, 0, message};
 }
 
+InputError size_error(const std::string& file_name, std::uintmax_t size) {
+  return {file_name, 0, 0,
+          std::to_string(size) + " bytes is more than the limit of " +
+              std::to_string(kMaxScenarioFileBytes) + " bytes for a scenario file"};
+}
+
 }  // namespace
 
 Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
                                                              const std::string& file_name,
                                                              const SweepRequest& sweep) {
+  if (yaml.size() > kMaxScenarioFileBytes) return size_error(file_name, yaml.size());
+  if (const auto bad = first_invalid_utf8(yaml)) {
+    return file_error(file_name, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
+                                     " is not part of a UTF-8 character); save it as UTF-8");
+  }
   try {
     const YAML::Node root = YAML::Load(std::string(yaml));
     const YamlReader yaml_reader(file_name);
@@ -533,19 +544,12 @@ Result<ScenarioDocument, InputError> load_scenario_document(const std::filesyste
   }
   const std::uintmax_t size = std::filesystem::file_size(path, status);
   if (status) return file_error(path, "cannot read: " + status.message());
-  if (size > kMaxScenarioFileBytes) {
-    return file_error(path, std::to_string(size) + " bytes is more than the limit of " +
-                                std::to_string(kMaxScenarioFileBytes) +
-                                " bytes for a scenario file");
-  }
+  // Refused before it is read, so that a wrong path to a vast file costs nothing.
+  if (size > kMaxScenarioFileBytes) return size_error(path.string(), size);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) return file_error(path, "cannot read the file");
-  if (const auto bad = first_invalid_utf8(text.str())) {
-    return file_error(path, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
-                                " is not part of a UTF-8 character); save it as UTF-8");
-  }
   return parse_scenario_document(text.str(), path.string(), sweep);
 }
 

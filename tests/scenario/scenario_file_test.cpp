@@ -270,6 +270,23 @@ TEST_F(LoadScenarioFile, RefusesAFileThatIsNotUtf8) {
       << loaded.error().message;
 }
 
+/// Text in memory is checked as a file is, so that no caller hands the YAML parser what
+/// load_scenario refuses.
+TEST(ParseScenario, RefusesTextThatIsNotUtf8OrOverTheSizeLimit) {
+  const std::string latin1 = std::string(kMinimal) + "# caf\xe9\n";
+  const auto not_utf8 = parse_scenario(latin1, "latin1.yaml");
+  ASSERT_FALSE(not_utf8.ok());
+  EXPECT_EQ(to_string(not_utf8.error()),
+            "latin1.yaml: not UTF-8 text (byte " + std::to_string(latin1.size() - 1) +
+                " is not part of a UTF-8 character); save it as UTF-8");
+  const auto oversized = parse_scenario(
+      std::string(kMinimal) + "# " + std::string(kMaxScenarioFileBytes, 'x') + "\n", "big.yaml");
+  ASSERT_FALSE(oversized.ok());
+  EXPECT_NE(oversized.error().message.find("more than the limit of 1048576 bytes"),
+            std::string::npos)
+      << oversized.error().message;
+}
+
 TEST(ParseScenario, SurvivesHostileDocuments) {
   const std::pair<std::string, std::string> cases[] = {
       {"[1, 2, 3]\n", "1:1: the file: expected a mapping"},
