@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "png_rows.h"
+#include "compare_images.h"
 #include <nlohmann/json.hpp>
 
 namespace apfield {
@@ -143,8 +143,8 @@ void put(unsigned char* rgb, std::uint32_t x, const Rgb& c) {
   rgb[3 * x + 2] = static_cast<unsigned char>(std::lround(std::clamp(c.b, 0.0, 255.0)));
 }
 
-CompareError unreadable(const std::filesystem::path& path, const std::string& what) {
-  return {CompareError::Kind::unreadable, path.string() + ": " + what};
+CompareError unreadable(const std::string& name, const std::string& what) {
+  return {CompareError::Kind::unreadable, name + ": " + what};
 }
 
 std::string fixed(double value, int decimals) {
@@ -163,15 +163,13 @@ std::string shortest(double value) {
 
 }  // namespace
 
-Result<Comparison, CompareError> compare_png_files(
-    const std::filesystem::path& expected, const std::filesystem::path& actual,
-    const CompareTolerance& tolerance, const std::optional<std::filesystem::path>& diff_file) {
-  auto expected_reader = detail::PngRowReader::open(expected);
-  if (!expected_reader) return unreadable(expected, expected_reader.error());
-  auto actual_reader = detail::PngRowReader::open(actual);
-  if (!actual_reader) return unreadable(actual, actual_reader.error());
-  detail::PngRowReader& a = *expected_reader.value();
-  detail::PngRowReader& b = *actual_reader.value();
+namespace detail {
+
+Result<Comparison, CompareError> compare_images(
+    const NamedImage& expected, const NamedImage& actual, const CompareTolerance& tolerance,
+    const std::optional<std::filesystem::path>& diff_file) {
+  PngRowReader& a = expected.reader;
+  PngRowReader& b = actual.reader;
   if (a.width() != b.width() || a.height() != b.height()) {
     return CompareError{CompareError::Kind::size_mismatch,
                         "sizes differ: expected " + std::to_string(a.width()) + " x " +
@@ -180,9 +178,9 @@ Result<Comparison, CompareError> compare_png_files(
   }
   const std::uint32_t width = a.width();
   const std::uint32_t height = a.height();
-  std::unique_ptr<detail::PngRowWriter> diff;
+  std::unique_ptr<PngRowWriter> diff;
   if (diff_file) {
-    auto opened = detail::PngRowWriter::open(*diff_file, 3 * width + 2 * kGap, height);
+    auto opened = PngRowWriter::open(*diff_file, 3 * width + 2 * kGap, height);
     if (!opened) return CompareError{CompareError::Kind::output, opened.error()};
     diff = std::move(opened).value();
   }
@@ -197,8 +195,8 @@ Result<Comparison, CompareError> compare_png_files(
   bool opaque = true;
   Comparison result{.width = width, .height = height};
   for (std::uint32_t y = 0; y < height; ++y) {
-    if (auto error = first.load_through(y + 2)) return unreadable(expected, *error);
-    if (auto error = second.load_through(y + 2)) return unreadable(actual, *error);
+    if (auto error = first.load_through(y + 2)) return unreadable(expected.name, *error);
+    if (auto error = second.load_through(y + 2)) return unreadable(actual.name, *error);
     for (std::uint32_t x = 0; x < width; ++x) {
       const unsigned char* p = first.pixel(x, y);
       const unsigned char* q = second.pixel(x, y);
@@ -247,6 +245,19 @@ Result<Comparison, CompareError> compare_png_files(
   result.passed = result.rms <= tolerance.rms && result.diff_pixels <= tolerance.max_diff_pixels &&
                   result.diff_ratio <= tolerance.max_diff_ratio;
   return result;
+}
+
+}  // namespace detail
+
+Result<Comparison, CompareError> compare_png_files(
+    const std::filesystem::path& expected, const std::filesystem::path& actual,
+    const CompareTolerance& tolerance, const std::optional<std::filesystem::path>& diff_file) {
+  auto expected_reader = detail::PngRowReader::open(expected);
+  if (!expected_reader) return unreadable(expected.string(), expected_reader.error());
+  auto actual_reader = detail::PngRowReader::open(actual);
+  if (!actual_reader) return unreadable(actual.string(), actual_reader.error());
+  return detail::compare_images({*expected_reader.value(), expected.string()},
+                                {*actual_reader.value(), actual.string()}, tolerance, diff_file);
 }
 
 std::string comparison_line(const std::string& name, const Comparison& comparison,

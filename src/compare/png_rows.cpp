@@ -28,8 +28,20 @@ Result<std::unique_ptr<PngRowReader>, std::string> PngRowReader::open(
   std::error_code status;
   if (!std::filesystem::exists(path, status)) return std::string("no such file");
   if (!std::filesystem::is_regular_file(path, status)) return std::string("not a regular file");
+  return read_from(std::fopen(path.c_str(), "rb"));
+}
+
+Result<std::unique_ptr<PngRowReader>, std::string> PngRowReader::open_memory(
+    std::span<const unsigned char> bytes) {
+  // fmemopen refuses an empty buffer; an empty file is refused for what it is.
+  if (bytes.empty()) return std::string("is empty, not a PNG");
+  // Opened for reading only, so the buffer is never written through the pointer.
+  return read_from(::fmemopen(const_cast<unsigned char*>(bytes.data()), bytes.size(), "rb"));
+}
+
+Result<std::unique_ptr<PngRowReader>, std::string> PngRowReader::read_from(std::FILE* file) {
   std::unique_ptr<PngRowReader> reader(new PngRowReader);
-  reader->file_ = std::fopen(path.c_str(), "rb");
+  reader->file_ = file;
   if (reader->file_ == nullptr) return std::string("cannot be opened for reading");
   std::array<unsigned char, 8> signature{};
   const std::size_t read = std::fread(signature.data(), 1, signature.size(), reader->file_);

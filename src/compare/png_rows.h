@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <png.h>
@@ -21,6 +22,10 @@ class PngRowReader {
   /// non-interlaced PNG within kMaxCompareSide and kMaxComparePixels.
   static Result<std::unique_ptr<PngRowReader>, std::string> open(const std::filesystem::path& path);
 
+  /// The same for a PNG file's bytes in memory, which must outlive the reader.
+  static Result<std::unique_ptr<PngRowReader>, std::string> open_memory(
+      std::span<const unsigned char> bytes);
+
   ~PngRowReader();
   PngRowReader(const PngRowReader&) = delete;
   PngRowReader& operator=(const PngRowReader&) = delete;
@@ -34,6 +39,8 @@ class PngRowReader {
 
  private:
   PngRowReader() = default;
+  /// Takes `file` (which may be null: fopen's or fmemopen's failure) and reads its header.
+  static Result<std::unique_ptr<PngRowReader>, std::string> read_from(std::FILE* file);
   std::optional<std::string> check_claimed_size();
   std::optional<std::string> read_header();
 

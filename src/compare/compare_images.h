@@ -1,0 +1,25 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "png_rows.h"
+
+#include "apfield/image_compare.h"
+
+namespace apfield::detail {
+
+/// An open image and the name its errors go by (its file's path).
+struct NamedImage {
+  PngRowReader& reader;
+  std::string name;
+};
+
+/// What compare_png_files does once both images are open: checks their sizes, reads every row of
+/// both, and writes the diff image when `diff_file` is given. Also serves images held in memory.
+Result<Comparison, CompareError> compare_images(
+    const NamedImage& expected, const NamedImage& actual, const CompareTolerance& tolerance,
+    const std::optional<std::filesystem::path>& diff_file = std::nullopt);
+
+}  // namespace apfield::detail
