@@ -9,6 +9,9 @@ target_compile_definitions(apfield_test_support PUBLIC
   APFIELD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   APFIELD_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")
 
+# Sanitizers make a test case several times slower, so the sanitize preset raises this.
+set(APFIELD_TEST_TIMEOUT 120 CACHE STRING "Seconds one GoogleTest case may take")
+
 # apfield_add_test(NAME source... LIBRARIES lib...): one GoogleTest executable, its cases
 # registered with CTest one by one.
 function(apfield_add_test name)
@@ -16,7 +19,7 @@ function(apfield_add_test name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} apfield_test_support GTest::gtest_main
                                         apfield::warnings apfield::determinism)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${APFIELD_TEST_TIMEOUT})
 endfunction()
 
 apfield_add_test(core_tests
