@@ -86,7 +86,8 @@ add_library(apfield_scenario
 add_library(apfield::scenario ALIAS apfield_scenario)
 target_link_libraries(apfield_scenario
   PUBLIC apfield::core apfield::figure
-  PRIVATE apfield::yaml nlohmann_json::nlohmann_json apfield::warnings apfield::determinism)
+  PRIVATE apfield::yaml nlohmann_json::nlohmann_json apfield::warnings apfield::determinism
+          apfield::fuzz_coverage)
 
 
 # The figure set: scenario files rendered to disk, the gallery, the manifest and the report.
@@ -120,7 +121,7 @@ target_include_directories(apfield_compare PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_features(apfield_compare PUBLIC cxx_std_20)
 target_link_libraries(apfield_compare
-  PRIVATE PkgConfig::Png nlohmann_json::nlohmann_json apfield::warnings)
+  PRIVATE PkgConfig::Png nlohmann_json::nlohmann_json apfield::warnings apfield::fuzz_coverage)
 
 add_executable(apfield
   cli/compare_command.cpp

@@ -77,6 +77,8 @@ target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compa
 target_compile_definitions(compare_tests PRIVATE
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 
+add_subdirectory(fuzz)
+
 # Snapshot tests: every figure in figures/ against its golden in tests/snapshots/, the trajectory
 # (simulation layer) and the PNG (drawing layer) checked separately. Rendering is deterministic on
 # one machine; the tolerance allows only the last-bit compositing differences another CPU's

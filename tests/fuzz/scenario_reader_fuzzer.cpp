@@ -1,0 +1,163 @@
+// libFuzzer target: any bytes as a scenario file, read as `apfield` reads one (size limit, UTF-8,
+// YAML, the schema, the figure, sweep and basin sections), then every scenario it yields simulated
+// for a few steps. Besides a crash, a sanitizer finding or a leak, it is a bug when an error lacks
+// its file or its sentence, or when a scenario the reader accepts breaks a documented limit.
+//
+// Lines at the start of the input that begin with "--set " or "--metric " are taken as the
+// command line's sweep options, so that their syntax is fuzzed too; the rest is the file.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "figure_section.h"
+
+#include "apfield/obstacle.h"
+#include "apfield/scenario_file.h"
+#include "apfield/simulation.h"
+
+namespace {
+
+using namespace apfield;
+
+/// Steps each accepted scenario is simulated for: enough to reach the controllers, integrators,
+/// escapes and outcome rules, few enough to keep thousands of inputs a second.
+constexpr int kStepsSimulated = 32;
+
+/// Sweep runs simulated per input; the rest are only checked.
+constexpr std::size_t kSweepRunsSimulated = 4;
+
+constexpr std::string_view kFileName = "fuzz.yaml";
+
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "scenario_reader_fuzzer: %s\n", what.c_str());
+  std::abort();
+}
+
+void expect(bool holds, const std::string& what) {
+  if (!holds) fail(what);
+}
+
+bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+void check_free(const Scenario& scenario, const Vec2& p, const std::string& what) {
+  expect(finite(p) && contains(scenario.workspace, p), what + " is outside the workspace");
+  for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
+    expect(!touches(disc, p), what + " is inside an obstacle");
+  }
+}
+
+/// What README.md's schema tables promise of every scenario the reader accepts.
+void check_scenario(const Scenario& scenario) {
+  const Workspace& w = scenario.workspace;
+  expect(std::isfinite(w.x_min) && std::isfinite(w.x_max) && std::isfinite(w.y_min) &&
+             std::isfinite(w.y_max) && w.x_min < w.x_max && w.y_min < w.y_max,
+         "the workspace is empty or not finite");
+  const auto& obstacles = scenario.simulation.field.environment.obstacles;
+  expect(obstacles.size() <= kMaxObstacles, "more obstacles than kMaxObstacles");
+  for (const Disc& disc : obstacles) {
+    expect(finite(disc.center) && std::isfinite(disc.radius) && disc.radius >= 0.0,
+           "an obstacle is not a finite disc");
+  }
+  check_free(scenario, scenario.simulation.field.environment.goal, "the goal");
+  check_free(scenario, scenario.simulation.start.position, "the start");
+  const SimulationSettings& settings = scenario.simulation.settings;
+  expect(settings.dt > 0.0 && settings.dt <= kMaxTimeStep, "dt is outside (0, kMaxTimeStep]");
+  expect(settings.steps >= 1 && settings.steps <= kMaxSteps, "steps is outside [1, kMaxSteps]");
+  expect(settings.goal_tolerance > 0.0 && std::isfinite(settings.goal_tolerance),
+         "goal_tolerance is not a positive number");
+}
+
+void simulate_briefly(const Scenario& scenario) {
+  SimulationInput input = scenario.simulation;
+  input.settings.steps = std::min(input.settings.steps, kStepsSimulated);
+  const SimulationResult result = simulate(input);
+  expect(result.metrics.steps <= input.settings.steps, "the run took more steps than it may");
+  expect(result.trajectory.states.size() == static_cast<std::size_t>(result.metrics.steps) + 1,
+         "the run does not keep one state per step and the start");
+}
+
+void check_figure(const FigureSpec& figure, std::size_t runs) {
+  expect(figure.width >= 200 && figure.width <= 10'000 && figure.height >= 200 &&
+             figure.height <= 10'000,
+         "the figure size is outside 200 to 10,000 px");
+  expect(figure.dpi >= 36.0 && figure.dpi <= 1200.0, "dpi is outside 36 to 1,200");
+  expect(figure.contour_levels >= 1 && figure.contour_levels <= 50, "contours is outside 1 to 50");
+  expect(!figure.formats.empty(), "the figure has no formats");
+  expect(runs >= 1 && runs <= detail::kMaxVariations, "figure.vary gives too many or no runs");
+}
+
+void check_document(const ScenarioDocument& document) {
+  check_scenario(document.scenario);
+  check_figure(document.figure, document.runs.size());
+  for (const ScenarioRun& run : document.runs) {
+    check_scenario(run.scenario);
+    simulate_briefly(run.scenario);
+  }
+  if (document.sweep) {
+    const SweepPlan& plan = *document.sweep;
+    std::size_t grid = 1;
+    for (const SweepAxis& axis : plan.axes) {
+      expect(!axis.values.empty() && axis.values.size() <= kMaxSweepValues,
+             "a swept key has no values or more than kMaxSweepValues");
+      expect(axis.positions.size() == axis.values.size(), "a value has no place on the plot");
+      grid *= axis.values.size();
+    }
+    expect(!plan.axes.empty() && plan.runs.size() == grid && grid <= kMaxSweepRuns,
+           "the sweep's runs are not its grid of values, within kMaxSweepRuns");
+    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+      check_scenario(plan.runs[i].scenario);
+      if (i < kSweepRunsSimulated) simulate_briefly(plan.runs[i].scenario);
+    }
+  }
+  if (document.basin) {
+    expect(document.basin->grid >= 2 && document.basin->grid <= kMaxBasinGrid,
+           "basin.grid is outside 2 to kMaxBasinGrid");
+    expect(document.basin->headings >= 1 && document.basin->headings <= kMaxBasinHeadings,
+           "basin.headings is outside 1 to kMaxBasinHeadings");
+  }
+}
+
+/// Takes the leading "--set ..." and "--metric ..." lines off `text`.
+SweepRequest take_sweep_options(std::string_view& text) {
+  SweepRequest request;
+  for (;;) {
+    const std::size_t end = std::min(text.find('\n'), text.size());
+    const std::string_view line = text.substr(0, end);
+    if (line.starts_with("--set ")) {
+      request.sets.emplace_back(line.substr(6));
+    } else if (line.starts_with("--metric ")) {
+      request.metric = std::string(line.substr(9));
+    } else {
+      return request;
+    }
+    text.remove_prefix(std::min(end + 1, text.size()));
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string_view text(reinterpret_cast<const char*>(data), size);
+  const SweepRequest sweep = take_sweep_options(text);
+  const auto document = parse_scenario_document(text, std::string(kFileName), sweep);
+  if (document) {
+    check_document(document.value());
+  } else {
+    // An error in a --set or the --metric is reported at the option, which has no place in the
+    // file.
+    const InputError& error = document.error();
+    const bool at_a_set =
+        std::any_of(sweep.sets.begin(), sweep.sets.end(),
+                    [&](const std::string& set) { return error.file == "--set " + set; });
+    const bool at_the_metric = sweep.metric && error.file == "--metric";
+    expect(error.file == kFileName || at_a_set || at_the_metric,
+           "an error names neither the file nor an option: " + error.file);
+    expect(!error.message.empty(), "an error has no message");
+  }
+  return 0;
+}
