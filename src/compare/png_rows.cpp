@@ -85,6 +85,10 @@ std::optional<std::string> PngRowReader::read_header() {
   if (setjmp(png_jmpbuf(png_))) return "is a corrupt PNG: " + error_;
   png_init_io(png_, file_);
   png_set_sig_bytes(png_, 8);
+  // Of the ancillary chunks only tRNS (transparency) changes the pixels compare reads; libpng
+  // skips the others unread. Read, they cost time and a hostile file memory: libpng allocated
+  // what an eXIf chunk claimed, 1.6 GB for one of 201 bytes, before finding no data.
+  png_set_keep_unknown_chunks(png_, PNG_HANDLE_CHUNK_NEVER, nullptr, -1);
   png_read_info(png_, info_);
   width_ = png_get_image_width(png_, info_);
   height_ = png_get_image_height(png_, info_);
