@@ -42,10 +42,12 @@ apfield_add_test(scenario_tests
   scenario/figure_section_test.cpp
   scenario/figures_test.cpp
   scenario/input_error_test.cpp
+  scenario/key_path_test.cpp
   scenario/run_output_test.cpp
   scenario/scenario_file_test.cpp
   scenario/study_sections_test.cpp
   LIBRARIES apfield::scenario nlohmann_json::nlohmann_json)
+target_include_directories(scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/scenario)
 
 apfield_add_test(figure_tests
   figure/color_test.cpp

@@ -164,6 +164,27 @@ void check_one_color_scale(const YamlReader& yaml, const YAML::Node& figure,
   }
 }
 
+/// Whether an error message is about the value at `key` or inside it.
+bool concerns(const std::string& message, const std::string& key) {
+  return message.starts_with(key) && message.size() > key.size() &&
+         std::string_view(":.[").find(message[key.size()]) != std::string_view::npos;
+}
+
+/// Reads one varied copy of the document. The copy's nodes have no place in the file (YAML::Clone
+/// puts them all at line 1, column 1), so a problem is reported at the varied value when it is
+/// about the value, and otherwise at `figure.vary.key`, which caused it.
+Scenario read_variant(const YamlReader& yaml, const YAML::Node& key_node, const YAML::Node& value,
+                      const YAML::Node& copy, const ReadScenario& read) {
+  try {
+    return read(copy);
+  } catch (const ReadFailure& failure) {
+    const std::string& key = key_node.Scalar();
+    if (concerns(failure.error.message, key)) yaml.fail_at(value.Mark(), failure.error.message);
+    yaml.fail(key_node, "figure.vary.key",
+              "'" + key + "' leads to an invalid scenario: " + failure.error.message);
+  }
+}
+
 }  // namespace
 
 FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
@@ -242,9 +263,10 @@ std::string varied_key(const YamlReader& yaml, const YAML::Node& vary) {
   return path;
 }
 
-std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
-                                                         const YAML::Node& root,
-                                                         const YAML::Node& vary) {
+std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& yaml,
+                                                            const YAML::Node& root,
+                                                            const YAML::Node& vary,
+                                                            const ReadScenario& read) {
   const YAML::Node key_node = vary["key"];
   const std::string key = key_node.Scalar();
   const std::vector<PathStep> steps = parse_key_path(key);
@@ -263,7 +285,7 @@ std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
   const std::string name = vary["name"]         ? yaml.text(vary["name"], "figure.vary.name")
                            : steps.back().index ? key
                                                 : steps.back().key;
-  std::vector<std::pair<std::string, YAML::Node>> documents;
+  std::vector<std::pair<std::string, Scenario>> scenarios;
   for (std::size_t v = 0; v < values.size(); ++v) {
     YAML::Node copy = YAML::Clone(root);
     copy.remove("figure");
@@ -272,9 +294,9 @@ std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
     }
     const std::string label =
         labels ? yaml.text(labels[v], "figure.vary.labels") : name + " = " + flow_text(values[v]);
-    documents.emplace_back(label, copy);
+    scenarios.emplace_back(label, read_variant(yaml, key_node, values[v], copy, read));
   }
-  return documents;
+  return scenarios;
 }
 
 }  // namespace apfield::detail

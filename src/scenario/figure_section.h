@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "key_path.h"
 #include "yaml_reader.h"
 #include <yaml-cpp/yaml.h>
 
@@ -30,10 +31,12 @@ void check_figure_fits(const YamlReader& yaml, const YAML::Node& where, const Fi
 /// The key path that `figure.vary` changes, checked for form ("obstacles[0].center").
 std::string varied_key(const YamlReader& yaml, const YAML::Node& vary);
 
-/// One document per value of `figure.vary`, each a copy of `root` with the key set to the value,
-/// labelled for the legend or panel title.
-std::vector<std::pair<std::string, YAML::Node>> variants(const YamlReader& yaml,
-                                                         const YAML::Node& root,
-                                                         const YAML::Node& vary);
+/// One scenario per value of `figure.vary`, each read with `read` from a copy of `root` with the
+/// key set to the value, and labelled for the legend or panel title. Each copy is dropped once
+/// read, so that only one is in memory however large the file.
+std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& yaml,
+                                                            const YAML::Node& root,
+                                                            const YAML::Node& vary,
+                                                            const ReadScenario& read);
 
 }  // namespace apfield::detail

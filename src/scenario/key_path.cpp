@@ -28,6 +28,11 @@ std::vector<PathStep> parse_key_path(const std::string& path) {
 std::optional<std::string> set_at_path(YAML::Node& root, const std::vector<PathStep>& steps,
                                        const YAML::Node& value, const std::string& key) {
   const std::string not_a_value = "'" + key + "' does not name a value in this scenario";
+  // A node assigned into another document merges the two documents' node pools for as long as
+  // either lives; setting one value into thousands of copies made each copy hold all the others
+  // (10,000 sweep runs of a 200-byte file took minutes and gigabytes). A copy of the value joins
+  // only this document.
+  const YAML::Node own_value = YAML::Clone(value);
   YAML::Node parent;
   parent.reset(root);
   for (std::size_t s = 0; s < steps.size(); ++s) {
@@ -40,7 +45,7 @@ std::optional<std::string> set_at_path(YAML::Node& root, const std::vector<PathS
                " items)";
       }
       if (last) {
-        parent[index] = value;
+        parent[index] = own_value;
         return std::nullopt;
       }
       YAML::Node child = parent[index];
@@ -49,7 +54,7 @@ std::optional<std::string> set_at_path(YAML::Node& root, const std::vector<PathS
     }
     if (!parent.IsMap() && !parent.IsNull()) return not_a_value;
     if (last) {
-      parent[steps[s].key] = value;
+      parent[steps[s].key] = own_value;
       return std::nullopt;
     }
     YAML::Node child = parent[steps[s].key];

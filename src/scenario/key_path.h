@@ -1,11 +1,14 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include "apfield/scenario.h"
 
 namespace apfield::detail {
 
@@ -23,6 +26,10 @@ std::vector<PathStep> parse_key_path(const std::string& path);
 /// wrong when the path leads nowhere; `key` is the path as the user wrote it.
 std::optional<std::string> set_at_path(YAML::Node& root, const std::vector<PathStep>& steps,
                                        const YAML::Node& value, const std::string& key);
+
+/// Reads one scenario from a copy of the document with a varied or swept value set; throws
+/// ReadFailure.
+using ReadScenario = std::function<Scenario(const YAML::Node& document)>;
 
 /// A node as YAML flow text: "20", "[3, 3]".
 std::string flow_text(const YAML::Node& node);

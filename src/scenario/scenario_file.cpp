@@ -442,20 +442,6 @@ void check_one_study(const YamlReader& yaml, const YAML::Node& root, bool sweep)
   }
 }
 
-/// Reads one varied copy of the document. A problem at a node the variation created has no place
-/// in the file: it is reported at `figure.vary.key`, which caused it.
-Scenario read_variant(const YamlReader& yaml, const YAML::Node& vary, const YAML::Node& variant,
-                      const std::string& file_name) {
-  try {
-    return ScenarioReader(file_name).read(variant);
-  } catch (const detail::ReadFailure& failure) {
-    if (failure.error.line > 0) throw;
-    yaml.fail(
-        vary["key"], "figure.vary.key",
-        "'" + vary["key"].Scalar() + "' leads to an invalid scenario: " + failure.error.message);
-  }
-}
-
 /// Where `text` stops being UTF-8, if it does (yaml-cpp would guess another encoding from a byte
 /// order mark, or take the bytes as Latin-1, and report nonsense).
 std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
@@ -511,10 +497,12 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     const YAML::Node vary = figure ? figure["vary"] : absent;
     if (vary) {
       document.varied_key = detail::varied_key(yaml_reader, vary);
-      for (auto& [label, variant] : detail::variants(yaml_reader, root, vary)) {
-        document.runs.push_back({label, read_variant(yaml_reader, vary, variant, file_name)});
-        detail::check_figure_fits(yaml_reader, vary, document.figure,
-                                  document.runs.back().scenario);
+      const auto read = [&](const YAML::Node& variant) {
+        return ScenarioReader(file_name).read(variant);
+      };
+      for (auto& [label, scenario] : detail::read_variants(yaml_reader, root, vary, read)) {
+        detail::check_figure_fits(yaml_reader, vary, document.figure, scenario);
+        document.runs.push_back({label, std::move(scenario)});
       }
     } else {
       document.runs.push_back({"", document.scenario});

@@ -1,19 +1,16 @@
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "key_path.h"
 #include "yaml_reader.h"
 #include <yaml-cpp/yaml.h>
 
 #include "apfield/sweep_plan.h"
 
 namespace apfield::detail {
-
-/// Reads one scenario from a document with the sweep's values set; throws ReadFailure.
-using ReadScenario = std::function<Scenario(const YAML::Node& document)>;
 
 /// The sweep of `root`: its axes from `sweep.set` (or the request's sets), and one run per point
 /// of their grid, each read with `read`. A value that leads to an invalid scenario is reported at

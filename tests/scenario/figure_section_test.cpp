@@ -157,7 +157,13 @@ INSTANTIATE_TEST_SUITE_P(
                   "a surface figure draws one run"},
         BadFigure{"vary_bad_value",
                   "  vary:\n    key: obstacles[0].radius\n    values: [0.1, -1]\n", 11,
-                  "obstacles[0].radius: must be >= 0, got -1"}),
+                  "obstacles[0].radius: must be >= 0, got -1"},
+        // A problem the value makes elsewhere is reported at the key, not at line 1, column 1,
+        // where every node of the varied copy claims to be.
+        BadFigure{"vary_moves_a_disc_onto_the_goal",
+                  "  vary:\n    key: obstacles[0].center\n    values: [[3, 3], [6, 6]]\n", 10,
+                  "'obstacles[0].center' leads to an invalid scenario: goal: (6, 6) is inside "
+                  "obstacles[0]"}),
     [](const ::testing::TestParamInfo<BadFigure>& param_info) {
       return std::string(param_info.param.name);
     });
