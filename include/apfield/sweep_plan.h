@@ -16,6 +16,10 @@ inline constexpr std::size_t kMaxSweepRuns = 100'000;
 /// The most values one swept key may take.
 inline constexpr std::size_t kMaxSweepValues = 1'000;
 
+/// The most obstacles a sweep's runs may hold in all: each run keeps a copy of its scenario, so
+/// 100,000 runs of 10,000 discs would take minutes to read and 24 GB to hold.
+inline constexpr std::size_t kMaxSweepObstacles = 1'000'000;
+
 /// One swept key and its values.
 struct SweepAxis {
   std::string key;                  ///< key path, "potential.repulsive.weight"

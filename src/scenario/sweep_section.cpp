@@ -260,6 +260,17 @@ Metric read_metric(const Origin& origin, const std::string& name) {
   origin.fail("'" + name + "' is not a metric; the metrics are " + names);
 }
 
+/// The most obstacles one run can hold: the file's, or the longest list a swept `obstacles` sets.
+std::size_t most_obstacles(const YAML::Node& root, const std::vector<SweepAxis>& axes,
+                           const std::vector<std::vector<YAML::Node>>& values) {
+  std::size_t most = root["obstacles"].size();
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (axes[a].key != "obstacles") continue;
+    for (const YAML::Node& value : values[a]) most = std::max(most, value.size());
+  }
+  return most;
+}
+
 }  // namespace
 
 SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const SweepRequest& request,
@@ -314,6 +325,11 @@ SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const Sweep
                         " (each is a full simulation)");
   }
   const auto runs = static_cast<std::size_t>(total);
+  if (runs * most_obstacles(root, plan.axes, values) > kMaxSweepObstacles) {
+    origins.back().fail("the sweep's " + std::to_string(runs) + " runs would hold more than " +
+                        std::to_string(kMaxSweepObstacles) +
+                        " obstacles in all, the limit (each run keeps its own copy of them)");
+  }
   std::vector<std::vector<PathStep>> steps;
   for (const SweepAxis& axis : plan.axes) steps.push_back(parse_key_path(axis.key));
   YAML::Node base = YAML::Clone(root);

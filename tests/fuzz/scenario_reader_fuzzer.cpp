@@ -109,10 +109,13 @@ void check_document(const ScenarioDocument& document) {
     }
     expect(!plan.axes.empty() && plan.runs.size() == grid && grid <= kMaxSweepRuns,
            "the sweep's runs are not its grid of values, within kMaxSweepRuns");
+    std::size_t obstacles = 0;
     for (std::size_t i = 0; i < plan.runs.size(); ++i) {
       check_scenario(plan.runs[i].scenario);
+      obstacles += plan.runs[i].scenario.simulation.field.environment.obstacles.size();
       if (i < kSweepRunsSimulated) simulate_briefly(plan.runs[i].scenario);
     }
+    expect(obstacles <= kMaxSweepObstacles, "the sweep's runs hold more than kMaxSweepObstacles");
   }
   if (document.basin) {
     expect(document.basin->grid >= 2 && document.basin->grid <= kMaxBasinGrid,

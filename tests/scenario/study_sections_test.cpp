@@ -68,6 +68,34 @@ TEST(SweepSection, CommandLineSweepNeedsNoSection) {
   EXPECT_EQ(document.value().sweep->metric, Metric::path_length);
 }
 
+/// Each run keeps its own copy of the obstacles, so a sweep's runs times the obstacles each holds
+/// is bounded: the file's own, or a list the sweep sets.
+TEST(SweepSection, RefusesMoreObstaclesInAllThanTheLimit) {
+  std::string discs;
+  for (int i = 0; i < 11; ++i) {
+    discs += (discs.empty() ? "" : ", ") + std::string("{center: [") + std::to_string(i % 10) +
+             ", 9], radius: 0}";
+  }
+  const std::string runs =
+      "    potential.attractive.weight: \"1:2:1000\"\n"
+      "    potential.repulsive.weight: \"1:2:100\"\n";
+  const auto swept = parse("sweep:\n  set:\n    obstacles: [[" + discs + "]]\n" + runs);
+  ASSERT_FALSE(swept.ok());
+  EXPECT_EQ(to_string(swept.error()),
+            "s.yaml:12:33: sweep.set.potential.repulsive.weight: the sweep's 100000 runs would "
+            "hold more than 1000000 obstacles in all, the limit (each run keeps its own copy of "
+            "them)");
+  const std::string own = "workspace: [0, 10, 0, 10]\ngoal: [6, 6]\nobstacles: [" + discs +
+                          "]\nrobot: {model: integrator, start: {position: [2, 1]}}\n";
+  const auto file = parse_scenario_document(own + "sweep:\n  set:\n" + runs, "o.yaml");
+  ASSERT_FALSE(file.ok());
+  EXPECT_NE(file.error().message.find("more than 1000000 obstacles in all"), std::string::npos)
+      << file.error().message;
+  const auto within = parse_scenario_document(
+      own + "sweep:\n  set:\n    potential.repulsive.weight: \"1:2:1000\"\n", "o.yaml");
+  EXPECT_TRUE(within.ok()) << to_string(within.error());
+}
+
 struct BadSweep {
   const char* name;
   std::string extra;
