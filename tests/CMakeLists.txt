@@ -9,6 +9,9 @@ target_compile_definitions(apfield_test_support PUBLIC
   APFIELD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   APFIELD_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")
 
+# Sanitizers make a test case several times slower, so the sanitize preset raises this.
+set(APFIELD_TEST_TIMEOUT 120 CACHE STRING "Seconds one GoogleTest case may take")
+
 # apfield_add_test(NAME source... LIBRARIES lib...): one GoogleTest executable, its cases
 # registered with CTest one by one.
 function(apfield_add_test name)
@@ -16,7 +19,7 @@ function(apfield_add_test name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} apfield_test_support GTest::gtest_main
                                         apfield::warnings apfield::determinism)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${APFIELD_TEST_TIMEOUT})
 endfunction()
 
 apfield_add_test(core_tests
@@ -39,10 +42,12 @@ apfield_add_test(scenario_tests
   scenario/figure_section_test.cpp
   scenario/figures_test.cpp
   scenario/input_error_test.cpp
+  scenario/key_path_test.cpp
   scenario/run_output_test.cpp
   scenario/scenario_file_test.cpp
   scenario/study_sections_test.cpp
   LIBRARIES apfield::scenario nlohmann_json::nlohmann_json)
+target_include_directories(scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/scenario)
 
 apfield_add_test(figure_tests
   figure/animation_builder_test.cpp
@@ -80,6 +85,8 @@ apfield_add_test(compare_tests compare/image_compare_test.cpp
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compare)
 target_compile_definitions(compare_tests PRIVATE
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
+
+add_subdirectory(fuzz)
 
 # Snapshot tests: every figure in figures/ against its golden in tests/snapshots/, the trajectory
 # (simulation layer) and the PNG (drawing layer) checked separately. Rendering is deterministic on

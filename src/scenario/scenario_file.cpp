@@ -442,20 +442,6 @@ void check_one_study(const YamlReader& yaml, const YAML::Node& root, bool sweep)
   }
 }
 
-/// Reads one varied copy of the document. A problem at a node the variation created has no place
-/// in the file: it is reported at `figure.vary.key`, which caused it.
-Scenario read_variant(const YamlReader& yaml, const YAML::Node& vary, const YAML::Node& variant,
-                      const std::string& file_name) {
-  try {
-    return ScenarioReader(file_name).read(variant);
-  } catch (const detail::ReadFailure& failure) {
-    if (failure.error.line > 0) throw;
-    yaml.fail(
-        vary["key"], "figure.vary.key",
-        "'" + vary["key"].Scalar() + "' leads to an invalid scenario: " + failure.error.message);
-  }
-}
-
 /// Where `text` stops being UTF-8, if it does (yaml-cpp would guess another encoding from a byte
 /// order mark, or take the bytes as Latin-1, and report nonsense).
 std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
@@ -480,11 +466,22 @@ InputError file_error(const std::filesystem::path& path, const std::string& mess
   return {path.string(), 0, 0, message};
 }
 
+InputError size_error(const std::string& file_name, std::uintmax_t size) {
+  return {file_name, 0, 0,
+          std::to_string(size) + " bytes is more than the limit of " +
+              std::to_string(kMaxScenarioFileBytes) + " bytes for a scenario file"};
+}
+
 }  // namespace
 
 Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
                                                              const std::string& file_name,
                                                              const SweepRequest& sweep) {
+  if (yaml.size() > kMaxScenarioFileBytes) return size_error(file_name, yaml.size());
+  if (const auto bad = first_invalid_utf8(yaml)) {
+    return file_error(file_name, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
+                                     " is not part of a UTF-8 character); save it as UTF-8");
+  }
   try {
     const YAML::Node root = YAML::Load(std::string(yaml));
     const YamlReader yaml_reader(file_name);
@@ -500,10 +497,12 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     const YAML::Node vary = figure ? figure["vary"] : absent;
     if (vary) {
       document.varied_key = detail::varied_key(yaml_reader, vary);
-      for (auto& [label, variant] : detail::variants(yaml_reader, root, vary)) {
-        document.runs.push_back({label, read_variant(yaml_reader, vary, variant, file_name)});
-        detail::check_figure_fits(yaml_reader, vary, document.figure,
-                                  document.runs.back().scenario);
+      const auto read = [&](const YAML::Node& variant) {
+        return ScenarioReader(file_name).read(variant);
+      };
+      for (auto& [label, scenario] : detail::read_variants(yaml_reader, root, vary, read)) {
+        detail::check_figure_fits(yaml_reader, vary, document.figure, scenario);
+        document.runs.push_back({label, std::move(scenario)});
       }
     } else {
       document.runs.push_back({"", document.scenario});
@@ -533,19 +532,12 @@ Result<ScenarioDocument, InputError> load_scenario_document(const std::filesyste
   }
   const std::uintmax_t size = std::filesystem::file_size(path, status);
   if (status) return file_error(path, "cannot read: " + status.message());
-  if (size > kMaxScenarioFileBytes) {
-    return file_error(path, std::to_string(size) + " bytes is more than the limit of " +
-                                std::to_string(kMaxScenarioFileBytes) +
-                                " bytes for a scenario file");
-  }
+  // Refused before it is read, so that a wrong path to a vast file costs nothing.
+  if (size > kMaxScenarioFileBytes) return size_error(path.string(), size);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) return file_error(path, "cannot read the file");
-  if (const auto bad = first_invalid_utf8(text.str())) {
-    return file_error(path, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
-                                " is not part of a UTF-8 character); save it as UTF-8");
-  }
   return parse_scenario_document(text.str(), path.string(), sweep);
 }
 
