@@ -1,5 +1,6 @@
-# Builds and tests apfield on Debian 12, as .ci/run does anywhere, and publishes artifacts/: the
-# figure set with its gallery and manifest, the snapshot report, and the JUnit XML.
+# Builds and tests apfield on Debian 12, as .ci/run does anywhere (the release suite, then the
+# sanitize build's suite and fuzzers), and publishes artifacts/: the figure set with its gallery
+# and manifest, the snapshot report, the JUnit XML of both suites, and any input a fuzzer failed on.
 name: ci
 on:
   push:
