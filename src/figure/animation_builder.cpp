@@ -1,12 +1,12 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <numbers>
 
 #include "figure_builder.h"
 
 #include "apfield/animation.h"
+#include "apfield/ticks.h"
 
 namespace apfield {
 namespace {
@@ -17,12 +17,6 @@ using detail::FigureBuilder;
 /// lab's 3-s runs would flash by, and a 100-s run would bore.
 constexpr double kShortestPlay = 4.0;
 constexpr double kLongestPlay = 12.0;
-
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
 
 /// Enough decimals for the clock to move on every step of `dt`.
 int clock_decimals(double dt) {
@@ -35,7 +29,7 @@ int clock_decimals(double dt) {
 }
 
 std::string clock(std::size_t step, double dt) {
-  return "t = " + fixed(static_cast<double>(step) * dt, clock_decimals(dt)) + " s";
+  return "t = " + format_tick(static_cast<double>(step) * dt, clock_decimals(dt)) + " s";
 }
 
 /// The steps of a run that can be drawn: up to its first position that is not finite (a run that
@@ -152,14 +146,15 @@ Result<std::vector<AnimationFrame>, AnimationError> plan_frames(std::size_t step
                                                                 const AnimationTiming& timing) {
   if (!(timing.fps > 0 && timing.fps <= kMaxAnimationFps)) {
     return AnimationError{"the frame rate must be more than 0 and at most " +
-                          fixed(kMaxAnimationFps, 0) + " frames per second"};
+                          format_tick(kMaxAnimationFps, 0) + " frames per second"};
   }
   if (timing.duration && !(*timing.duration > 0 && *timing.duration <= kMaxAnimationSeconds)) {
     return AnimationError{"the duration must be more than 0 and at most " +
-                          fixed(kMaxAnimationSeconds, 0) + " s"};
+                          format_tick(kMaxAnimationSeconds, 0) + " s"};
   }
   if (!(timing.hold >= 0 && timing.hold <= kMaxAnimationSeconds)) {
-    return AnimationError{"the hold must be from 0 to " + fixed(kMaxAnimationSeconds, 0) + " s"};
+    return AnimationError{"the hold must be from 0 to " + format_tick(kMaxAnimationSeconds, 0) +
+                          " s"};
   }
   if (timing.stride && *timing.stride < 1) {
     return AnimationError{"the stride must be at least 1 step per frame"};
