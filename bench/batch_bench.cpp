@@ -6,7 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "apfield/batch_simulation.h"
+#include "apfield/core/batch_simulation.h"
 
 namespace apfield {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "apfield/simulation.h"
+#include "apfield/core/simulation.h"
 
 namespace apfield {
 namespace {

@@ -10,9 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "apfield/render2d.h"
-#include "apfield/render3d.h"
-#include "apfield/report.h"
+#include "apfield/render2d/render2d.h"
+#include "apfield/render3d/render3d.h"
+#include "apfield/report/render_scenario.h"
 
 namespace apfield {
 namespace {

@@ -1,5 +1,14 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/apfield/version.h @ONLY)
 
+# apfield_layer_headers(TARGET LAYER): the target's public headers are those of
+# include/apfield/LAYER/, and only those (tests/layering/check_layers.cmake keeps each layer to
+# the layers below it).
+function(apfield_layer_headers target layer)
+  file(GLOB headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/apfield/${layer}/*.h")
+  target_sources(${target} PUBLIC
+    FILE_SET HEADERS BASE_DIRS "${PROJECT_SOURCE_DIR}/include" FILES ${headers})
+endfunction()
+
 # The simulation core: Eigen and the standard library only.
 add_library(apfield_core
   core/basin.cpp
@@ -21,9 +30,8 @@ add_library(apfield_core
   core/trajectory.cpp)
 add_library(apfield::core ALIAS apfield_core)
 target_compile_features(apfield_core PUBLIC cxx_std_20)
-target_include_directories(apfield_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+apfield_layer_headers(apfield_core core)
+target_include_directories(apfield_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(apfield_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE apfield::warnings apfield::determinism)
@@ -55,6 +63,7 @@ add_library(apfield_figure
   figure/sweep_figure.cpp
   figure/ticks.cpp)
 add_library(apfield::figure ALIAS apfield_figure)
+apfield_layer_headers(apfield_figure figure)
 target_link_libraries(apfield_figure
   PUBLIC apfield::core
   PRIVATE apfield::warnings apfield::determinism)
@@ -71,6 +80,7 @@ add_library(apfield_render2d
   render2d/render2d.cpp
   render2d/webp_encoder.cpp)
 add_library(apfield::render2d ALIAS apfield_render2d)
+apfield_layer_headers(apfield_render2d render2d)
 target_link_libraries(apfield_render2d
   PUBLIC apfield::figure
   PRIVATE apfield::cairo PkgConfig::Freetype PkgConfig::Zlib PkgConfig::Gif PkgConfig::WebP
@@ -78,19 +88,20 @@ target_link_libraries(apfield_render2d
 target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
 
 # Scenario files in (YAML), trajectories and metrics out (CSV, JSON).
-add_library(apfield_scenario
-  scenario/atomic_file.cpp
-  scenario/figure_section.cpp
-  scenario/key_path.cpp
-  scenario/study_output.cpp
-  scenario/sweep_section.cpp
-  scenario/input_error.cpp
-  scenario/number_format.cpp
-  scenario/run_output.cpp
-  scenario/scenario_file.cpp
-  scenario/yaml_reader.cpp)
-add_library(apfield::scenario ALIAS apfield_scenario)
-target_link_libraries(apfield_scenario
+add_library(apfield_io
+  io/atomic_file.cpp
+  io/figure_section.cpp
+  io/key_path.cpp
+  io/study_output.cpp
+  io/sweep_section.cpp
+  io/input_error.cpp
+  io/number_format.cpp
+  io/run_output.cpp
+  io/scenario_file.cpp
+  io/yaml_reader.cpp)
+add_library(apfield::io ALIAS apfield_io)
+apfield_layer_headers(apfield_io io)
+target_link_libraries(apfield_io
   PUBLIC apfield::core apfield::figure
   PRIVATE apfield::yaml nlohmann_json::nlohmann_json apfield::warnings apfield::determinism
           apfield::fuzz_coverage)
@@ -106,8 +117,9 @@ add_library(apfield_report
   report/scenario_animation.cpp
   report/surface_figure.cpp)
 add_library(apfield::report ALIAS apfield_report)
+apfield_layer_headers(apfield_report report)
 target_link_libraries(apfield_report
-  PUBLIC apfield::scenario apfield::render2d apfield::render3d
+  PUBLIC apfield::io apfield::render2d apfield::render3d
   PRIVATE PkgConfig::Md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
 # Offscreen 3D views through OpenGL 3.3 core: OSMesa or EGL surfaceless, chosen at run time.
@@ -115,6 +127,7 @@ add_library(apfield_render3d
   render3d/gl_context.cpp
   render3d/render3d.cpp)
 add_library(apfield::render3d ALIAS apfield_render3d)
+apfield_layer_headers(apfield_render3d render3d)
 target_link_libraries(apfield_render3d
   PUBLIC apfield::figure
   PRIVATE ${CMAKE_DL_LIBS} apfield::warnings)
@@ -124,10 +137,9 @@ add_library(apfield_compare
   compare/image_compare.cpp
   compare/png_rows.cpp)
 add_library(apfield::compare ALIAS apfield_compare)
-target_include_directories(apfield_compare PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_compile_features(apfield_compare PUBLIC cxx_std_20)
+apfield_layer_headers(apfield_compare compare)
 target_link_libraries(apfield_compare
+  PUBLIC apfield::core
   PRIVATE PkgConfig::Png nlohmann_json::nlohmann_json apfield::warnings apfield::fuzz_coverage)
 
 add_executable(apfield

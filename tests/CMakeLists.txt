@@ -22,6 +22,11 @@ function(apfield_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${APFIELD_TEST_TIMEOUT})
 endfunction()
 
+# The layering: no file includes a header of a layer above its own.
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+
 apfield_add_test(core_tests
   core/basin_test.cpp
   core/batch_simulation_test.cpp
@@ -37,17 +42,17 @@ apfield_add_test(core_tests
   core/trajectory_test.cpp
   LIBRARIES apfield::core)
 
-apfield_add_test(scenario_tests
-  scenario/atomic_file_test.cpp
-  scenario/figure_section_test.cpp
-  scenario/figures_test.cpp
-  scenario/input_error_test.cpp
-  scenario/key_path_test.cpp
-  scenario/run_output_test.cpp
-  scenario/scenario_file_test.cpp
-  scenario/study_sections_test.cpp
-  LIBRARIES apfield::scenario nlohmann_json::nlohmann_json)
-target_include_directories(scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/scenario)
+apfield_add_test(io_tests
+  io/atomic_file_test.cpp
+  io/figure_section_test.cpp
+  io/figures_test.cpp
+  io/input_error_test.cpp
+  io/key_path_test.cpp
+  io/run_output_test.cpp
+  io/scenario_file_test.cpp
+  io/study_sections_test.cpp
+  LIBRARIES apfield::io nlohmann_json::nlohmann_json)
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 apfield_add_test(figure_tests
   figure/animation_builder_test.cpp

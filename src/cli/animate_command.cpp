@@ -8,7 +8,7 @@
 #include "exit_codes.h"
 #include "long_run.h"
 
-#include "apfield/scenario_animation.h"
+#include "apfield/report/scenario_animation.h"
 
 namespace apfield::cli {
 namespace {

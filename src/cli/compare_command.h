@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "apfield/image_compare.h"
+#include "apfield/compare/image_compare.h"
 
 namespace apfield::cli {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "apfield/image_format.h"
-#include "apfield/result.h"
+#include "apfield/core/result.h"
+#include "apfield/figure/image_format.h"
 
 namespace apfield::cli {
 

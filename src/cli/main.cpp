@@ -12,8 +12,8 @@
 #include "study_commands.h"
 #include <CLI/CLI.hpp>
 
-#include "apfield/animation.h"
-#include "apfield/basin.h"
+#include "apfield/core/basin.h"
+#include "apfield/figure/animation_builder.h"
 #include "apfield/version.h"
 
 namespace {

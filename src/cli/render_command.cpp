@@ -6,7 +6,7 @@
 #include "exit_codes.h"
 #include "long_run.h"
 
-#include "apfield/report.h"
+#include "apfield/report/render_scenario.h"
 
 namespace apfield::cli {
 

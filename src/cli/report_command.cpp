@@ -7,7 +7,7 @@
 
 #include "exit_codes.h"
 
-#include "apfield/report.h"
+#include "apfield/report/report.h"
 
 namespace apfield::cli {
 

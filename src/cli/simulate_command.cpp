@@ -5,9 +5,9 @@
 
 #include "exit_codes.h"
 
-#include "apfield/atomic_file.h"
-#include "apfield/run_output.h"
-#include "apfield/scenario_file.h"
+#include "apfield/io/atomic_file.h"
+#include "apfield/io/run_output.h"
+#include "apfield/io/scenario_file.h"
 
 namespace apfield::cli {
 

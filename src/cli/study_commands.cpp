@@ -14,13 +14,13 @@
 #include "exit_codes.h"
 #include "long_run.h"
 
-#include "apfield/atomic_file.h"
-#include "apfield/basin_figure.h"
-#include "apfield/report.h"
-#include "apfield/scenario_file.h"
-#include "apfield/study_output.h"
-#include "apfield/sweep_figure.h"
-#include "apfield/sweep_simulation.h"
+#include "apfield/core/sweep_simulation.h"
+#include "apfield/figure/basin_figure.h"
+#include "apfield/figure/sweep_figure.h"
+#include "apfield/io/atomic_file.h"
+#include "apfield/io/scenario_file.h"
+#include "apfield/io/study_output.h"
+#include "apfield/report/render_scenario.h"
 
 namespace apfield::cli {
 namespace {

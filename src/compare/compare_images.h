@@ -6,7 +6,7 @@
 
 #include "png_rows.h"
 
-#include "apfield/image_compare.h"
+#include "apfield/compare/image_compare.h"
 
 namespace apfield::detail {
 

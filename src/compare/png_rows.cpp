@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "apfield/image_compare.h"
+#include "apfield/compare/image_compare.h"
 
 namespace apfield::detail {
 namespace {

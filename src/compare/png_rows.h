@@ -10,7 +10,7 @@
 
 #include <png.h>
 
-#include "apfield/result.h"
+#include "apfield/core/result.h"
 
 namespace apfield::detail {
 

@@ -1,4 +1,4 @@
-#include "apfield/basin.h"
+#include "apfield/core/basin.h"
 
 #include <array>
 #include <cassert>

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "apfield/simulation.h"
+#include "apfield/core/simulation.h"
 
 namespace apfield::detail {
 

@@ -13,7 +13,7 @@
 
 #include "batch_kernel.h"
 
-#include "apfield/outcome_detection.h"
+#include "apfield/core/outcome_detection.h"
 
 namespace apfield::detail {
 namespace {

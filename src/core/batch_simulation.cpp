@@ -1,4 +1,4 @@
-#include "apfield/batch_simulation.h"
+#include "apfield/core/batch_simulation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,7 +12,7 @@
 #include "batch_kernel.h"
 #include <sys/mman.h>
 
-#include "apfield/outcome_detection.h"
+#include "apfield/core/outcome_detection.h"
 
 namespace apfield {
 namespace {

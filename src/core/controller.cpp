@@ -1,4 +1,4 @@
-#include "apfield/controller.h"
+#include "apfield/core/controller.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "apfield/field_grid.h"
+#include "apfield/core/field_grid.h"
 
 #include <cassert>
 #include <cmath>

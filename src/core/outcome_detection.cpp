@@ -1,4 +1,4 @@
-#include "apfield/outcome_detection.h"
+#include "apfield/core/outcome_detection.h"
 
 namespace apfield {
 

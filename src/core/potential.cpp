@@ -1,4 +1,4 @@
-#include "apfield/potential.h"
+#include "apfield/core/potential.h"
 
 #include <algorithm>
 #include <cmath>

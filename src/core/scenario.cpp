@@ -1,4 +1,4 @@
-#include "apfield/scenario.h"
+#include "apfield/core/scenario.h"
 
 namespace apfield {
 

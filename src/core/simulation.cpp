@@ -1,4 +1,4 @@
-#include "apfield/simulation.h"
+#include "apfield/core/simulation.h"
 
 #include <algorithm>
 #include <cassert>
@@ -8,8 +8,8 @@
 #include <numbers>
 #include <random>
 
-#include "apfield/controller.h"
-#include "apfield/outcome_detection.h"
+#include "apfield/core/controller.h"
+#include "apfield/core/outcome_detection.h"
 
 namespace apfield {
 namespace {

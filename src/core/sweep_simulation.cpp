@@ -1,4 +1,4 @@
-#include "apfield/sweep_simulation.h"
+#include "apfield/core/sweep_simulation.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "apfield/trajectory.h"
+#include "apfield/core/trajectory.h"
 
 namespace apfield {
 

@@ -1,12 +1,13 @@
+#include "apfield/figure/animation_builder.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 
-#include "figure_builder.h"
+#include "figure_parts.h"
 
-#include "apfield/animation.h"
-#include "apfield/ticks.h"
+#include "apfield/figure/ticks.h"
 
 namespace apfield {
 namespace {

@@ -1,4 +1,4 @@
-#include "apfield/basin_figure.h"
+#include "apfield/figure/basin_figure.h"
 
 #include <array>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "figure_builder.h"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+
+#include "figure_parts.h"
 
 namespace apfield {
 namespace {

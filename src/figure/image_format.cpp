@@ -1,4 +1,4 @@
-#include "apfield/image_format.h"
+#include "apfield/figure/image_format.h"
 
 #include <array>
 #include <utility>

@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "apfield/figure.h"
-#include "apfield/figure_spec.h"
+#include "apfield/figure/figure.h"
+#include "apfield/figure/figure_builder.h"
 
 namespace apfield::detail {
 

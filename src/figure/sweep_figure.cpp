@@ -1,4 +1,4 @@
-#include "apfield/sweep_figure.h"
+#include "apfield/figure/sweep_figure.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "apfield/ticks.h"
+#include "apfield/figure/ticks.h"
 
 #include <algorithm>
 #include <array>

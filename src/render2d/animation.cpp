@@ -1,3 +1,5 @@
+#include "apfield/render2d/animation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -10,8 +12,7 @@
 #include "pixel_buffer.h"
 #include <cairo.h>
 
-#include "apfield/figure_layout.h"
-#include "apfield/render_animation.h"
+#include "apfield/figure/figure_layout.h"
 
 namespace apfield {
 namespace {

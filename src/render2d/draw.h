@@ -5,8 +5,8 @@
 
 #include <cairo.h>
 
-#include "apfield/figure.h"
-#include "apfield/figure_layout.h"
+#include "apfield/figure/figure.h"
+#include "apfield/figure/figure_layout.h"
 
 namespace apfield::detail {
 

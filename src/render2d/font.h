@@ -4,8 +4,8 @@
 
 #include <cairo.h>
 
-#include "apfield/figure_layout.h"
-#include "apfield/render2d.h"
+#include "apfield/figure/figure_layout.h"
+#include "apfield/render2d/render2d.h"
 
 namespace apfield::detail {
 

@@ -7,7 +7,7 @@
 
 #include "palette.h"
 
-#include "apfield/render2d.h"
+#include "apfield/render2d/render2d.h"
 
 namespace apfield::detail {
 

@@ -4,7 +4,7 @@
 
 #include <cairo.h>
 
-#include "apfield/render2d.h"
+#include "apfield/render2d/render2d.h"
 
 namespace apfield::detail {
 

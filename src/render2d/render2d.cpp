@@ -1,4 +1,4 @@
-#include "apfield/render2d.h"
+#include "apfield/render2d/render2d.h"
 
 #include <array>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include "apfield/figure_layout.h"
+#include "apfield/figure/figure_layout.h"
 
 namespace apfield {
 namespace {

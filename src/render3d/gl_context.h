@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "apfield/render3d.h"
+#include "apfield/render3d/render3d.h"
 
 namespace apfield::detail {
 

@@ -1,4 +1,4 @@
-#include "apfield/render3d.h"
+#include "apfield/render3d/render3d.h"
 
 #include <algorithm>
 #include <array>

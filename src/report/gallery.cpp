@@ -4,7 +4,7 @@
 
 #include "sections.h"
 
-#include "apfield/ticks.h"
+#include "apfield/figure/ticks.h"
 
 namespace apfield::detail {
 namespace {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "apfield/report.h"
+#include "apfield/report/report.h"
 
 namespace apfield::detail {
 

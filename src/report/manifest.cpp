@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apfield/render2d.h"
+#include "apfield/render2d/render2d.h"
 #include "apfield/version.h"
 
 namespace apfield::detail {

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "apfield/report.h"
+#include "apfield/report/render_scenario.h"
 
 namespace apfield::detail {
 

@@ -1,20 +1,21 @@
+#include "apfield/report/render_scenario.h"
+
 #include <algorithm>
 #include <array>
 
 #include "surface_figure.h"
 #include <sha2.h>
 
-#include "apfield/atomic_file.h"
-#include "apfield/figure_spec.h"
-#include "apfield/input_error.h"
-#include "apfield/render2d.h"
-#include "apfield/report.h"
-#include "apfield/run_output.h"
-#include "apfield/scenario_animation.h"
-#include "apfield/scenario_file.h"
-#include "apfield/study_output.h"
-#include "apfield/sweep_figure.h"
-#include "apfield/sweep_simulation.h"
+#include "apfield/core/sweep_simulation.h"
+#include "apfield/figure/figure_builder.h"
+#include "apfield/figure/sweep_figure.h"
+#include "apfield/io/atomic_file.h"
+#include "apfield/io/input_error.h"
+#include "apfield/io/run_output.h"
+#include "apfield/io/scenario_file.h"
+#include "apfield/io/study_output.h"
+#include "apfield/render2d/render2d.h"
+#include "apfield/report/scenario_animation.h"
 
 namespace apfield {
 

@@ -1,4 +1,4 @@
-#include "apfield/report.h"
+#include "apfield/report/report.h"
 
 #include <algorithm>
 #include <atomic>
@@ -8,7 +8,7 @@
 #include "manifest.h"
 #include "sections.h"
 
-#include "apfield/render2d.h"
+#include "apfield/render2d/render2d.h"
 
 namespace apfield {
 namespace {

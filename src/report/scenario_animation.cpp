@@ -1,8 +1,8 @@
-#include "apfield/scenario_animation.h"
+#include "apfield/report/scenario_animation.h"
 
 #include <cmath>
 
-#include "apfield/scenario_file.h"
+#include "apfield/io/scenario_file.h"
 
 namespace apfield {
 namespace {

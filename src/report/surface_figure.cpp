@@ -5,8 +5,8 @@
 #include <limits>
 #include <numbers>
 
-#include "apfield/field_grid.h"
-#include "apfield/ticks.h"
+#include "apfield/core/field_grid.h"
+#include "apfield/figure/ticks.h"
 
 namespace apfield::detail {
 namespace {

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "apfield/figure_spec.h"
-#include "apfield/render3d.h"
-#include "apfield/result.h"
+#include "apfield/core/result.h"
+#include "apfield/figure/figure_builder.h"
+#include "apfield/render3d/render3d.h"
 
 namespace apfield::detail {
 

@@ -1,4 +1,4 @@
-#include "apfield/image_compare.h"
+#include "apfield/compare/image_compare.h"
 
 #include <array>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "apfield/batch_simulation.h"
+#include "apfield/core/batch_simulation.h"
 
 #include <atomic>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "apfield/field_grid.h"
+#include "apfield/core/field_grid.h"
 
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>

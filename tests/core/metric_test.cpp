@@ -1,4 +1,4 @@
-#include "apfield/metric.h"
+#include "apfield/core/metric.h"
 
 #include <set>
 #include <string>

@@ -1,4 +1,4 @@
-#include "apfield/obstacle.h"
+#include "apfield/core/obstacle.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "apfield/outcome.h"
+#include "apfield/core/outcome.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "apfield/robot.h"
+#include "apfield/core/robot.h"
 
 #include <cmath>
 #include <limits>

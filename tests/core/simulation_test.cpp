@@ -1,4 +1,4 @@
-#include "apfield/simulation.h"
+#include "apfield/core/simulation.h"
 
 #include <cmath>
 #include <numbers>

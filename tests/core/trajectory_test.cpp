@@ -1,4 +1,4 @@
-#include "apfield/trajectory.h"
+#include "apfield/core/trajectory.h"
 
 #include <gtest/gtest.h>
 

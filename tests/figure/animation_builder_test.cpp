@@ -1,11 +1,11 @@
+#include "apfield/figure/animation_builder.h"
+
 #include <cmath>
 #include <limits>
 #include <numeric>
 
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
-
-#include "apfield/animation.h"
 
 namespace apfield {
 namespace {

@@ -1,4 +1,4 @@
-#include "apfield/color.h"
+#include "apfield/figure/color.h"
 
 #include <cmath>
 

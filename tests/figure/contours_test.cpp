@@ -1,4 +1,4 @@
-#include "apfield/contours.h"
+#include "apfield/figure/contours.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
+#include "apfield/figure/figure_builder.h"
+
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
-
-#include "apfield/figure_spec.h"
 
 namespace apfield {
 namespace {

@@ -1,4 +1,4 @@
-#include "apfield/figure_layout.h"
+#include "apfield/figure/figure_layout.h"
 
 #include <cmath>
 #include <limits>

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "apfield/basin_figure.h"
-#include "apfield/figure_layout.h"
-#include "apfield/sweep_figure.h"
+#include "apfield/figure/basin_figure.h"
+#include "apfield/figure/figure_layout.h"
+#include "apfield/figure/sweep_figure.h"
 
 namespace apfield {
 namespace {

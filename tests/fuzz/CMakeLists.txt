@@ -48,11 +48,11 @@ endfunction()
 # 100,000 runs; an image's, a few rows.
 apfield_add_fuzzer(scenario_reader
   SOURCES scenario_reader_fuzzer.cpp
-  LIBRARIES apfield::scenario
+  LIBRARIES apfield::io
   SEEDS ${PROJECT_SOURCE_DIR}/figures ${CMAKE_CURRENT_SOURCE_DIR}/seeds/scenario_reader
   LIMITS -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=512
   OPTIONS -max_len=8192 -dict=${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict)
-target_include_directories(scenario_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src/scenario)
+target_include_directories(scenario_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 set(png_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds/png_reader)
 apfield_add_fuzzer(png_reader

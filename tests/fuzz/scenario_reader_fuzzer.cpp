@@ -16,9 +16,9 @@
 
 #include "figure_section.h"
 
-#include "apfield/obstacle.h"
-#include "apfield/scenario_file.h"
-#include "apfield/simulation.h"
+#include "apfield/core/obstacle.h"
+#include "apfield/core/simulation.h"
+#include "apfield/io/scenario_file.h"
 
 namespace {
 

@@ -1,3 +1,5 @@
+#include "apfield/render2d/animation.h"
+
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -9,8 +11,7 @@
 #include <gtest/gtest.h>
 #include <webp/demux.h>
 
-#include "apfield/figure_spec.h"
-#include "apfield/render_animation.h"
+#include "apfield/figure/figure_builder.h"
 
 namespace apfield {
 namespace {

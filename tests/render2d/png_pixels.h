@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "apfield/vec2.h"
+#include "apfield/core/vec2.h"
 
 namespace apfield::testing {
 

@@ -1,4 +1,4 @@
-#include "apfield/render2d.h"
+#include "apfield/render2d/render2d.h"
 
 #include <array>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 
-#include "apfield/figure_layout.h"
+#include "apfield/figure/figure_layout.h"
 
 namespace apfield {
 namespace {

@@ -1,4 +1,4 @@
-#include "apfield/report.h"
+#include "apfield/report/report.h"
 
 #include <fstream>
 #include <sstream>

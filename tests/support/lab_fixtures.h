@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "apfield/simulation.h"
+#include "apfield/core/simulation.h"
 
 namespace apfield::testing {
 

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "apfield/core/simulation.h"
+
+namespace apfield {
+
+/// Which build of the batch kernel runs.
+enum class BatchKernel {
+  automatic,  ///< the widest the processor has: AVX-512 (x86-64-v4), AVX2, else the baseline
+  avx2,       ///< AVX2 where the processor has it, else the baseline
+  baseline,   ///< the x86-64 baseline build everywhere
+};
+
+/// How a batch runs. The results do not depend on the thread count.
+struct BatchOptions {
+  int threads = 0;                          ///< worker threads; 0: one per hardware thread
+  const std::atomic<bool>* stop = nullptr;  ///< when set, the batch ends early (Ctrl-C)
+  std::function<void(std::size_t done, std::size_t total)> progress;  ///< called on the calling
+                                                                      ///< thread, about 10 times
+                                                                      ///< a second
+  BatchKernel kernel = BatchKernel::automatic;
+};
+
+/// Simulates one run from each start with the field, robot and settings of `prototype` (its own
+/// start is ignored), robots side by side in vectorised blocks on every core (a scenario with
+/// terms, controllers or an integrator the kernel does not have runs simulate() per start, on
+/// every core). Each summary is the
+/// one simulate() gives for that start, up to rounding in the last bits, without per-obstacle
+/// clearances (`min_clearance` stays empty; `least_clearance` is filled). Empty when stopped.
+std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
+                                                      std::span<const RobotState> starts,
+                                                      const BatchOptions& options = {});
+
+}  // namespace apfield

@@ -1,0 +1,116 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <variant>
+#include <vector>
+
+#include "apfield/core/obstacle.h"
+#include "apfield/core/vec2.h"
+
+namespace apfield {
+
+/// Attraction alpha * |p - g|^2 (the lab's); gradient 2 alpha (p - g).
+struct QuadraticAttraction {
+  double weight = 1.0;  ///< alpha, >= 0
+};
+
+/// Attraction alpha * |p - g|; gradient alpha (p - g)/|p - g|, taken as zero at the goal.
+struct ConicAttraction {
+  double weight = 1.0;  ///< alpha, >= 0
+};
+
+/// Repulsion beta * sum over obstacles of 1/|d|, d the vector from the nearest point of the rim
+/// to the robot (the lab's); gradient -beta * sum d/|d|^3.
+struct InverseRepulsion {
+  double weight = 1.0;  ///< beta, >= 0
+};
+
+/// Choset et al., Principles of Robot Motion, ch. 4: quadratic within d* of the goal, conic
+/// beyond, so that the pull stops growing far away. U = zeta d^2 / 2 for d <= d*,
+/// d* zeta d - zeta d*^2 / 2 beyond; continuous with its gradient at d*.
+struct HybridAttraction {
+  double weight = 1.0;     ///< zeta, >= 0
+  double threshold = 1.0;  ///< d*, m, > 0
+};
+
+/// Khatib's FIRAS: per obstacle U = eta (1/rho - 1/rho0)^2 / 2 within the influence distance
+/// rho0 of its rim and 0 beyond, rho the distance to the rim.
+struct KhatibRepulsion {
+  double weight = 1.0;     ///< eta, >= 0
+  double influence = 1.0;  ///< rho0, m, > 0
+};
+
+/// Ge and Cui (IEEE Trans. Robotics and Automation, 2000): FIRAS times |p - g|^n, which vanishes
+/// at the goal, so that the goal is the minimum however close an obstacle is (no GNRON). Its
+/// gradient has a part towards the goal.
+struct GeCuiRepulsion {
+  double weight = 1.0;     ///< eta, >= 0
+  double influence = 1.0;  ///< rho0, m, > 0
+  double exponent = 2.0;   ///< n, > 0
+};
+
+/// A circulation round each obstacle: Khatib's FIRAS gradient within the influence distance,
+/// turned by 90 degrees, so that -grad U slides the robot round the obstacle instead of holding it
+/// in front. The sense is the one that takes the robot round towards the goal on its own side of
+/// the line from the obstacle to the goal (clockwise on the line itself). The simulator chooses it
+/// once per encounter: when the robot comes within the influence distance it records the sense in
+/// `senses`, and keeps it until the robot leaves. Not the gradient of a potential: its value is 0.
+struct VortexTerm {
+  double weight = 1.0;      ///< eta, >= 0
+  double influence = 1.0;   ///< rho0, m, > 0
+  std::vector<int> senses;  ///< per obstacle: +1 clockwise, -1 counterclockwise, 0 (or missing)
+                            ///< by the side of the line the point is on
+};
+
+/// The sense a vortex sends a robot at p round `disc`: +1 clockwise, -1 counterclockwise.
+int vortex_sense(const Disc& disc, const Vec2& goal, const Vec2& p);
+
+/// Rimon and Koditschek's navigation function for a world of discs inside a bounding disc:
+/// phi = gamma / (gamma^k + beta)^(1/k), gamma = |p - g|^2, beta the product of
+/// beta_0 = R0^2 - |p - c0|^2 and beta_i = |p - c_i|^2 - r_i^2. For k large enough its only
+/// minimum is the goal. It is a whole potential: it takes no other terms. U is infinite (no
+/// sample) outside the bounding disc.
+struct NavigationFunction {
+  double k = 4.0;  ///< > 0; larger flattens the basins of the obstacles
+  Disc bound;      ///< the world's boundary, containing the goal and every obstacle
+};
+
+/// One additive term of the potential. New shapes are new alternatives here; the simulator only
+/// ever asks for the summed sample.
+using PotentialTerm =
+    std::variant<QuadraticAttraction, ConicAttraction, InverseRepulsion, HybridAttraction,
+                 KhatibRepulsion, GeCuiRepulsion, VortexTerm, NavigationFunction>;
+
+/// Where the robot is going and what it must avoid: what every potential term is evaluated against.
+struct Environment {
+  Vec2 goal = Vec2::Zero();     ///< goal position, m
+  std::vector<Disc> obstacles;  ///< any number, possibly none
+};
+
+/// The potential U as a sum of weighted terms over one environment.
+struct PotentialField {
+  Environment environment;
+  std::vector<PotentialTerm> terms;  ///< summed in this order
+};
+
+/// The value of U and its gradient at one point.
+struct FieldSample {
+  double value = 0.0;
+  Vec2 gradient = Vec2::Zero();
+};
+
+/// U and grad U of one term at p; empty when p is inside or on an obstacle (U is infinite there).
+std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environment& environment,
+                                       const Vec2& p);
+
+/// U and grad U summed over all terms at p; empty when p is inside or on an obstacle.
+std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p);
+
+/// grad U at p alone (what the robots follow); empty when p is inside or on an obstacle.
+std::optional<Vec2> gradient(const PotentialField& field, const Vec2& p);
+
+/// True when p is inside or on the rim of any of the obstacles.
+bool touches_any(std::span<const Disc> obstacles, const Vec2& p);
+
+}  // namespace apfield

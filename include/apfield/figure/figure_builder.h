@@ -1,0 +1,97 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apfield/core/scenario.h"
+#include "apfield/core/simulation.h"
+#include "apfield/figure/figure.h"
+#include "apfield/figure/image_format.h"
+
+namespace apfield {
+
+/// What a figure may show; scenario files name them in `figure.show`.
+enum class FigureElement {
+  field,      ///< the normalised -grad U as arrows
+  potential,  ///< log U as a heat map
+  contours,   ///< contour lines of log U
+  obstacles,
+  goal,
+  start,  ///< the start position (the initial pose glyph too, for the unicycle with `pose`)
+  end,    ///< the final position
+  path,   ///< the trajectory
+  pose,   ///< the unicycle's pose glyph at the start and end
+};
+
+/// How field arrows are coloured.
+enum class FieldColoring { uniform, magnitude };
+
+/// How trajectories are coloured.
+enum class PathColoring { uniform, time, speed };
+
+/// How the runs of a varied parameter are shown.
+enum class VariationLayout { overlay, panels };
+
+/// A map seen from above (the lab's figures) or the potential as a surface in 3D.
+enum class FigureKind { map, surface };
+
+/// How a surface figure looks at U.
+struct SurfaceView {
+  double azimuth = -37.5;   ///< degrees, as MATLAB's view(az, el)
+  double elevation = 30.0;  ///< degrees
+  bool perspective = false;
+  int resolution = 200;       ///< grid points a side of the mesh
+  std::optional<double> cap;  ///< heights are log10 U clamped here; unset: the highest log10 U a
+                              ///< twentieth of the workspace away from every obstacle
+};
+
+/// The `figure:` section of a scenario file, with its defaults.
+struct FigureSpec {
+  std::string title;        ///< empty: the scenario's title
+  std::string caption;      ///< shown under the figure in the gallery and the report
+  int width = 800;          ///< px (at `dpi`)
+  int height = 800;         ///< px
+  bool size_given = false;  ///< the file set the size; otherwise a figure may pick its own shape
+  double dpi = 100.0;       ///< pixels per inch; SVG and PDF are width/dpi by height/dpi inches
+  std::vector<ImageFormat> formats{ImageFormat::png};
+  std::vector<FigureElement> show{FigureElement::field, FigureElement::obstacles,
+                                  FigureElement::goal,  FigureElement::start,
+                                  FigureElement::end,   FigureElement::path};
+  std::optional<double> field_spacing;  ///< m between arrows (the lab's is 0.2); unset: about
+                                        ///< 40 arrows across each panel
+  FieldColoring field_coloring = FieldColoring::uniform;
+  int contour_levels = 12;
+  PathColoring path_coloring = PathColoring::uniform;
+  LegendPlacement legend = LegendPlacement::automatic;
+  bool parameters = true;  ///< the parameter line under the title
+  VariationLayout layout = VariationLayout::overlay;
+  FigureKind kind = FigureKind::map;
+  SurfaceView view;  ///< for kind surface
+  int columns = 0;   ///< panel grid columns; 0 picks a near-square grid
+
+  bool shows(FigureElement element) const;
+};
+
+/// One simulated run to draw: its label (empty for a lone run), scenario and result.
+struct FigureRun {
+  std::string label;
+  const Scenario* scenario = nullptr;
+  const SimulationResult* result = nullptr;
+};
+
+/// Builds the figure: one axes for a lone run or an overlay, a panel grid otherwise. Samples the
+/// field itself. Precondition: at least one run.
+Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs);
+
+/// "unicycle (K₁ = 1, K₂ = 10) · α = 1 · β = 20 · dt = 0.01 s · 299 steps".
+std::string parameter_line(const Scenario& scenario);
+
+/// The parameter line of several runs: an item that differs between them lists its values,
+/// "β ∈ {1, 5, 20}".
+std::string common_parameter_line(const std::vector<FigureRun>& runs);
+
+/// The field arrows' spacing for a panel of a figure with `columns` panel columns, m.
+double field_spacing(const FigureSpec& spec, const Workspace& workspace, int columns);
+
+}  // namespace apfield

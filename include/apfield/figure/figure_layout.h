@@ -1,0 +1,131 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "apfield/figure/figure.h"
+#include "apfield/figure/ticks.h"
+
+namespace apfield {
+
+/// A rectangle on the page, pt, y growing downwards (Cairo's convention).
+struct Rect {
+  double x = 0.0;
+  double y = 0.0;
+  double width = 0.0;
+  double height = 0.0;
+  double right() const { return x + width; }
+  double bottom() const { return y + height; }
+  bool contains(const Rect& inner) const;
+  bool intersects(const Rect& other) const;
+};
+
+/// How much room a line of text takes, pt.
+struct TextSize {
+  double width = 0.0;
+  double ascent = 0.0;   ///< above the baseline
+  double descent = 0.0;  ///< below the baseline
+  double height() const { return ascent + descent; }
+};
+
+/// Measures one line of text at a font size in pt; the renderer supplies the real font's metrics.
+using MeasureText = std::function<TextSize(const std::string& text, double size)>;
+
+/// Font sizes, pt.
+struct Typography {
+  double title = 14.0;
+  double subtitle = 9.5;
+  double panel_title = 11.0;
+  double axis_label = 11.0;
+  double tick_label = 9.5;
+  double legend = 9.5;
+};
+
+/// What a legend entry shows beside its label.
+enum class LegendSymbol {
+  line,
+  marker,
+  disc,
+  arrow,
+  outline,
+  pose,
+  patch,   ///< a filled swatch with a thin darker edge: a CategoryMap's category
+  series,  ///< the line with its marker in the middle: a Series
+};
+
+/// One legend entry, taken from a labelled layer.
+struct LegendItem {
+  std::string label;
+  LegendSymbol symbol = LegendSymbol::line;
+  Stroke stroke;
+  Color fill;
+  MarkerShape shape = MarkerShape::circle;
+  double marker_size = 8.0;  ///< pt
+};
+
+/// Where one axes landed on the page.
+struct AxesLayout {
+  Rect cell;    ///< the grid cell the axes, its labels and colour bar live in
+  Rect frame;   ///< the plotting area
+  Rect extent;  ///< the frame with its tick labels, axis labels, heading and colour bar
+  Ticks x_ticks;
+  Ticks y_ticks;
+  std::optional<Rect> colorbar;
+  Ticks colorbar_ticks;
+  /// Data range of the frame: the axes' range, made drawable (see drawable_range()).
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  double colorbar_min = 0.0, colorbar_max = 1.0;  ///< the colour bar's range, made drawable
+
+  /// A data point's position on the page.
+  Vec2 to_page(const Vec2& p) const;
+  /// A length in data units (m) as drawn along x, pt.
+  double to_page_length(double length) const { return length * frame.width / (x_max - x_min); }
+};
+
+/// Where everything of a figure goes.
+struct FigureLayout {
+  Typography typography;
+  std::optional<double> title_baseline;  ///< pt from the top
+  std::optional<double> subtitle_baseline;
+  std::vector<AxesLayout> panels;
+  std::vector<LegendItem> legend_items;
+  std::optional<Rect> legend;        ///< the legend box, when there is a legend
+  std::vector<Vec2> legend_anchors;  ///< per item: the symbol's left end, on the row's centre line
+};
+
+/// Layout constants, pt.
+inline constexpr double kPagePadding = 8.0;
+inline constexpr double kTickLength = 4.0;
+inline constexpr double kTickLabelGap = 3.0;
+inline constexpr double kLabelGap = 5.0;
+inline constexpr double kColorbarGap = 10.0;
+inline constexpr double kColorbarWidth = 12.0;
+inline constexpr double kLegendPadding = 6.0;
+inline constexpr double kLegendSymbolWidth = 24.0;
+inline constexpr double kLegendGap = 12.0;
+inline constexpr double kLegendColumnGap = 14.0;
+
+/// The legend's entries: one per distinct label over all panels' layers, in order of appearance
+/// (a CategoryMap gives one per labelled category that some cell uses), then sorted by kind.
+std::vector<LegendItem> legend_items(const Figure& figure);
+
+/// An axis range as layout and drawing use it, always with min < max so that ticks and the
+/// data-to-page mapping never divide by zero: an empty range (min == max, e.g. a Series whose
+/// points share one y, or a single point) is widened by 5 % of the value each way (by 0.5 about
+/// 0), a reversed one is swapped, and a non-finite one becomes [0, 1].
+std::pair<double, double> drawable_range(double min, double max);
+
+/// Places titles, axes, ticks, colour bars and the legend so that all text fits inside the page
+/// and nothing overlaps. Precondition: the figure has at least one panel and positive size. Axis
+/// and colour bar ranges pass through drawable_range(), so any range can be laid out.
+FigureLayout layout_figure(const Figure& figure, const MeasureText& measure);
+
+/// The page rectangles that a panel's data occupies (arrows, path and series segments, markers,
+/// discs, the whole frame for a heat map, the grid's rectangle for a category map): what an
+/// inside legend must not cover.
+std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout);
+
+}  // namespace apfield

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apfield/core/result.h"
+#include "apfield/core/simulation.h"
+#include "apfield/figure/basin_figure.h"
+#include "apfield/figure/figure.h"
+#include "apfield/figure/image_format.h"
+#include "apfield/io/atomic_file.h"
+
+namespace apfield {
+
+/// How one run of a rendered scenario ended.
+struct RunRecord {
+  std::string label;  ///< empty for a file that varies nothing
+  Outcome outcome = Outcome::max_steps;
+  double outcome_time = 0.0;  ///< s
+  RunMetrics metrics;
+  std::string json;  ///< the run's outcome and metrics as `apfield simulate --json` writes them
+};
+
+/// A scenario file drawn to disk.
+struct RenderedScenario {
+  std::string stem;  ///< the file name without .yaml: the outputs' name
+  std::filesystem::path scenario_file;
+  std::string scenario_sha256;
+  std::string title;
+  std::string caption;
+  std::string parameters;  ///< the parameter line
+  std::string varied_key;  ///< empty when the file varies nothing
+  std::vector<RunRecord> runs;
+  std::vector<std::string> notes;    ///< sentences for the gallery (a basin map's outcome shares)
+  std::vector<FileContent> outputs;  ///< the drawn files (out_dir/STEM.EXT), a sweep's CSV first
+  Figure figure;                     ///< what was drawn (for the report document)
+  double dpi = 100.0;                ///< the figure section's: PNG pixels per inch
+};
+
+/// Why rendering failed: bad input (exit code 2) or a failure to draw or write (exit code 1).
+struct RenderFailure {
+  bool bad_input = false;
+  std::string message;
+};
+
+/// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format
+/// (the figure section's `formats` unless `formats` is given); with `animate`, a trajectory
+/// figure's animation too, as out_dir/STEM.gif after the figure's files.
+Result<RenderedScenario, RenderFailure> render_scenario(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt, bool animate = false);
+
+/// The figure in each format as out_dir/STEM.EXT, in memory.
+Result<std::vector<FileContent>, RenderFailure> render_figure_files(
+    const Figure& figure, const std::filesystem::path& out_dir, const std::string& stem,
+    const std::vector<ImageFormat>& formats, double dpi);
+
+/// What a basin map draws of each run, cells in the runs' order.
+BasinMap basin_map(int grid, const std::vector<RunSummary>& runs);
+
+/// "Of 160000 starts: reached 27355, max_steps 131287, collided 1358."
+std::string outcome_shares(const BasinMap& map);
+
+/// render_scenario, then writes all of its files or none.
+Result<RenderedScenario, RenderFailure> render_scenario_file(
+    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
+    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+
+/// The SHA-256 of `bytes`, as 64 hex digits.
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace apfield

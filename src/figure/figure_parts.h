@@ -1,0 +1,295 @@
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "map_layers.h"
+
+#include "apfield/core/field_grid.h"
+#include "apfield/figure/contours.h"
+#include "apfield/figure/figure_builder.h"
+
+namespace apfield::detail {
+
+// How build_figure draws each part of a workspace map, shared with the animations built from the
+// same parts (animation_builder.cpp), so that an animation's last frame is the static figure.
+const Color kArrow{0.50, 0.58, 0.70};
+const Color kArrowOnHeatmap{1.0, 1.0, 1.0, 0.75};
+const Color kObstacle{0.16, 0.16, 0.16};
+const Color kGoal{0.17, 0.63, 0.17};
+const Color kStart{0.84, 0.15, 0.16};
+const Color kEnd{1.0, 0.50, 0.05};
+const Color kPath{0.04, 0.24, 0.55};
+const Color kPoseEdge{0.05, 0.05, 0.05};
+const Color kPoseFill{1, 1, 1, 0.85};
+
+constexpr int kHeatmapColumns = 240;
+
+/// A scale over the bulk of `values` (2nd to 98th percentile, or 0th to 97th for a potential whose
+/// spikes at point obstacles would otherwise flatten everything else).
+inline ColorScale bulk_scale(const std::vector<double>& values, double low, double high,
+                             ColorMap map, std::string label) {
+  ColorScale scale{map, detail::percentile(values, low), detail::percentile(values, high),
+                   std::move(label)};
+  if (!(scale.max > scale.min)) scale.max = scale.min + 1.0;
+  return scale;
+}
+
+inline bool same_obstacles(const std::vector<FigureRun>& runs) {
+  const auto& first = runs.front().scenario->simulation.field.environment.obstacles;
+  return std::all_of(runs.begin(), runs.end(), [&first](const FigureRun& run) {
+    const auto& other = run.scenario->simulation.field.environment.obstacles;
+    return std::equal(
+        first.begin(), first.end(), other.begin(), other.end(),
+        [](const Disc& a, const Disc& b) { return a.center == b.center && a.radius == b.radius; });
+  });
+}
+
+class FigureBuilder {
+ public:
+  FigureBuilder(const FigureSpec& spec, int columns) : spec_(spec), columns_(columns) {}
+
+  Axes base_axes(const Scenario& scenario) const {
+    Axes axes;
+    axes.x = {scenario.workspace.x_min, scenario.workspace.x_max, "x [m]"};
+    axes.y = {scenario.workspace.y_min, scenario.workspace.y_max, "y [m]"};
+    return axes;
+  }
+
+  void add_background(Axes& axes, const Scenario& scenario) const {
+    const bool heatmap = spec_.shows(FigureElement::potential);
+    if (heatmap || spec_.shows(FigureElement::contours)) add_potential(axes, scenario, heatmap);
+    if (spec_.shows(FigureElement::field)) add_field(axes, scenario, heatmap);
+  }
+
+  void add_obstacles(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::obstacles)) return;
+    Discs discs{.fill = kObstacle, .edge = {kObstacle, 0.0}, .label = "obstacle"};
+    Markers points{.shape = MarkerShape::circle,
+                   .size = 8.0,
+                   .fill = kObstacle,
+                   .edge = {{1, 1, 1}, 0.8},
+                   .label = "point obstacle"};
+    for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
+      if (disc.radius > 0) {
+        discs.centers.push_back(disc.center);
+        discs.radii.push_back(disc.radius);
+      } else {
+        points.positions.push_back(disc.center);
+      }
+    }
+    if (!discs.centers.empty()) axes.layers.emplace_back(std::move(discs));
+    if (!points.positions.empty()) axes.layers.emplace_back(std::move(points));
+  }
+
+  /// Obstacles that differ between overlaid runs: an outline per run in the run's colour.
+  void add_obstacle_outlines(Axes& axes, const Scenario& scenario, const Color& color) const {
+    if (!spec_.shows(FigureElement::obstacles)) return;
+    // Dashed and unfilled: the runs' discs overlap, and every path must stay visible through them.
+    Lines outlines{
+        .stroke = {color, 1.4, {4.0, 2.5}}, .closed = true, .label = "obstacle (each run)"};
+    for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
+      std::vector<Vec2> circle;
+      const double radius = std::max(disc.radius, 0.03);
+      for (int k = 0; k < 72; ++k) {
+        const double angle = 2 * std::numbers::pi * k / 72;
+        circle.push_back(disc.center + radius * Vec2(std::cos(angle), std::sin(angle)));
+      }
+      outlines.polylines.push_back(std::move(circle));
+    }
+    axes.layers.emplace_back(std::move(outlines));
+  }
+
+  /// The run's trajectory as build_figure draws it, with its scale when coloured by time or speed.
+  Path path_layer(const FigureRun& run, const Color& color, const std::string& label) const {
+    Path path{.stroke = {color, 2.0}, .label = label};
+    const auto& states = run.result->trajectory.states;
+    for (const RobotState& state : states) path.points.push_back(state.position);
+    if (spec_.path_coloring != PathColoring::uniform) {
+      const bool by_time = spec_.path_coloring == PathColoring::time;
+      const double dt = run.scenario->simulation.settings.dt;
+      for (std::size_t k = 0; k < states.size(); ++k) {
+        path.values.push_back(by_time ? static_cast<double>(k) * dt : speed_at(run, k));
+      }
+      const auto [low, high] = std::minmax_element(path.values.begin(), path.values.end());
+      path.scale = ColorScale{ColorMap::viridis, *low, *high > *low ? *high : *low + 1,
+                              by_time ? "t [s]" : "speed [m/s]"};
+    }
+    return path;
+  }
+
+  void add_path(Axes& axes, const FigureRun& run, const Color& color, const std::string& label,
+                bool colorbar) const {
+    if (!spec_.shows(FigureElement::path)) return;
+    Path path = path_layer(run, color, label);
+    if (colorbar && path.scale) axes.colorbar = path.scale;
+    axes.layers.emplace_back(std::move(path));
+  }
+
+  void add_start(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::start)) return;
+    axes.layers.emplace_back(Markers{.positions = {scenario.simulation.start.position},
+                                     .shape = MarkerShape::circle,
+                                     .size = 9.0,
+                                     .fill = kStart,
+                                     .edge = {{0.45, 0.05, 0.05}, 0.8},
+                                     .label = "start"});
+  }
+
+  /// Drawn after everything else: a ring with a translucent fill, so that an end position or a
+  /// pose on the goal shows through it and the goal itself is never hidden.
+  void add_goal(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::goal)) return;
+    axes.layers.emplace_back(Markers{.positions = {scenario.simulation.field.environment.goal},
+                                     .shape = MarkerShape::circle,
+                                     .size = 16.0,
+                                     .fill = {kGoal.red, kGoal.green, kGoal.blue, 0.2},
+                                     .edge = {kGoal, 2.4},
+                                     .label = "goal"});
+  }
+
+  void add_end(Axes& axes, const FigureRun& run, const Color& fill) const {
+    if (!spec_.shows(FigureElement::end)) return;
+    axes.layers.emplace_back(Markers{.positions = {run.result->trajectory.states.back().position},
+                                     .shape = MarkerShape::square,
+                                     .size = 7.0,
+                                     .fill = fill,
+                                     .edge = {{0.2, 0.1, 0.0}, 0.8},
+                                     .label = "end"});
+  }
+
+  void add_poses(Axes& axes, const FigureRun& run) const { add_pose_glyphs(axes, run, true); }
+
+  /// The pose at the start only, as add_poses draws it: what an animation keeps in view.
+  void add_start_pose(Axes& axes, const FigureRun& run) const { add_pose_glyphs(axes, run, false); }
+
+  /// The pose glyph's size, m: 5.5 % of the workspace in a panel 576 pt (8 in) wide, the lab's
+  /// figure, and the same size on the page in narrower or wider panels.
+  double pose_size(const Scenario& scenario) const {
+    const Workspace& w = scenario.workspace;
+    const double panel_width = spec_.width * 72.0 / spec_.dpi / columns_;
+    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width;
+  }
+
+  /// The lab's draw_robot: an outline pointing along the heading, nose ahead of the axle.
+  static std::vector<Vec2> pose_outline(const RobotState& state, double size) {
+    const std::array<Vec2, 5> body{Vec2{0.65, 0.0}, Vec2{0.15, 0.38}, Vec2{-0.45, 0.38},
+                                   Vec2{-0.45, -0.38}, Vec2{0.15, -0.38}};
+    const double c = std::cos(state.heading);
+    const double s = std::sin(state.heading);
+    std::vector<Vec2> outline;
+    for (const Vec2& corner : body) {
+      outline.push_back(state.position + size * Vec2(c * corner.x() - s * corner.y(),
+                                                     s * corner.x() + c * corner.y()));
+    }
+    return outline;
+  }
+
+ private:
+  void add_pose_glyphs(Axes& axes, const FigureRun& run, bool end) const {
+    if (!spec_.shows(FigureElement::pose) ||
+        !std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot)) {
+      return;
+    }
+    const double size = pose_size(*run.scenario);
+    Lines glyphs{.stroke = {kPoseEdge, 1.1},
+                 .closed = true,
+                 .fill = kPoseFill,
+                 .label = "robot pose",
+                 .legend_outline = OutlineKind::pose};
+    const auto& states = run.result->trajectory.states;
+    if (spec_.shows(FigureElement::start))
+      glyphs.polylines.push_back(pose_outline(states.front(), size));
+    if (end && spec_.shows(FigureElement::end))
+      glyphs.polylines.push_back(pose_outline(states.back(), size));
+    if (!glyphs.polylines.empty()) axes.layers.emplace_back(std::move(glyphs));
+  }
+
+  static double speed_at(const FigureRun& run, std::size_t k) {
+    const auto& states = run.result->trajectory.states;
+    if (std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot)) {
+      return std::abs(states[k].speed);
+    }
+    const auto& controls = run.result->trajectory.controls;
+    if (controls.empty()) return 0.0;
+    return controls[std::min(k, controls.size() - 1)].norm();
+  }
+
+  void add_field(Axes& axes, const Scenario& scenario, bool on_heatmap) const {
+    const double spacing = field_spacing(spec_, scenario.workspace, columns_);
+    // Arrows at cell centres: on the lab's grid the arrows along the frame are cut in half.
+    const Workspace& w = scenario.workspace;
+    const int columns = std::max(1, static_cast<int>(std::lround((w.x_max - w.x_min) / spacing)));
+    const FieldGrid grid = sample_field_cells(scenario.simulation.field, w, columns);
+    Quiver quiver{.length = 0.78 * grid.spacing,
+                  .color = on_heatmap ? kArrowOnHeatmap : kArrow,
+                  .label = "−∇U (direction)"};
+    for (int j = 0; j < grid.rows; ++j) {
+      for (int i = 0; i < grid.columns; ++i) {
+        const auto& sample = grid.at(i, j);
+        if (!sample) continue;
+        // An arrow under the goal's ring would only clutter it.
+        const Vec2 goal = scenario.simulation.field.environment.goal;
+        if (spec_.shows(FigureElement::goal) && (grid.point(i, j) - goal).norm() < 0.4 * spacing) {
+          continue;
+        }
+        const double magnitude = sample->gradient.norm();
+        if (!(magnitude > 0) || !std::isfinite(magnitude)) continue;
+        quiver.positions.push_back(grid.point(i, j));
+        quiver.directions.push_back(-sample->gradient / magnitude);
+        quiver.values.push_back(std::log10(magnitude));
+      }
+    }
+    if (spec_.field_coloring == FieldColoring::magnitude) {
+      quiver.scale = bulk_scale(quiver.values, 0.02, 0.98, ColorMap::viridis, "log₁₀ |∇U|");
+      axes.colorbar = quiver.scale;
+    } else {
+      quiver.values.clear();
+    }
+    axes.layers.emplace_back(std::move(quiver));
+  }
+
+  void add_potential(Axes& axes, const Scenario& scenario, bool heatmap) const {
+    const FieldGrid cells =
+        sample_field_cells(scenario.simulation.field, scenario.workspace, kHeatmapColumns);
+    ScalarGrid log_potential{cells.origin, cells.spacing, cells.columns, cells.rows, {}};
+    std::vector<double> finite;
+    for (const auto& sample : cells.samples) {
+      const double value = sample ? std::log10(std::max(sample->value, 1e-6)) : std::nan("");
+      log_potential.values.push_back(value);
+      if (std::isfinite(value)) finite.push_back(value);
+    }
+    const ColorScale scale = bulk_scale(finite, 0.0, 0.97, ColorMap::viridis, "log₁₀ U");
+    if (heatmap) {
+      axes.layers.emplace_back(Heatmap{cells.origin, cells.spacing, cells.columns, cells.rows,
+                                       log_potential.values, scale});
+      axes.colorbar = scale;
+    }
+    if (spec_.shows(FigureElement::contours) && spec_.contour_levels > 0) {
+      Lines contours{
+          .stroke = {heatmap ? Color{1, 1, 1, 0.55} : Color{0.35, 0.35, 0.35, 0.8}, 0.6}};
+      for (int k = 1; k <= spec_.contour_levels; ++k) {
+        const double level = scale.min + (scale.max - scale.min) * k / (spec_.contour_levels + 1.0);
+        for (auto& segment : contour_segments(log_potential, level)) {
+          contours.polylines.push_back(std::move(segment));
+        }
+      }
+      axes.layers.emplace_back(std::move(contours));
+    }
+  }
+
+  const FigureSpec& spec_;
+  int columns_ = 1;
+};
+
+/// The outcome as a panel title says it.
+std::string outcome_words(Outcome outcome);
+
+/// The panel grid's columns for `runs` runs: 1 unless the spec lays them out in panels.
+int panel_columns(const FigureSpec& spec, std::size_t runs);
+
+}  // namespace apfield::detail

@@ -1,0 +1,556 @@
+#include "apfield/io/scenario_file.h"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+#include "figure_section.h"
+#include "number_format.h"
+#include "sweep_section.h"
+#include "yaml_reader.h"
+
+namespace apfield {
+namespace {
+
+using detail::YamlReader;
+
+std::string describe_point(const Vec2& p) {
+  return "(" + detail::shortest(p.x()) + ", " + detail::shortest(p.y()) + ")";
+}
+
+std::string describe_workspace(const Workspace& w) {
+  return "[" + detail::shortest(w.x_min) + ", " + detail::shortest(w.x_max) + "] x [" +
+         detail::shortest(w.y_min) + ", " + detail::shortest(w.y_max) + "]";
+}
+
+/// Reads one scenario document; each member reads one section of the schema.
+class ScenarioReader {
+ public:
+  explicit ScenarioReader(const std::string& file_name) : yaml_(file_name) {}
+
+  Scenario read(const YAML::Node& root) {
+    if (!root.IsDefined() || root.IsNull()) {
+      yaml_.fail_at(YAML::Mark::null_mark(),
+                    "the file is empty; a scenario is a mapping with keys workspace, goal, "
+                    "obstacles and robot (see README.md)");
+    }
+    yaml_.expect_keys(root, "",
+                      {"title", "workspace", "goal", "obstacles", "robot", "potential",
+                       "simulation", "figure", "sweep", "basin"});
+    Scenario scenario;
+    if (root["title"]) scenario.title = yaml_.text(root["title"], "title");
+    scenario.workspace = read_workspace(yaml_.required(root, "", "workspace"));
+    Environment& environment = scenario.simulation.field.environment;
+    environment.obstacles = read_obstacles(yaml_.required(root, "", "obstacles"));
+    const YAML::Node goal = yaml_.required(root, "", "goal");
+    environment.goal = yaml_.point(goal, "goal");
+    check_free(goal, "goal", environment.goal, scenario);
+    read_robot(yaml_.required(root, "", "robot"), scenario);
+    scenario.simulation.field.terms = read_potential(root["potential"], scenario);
+    if (root["simulation"]) scenario.simulation.settings = read_settings(root["simulation"]);
+    return scenario;
+  }
+
+ private:
+  Workspace read_workspace(const YAML::Node& node) const {
+    const std::vector<double> v = yaml_.numbers(node, "workspace", 4, "[xmin, xmax, ymin, ymax]");
+    const Workspace workspace{v[0], v[1], v[2], v[3]};
+    if (!(workspace.x_min < workspace.x_max) || !(workspace.y_min < workspace.y_max)) {
+      yaml_.fail(node, "workspace",
+                 "must have xmin < xmax and ymin < ymax, got " + describe_workspace(workspace));
+    }
+    return workspace;
+  }
+
+  std::vector<Disc> read_obstacles(const YAML::Node& node) const {
+    if (!node.IsSequence()) {
+      yaml_.fail(node, "obstacles",
+                 "expected a list of {center: [x, y], radius: R} (or [] for none), got " +
+                     detail::describe(node));
+    }
+    if (node.size() > kMaxObstacles) {
+      yaml_.fail(node, "obstacles",
+                 std::to_string(node.size()) + " obstacles is more than the limit of " +
+                     std::to_string(kMaxObstacles) + " (each costs work at every step)");
+    }
+    std::vector<Disc> obstacles;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string path = "obstacles[" + std::to_string(i) + "]";
+      const YAML::Node entry = node[i];
+      yaml_.expect_keys(entry, path, {"center", "radius"});
+      obstacles.push_back(
+          {yaml_.point(yaml_.required(entry, path, "center"), path + ".center"),
+           yaml_.non_negative(yaml_.required(entry, path, "radius"), path + ".radius")});
+    }
+    return obstacles;
+  }
+
+  /// Fails when p, read from `node`, is inside an obstacle or outside the workspace.
+  void check_free(const YAML::Node& node, const std::string& path, const Vec2& p,
+                  const Scenario& scenario) const {
+    const std::vector<Disc>& obstacles = scenario.simulation.field.environment.obstacles;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (touches(obstacles[i], p)) {
+        yaml_.fail(node, path,
+                   describe_point(p) + " is inside obstacles[" + std::to_string(i) + "] (centre " +
+                       describe_point(obstacles[i].center) + ", radius " +
+                       detail::shortest(obstacles[i].radius) + ")");
+      }
+    }
+    if (!contains(scenario.workspace, p)) {
+      yaml_.fail(node, path,
+                 describe_point(p) + " is outside the workspace " +
+                     describe_workspace(scenario.workspace));
+    }
+  }
+
+  void read_robot(const YAML::Node& node, Scenario& scenario) const {
+    yaml_.expect_keys(node, "robot",
+                      {"model", "start", "gains", "controller", "limits", "dead_band", "offset"});
+    const std::string model = yaml_.choice(yaml_.required(node, "robot", "model"), "robot.model",
+                                           {"integrator", "unicycle"});
+    const bool unicycle = model == "unicycle";
+    scenario.simulation.start = read_start(yaml_.required(node, "robot", "start"), unicycle);
+    check_free(node["start"]["position"], "robot.start.position",
+               scenario.simulation.start.position, scenario);
+    const YAML::Node gains = node["gains"];
+    if (!unicycle) {
+      for (const char* key : {"gains", "controller", "limits", "dead_band", "offset"}) {
+        if (node[key]) {
+          yaml_.fail(node[key], std::string("robot.") + key,
+                     std::string("only the unicycle model has ") + key +
+                         "; remove it or set robot.model: unicycle");
+        }
+      }
+      scenario.simulation.robot = IntegratorRobot{};
+      return;
+    }
+    UnicycleRobot robot;
+    if (gains) {
+      yaml_.expect_keys(gains, "robot.gains", {"speed", "heading"});
+      if (gains["speed"]) robot.speed_gain = yaml_.positive(gains["speed"], "robot.gains.speed");
+      if (gains["heading"]) {
+        robot.heading_gain = yaml_.positive(gains["heading"], "robot.gains.heading");
+      }
+    }
+    read_controller(node, robot);
+    scenario.simulation.robot = robot;
+  }
+
+  void read_controller(const YAML::Node& node, UnicycleRobot& robot) const {
+    if (node["controller"]) {
+      const std::string name = yaml_.choice(node["controller"], "robot.controller",
+                                            {"lab", "saturated", "offset_point"});
+      robot.controller = name == "saturated"      ? UnicycleController::saturated
+                         : name == "offset_point" ? UnicycleController::offset_point
+                                                  : UnicycleController::lab;
+    }
+    if (const YAML::Node limits = node["limits"]) {
+      yaml_.expect_keys(limits, "robot.limits", {"speed", "turn_rate", "acceleration"});
+      if (limits["speed"])
+        robot.limits.speed = yaml_.positive(limits["speed"], "robot.limits.speed");
+      if (limits["turn_rate"]) {
+        robot.limits.turn_rate = yaml_.positive(limits["turn_rate"], "robot.limits.turn_rate");
+      }
+      if (limits["acceleration"]) {
+        robot.limits.acceleration =
+            yaml_.positive(limits["acceleration"], "robot.limits.acceleration");
+      }
+    }
+    if (node["dead_band"]) {
+      if (robot.controller != UnicycleController::saturated) {
+        yaml_.fail(node["dead_band"], "robot.dead_band", "only the saturated controller has one");
+      }
+      robot.dead_band = yaml_.non_negative(node["dead_band"], "robot.dead_band");
+    }
+    if (node["offset"]) {
+      if (robot.controller != UnicycleController::offset_point) {
+        yaml_.fail(node["offset"], "robot.offset", "only the offset_point controller has one");
+      }
+      robot.offset = yaml_.positive(node["offset"], "robot.offset");
+    }
+  }
+
+  RobotState read_start(const YAML::Node& node, bool unicycle) const {
+    yaml_.expect_keys(node, "robot.start", {"position", "speed", "heading"});
+    RobotState start;
+    start.position =
+        yaml_.point(yaml_.required(node, "robot.start", "position"), "robot.start.position");
+    for (const char* key : {"speed", "heading"}) {
+      const std::string path = std::string("robot.start.") + key;
+      if (!unicycle && node[key]) {
+        yaml_.fail(node[key], path,
+                   std::string("only the unicycle model has a ") + key +
+                       "; remove it or set robot.model: unicycle");
+      }
+    }
+    if (unicycle) {
+      start.speed = yaml_.number(yaml_.required(node, "robot.start", "speed"), "robot.start.speed");
+      start.heading =
+          yaml_.number(yaml_.required(node, "robot.start", "heading"), "robot.start.heading");
+    }
+    return start;
+  }
+
+  std::vector<PotentialTerm> read_potential(const YAML::Node& node,
+                                            const Scenario& scenario) const {
+    PotentialTerm attractive = QuadraticAttraction{};
+    PotentialTerm repulsive = InverseRepulsion{};
+    if (node) {
+      yaml_.expect_keys(node, "potential", {"attractive", "repulsive", "vortex"});
+      if (node["attractive"]) attractive = read_attractive(node["attractive"], scenario);
+      if (node["repulsive"]) repulsive = read_repulsive(node["repulsive"]);
+    }
+    if (std::holds_alternative<NavigationFunction>(attractive)) {
+      if (node["repulsive"]) {
+        yaml_.fail(node["repulsive"], "potential.repulsive",
+                   "a navigation function holds the obstacles itself: remove the repulsive term");
+      }
+      if (node["vortex"]) {
+        yaml_.fail(node["vortex"], "potential.vortex",
+                   "a navigation function is the whole potential: remove the vortex");
+      }
+      return {attractive};
+    }
+    if (node && node["vortex"]) {
+      const YAML::Node vortex = node["vortex"];
+      yaml_.expect_keys(vortex, "potential.vortex", {"weight", "influence"});
+      return {attractive, repulsive,
+              VortexTerm{read_weight(vortex, "potential.vortex"),
+                         yaml_.positive(yaml_.required(vortex, "potential.vortex", "influence"),
+                                        "potential.vortex.influence")}};
+    }
+    return {attractive, repulsive};
+  }
+
+  double read_weight(const YAML::Node& node, const std::string& path) const {
+    return node["weight"] ? yaml_.non_negative(node["weight"], path + ".weight") : 1.0;
+  }
+
+  PotentialTerm read_attractive(const YAML::Node& node, const Scenario& scenario) const {
+    const std::string path = "potential.attractive";
+    if (!node.IsMap()) yaml_.expect_keys(node, path, {"shape"});
+    const std::string shape =
+        node["shape"] ? yaml_.choice(node["shape"], path + ".shape",
+                                     {"quadratic", "conic", "hybrid", "navigation_function"})
+                      : "quadratic";
+    if (shape == "hybrid") {
+      yaml_.expect_keys(node, path, {"shape", "weight", "threshold"});
+      return HybridAttraction{
+          read_weight(node, path),
+          yaml_.positive(yaml_.required(node, path, "threshold"), path + ".threshold")};
+    }
+    if (shape == "navigation_function") {
+      yaml_.expect_keys(node, path, {"shape", "k", "bound"});
+      return read_navigation_function(node, path, scenario);
+    }
+    yaml_.expect_keys(node, path, {"shape", "weight"});
+    if (shape == "conic") return ConicAttraction{read_weight(node, path)};
+    return QuadraticAttraction{read_weight(node, path)};
+  }
+
+  NavigationFunction read_navigation_function(const YAML::Node& node, const std::string& path,
+                                              const Scenario& scenario) const {
+    NavigationFunction nf;
+    if (node["k"]) nf.k = yaml_.positive(node["k"], path + ".k");
+    const YAML::Node bound = yaml_.required(node, path, "bound");
+    yaml_.expect_keys(bound, path + ".bound", {"center", "radius"});
+    nf.bound = {
+        yaml_.point(yaml_.required(bound, path + ".bound", "center"), path + ".bound.center"),
+        yaml_.positive(yaml_.required(bound, path + ".bound", "radius"), path + ".bound.radius")};
+    const Environment& environment = scenario.simulation.field.environment;
+    auto inside = [&](const Vec2& p, double margin) {
+      return (p - nf.bound.center).norm() + margin < nf.bound.radius;
+    };
+    if (!inside(environment.goal, 0.0) || !inside(scenario.simulation.start.position, 0.0)) {
+      yaml_.fail(bound, path + ".bound",
+                 "the goal and the start must lie inside the bounding disc");
+    }
+    for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
+      if (!inside(environment.obstacles[i].center, environment.obstacles[i].radius)) {
+        yaml_.fail(bound, path + ".bound",
+                   "obstacles[" + std::to_string(i) + "] is not inside the bounding disc");
+      }
+    }
+    return nf;
+  }
+
+  PotentialTerm read_repulsive(const YAML::Node& node) const {
+    const std::string path = "potential.repulsive";
+    if (!node.IsMap()) yaml_.expect_keys(node, path, {"shape"});
+    const std::string shape = node["shape"] ? yaml_.choice(node["shape"], path + ".shape",
+                                                           {"inverse", "khatib", "ge_cui"})
+                                            : "inverse";
+    if (shape == "inverse") {
+      yaml_.expect_keys(node, path, {"shape", "weight"});
+      return InverseRepulsion{read_weight(node, path)};
+    }
+    if (shape == "khatib") {
+      yaml_.expect_keys(node, path, {"shape", "weight", "influence"});
+    } else {
+      yaml_.expect_keys(node, path, {"shape", "weight", "influence", "exponent"});
+    }
+    const double weight = read_weight(node, path);
+    const double influence =
+        yaml_.positive(yaml_.required(node, path, "influence"), path + ".influence");
+    if (shape == "khatib") return KhatibRepulsion{weight, influence};
+    const double exponent =
+        node["exponent"] ? yaml_.positive(node["exponent"], path + ".exponent") : 2.0;
+    return GeCuiRepulsion{weight, influence, exponent};
+  }
+
+  SimulationSettings read_settings(const YAML::Node& node) const {
+    yaml_.expect_keys(node, "simulation",
+                      {"dt", "steps", "goal_tolerance", "stop_at_goal", "stall_gradient",
+                       "stall_speed", "outcome_window", "oscillation_progress", "safety_distance",
+                       "integrator", "collision", "max_step_fraction", "escape"});
+    SimulationSettings settings;
+    if (node["dt"]) {
+      settings.dt = yaml_.positive(node["dt"], "simulation.dt");
+      if (settings.dt > kMaxTimeStep) {
+        yaml_.fail(node["dt"], "simulation.dt",
+                   "must be at most " + detail::shortest(kMaxTimeStep) +
+                       " s: an Euler step that long says nothing about the motion, got " +
+                       detail::shortest(settings.dt));
+      }
+    }
+    if (node["steps"]) {
+      settings.steps =
+          static_cast<int>(yaml_.whole_number(node["steps"], "simulation.steps", 1, kMaxSteps,
+                                              "a stored run costs about 50 bytes a step"));
+    }
+    if (node["goal_tolerance"]) {
+      settings.goal_tolerance = yaml_.positive(node["goal_tolerance"], "simulation.goal_tolerance");
+    }
+    if (node["stop_at_goal"]) {
+      settings.stop_at_goal = yaml_.boolean(node["stop_at_goal"], "simulation.stop_at_goal");
+    }
+    if (node["stall_gradient"]) {
+      settings.stall_gradient = yaml_.positive(node["stall_gradient"], "simulation.stall_gradient");
+    }
+    if (node["stall_speed"]) {
+      settings.stall_speed = yaml_.positive(node["stall_speed"], "simulation.stall_speed");
+    }
+    if (node["outcome_window"]) {
+      settings.outcome_window = yaml_.positive(node["outcome_window"], "simulation.outcome_window");
+    }
+    if (node["oscillation_progress"]) {
+      settings.oscillation_progress =
+          yaml_.positive(node["oscillation_progress"], "simulation.oscillation_progress");
+    }
+    if (node["safety_distance"]) {
+      settings.safety_distance =
+          yaml_.non_negative(node["safety_distance"], "simulation.safety_distance");
+    }
+    if (node["integrator"]) {
+      settings.integrator =
+          yaml_.choice(node["integrator"], "simulation.integrator", {"euler", "rk4"}) == "rk4"
+              ? Integrator::rk4
+              : Integrator::euler;
+    }
+    if (node["collision"]) {
+      settings.collision =
+          yaml_.choice(node["collision"], "simulation.collision", {"endpoint", "swept"}) == "swept"
+              ? CollisionCheck::swept
+              : CollisionCheck::endpoint;
+    }
+    if (node["max_step_fraction"]) {
+      const double fraction =
+          yaml_.positive(node["max_step_fraction"], "simulation.max_step_fraction");
+      if (fraction > 1.0) {
+        yaml_.fail(node["max_step_fraction"], "simulation.max_step_fraction",
+                   "must be at most 1 (a step may go as far as the clearance it starts from)");
+      }
+      settings.max_step_fraction = fraction;
+    }
+    if (node["escape"]) settings.escape = read_escape(node["escape"]);
+    return settings;
+  }
+
+  EscapeSettings read_escape(const YAML::Node& node) const {
+    const std::string path = "simulation.escape";
+    yaml_.expect_keys(node, path, {"method", "max_escapes", "duration", "speed", "seed", "offset"});
+    EscapeSettings escape;
+    const std::string method = yaml_.choice(yaml_.required(node, path, "method"), path + ".method",
+                                            {"none", "random_walk", "virtual_obstacle"});
+    escape.method = method == "random_walk"        ? EscapeMethod::random_walk
+                    : method == "virtual_obstacle" ? EscapeMethod::virtual_obstacle
+                                                   : EscapeMethod::none;
+    if (node["max_escapes"]) {
+      escape.max_escapes = static_cast<int>(yaml_.whole_number(
+          node["max_escapes"], path + ".max_escapes", 1, 1000, "each escape adds work"));
+    }
+    if (node["duration"]) escape.duration = yaml_.positive(node["duration"], path + ".duration");
+    if (node["speed"]) escape.speed = yaml_.positive(node["speed"], path + ".speed");
+    if (node["seed"]) {
+      escape.seed = static_cast<std::uint64_t>(yaml_.whole_number(
+          node["seed"], path + ".seed", 0, std::numeric_limits<long long>::max(), "a seed"));
+    }
+    if (node["offset"]) escape.offset = yaml_.positive(node["offset"], path + ".offset");
+    return escape;
+  }
+
+  YamlReader yaml_;
+};
+
+BasinSpec read_basin(const YamlReader& yaml, const YAML::Node& node, const Scenario& scenario) {
+  yaml.expect_keys(node, "basin", {"grid", "heading", "headings", "color"});
+  const Workspace& w = scenario.workspace;
+  if (w.x_max - w.x_min != w.y_max - w.y_min) {
+    yaml.fail(node, "basin",
+              "a basin map needs a square workspace (its N x N cells are square), got " +
+                  describe_workspace(w));
+  }
+  BasinSpec spec;
+  spec.grid =
+      static_cast<int>(yaml.whole_number(yaml.required(node, "basin", "grid"), "basin.grid", 2,
+                                         kMaxBasinGrid, "each cell is a full simulation"));
+  const bool unicycle = std::holds_alternative<UnicycleRobot>(scenario.simulation.robot);
+  for (const char* key : {"heading", "headings"}) {
+    if (node[key] && !unicycle) {
+      yaml.fail(node[key], std::string("basin.") + key, "only a unicycle has a heading");
+    }
+  }
+  if (node["heading"] && node["headings"]) {
+    yaml.fail(node["headings"], "basin.headings",
+              "give one heading, or a number of headings for the worst case, not both");
+  }
+  if (node["heading"]) spec.heading = yaml.number(node["heading"], "basin.heading");
+  if (node["headings"]) {
+    spec.headings = static_cast<int>(yaml.whole_number(
+        node["headings"], "basin.headings", 2, kMaxBasinHeadings, "each heading is a whole map"));
+  }
+  if (node["color"]) {
+    spec.coloring = yaml.choice(node["color"], "basin.color", {"outcome", "time"}) == "time"
+                        ? BasinColoring::time
+                        : BasinColoring::outcome;
+  }
+  return spec;
+}
+
+/// Fails when the file asks for two ways of running at once.
+void check_one_study(const YamlReader& yaml, const YAML::Node& root, bool sweep) {
+  const YAML::Node figure = root["figure"];
+  const YAML::Node vary = figure ? figure["vary"] : YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node basin = root["basin"];
+  if (sweep && vary) yaml.fail(vary, "figure.vary", "a sweep varies its keys in sweep.set");
+  if (sweep && basin) yaml.fail(basin, "basin", "a file is a sweep or a basin map, not both");
+  if (basin && vary) yaml.fail(vary, "figure.vary", "a basin map draws one scenario");
+  if ((sweep || basin) && figure && figure["kind"] && figure["kind"].Scalar() == "surface") {
+    yaml.fail(figure["kind"], "figure.kind", "a sweep or basin map is drawn as a map");
+  }
+}
+
+/// Where `text` stops being UTF-8, if it does (yaml-cpp would guess another encoding from a byte
+/// order mark, or take the bytes as Latin-1, and report nonsense).
+std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80           ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xE  ? 3
+                               : (lead >> 3) == 0x1E ? 4
+                                                     : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
+    }
+    i += length;
+  }
+  return std::nullopt;
+}
+
+InputError file_error(const std::filesystem::path& path, const std::string& message) {
+  return {path.string(), 0, 0, message};
+}
+
+InputError size_error(const std::string& file_name, std::uintmax_t size) {
+  return {file_name, 0, 0,
+          std::to_string(size) + " bytes is more than the limit of " +
+              std::to_string(kMaxScenarioFileBytes) + " bytes for a scenario file"};
+}
+
+}  // namespace
+
+Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
+                                                             const std::string& file_name,
+                                                             const SweepRequest& sweep) {
+  if (yaml.size() > kMaxScenarioFileBytes) return size_error(file_name, yaml.size());
+  if (const auto bad = first_invalid_utf8(yaml)) {
+    return file_error(file_name, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
+                                     " is not part of a UTF-8 character); save it as UTF-8");
+  }
+  try {
+    const YAML::Node root = YAML::Load(std::string(yaml));
+    const YamlReader yaml_reader(file_name);
+    ScenarioDocument document;
+    document.text = std::string(yaml);
+    document.scenario = ScenarioReader(file_name).read(root);
+    const bool sweeps = root["sweep"] || !sweep.sets.empty();
+    check_one_study(yaml_reader, root, sweeps);
+    const YAML::Node absent(YAML::NodeType::Undefined);
+    const YAML::Node figure = root["figure"];
+    if (figure)
+      document.figure = detail::read_figure_section(yaml_reader, figure, document.scenario);
+    const YAML::Node vary = figure ? figure["vary"] : absent;
+    if (vary) {
+      document.varied_key = detail::varied_key(yaml_reader, vary);
+      const auto read = [&](const YAML::Node& variant) {
+        return ScenarioReader(file_name).read(variant);
+      };
+      for (auto& [label, scenario] : detail::read_variants(yaml_reader, root, vary, read)) {
+        detail::check_figure_fits(yaml_reader, vary, document.figure, scenario);
+        document.runs.push_back({label, std::move(scenario)});
+      }
+    } else {
+      document.runs.push_back({"", document.scenario});
+    }
+    if (sweeps) {
+      document.sweep = detail::read_sweep(yaml_reader, root, sweep, [&](const YAML::Node& variant) {
+        return ScenarioReader(file_name).read(variant);
+      });
+    }
+    if (root["basin"]) document.basin = read_basin(yaml_reader, root["basin"], document.scenario);
+    return document;
+  } catch (const detail::ReadFailure& failure) {
+    return failure.error;
+  } catch (const YAML::Exception& error) {
+    const bool known = !error.mark.is_null();
+    return InputError{file_name, known ? error.mark.line + 1 : 0, known ? error.mark.column + 1 : 0,
+                      "not valid YAML: " + error.msg};
+  }
+}
+
+Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path,
+                                                            const SweepRequest& sweep) {
+  std::error_code status;
+  if (!std::filesystem::exists(path, status)) return file_error(path, "no such file");
+  if (!std::filesystem::is_regular_file(path, status)) {
+    return file_error(path, "not a regular file (a scenario is a .yaml file)");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, status);
+  if (status) return file_error(path, "cannot read: " + status.message());
+  // Refused before it is read, so that a wrong path to a vast file costs nothing.
+  if (size > kMaxScenarioFileBytes) return size_error(path.string(), size);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) return file_error(path, "cannot read the file");
+  return parse_scenario_document(text.str(), path.string(), sweep);
+}
+
+Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name) {
+  auto document = parse_scenario_document(yaml, file_name);
+  if (!document) return document.error();
+  return std::move(document).value().scenario;
+}
+
+Result<Scenario, InputError> load_scenario(const std::filesystem::path& path) {
+  auto document = load_scenario_document(path);
+  if (!document) return document.error();
+  return std::move(document).value().scenario;
+}
+
+}  // namespace apfield

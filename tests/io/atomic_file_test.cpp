@@ -1,0 +1,58 @@
+#include "apfield/io/atomic_file.h"
+
+#include <algorithm>
+
+#include "support/temporary_directory.h"
+#include <gtest/gtest.h>
+
+namespace apfield {
+namespace {
+
+namespace fs = std::filesystem;
+
+class WriteFilesAtomically : public testing::TemporaryDirectoryTest {
+ protected:
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  static std::string read(const fs::path& path) { return testing::read_file(path); }
+};
+
+TEST_F(WriteFilesAtomically, WritesEveryFile) {
+  const auto error = write_files_atomically({{dir_ / "a.csv", "1,2\n"}, {dir_ / "b.json", "{}"}});
+  ASSERT_FALSE(error.has_value()) << *error;
+  EXPECT_EQ(entries(), (std::vector<std::string>{"a.csv", "b.json"}));
+  EXPECT_EQ(read(dir_ / "a.csv"), "1,2\n");
+  EXPECT_EQ(read(dir_ / "b.json"), "{}");
+}
+
+TEST_F(WriteFilesAtomically, ReplacesAnExistingFile) {
+  ASSERT_FALSE(write_files_atomically({{dir_ / "a.csv", "old"}}));
+  ASSERT_FALSE(write_files_atomically({{dir_ / "a.csv", "new"}}));
+  EXPECT_EQ(read(dir_ / "a.csv"), "new");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"a.csv"}));
+}
+
+TEST_F(WriteFilesAtomically, WritesNothingWhenOneFileCannotBeWritten) {
+  const auto error =
+      write_files_atomically({{dir_ / "a.csv", "1,2\n"}, {dir_ / "missing" / "b.json", "{}"}});
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->find("missing/b.json"), std::string::npos) << *error;
+  EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(WriteFilesAtomically, LeavesNoTemporaryWhenTheTargetIsADirectory) {
+  fs::create_directories(dir_ / "taken");
+  const auto error = write_files_atomically({{dir_ / "taken", "x"}});
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(entries(), (std::vector<std::string>{"taken"}));
+}
+
+}  // namespace
+}  // namespace apfield

@@ -1,0 +1,93 @@
+#include "apfield/io/run_output.h"
+
+#include <regex>
+
+#include "support/lab_fixtures.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace apfield {
+namespace {
+
+Scenario scenario_of(const SimulationInput& input) {
+  return {.title = "Lab", .workspace = {}, .simulation = input};
+}
+
+TEST(TrajectoryCsv, IntegratorRowsRoundTripExactly) {
+  const Scenario scenario = scenario_of(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  const testing::CsvTable table = testing::parse_csv(trajectory_csv(scenario, result));
+  EXPECT_EQ(table.header, (std::vector<std::string>{"step", "t", "x", "y"}));
+  ASSERT_EQ(table.rows.size(), result.trajectory.states.size());
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    EXPECT_EQ(table.rows[k][0], static_cast<double>(k));
+    EXPECT_EQ(table.rows[k][1], static_cast<double>(k) * 0.01);
+    EXPECT_EQ(table.rows[k][2], result.trajectory.states[k].position.x());
+    EXPECT_EQ(table.rows[k][3], result.trajectory.states[k].position.y());
+  }
+}
+
+TEST(TrajectoryCsv, UnicycleRowsCarrySpeedAndHeading) {
+  const Scenario scenario = scenario_of(testing::lab_unicycle_two_disc_obstacles());
+  const SimulationResult result = simulate(scenario.simulation);
+  const std::string csv = trajectory_csv(scenario, result);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "step,t,x,y,v,theta");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1),
+            "0,0,2,1,1,0.7853981633974483");
+  const testing::CsvTable table = testing::parse_csv(csv);
+  const RobotState& last = result.trajectory.states.back();
+  EXPECT_EQ(table.rows.back()[4], last.speed);
+  EXPECT_EQ(table.rows.back()[5], last.heading);
+}
+
+TEST(RunJson, CarriesTheOutcomeAndMetrics) {
+  const Scenario scenario = scenario_of(testing::lab_unicycle_two_disc_obstacles());
+  const SimulationResult result = simulate(scenario.simulation);
+  const auto json = nlohmann::json::parse(run_json(scenario, "lab.yaml", result));
+  EXPECT_EQ(json["scenario"], "lab.yaml");
+  EXPECT_EQ(json["robot"], "unicycle");
+  EXPECT_EQ(json["outcome"], std::string(to_string(result.outcome)));
+  EXPECT_EQ(json["steps"], 299);
+  EXPECT_EQ(json["final_state"]["theta"].get<double>(), result.trajectory.states.back().heading);
+  EXPECT_EQ(json["final_distance"].get<double>(), result.metrics.final_distance);
+  EXPECT_EQ(json["path_length"].get<double>(), result.metrics.path_length);
+  ASSERT_EQ(json["min_clearance"].size(), 2u);
+  EXPECT_EQ(json["min_clearance"][1].get<double>(), result.metrics.min_clearance[1]);
+  EXPECT_EQ(json["time_to_reach"].get<double>(), *result.metrics.time_to_reach);
+}
+
+TEST(RunJson, WritesNullForAGoalNeverReached) {
+  SimulationInput input = testing::lab_integrator_one_point_obstacle();
+  input.settings.steps = 5;
+  const Scenario scenario = scenario_of(input);
+  const auto json = nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input)));
+  EXPECT_TRUE(json["time_to_reach"].is_null());
+  EXPECT_EQ(json["outcome"], "max_steps");
+}
+
+TEST(RunSummary, SaysHowTheRunEndedAndWhere) {
+  const Scenario scenario = scenario_of(testing::lab_integrator_one_point_obstacle());
+  const std::string summary = run_summary(scenario, "lab.yaml", simulate(scenario.simulation));
+  EXPECT_EQ(summary.rfind("lab.yaml: reached after 299 steps (t = 2.99 s)\n", 0), 0u) << summary;
+  EXPECT_NE(summary.find("final position (6.0380, 6.0291)"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("min clearance 0.5505 m to obstacles[0] at (4.0000, 4.0000)"),
+            std::string::npos)
+      << summary;
+  EXPECT_EQ(summary.find("nan"), std::string::npos);
+}
+
+/// A run that blows up to 1e300 m: the summary stays readable, without "inf" or "nan".
+TEST(RunSummary, WritesHugeAndInfiniteNumbersReadably) {
+  SimulationInput input = testing::lab_integrator_one_point_obstacle();
+  input.settings.dt = 50.0;
+  const Scenario scenario = scenario_of(input);
+  const SimulationResult result = simulate(input);
+  ASSERT_EQ(result.outcome, Outcome::diverged);
+  const std::string summary = run_summary(scenario, "s.yaml", result);
+  EXPECT_FALSE(std::regex_search(summary, std::regex(R"(\b(inf|nan)\b)"))) << summary;
+  EXPECT_NE(summary.find("infinite m from the goal"), std::string::npos) << summary;
+  EXPECT_LT(summary.size(), 1000u) << summary;
+}
+
+}  // namespace
+}  // namespace apfield
