@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "apfield/report/render_scenario.h"
+#include "apfield/report/report.h"
 
 namespace apfield::detail {
 
