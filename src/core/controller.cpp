@@ -34,12 +34,12 @@ Control saturated_law(const UnicycleRobot& robot, const RobotState& state, const
 /// it the velocity w = -grad U(P) are v = w . (cos, sin) and omega = w . (-sin, cos) / l. The speed
 /// v is a state, tracked with gain K1.
 std::optional<Control> offset_point_law(const UnicycleRobot& robot, const RobotState& state,
-                                        const PotentialField& field) {
+                                        const PotentialField& field, const FieldMemory& memory) {
   const Vec2 along{std::cos(state.heading), std::sin(state.heading)};
   const Vec2 point = state.position + robot.offset * along;
-  std::optional<Vec2> gradient_there = gradient(field, point);
+  std::optional<Vec2> gradient_there = gradient(field, point, memory);
   // A point ahead inside an obstacle is steered by the field at the robot itself.
-  if (!gradient_there) gradient_there = gradient(field, state.position);
+  if (!gradient_there) gradient_there = gradient(field, state.position, memory);
   if (!gradient_there) return std::nullopt;
   Vec2 wanted = -*gradient_there;
   if (wanted.norm() > robot.limits.speed) wanted *= robot.limits.speed / wanted.norm();
@@ -51,15 +51,15 @@ std::optional<Control> offset_point_law(const UnicycleRobot& robot, const RobotS
 }  // namespace
 
 std::optional<Control> command(const Robot& robot, const RobotState& state,
-                               const PotentialField& field) {
+                               const PotentialField& field, const FieldMemory& memory) {
   const auto* unicycle = std::get_if<UnicycleRobot>(&robot);
   if (unicycle && unicycle->controller == UnicycleController::offset_point) {
     if (touches_any(field.environment.obstacles, state.position)) return std::nullopt;
-    const std::optional<Control> u = offset_point_law(*unicycle, state, field);
+    const std::optional<Control> u = offset_point_law(*unicycle, state, field, memory);
     if (!u) return std::nullopt;
     return within_limits(unicycle->limits, *u);
   }
-  const std::optional<Vec2> gradient_here = gradient(field, state.position);
+  const std::optional<Vec2> gradient_here = gradient(field, state.position, memory);
   if (!gradient_here) return std::nullopt;
   if (!unicycle) return control(robot, state, *gradient_here);
   if (unicycle->controller == UnicycleController::saturated) {

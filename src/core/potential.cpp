@@ -73,7 +73,8 @@ FieldSample sample_firas(double eta, double influence, const Environment& enviro
   return sum;
 }
 
-FieldSample sample_vortex(const VortexTerm& term, const Environment& environment, const Vec2& p) {
+FieldSample sample_vortex(const VortexTerm& term, const Environment& environment, const Vec2& p,
+                          std::span<const int> senses) {
   FieldSample sum;
   for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
     const Disc& disc = environment.obstacles[i];
@@ -81,7 +82,7 @@ FieldSample sample_vortex(const VortexTerm& term, const Environment& environment
     if (d.rho > term.influence) continue;
     const double excess = 1.0 / d.rho - 1.0 / term.influence;
     const Vec2 firas_gradient = -term.weight * excess / (d.rho * d.rho) * d.direction;
-    const int recorded = i < term.senses.size() ? term.senses[i] : 0;
+    const int recorded = i < senses.size() ? senses[i] : 0;
     const int sense = recorded != 0 ? recorded : vortex_sense(disc, environment.goal, p);
     // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
     const Vec2 turned = sense > 0 ? Vec2(firas_gradient.y(), -firas_gradient.x())
@@ -145,10 +146,11 @@ bool touches_any(std::span<const Disc> obstacles, const Vec2& p) {
 }
 
 std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environment& environment,
-                                       const Vec2& p) {
+                                       const Vec2& p, std::span<const int> vortex_senses) {
   struct Visitor {
     const Environment& environment;
     const Vec2& p;
+    std::span<const int> vortex_senses;
     std::optional<FieldSample> operator()(const QuadraticAttraction& t) const {
       return sample_quadratic(t, environment, p);
     }
@@ -168,20 +170,25 @@ std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environm
       return sample_ge_cui(t, environment, p);
     }
     std::optional<FieldSample> operator()(const VortexTerm& t) const {
-      return sample_vortex(t, environment, p);
+      return sample_vortex(t, environment, p, vortex_senses);
     }
     std::optional<FieldSample> operator()(const NavigationFunction& t) const {
       return sample_navigation(t, environment, p);
     }
   };
-  return std::visit(Visitor{environment, p}, term);
+  return std::visit(Visitor{environment, p, vortex_senses}, term);
 }
 
-std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p) {
+std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p,
+                                  const FieldMemory& memory) {
   if (touches_any(field.environment.obstacles, p)) return std::nullopt;
   FieldSample total;
-  for (const PotentialTerm& term : field.terms) {
-    const std::optional<FieldSample> part = sample_term(term, field.environment, p);
+  for (std::size_t i = 0; i < field.terms.size(); ++i) {
+    const std::span<const int> senses = i < memory.vortex_senses.size()
+                                            ? std::span<const int>(memory.vortex_senses[i])
+                                            : std::span<const int>();
+    const std::optional<FieldSample> part =
+        sample_term(field.terms[i], field.environment, p, senses);
     if (!part) return std::nullopt;
     total.value += part->value;
     total.gradient += part->gradient;
@@ -189,8 +196,9 @@ std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p) {
   return total;
 }
 
-std::optional<Vec2> gradient(const PotentialField& field, const Vec2& p) {
-  const std::optional<FieldSample> total = sample(field, p);
+std::optional<Vec2> gradient(const PotentialField& field, const Vec2& p,
+                             const FieldMemory& memory) {
+  const std::optional<FieldSample> total = sample(field, p, memory);
   if (!total) return std::nullopt;
   return total->gradient;
 }

@@ -42,10 +42,11 @@ bool segment_touches_any(std::span<const Disc> obstacles, const Vec2& a, const V
 /// The classic RK4 step: the controller is evaluated at the four stages, so the step follows the
 /// closed loop. Empty when a stage lands inside an obstacle.
 std::optional<RobotState> rk4_step(const Robot& robot, const PotentialField& field,
-                                   const RobotState& state, const Control& first, double dt) {
+                                   const FieldMemory& memory, const RobotState& state,
+                                   const Control& first, double dt) {
   const StateRate k1 = rate(robot, state, first);
   auto stage = [&](const RobotState& at) -> std::optional<StateRate> {
-    const std::optional<Control> u = command(robot, at, field);
+    const std::optional<Control> u = command(robot, at, field, memory);
     if (!u) return std::nullopt;
     return rate(robot, at, *u);
   };
@@ -97,11 +98,11 @@ class Integration {
       }
       record_vortex_senses(current.position);
       std::optional<Control> command_here =
-          walking_ > 0 ? walk_command(current) : command(input_.robot, current, field_);
+          walking_ > 0 ? walk_command(current) : command(input_.robot, current, field_, memory_);
       if (!command_here) return Outcome::collided;
       std::optional<RobotState> next = step(input_.robot, current, *command_here, settings_.dt);
       if (settings_.integrator == Integrator::rk4 && walking_ == 0) {
-        next = rk4_step(input_.robot, field_, current, *command_here, settings_.dt);
+        next = rk4_step(input_.robot, field_, memory_, current, *command_here, settings_.dt);
         if (!next) return Outcome::collided;
       }
       if (settings_.max_step_fraction) {
@@ -134,16 +135,18 @@ class Integration {
   /// frees it when the robot leaves: one sense per encounter.
   void record_vortex_senses(const Vec2& p) {
     const Environment& environment = field_.environment;
-    for (PotentialTerm& term : field_.terms) {
-      auto* vortex = std::get_if<VortexTerm>(&term);
+    memory_.vortex_senses.resize(field_.terms.size());
+    for (std::size_t t = 0; t < field_.terms.size(); ++t) {
+      const auto* vortex = std::get_if<VortexTerm>(&field_.terms[t]);
       if (!vortex) continue;
-      vortex->senses.resize(environment.obstacles.size(), 0);
+      std::vector<int>& senses = memory_.vortex_senses[t];
+      senses.resize(environment.obstacles.size(), 0);
       for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
         const Disc& disc = environment.obstacles[i];
         if (clearance(disc, p) > vortex->influence) {
-          vortex->senses[i] = 0;
-        } else if (vortex->senses[i] == 0) {
-          vortex->senses[i] = vortex_sense(disc, environment.goal, p);
+          senses[i] = 0;
+        } else if (senses[i] == 0) {
+          senses[i] = vortex_sense(disc, environment.goal, p);
         }
       }
     }
@@ -202,6 +205,7 @@ class Integration {
   const SimulationSettings& settings_;
   std::span<const Disc> obstacles_;  ///< the real ones, for collisions
   PotentialField field_;             ///< the field followed, with any virtual obstacles
+  FieldMemory memory_;               ///< the vortices' senses on this encounter
   std::mt19937_64 random_;
   std::vector<Escape> escapes_;
   int still_steps_ = 0;

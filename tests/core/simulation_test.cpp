@@ -475,10 +475,11 @@ TEST(Vortex, KeepsItsSenseForTheWholeEncounter) {
   EXPECT_EQ(vortex_sense(disc, goal, {3.9, 3.5}), -1);  // below the line: counterclockwise
   EXPECT_EQ(vortex_sense(disc, goal, {3.5, 3.9}), 1);   // above it: clockwise
   const Environment environment{.goal = goal, .obstacles = {disc}};
-  VortexTerm recorded{2.0, 1.5, {-1}};
+  const PotentialField field{environment, {VortexTerm{2.0, 1.5}}};
+  const FieldMemory recorded{.vortex_senses = {{-1}}};
   const Vec2 above{3.5, 4.2};
-  const Vec2 by_side = gradient({environment, {VortexTerm{2.0, 1.5}}}, above).value();
-  const Vec2 kept = gradient({environment, {recorded}}, above).value();
+  const Vec2 by_side = gradient(field, above).value();
+  const Vec2 kept = gradient(field, above, recorded).value();
   EXPECT_NEAR((kept + by_side).norm(), 0.0, 1e-12);  // the recorded sense wins
 }
 

@@ -53,14 +53,12 @@ struct GeCuiRepulsion {
 /// A circulation round each obstacle: Khatib's FIRAS gradient within the influence distance,
 /// turned by 90 degrees, so that -grad U slides the robot round the obstacle instead of holding it
 /// in front. The sense is the one that takes the robot round towards the goal on its own side of
-/// the line from the obstacle to the goal (clockwise on the line itself). The simulator chooses it
-/// once per encounter: when the robot comes within the influence distance it records the sense in
-/// `senses`, and keeps it until the robot leaves. Not the gradient of a potential: its value is 0.
+/// the line from the obstacle to the goal (clockwise on the line itself). A simulator chooses it
+/// once per encounter, when the robot comes within the influence distance, and keeps it in its
+/// `FieldMemory` until the robot leaves. Not the gradient of a potential: its value is 0.
 struct VortexTerm {
-  double weight = 1.0;      ///< eta, >= 0
-  double influence = 1.0;   ///< rho0, m, > 0
-  std::vector<int> senses;  ///< per obstacle: +1 clockwise, -1 counterclockwise, 0 (or missing)
-                            ///< by the side of the line the point is on
+  double weight = 1.0;     ///< eta, >= 0
+  double influence = 1.0;  ///< rho0, m, > 0
 };
 
 /// The sense a vortex sends a robot at p round `disc`: +1 clockwise, -1 counterclockwise.
@@ -94,6 +92,16 @@ struct PotentialField {
   std::vector<PotentialTerm> terms;  ///< summed in this order
 };
 
+/// What a simulator remembers of its run that changes the field the robot feels: the sense each
+/// vortex chose round each obstacle on the robot's current encounter with it. A field sampled
+/// without memory (a figure's arrows) takes each vortex's sense from the side of the line the point
+/// is on.
+struct FieldMemory {
+  /// per term of the field, in its order (empty for all but vortices), per obstacle: +1 clockwise,
+  /// -1 counterclockwise, 0 (or missing) none chosen yet
+  std::vector<std::vector<int>> vortex_senses;
+};
+
 /// The value of U and its gradient at one point.
 struct FieldSample {
   double value = 0.0;
@@ -101,14 +109,18 @@ struct FieldSample {
 };
 
 /// U and grad U of one term at p; empty when p is inside or on an obstacle (U is infinite there).
+/// `vortex_senses`: a vortex's chosen senses per obstacle (FieldMemory); other terms ignore it.
 std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environment& environment,
-                                       const Vec2& p);
+                                       const Vec2& p, std::span<const int> vortex_senses = {});
 
-/// U and grad U summed over all terms at p; empty when p is inside or on an obstacle.
-std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p);
+/// U and grad U summed over all terms at p, as a robot with `memory` feels it; empty when p is
+/// inside or on an obstacle.
+std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p,
+                                  const FieldMemory& memory = {});
 
 /// grad U at p alone (what the robots follow); empty when p is inside or on an obstacle.
-std::optional<Vec2> gradient(const PotentialField& field, const Vec2& p);
+std::optional<Vec2> gradient(const PotentialField& field, const Vec2& p,
+                             const FieldMemory& memory = {});
 
 /// True when p is inside or on the rim of any of the obstacles.
 bool touches_any(std::span<const Disc> obstacles, const Vec2& p);
