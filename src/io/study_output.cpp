@@ -1,7 +1,10 @@
 #include "apfield/io/study_output.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "number_format.h"
 
@@ -39,6 +42,37 @@ std::optional<double> read_number(std::string_view text) {
   return value;
 }
 
+/// The column of `metric` in a basin CSV.
+std::size_t basin_column(Metric metric) {
+  const std::vector<std::string_view> columns = split(basin_csv_header(), ',');
+  return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), to_string(metric)) -
+                                  columns.begin());
+}
+
+/// One data row of a basin CSV, newline included, or what is wrong with it.
+Result<BasinRow, std::string> read_basin_row(std::string_view row) {
+  static const std::size_t columns = split(basin_csv_header(), ',').size();
+  static const std::size_t time_column = basin_column(Metric::time_to_reach);
+  static const std::size_t length_column = basin_column(Metric::path_length);
+  const std::vector<std::string_view> fields = split(row.substr(0, row.size() - 1), ',');
+  if (fields.size() != columns) {
+    return "expected " + std::to_string(columns) + " fields, got " + std::to_string(fields.size());
+  }
+  const auto x = read_number(fields[0]);
+  const auto y = read_number(fields[1]);
+  const auto outcome = outcome_from_string(fields[2]);
+  if (!x || !y || !outcome) return std::string("expected x, y and an outcome name at the start");
+  BasinRow parsed{.start = {*x, *y},
+                  .cell = {*outcome, std::nullopt},
+                  .path_length = read_number(fields[length_column]),
+                  .text = std::string(row)};
+  if (!fields[time_column].empty()) {
+    parsed.cell.time_to_reach = read_number(fields[time_column]);
+    if (!parsed.cell.time_to_reach) return std::string("time_to_reach is not a number");
+  }
+  return parsed;
+}
+
 }  // namespace
 
 std::string basin_csv_header() { return "x,y," + summary_csv_header(); }
@@ -64,11 +98,6 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<SimulationResult>
 Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
                                                           const std::string& file) {
   const std::string header = basin_csv_header();
-  const std::vector<std::string_view> columns = split(header, ',');
-  std::size_t time_column = 0;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    if (columns[c] == to_string(Metric::time_to_reach)) time_column = c;
-  }
   std::vector<BasinRow> rows;
   std::size_t start = 0;
   int line = 0;
@@ -78,39 +107,121 @@ Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
     if (end == std::string_view::npos) {
       return InputError{file, line, 0, "the last line has no newline: the file is cut short"};
     }
-    const std::string_view row = text.substr(start, end - start);
-    const std::string_view with_newline = text.substr(start, end - start + 1);
+    const std::string_view row = text.substr(start, end - start + 1);
     start = end + 1;
     if (line == 1) {
-      if (row != header) {
+      if (row.substr(0, row.size() - 1) != header) {
         return InputError{file, 1, 1, "not a basin CSV: the header must be " + header};
       }
       continue;
     }
-    const std::vector<std::string_view> fields = split(row, ',');
-    if (fields.size() != columns.size()) {
-      return InputError{file, line, 0,
-                        "expected " + std::to_string(columns.size()) + " fields, got " +
-                            std::to_string(fields.size())};
-    }
-    const auto x = read_number(fields[0]);
-    const auto y = read_number(fields[1]);
-    const auto outcome = outcome_from_string(fields[2]);
-    if (!x || !y || !outcome) {
-      return InputError{file, line, 0, "expected x, y and an outcome name at the start"};
-    }
-    BasinRow parsed{
-        .start = {*x, *y}, .cell = {*outcome, std::nullopt}, .text = std::string(with_newline)};
-    if (!fields[time_column].empty()) {
-      parsed.cell.time_to_reach = read_number(fields[time_column]);
-      if (!parsed.cell.time_to_reach) {
-        return InputError{file, line, 0, "time_to_reach is not a number"};
-      }
-    }
-    rows.push_back(std::move(parsed));
+    auto parsed = read_basin_row(row);
+    if (!parsed) return InputError{file, line, 0, parsed.error()};
+    rows.push_back(std::move(parsed).value());
   }
   if (line == 0) return InputError{file, 0, 0, "the file is empty"};
   return rows;
+}
+
+Result<std::vector<BasinRow>, InputError> load_basin_csv(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return InputError{file.string(), 0, 0, "cannot read the file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_basin_csv(text.str(), file.string());
+}
+
+namespace {
+
+/// Where the grid's cell under `start` is, or nothing when `start` is no cell centre of it.
+std::optional<std::size_t> cell_at(const Workspace& w, int grid, const Vec2& start) {
+  const double column = std::floor((start.x() - w.x_min) / (w.x_max - w.x_min) * grid);
+  const double line = std::floor((start.y() - w.y_min) / (w.y_max - w.y_min) * grid);
+  if (column < 0 || column >= grid || line < 0 || line >= grid) return std::nullopt;
+  const std::size_t index = static_cast<std::size_t>(line) * static_cast<std::size_t>(grid) +
+                            static_cast<std::size_t>(column);
+  if (cell_center(w, grid, index) != start) return std::nullopt;
+  return index;
+}
+
+/// The shards' rows in cell order, or why they are not one whole map.
+Result<std::vector<const BasinRow*>, std::string> order_cells(
+    const Workspace& workspace, int grid, const std::vector<std::vector<BasinRow>>& shards) {
+  std::vector<const BasinRow*> ordered(
+      static_cast<std::size_t>(grid) * static_cast<std::size_t>(grid), nullptr);
+  for (const std::vector<BasinRow>& shard : shards) {
+    for (const BasinRow& row : shard) {
+      const std::string at = std::to_string(row.start.x()) + ", " + std::to_string(row.start.y());
+      const auto index = cell_at(workspace, grid, row.start);
+      if (!index) {
+        return "a row starts at (" + at +
+               "), which is no cell centre of this scenario's map: were the shards made from "
+               "another scenario?";
+      }
+      if (ordered[*index]) {
+        return "the cell at (" + at + ") is in two shards: a shard is given twice";
+      }
+      ordered[*index] = &row;
+    }
+  }
+  return ordered;
+}
+
+/// Simulates the first cell of every shard again and compares it with the shard's row, so that
+/// shards of another scenario, or of other options, are refused rather than drawn over this one.
+/// The comparison allows for rounding, as the shards may come from machines with other vector
+/// units; the new row is compared as the CSV holds it.
+std::optional<std::string> check_first_rows(const Scenario& scenario, const BasinSpec& spec,
+                                            const std::vector<std::vector<BasinRow>>& shards) {
+  for (const std::vector<BasinRow>& shard : shards) {
+    if (shard.empty()) continue;
+    const BasinRow& stored = shard.front();
+    const std::size_t cell = *cell_at(scenario.workspace, spec.grid, stored.start);
+    const auto again = simulate_basin(scenario, spec, {cell, cell + 1});
+    const BasinRow expected =
+        read_basin_row(basin_csv_row(stored.start, again->front(), scenario.simulation.settings.dt))
+            .value();
+    const bool same_length = expected.path_length && stored.path_length
+                                 ? std::abs(*stored.path_length - *expected.path_length) <=
+                                       1e-9 * (1.0 + *expected.path_length)
+                                 : expected.path_length == stored.path_length;
+    if (expected.cell.outcome != stored.cell.outcome || !same_length) {
+      return "the shard row for the start at " + shortest(stored.start.x()) + ", " +
+             shortest(stored.start.y()) + " is not what " + scenario.title +
+             " gives there: were the shards made from another scenario, or with other "
+             "--heading, --headings options?";
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<MergedBasin, std::string> merge_basin_shards(
+    const Scenario& scenario, const BasinSpec& spec,
+    const std::vector<std::vector<BasinRow>>& shards, std::optional<int> grid) {
+  std::size_t rows = 0;
+  for (const std::vector<BasinRow>& shard : shards) rows += shard.size();
+  const auto side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(rows))));
+  if (side < 2 || static_cast<std::size_t>(side) * static_cast<std::size_t>(side) != rows) {
+    return "the shards hold " + std::to_string(rows) +
+           " rows, not the N x N cells of a whole map: a shard is missing or given twice";
+  }
+  if (grid && *grid != side) {
+    return "the shards hold a " + std::to_string(side) + " x " + std::to_string(side) +
+           " map, not --grid " + std::to_string(*grid);
+  }
+  BasinSpec whole = spec;
+  whole.grid = side;
+  auto ordered = order_cells(scenario.workspace, side, shards);
+  if (!ordered) return ordered.error();
+  if (auto failure = check_first_rows(scenario, whole, shards)) return *failure;
+  MergedBasin merged{.map = {.grid = side}, .csv = basin_csv_header() + '\n'};
+  for (const BasinRow* row : ordered.value()) {
+    merged.csv += row->text;
+    merged.map.cells.push_back(row->cell);
+  }
+  return merged;
 }
 
 }  // namespace apfield

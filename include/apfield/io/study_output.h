@@ -1,10 +1,13 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "apfield/core/basin.h"
 #include "apfield/core/result.h"
 #include "apfield/core/sweep_plan.h"
 #include "apfield/figure/basin_figure.h"
@@ -26,11 +29,30 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<SimulationResult>
 struct BasinRow {
   Vec2 start;
   BasinCell cell;
-  std::string text;  ///< the row exactly as read, newline included
+  std::optional<double> path_length;  ///< m, as the row holds it
+  std::string text;                   ///< the row exactly as read, newline included
 };
 
 /// The data rows of a basin CSV file's text (its header checked); `file` names it in errors.
 Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
                                                           const std::string& file);
+
+/// The data rows of a basin CSV file, read as parse_basin_csv reads text.
+Result<std::vector<BasinRow>, InputError> load_basin_csv(const std::filesystem::path& file);
+
+/// A whole basin map put back together from the CSV rows of its shards.
+struct MergedBasin {
+  BasinMap map;
+  std::string csv;  ///< the CSV one unsharded run writes
+};
+
+/// Reassembles the rows of every shard (one list per shard file, the files in any order) into the
+/// map of `scenario` that `spec` (its grid aside) draws, or says why the shards do not make one:
+/// a shard missing or given twice, a row off the cell centres, or a shard whose first row
+/// `scenario` does not give (another scenario, or other heading options). `grid`: the side the
+/// shards must hold, when the command line names one.
+Result<MergedBasin, std::string> merge_basin_shards(
+    const Scenario& scenario, const BasinSpec& spec,
+    const std::vector<std::vector<BasinRow>>& shards, std::optional<int> grid);
 
 }  // namespace apfield
