@@ -115,6 +115,7 @@ add_library(apfield_report
   report/sections.cpp
   report/report.cpp
   report/scenario_animation.cpp
+  report/study.cpp
   report/surface_figure.cpp)
 add_library(apfield::report ALIAS apfield_report)
 apfield_layer_headers(apfield_report report)

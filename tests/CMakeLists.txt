@@ -80,6 +80,11 @@ apfield_add_test(report_tests report/report_test.cpp report/surface_figure_test.
   LIBRARIES apfield::report nlohmann_json::nlohmann_json)
 target_include_directories(report_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 
+# The study pipeline, checked against the files the command line writes.
+apfield_add_test(study_tests report/study_test.cpp LIBRARIES apfield::report)
+target_compile_definitions(study_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>")
+add_dependencies(study_tests apfield)
+
 apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>"
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")

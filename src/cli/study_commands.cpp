@@ -1,26 +1,18 @@
 #include "study_commands.h"
 
-#include <algorithm>
 #include <charconv>
-#include <chrono>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <variant>
 
 #include "exit_codes.h"
 #include "long_run.h"
 
-#include "apfield/core/sweep_simulation.h"
-#include "apfield/figure/basin_figure.h"
-#include "apfield/figure/sweep_figure.h"
 #include "apfield/io/atomic_file.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/io/study_output.h"
-#include "apfield/report/render_scenario.h"
+#include "apfield/report/study.h"
 
 namespace apfield::cli {
 namespace {
@@ -50,69 +42,47 @@ std::optional<Shard> parse_shard(const std::string& text) {
   return Shard{k - 1, n};
 }
 
-/// The scenario file and the basin map it asks for, the command line's options applied.
+Failure failure_of(const RenderFailure& failure) {
+  return {failure.bad_input ? kExitBadInput : kExitRuntimeFailure, failure.message};
+}
+
+/// The formats the command line names; unset when it names none.
+std::variant<std::optional<std::vector<ImageFormat>>, Failure> chosen_formats(
+    const std::vector<std::string>& names) {
+  if (names.empty()) return std::nullopt;
+  auto formats = parse_formats(names);
+  if (!formats) return Failure{kExitBadInput, formats.error()};
+  return std::move(formats).value();
+}
+
+std::optional<std::filesystem::path> csv_file(const std::string& csv) {
+  if (csv.empty()) return std::nullopt;
+  return csv;
+}
+
+/// The scenario file as the basin map it asks for, and the formats to draw it in, the command
+/// line's options applied.
 struct BasinJob {
   ScenarioDocument document;
-  BasinSpec spec;
-  std::vector<ImageFormat> formats;
+  std::optional<std::vector<ImageFormat>> formats;
 };
-
-std::optional<Failure> check_heading_options(const BasinOptions& options,
-                                             const Scenario& scenario) {
-  const bool unicycle = std::holds_alternative<UnicycleRobot>(scenario.simulation.robot);
-  if ((options.heading || options.headings) && !unicycle) {
-    return Failure{kExitBadInput, options.scenario +
-                                      ": --heading and --headings are for a unicycle; this "
-                                      "scenario's robot is an integrator"};
-  }
-  if (options.heading && options.headings) {
-    return Failure{kExitBadInput, "give --heading or --headings, not both"};
-  }
-  const Workspace& w = scenario.workspace;
-  if (w.x_max - w.x_min != w.y_max - w.y_min) {
-    return Failure{kExitBadInput, options.scenario +
-                                      ": a basin map needs a square workspace (its N x N cells "
-                                      "are square)"};
-  }
-  return std::nullopt;
-}
 
 /// `grid_known`: the grid comes from elsewhere (the shards being merged), so none is required.
 std::variant<BasinJob, Failure> prepare_basin(const BasinOptions& options, bool grid_known) {
   auto loaded = load_scenario_document(options.scenario);
   if (!loaded) return Failure{kExitBadInput, to_string(loaded.error())};
-  BasinJob job{std::move(loaded).value(), {}, {}};
-  if (job.document.sweep || job.document.varied_key.size() > 0) {
-    return Failure{kExitBadInput, options.scenario +
-                                      ": a basin map draws one scenario; this file is a sweep "
-                                      "or varies a key"};
-  }
-  if (auto failure = check_heading_options(options, job.document.scenario)) return *failure;
-  job.spec = job.document.basin.value_or(BasinSpec{});
-  if (options.grid) {
-    job.spec.grid = *options.grid;
-  } else if (!job.document.basin && !grid_known) {
-    return Failure{kExitBadInput,
-                   "--grid N is required: " + options.scenario + " has no basin: section"};
-  }
-  if (options.heading) {
-    job.spec.heading = *options.heading;
-    job.spec.headings = 1;
-  }
-  if (options.headings) {
-    job.spec.headings = *options.headings;
-    job.spec.heading.reset();
-  }
+  std::optional<BasinColoring> coloring;
   if (options.color) {
-    job.spec.coloring = *options.color == "time" ? BasinColoring::time : BasinColoring::outcome;
+    coloring = *options.color == "time" ? BasinColoring::time : BasinColoring::outcome;
   }
-  job.formats = job.document.figure.formats;
-  if (!options.formats.empty()) {
-    auto formats = parse_formats(options.formats);
-    if (!formats) return Failure{kExitBadInput, formats.error()};
-    job.formats = std::move(formats).value();
-  }
-  return job;
+  auto document =
+      basin_document(std::move(loaded).value(), options.scenario,
+                     {options.grid, options.heading, options.headings, coloring}, grid_known);
+  if (!document) return failure_of(document.error());
+  auto formats = chosen_formats(options.formats);
+  if (auto* failure = std::get_if<Failure>(&formats)) return *failure;
+  return BasinJob{std::move(document).value(),
+                  std::get<std::optional<std::vector<ImageFormat>>>(std::move(formats))};
 }
 
 std::optional<Failure> check_out_dir(const std::string& out_dir) {
@@ -120,78 +90,37 @@ std::optional<Failure> check_out_dir(const std::string& out_dir) {
   return Failure{kExitRuntimeFailure, "--out: '" + out_dir + "' is not a directory"};
 }
 
-std::string stem_of(const std::string& scenario) {
-  return std::filesystem::path(scenario).stem().string();
+/// Runs the study, Ctrl-C stopping it (under the caller's InterruptGuard) and a progress bar
+/// named `what` showing it.
+Result<std::optional<StudyOutput>, RenderFailure> run_with_progress(
+    const ScenarioDocument& document, StudyOptions study, const std::string& what, bool quiet) {
+  ProgressBar bar(what, quiet);
+  study.stop = &interrupted();
+  study.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  return run_study(document, study);
 }
 
-/// Draws the whole map into files (figure formats, and the CSV when asked) and writes them all or
-/// none.
-int write_basin(const BasinOptions& options, const BasinJob& job, const BasinMap& map,
-                std::string csv) {
-  const Figure figure =
-      build_basin_figure(job.document.figure, job.document.scenario, job.spec, map);
-  auto files = render_figure_files(figure, options.out_dir, stem_of(options.scenario), job.formats,
-                                   job.document.figure.dpi);
-  if (!files) return report({kExitRuntimeFailure, files.error().message});
-  std::vector<FileContent> outputs = std::move(files).value();
-  if (!options.csv.empty()) outputs.push_back({options.csv, std::move(csv)});
+/// Writes the study's files, all or none; prints its summary and, with `list_files`, each file.
+int write_study(const StudyOutput& output, bool list_files) {
+  std::vector<FileContent> outputs = output.figures;
+  if (output.table) outputs.push_back(*output.table);
   if (const auto error = write_files_atomically(outputs)) {
     return report({kExitRuntimeFailure, *error});
   }
-  std::cout << outcome_shares(map) << '\n';
+  std::cout << output.summary << '\n';
+  if (!list_files) return kExitOk;
   for (const FileContent& file : outputs) {
     std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";
   }
   return kExitOk;
 }
 
-/// The field of a basin CSV row under the header's column `name`.
-std::string field(const std::string& row, std::string_view name) {
-  std::istringstream header(basin_csv_header());
-  std::istringstream cells(row);
-  std::string column;
-  std::string cell;
-  while (std::getline(header, column, ',') && std::getline(cells, cell, ',')) {
-    if (column == name) return cell;
-  }
-  return "";
-}
-
-std::optional<double> number(const std::string& text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-/// Recomputes the first cell of every shard and compares it with the shard's row, so that shards
-/// of another scenario, or of other options, are refused rather than drawn over this one. The
-/// comparison allows for rounding, as the shards may come from machines with other vector units.
-std::optional<Failure> check_sample(const BasinJob& job,
-                                    const std::vector<const BasinRow*>& ordered,
-                                    const std::vector<std::size_t>& cells) {
-  const double dt = job.document.scenario.simulation.settings.dt;
-  for (std::size_t cell : cells) {
-    const auto again = simulate_basin(job.document.scenario, job.spec, {cell, cell + 1});
-    const std::string expected = basin_csv_row(
-        cell_center(job.document.scenario.workspace, job.spec.grid, cell), again->front(), dt);
-    const std::string& stored = ordered[cell]->text;
-    const auto expected_length = number(field(expected, "path_length"));
-    const auto stored_length = number(field(stored, "path_length"));
-    const bool same_length =
-        expected_length && stored_length
-            ? std::abs(*stored_length - *expected_length) <= 1e-9 * (1.0 + *expected_length)
-            : expected_length == stored_length;
-    const bool same = field(expected, "outcome") == field(stored, "outcome") && same_length;
-    if (!same) {
-      return Failure{kExitBadInput,
-                     "the shard row for the start at " + field(stored, "x") + ", " +
-                         field(stored, "y") + " is not what " + job.document.scenario.title +
-                         " gives there: were the shards made from another scenario, or with "
-                         "other --heading, --headings options?"};
-    }
-  }
-  return std::nullopt;
+void print_throughput(const Throughput& throughput) {
+  std::ostringstream timing;
+  timing.precision(3);
+  timing << "apfield: " << throughput.runs << " starts simulated in " << throughput.seconds
+         << " s (" << throughput.robot_steps / throughput.seconds / 1e6 << " M robot-steps/s)\n";
+  std::cerr << timing.str();
 }
 
 }  // namespace
@@ -200,181 +129,74 @@ int run_basin(const BasinOptions& options) {
   auto prepared = prepare_basin(options, false);
   if (auto* failure = std::get_if<Failure>(&prepared)) return report(*failure);
   const BasinJob& job = std::get<BasinJob>(prepared);
-  Shard shard;
+  std::optional<Shard> shard;
   if (!options.shard.empty()) {
-    const auto parsed = parse_shard(options.shard);
-    if (!parsed) {
+    shard = parse_shard(options.shard);
+    if (!shard) {
       return report(
           {kExitBadInput, "--shard: expected K/N with 1 <= K <= N, got '" + options.shard + "'"});
     }
     if (options.csv.empty()) {
       return report({kExitBadInput, "--shard writes only its CSV rows: give --csv FILE"});
     }
-    shard = *parsed;
   } else if (auto failure = check_out_dir(options.out_dir)) {
     return report(*failure);
   }
-
-  const auto grid = static_cast<std::size_t>(job.spec.grid);
-  const IndexRange cells = shard_range(grid * grid, shard);
   const InterruptGuard guard;
-  const auto start = std::chrono::steady_clock::now();
-  std::optional<std::vector<RunSummary>> runs;
-  {
-    ProgressBar bar("basin", options.quiet);
-    runs = simulate_basin(
-        job.document.scenario, job.spec, cells,
-        {.stop = &interrupted(),
-         .progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); }});
-  }
-  if (!runs) return report({kExitInterrupted, kInterruptedMessage});
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double dt = job.document.scenario.simulation.settings.dt;
-  std::string csv;
-  if (!options.csv.empty()) csv = basin_csv_header() + '\n';
-  for (std::size_t i = 0; i < runs->size() && !options.csv.empty(); ++i) {
-    csv +=
-        basin_csv_row(cell_center(job.document.scenario.workspace, job.spec.grid, cells.begin + i),
-                      (*runs)[i], dt);
-  }
-  if (!options.quiet) {
-    const double robot_steps = static_cast<double>(runs->size()) * std::max(job.spec.headings, 1) *
-                               job.document.scenario.simulation.settings.steps;
-    std::ostringstream timing;
-    timing.precision(3);
-    timing << "apfield: " << runs->size() << " starts simulated in " << seconds << " s ("
-           << robot_steps / seconds / 1e6 << " M robot-steps/s)\n";
-    std::cerr << timing.str();
-  }
-  if (!options.shard.empty()) {
-    if (const auto error = write_files_atomically({{options.csv, std::move(csv)}})) {
-      return report({kExitRuntimeFailure, *error});
-    }
-    std::cout << "shard " << options.shard << ": cells " << cells.begin << " to " << cells.end
-              << " of " << grid * grid << " -> " << options.csv << '\n';
-    return kExitOk;
-  }
-  return write_basin(options, job, basin_map(job.spec.grid, *runs), std::move(csv));
+  const auto study = run_with_progress(job.document,
+                                       {.scenario_file = options.scenario,
+                                        .out_dir = options.out_dir,
+                                        .formats = job.formats,
+                                        .table = csv_file(options.csv),
+                                        .cells = SimulatedCells{shard}},
+                                       "basin", options.quiet);
+  if (!study) return report(failure_of(study.error()));
+  if (!study.value()) return report({kExitInterrupted, kInterruptedMessage});
+  const StudyOutput& output = *study.value();
+  if (!options.quiet) print_throughput(*output.throughput);
+  return write_study(output, !shard);
 }
 
 int run_merge(const BasinOptions& options) {
   auto prepared = prepare_basin(options, true);
   if (auto* failure = std::get_if<Failure>(&prepared)) return report(*failure);
-  BasinJob& job = std::get<BasinJob>(prepared);
+  const BasinJob& job = std::get<BasinJob>(prepared);
   if (auto failure = check_out_dir(options.out_dir)) return report(*failure);
-  std::vector<BasinRow> rows;
-  std::vector<std::size_t> first_rows;  // where each file's rows begin in `rows`
+  MergedCells merged{.shards = {}, .grid = options.grid};
   for (const std::string& file : options.shard_files) {
-    first_rows.push_back(rows.size());
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return report({kExitBadInput, file + ": cannot read the file"});
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto parsed = parse_basin_csv(text.str(), file);
-    if (!parsed) return report({kExitBadInput, to_string(parsed.error())});
-    for (BasinRow& row : std::move(parsed).value()) rows.push_back(std::move(row));
+    auto rows = load_basin_csv(file);
+    if (!rows) return report({kExitBadInput, to_string(rows.error())});
+    merged.shards.push_back(std::move(rows).value());
   }
-  const auto grid = static_cast<int>(std::lround(std::sqrt(static_cast<double>(rows.size()))));
-  if (grid < 2 || static_cast<std::size_t>(grid) * static_cast<std::size_t>(grid) != rows.size()) {
-    return report({kExitBadInput, "the shards hold " + std::to_string(rows.size()) +
-                                      " rows, not the N x N cells of a whole map: a shard is "
-                                      "missing or given twice"});
-  }
-  if (options.grid && *options.grid != grid) {
-    return report({kExitBadInput, "the shards hold a " + std::to_string(grid) + " x " +
-                                      std::to_string(grid) + " map, not --grid " +
-                                      std::to_string(*options.grid)});
-  }
-  job.spec.grid = grid;
-  const Workspace& w = job.document.scenario.workspace;
-  const auto cells = static_cast<std::size_t>(grid) * static_cast<std::size_t>(grid);
-  std::vector<const BasinRow*> ordered(cells, nullptr);
-  for (const BasinRow& row : rows) {
-    const double column = std::floor((row.start.x() - w.x_min) / (w.x_max - w.x_min) * grid);
-    const double line = std::floor((row.start.y() - w.y_min) / (w.y_max - w.y_min) * grid);
-    const bool inside = column >= 0 && column < grid && line >= 0 && line < grid;
-    const std::size_t index =
-        inside ? static_cast<std::size_t>(line) * static_cast<std::size_t>(grid) +
-                     static_cast<std::size_t>(column)
-               : 0;
-    if (!inside || cell_center(w, grid, index) != row.start) {
-      return report({kExitBadInput, "a row starts at (" + std::to_string(row.start.x()) + ", " +
-                                        std::to_string(row.start.y()) +
-                                        "), which is no cell centre of this scenario's map: "
-                                        "were the shards made from another scenario?"});
-    }
-    if (ordered[index]) {
-      return report({kExitBadInput, "the cell at (" + std::to_string(row.start.x()) + ", " +
-                                        std::to_string(row.start.y()) +
-                                        ") is in two shards: a shard is given twice"});
-    }
-    ordered[index] = &row;
-  }
-  std::vector<std::size_t> sample_cells;
-  for (std::size_t first : first_rows) {
-    if (first < rows.size()) {
-      sample_cells.push_back(static_cast<std::size_t>(
-          std::find(ordered.begin(), ordered.end(), &rows[first]) - ordered.begin()));
-    }
-  }
-  if (auto failure = check_sample(job, ordered, sample_cells)) return report(*failure);
-  std::string csv = basin_csv_header() + '\n';
-  BasinMap map{.grid = grid};
-  for (const BasinRow* row : ordered) {
-    csv += row->text;
-    map.cells.push_back(row->cell);
-  }
-  return write_basin(options, job, map, std::move(csv));
+  const auto study = run_study(job.document, {.scenario_file = options.scenario,
+                                              .out_dir = options.out_dir,
+                                              .formats = job.formats,
+                                              .table = csv_file(options.csv),
+                                              .cells = std::move(merged)});
+  if (!study) return report(failure_of(study.error()));
+  return write_study(*study.value(), true);
 }
 
 int run_sweep(const SweepOptions& options) {
   const SweepRequest request{options.sets, options.metric};
-  const auto loaded = load_scenario_document(options.scenario, request);
+  auto loaded = load_scenario_document(options.scenario, request);
   if (!loaded) return report({kExitBadInput, to_string(loaded.error())});
-  const ScenarioDocument& document = loaded.value();
-  if (!document.sweep) {
-    return report({kExitBadInput, options.scenario +
-                                      ": nothing to sweep: give --set PATH=VALUES or a sweep: "
-                                      "section"});
-  }
-  std::vector<ImageFormat> formats = document.figure.formats;
-  if (!options.formats.empty()) {
-    auto parsed = parse_formats(options.formats);
-    if (!parsed) return report({kExitBadInput, parsed.error()});
-    formats = std::move(parsed).value();
-  }
+  const auto document = sweep_document(std::move(loaded).value(), options.scenario);
+  if (!document) return report(failure_of(document.error()));
+  auto formats = chosen_formats(options.formats);
+  if (auto* failure = std::get_if<Failure>(&formats)) return report(*failure);
   if (auto failure = check_out_dir(options.out_dir)) return report(*failure);
-  const SweepPlan& plan = *document.sweep;
   const InterruptGuard guard;
-  std::optional<std::vector<SimulationResult>> results;
-  {
-    ProgressBar bar("sweep", options.quiet);
-    results = simulate_sweep(
-        plan, sweep_draws_trajectories(plan),
-        {.stop = &interrupted(),
-         .progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); }});
-  }
-  if (!results) return report({kExitInterrupted, kInterruptedMessage});
-  const Figure figure = build_sweep_figure(document.figure, plan, *results);
-  auto files = render_figure_files(figure, options.out_dir, stem_of(options.scenario), formats,
-                                   document.figure.dpi);
-  if (!files) return report({kExitRuntimeFailure, files.error().message});
-  std::vector<FileContent> outputs = std::move(files).value();
-  if (!options.csv.empty()) outputs.push_back({options.csv, sweep_csv(plan, *results)});
-  if (const auto error = write_files_atomically(outputs)) {
-    return report({kExitRuntimeFailure, *error});
-  }
-  std::map<Outcome, std::size_t> counts;
-  for (const SimulationResult& result : *results) ++counts[result.outcome];
-  std::cout << plan.runs.size() << " runs:";
-  for (const auto& [outcome, count] : counts)
-    std::cout << ' ' << to_string(outcome) << ' ' << count;
-  std::cout << '\n';
-  for (const FileContent& file : outputs) {
-    std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";
-  }
-  return kExitOk;
+  const auto study = run_with_progress(
+      document.value(),
+      {.scenario_file = options.scenario,
+       .out_dir = options.out_dir,
+       .formats = std::get<std::optional<std::vector<ImageFormat>>>(std::move(formats)),
+       .table = csv_file(options.csv)},
+      "sweep", options.quiet);
+  if (!study) return report(failure_of(study.error()));
+  if (!study.value()) return report({kExitInterrupted, kInterruptedMessage});
+  return write_study(*study.value(), true);
 }
 
 }  // namespace apfield::cli

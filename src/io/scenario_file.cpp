@@ -396,28 +396,27 @@ class ScenarioReader {
 
 BasinSpec read_basin(const YamlReader& yaml, const YAML::Node& node, const Scenario& scenario) {
   yaml.expect_keys(node, "basin", {"grid", "heading", "headings", "color"});
-  const Workspace& w = scenario.workspace;
-  if (w.x_max - w.x_min != w.y_max - w.y_min) {
+  if (broken_basin_rule(scenario, false, false)) {
     yaml.fail(node, "basin",
               "a basin map needs a square workspace (its N x N cells are square), got " +
-                  describe_workspace(w));
+                  describe_workspace(scenario.workspace));
   }
   BasinSpec spec;
   spec.grid =
       static_cast<int>(yaml.whole_number(yaml.required(node, "basin", "grid"), "basin.grid", 2,
                                          kMaxBasinGrid, "each cell is a full simulation"));
-  const bool unicycle = std::holds_alternative<UnicycleRobot>(scenario.simulation.robot);
-  for (const char* key : {"heading", "headings"}) {
-    if (node[key] && !unicycle) {
-      yaml.fail(node[key], std::string("basin.") + key, "only a unicycle has a heading");
+  const bool heading = static_cast<bool>(node["heading"]);
+  const bool headings = static_cast<bool>(node["headings"]);
+  if (const auto rule = broken_basin_rule(scenario, heading, headings)) {
+    const std::string key = heading ? "heading" : "headings";
+    if (*rule == BasinRule::heading_needs_unicycle) {
+      yaml.fail(node[key], "basin." + key, "only a unicycle has a heading");
     }
-  }
-  if (node["heading"] && node["headings"]) {
     yaml.fail(node["headings"], "basin.headings",
               "give one heading, or a number of headings for the worst case, not both");
   }
-  if (node["heading"]) spec.heading = yaml.number(node["heading"], "basin.heading");
-  if (node["headings"]) {
+  if (heading) spec.heading = yaml.number(node["heading"], "basin.heading");
+  if (headings) {
     spec.headings = static_cast<int>(yaml.whole_number(
         node["headings"], "basin.headings", 2, kMaxBasinHeadings, "each heading is a whole map"));
   }
@@ -474,6 +473,16 @@ InputError size_error(const std::string& file_name, std::uintmax_t size) {
 
 }  // namespace
 
+std::optional<BasinRule> broken_basin_rule(const Scenario& scenario, bool heading, bool headings) {
+  const Workspace& w = scenario.workspace;
+  if (w.x_max - w.x_min != w.y_max - w.y_min) return BasinRule::square_workspace;
+  if ((heading || headings) && !std::holds_alternative<UnicycleRobot>(scenario.simulation.robot)) {
+    return BasinRule::heading_needs_unicycle;
+  }
+  if (heading && headings) return BasinRule::one_heading_option;
+  return std::nullopt;
+}
+
 Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
                                                              const std::string& file_name,
                                                              const SweepRequest& sweep) {
@@ -495,24 +504,21 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     if (figure)
       document.figure = detail::read_figure_section(yaml_reader, figure, document.scenario);
     const YAML::Node vary = figure ? figure["vary"] : absent;
+    const auto read = [&](const YAML::Node& variant) {
+      return ScenarioReader(file_name).read(variant);
+    };
     if (vary) {
-      document.varied_key = detail::varied_key(yaml_reader, vary);
-      const auto read = [&](const YAML::Node& variant) {
-        return ScenarioReader(file_name).read(variant);
-      };
+      VariedRuns varied{detail::varied_key(yaml_reader, vary), {}};
       for (auto& [label, scenario] : detail::read_variants(yaml_reader, root, vary, read)) {
         detail::check_figure_fits(yaml_reader, vary, document.figure, scenario);
-        document.runs.push_back({label, std::move(scenario)});
+        varied.runs.push_back({label, std::move(scenario)});
       }
-    } else {
-      document.runs.push_back({"", document.scenario});
+      document.study = std::move(varied);
+    } else if (sweeps) {
+      document.study = detail::read_sweep(yaml_reader, root, sweep, read);
+    } else if (root["basin"]) {
+      document.study = read_basin(yaml_reader, root["basin"], document.scenario);
     }
-    if (sweeps) {
-      document.sweep = detail::read_sweep(yaml_reader, root, sweep, [&](const YAML::Node& variant) {
-        return ScenarioReader(file_name).read(variant);
-      });
-    }
-    if (root["basin"]) document.basin = read_basin(yaml_reader, root["basin"], document.scenario);
     return document;
   } catch (const detail::ReadFailure& failure) {
     return failure.error;

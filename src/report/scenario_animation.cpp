@@ -2,23 +2,40 @@
 
 #include <cmath>
 
+#include "apfield/core/overloaded.h"
 #include "apfield/io/scenario_file.h"
 
 namespace apfield {
 namespace {
 
-/// What stops a scenario file from being animated, if anything does.
-std::optional<std::string> not_animated(const ScenarioDocument& document) {
-  if (document.basin) return "a basin map has no single run to animate";
-  if (document.sweep)
-    return "a sweep has no single run to animate (animate the scenario without its sweep: section)";
+/// The runs a scenario file animates, or what stops it from being animated.
+Result<std::vector<ScenarioRun>, std::string> animated_runs(const ScenarioDocument& document) {
+  auto runs = std::visit(
+      overloaded{
+          [&](const SingleRun&) -> Result<std::vector<ScenarioRun>, std::string> {
+            return std::vector<ScenarioRun>{{"", document.scenario}};
+          },
+          [](const VariedRuns& varied) -> Result<std::vector<ScenarioRun>, std::string> {
+            return varied.runs;
+          },
+          [](const SweepPlan&) -> Result<std::vector<ScenarioRun>, std::string> {
+            return std::string(
+                "a sweep has no single run to animate (animate the scenario without its sweep: "
+                "section)");
+          },
+          [](const BasinSpec&) -> Result<std::vector<ScenarioRun>, std::string> {
+            return std::string("a basin map has no single run to animate");
+          }},
+      document.study);
+  if (!runs) return runs;
   if (document.figure.kind == FigureKind::surface) {
-    return "a surface figure is not animated (animate the map of the same scenario)";
+    return std::string("a surface figure is not animated (animate the map of the same scenario)");
   }
   if (!animates(document.figure)) {
-    return "its figure does not show the path (add `path` to figure.show to animate it)";
+    return std::string(
+        "its figure does not show the path (add `path` to figure.show to animate it)");
   }
-  return std::nullopt;
+  return runs;
 }
 
 }  // namespace
@@ -59,13 +76,14 @@ Result<std::vector<FileContent>, RenderFailure> animate_scenario(
   const auto loaded = load_scenario_document(scenario_file);
   if (!loaded) return RenderFailure{true, to_string(loaded.error())};
   const ScenarioDocument& document = loaded.value();
-  if (const auto reason = not_animated(document)) {
-    return RenderFailure{true, scenario_file.string() + ": cannot animate: " + *reason};
+  const auto animated = animated_runs(document);
+  if (!animated) {
+    return RenderFailure{true, scenario_file.string() + ": cannot animate: " + animated.error()};
   }
   std::vector<SimulationResult> results;
-  results.reserve(document.runs.size());
+  results.reserve(animated.value().size());
   std::vector<FigureRun> runs;
-  for (const ScenarioRun& run : document.runs) {
+  for (const ScenarioRun& run : animated.value()) {
     results.push_back(simulate(run.scenario.simulation));
     runs.push_back({run.label, &run.scenario, &results.back()});
   }

@@ -13,10 +13,13 @@
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <variant>
+#include <vector>
 
 #include "figure_section.h"
 
 #include "apfield/core/obstacle.h"
+#include "apfield/core/overloaded.h"
 #include "apfield/core/simulation.h"
 #include "apfield/io/scenario_file.h"
 
@@ -91,38 +94,54 @@ void check_figure(const FigureSpec& figure, std::size_t runs) {
   expect(runs >= 1 && runs <= detail::kMaxVariations, "figure.vary gives too many or no runs");
 }
 
-void check_document(const ScenarioDocument& document) {
-  check_scenario(document.scenario);
-  check_figure(document.figure, document.runs.size());
-  for (const ScenarioRun& run : document.runs) {
+void check_runs(const FigureSpec& figure, const std::vector<ScenarioRun>& runs) {
+  check_figure(figure, runs.size());
+  for (const ScenarioRun& run : runs) {
     check_scenario(run.scenario);
     simulate_briefly(run.scenario);
   }
-  if (document.sweep) {
-    const SweepPlan& plan = *document.sweep;
-    std::size_t grid = 1;
-    for (const SweepAxis& axis : plan.axes) {
-      expect(!axis.values.empty() && axis.values.size() <= kMaxSweepValues,
-             "a swept key has no values or more than kMaxSweepValues");
-      expect(axis.positions.size() == axis.values.size(), "a value has no place on the plot");
-      grid *= axis.values.size();
-    }
-    expect(!plan.axes.empty() && plan.runs.size() == grid && grid <= kMaxSweepRuns,
-           "the sweep's runs are not its grid of values, within kMaxSweepRuns");
-    std::size_t obstacles = 0;
-    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-      check_scenario(plan.runs[i].scenario);
-      obstacles += plan.runs[i].scenario.simulation.field.environment.obstacles.size();
-      if (i < kSweepRunsSimulated) simulate_briefly(plan.runs[i].scenario);
-    }
-    expect(obstacles <= kMaxSweepObstacles, "the sweep's runs hold more than kMaxSweepObstacles");
+}
+
+void check_sweep(const SweepPlan& plan) {
+  std::size_t grid = 1;
+  for (const SweepAxis& axis : plan.axes) {
+    expect(!axis.values.empty() && axis.values.size() <= kMaxSweepValues,
+           "a swept key has no values or more than kMaxSweepValues");
+    expect(axis.positions.size() == axis.values.size(), "a value has no place on the plot");
+    grid *= axis.values.size();
   }
-  if (document.basin) {
-    expect(document.basin->grid >= 2 && document.basin->grid <= kMaxBasinGrid,
-           "basin.grid is outside 2 to kMaxBasinGrid");
-    expect(document.basin->headings >= 1 && document.basin->headings <= kMaxBasinHeadings,
-           "basin.headings is outside 1 to kMaxBasinHeadings");
+  expect(!plan.axes.empty() && plan.runs.size() == grid && grid <= kMaxSweepRuns,
+         "the sweep's runs are not its grid of values, within kMaxSweepRuns");
+  std::size_t obstacles = 0;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    check_scenario(plan.runs[i].scenario);
+    obstacles += plan.runs[i].scenario.simulation.field.environment.obstacles.size();
+    if (i < kSweepRunsSimulated) simulate_briefly(plan.runs[i].scenario);
   }
+  expect(obstacles <= kMaxSweepObstacles, "the sweep's runs hold more than kMaxSweepObstacles");
+}
+
+void check_basin(const BasinSpec& spec) {
+  expect(spec.grid >= 2 && spec.grid <= kMaxBasinGrid, "basin.grid is outside 2 to kMaxBasinGrid");
+  expect(spec.headings >= 1 && spec.headings <= kMaxBasinHeadings,
+         "basin.headings is outside 1 to kMaxBasinHeadings");
+}
+
+void check_document(const ScenarioDocument& document) {
+  check_scenario(document.scenario);
+  // A sweep or basin map draws the scenario as written too: its figure is checked as one run's.
+  const std::vector<ScenarioRun> as_written{{"", document.scenario}};
+  std::visit(overloaded{[&](const SingleRun&) { check_runs(document.figure, as_written); },
+                        [&](const VariedRuns& varied) { check_runs(document.figure, varied.runs); },
+                        [&](const SweepPlan& plan) {
+                          check_runs(document.figure, as_written);
+                          check_sweep(plan);
+                        },
+                        [&](const BasinSpec& spec) {
+                          check_runs(document.figure, as_written);
+                          check_basin(spec);
+                        }},
+             document.study);
 }
 
 /// Takes the leading "--set ..." and "--metric ..." lines off `text`.

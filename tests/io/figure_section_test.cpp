@@ -26,7 +26,7 @@ TEST(FigureSection, DefaultsToTheFieldObstaclesMarkersAndPath) {
   EXPECT_TRUE(spec.shows(FigureElement::path));
   EXPECT_FALSE(spec.shows(FigureElement::potential));
   EXPECT_EQ(spec.formats, std::vector{ImageFormat::png});
-  EXPECT_EQ(document.value().runs.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<SingleRun>(document.value().study));
 }
 
 TEST(FigureSection, ReadsEveryKey) {
@@ -81,10 +81,12 @@ TEST(FigureSection, VaryReadsOneScenarioPerValue) {
 )");
   ASSERT_TRUE(document.ok()) << to_string(document.error());
   const ScenarioDocument& d = document.value();
-  ASSERT_EQ(d.runs.size(), 3u);
-  EXPECT_EQ(d.varied_key, "potential.repulsive.weight");
-  EXPECT_EQ(d.runs[2].label, "β = 20");
-  EXPECT_EQ(std::get<InverseRepulsion>(d.runs[2].scenario.simulation.field.terms[1]).weight, 20.0);
+  const auto& varied = std::get<VariedRuns>(d.study);
+  ASSERT_EQ(varied.runs.size(), 3u);
+  EXPECT_EQ(varied.varied_key, "potential.repulsive.weight");
+  EXPECT_EQ(varied.runs[2].label, "β = 20");
+  EXPECT_EQ(std::get<InverseRepulsion>(varied.runs[2].scenario.simulation.field.terms[1]).weight,
+            20.0);
   EXPECT_EQ(std::get<InverseRepulsion>(d.scenario.simulation.field.terms[1]).weight, 1.0);
   EXPECT_EQ(d.figure.layout, VariationLayout::panels);
 }
@@ -96,9 +98,9 @@ TEST(FigureSection, VaryReachesIntoLists) {
     labels: [first, second]
 )");
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  EXPECT_EQ(document.value().runs[1].scenario.simulation.field.environment.obstacles[0].center,
-            Vec2(3, 3));
-  EXPECT_EQ(document.value().runs[1].label, "second");
+  const auto& runs = std::get<VariedRuns>(document.value().study).runs;
+  EXPECT_EQ(runs[1].scenario.simulation.field.environment.obstacles[0].center, Vec2(3, 3));
+  EXPECT_EQ(runs[1].label, "second");
 }
 
 struct BadFigure {

@@ -32,7 +32,7 @@ TEST(SweepSection, ReadsListsAndRangesFirstKeyFastest) {
   metric: revolutions
 )");
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  const SweepPlan& plan = *document.value().sweep;
+  const SweepPlan& plan = std::get<SweepPlan>(document.value().study);
   ASSERT_EQ(plan.axes.size(), 2u);
   EXPECT_EQ(plan.axes[0].label, "β");
   EXPECT_EQ(plan.axes[0].positions, (std::vector<double>{1, 5, 20}));
@@ -52,7 +52,7 @@ TEST(SweepSection, TakesTheCommandLineOverTheFile) {
       parse("sweep:\n  set: {potential.repulsive.weight: [1, 2]}\n",
             {{"potential.attractive.weight=0.5:2:4", "robot.gains.heading=5,10"}, "path_ratio"});
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  const SweepPlan& plan = *document.value().sweep;
+  const SweepPlan& plan = std::get<SweepPlan>(document.value().study);
   ASSERT_EQ(plan.axes.size(), 2u);
   EXPECT_EQ(plan.axes[0].values, (std::vector<std::string>{"0.5", "1", "1.5", "2"}));
   EXPECT_EQ(plan.axes[1].label, "K₂");
@@ -64,8 +64,8 @@ TEST(SweepSection, TakesTheCommandLineOverTheFile) {
 TEST(SweepSection, CommandLineSweepNeedsNoSection) {
   const auto document = parse("", {{"potential.repulsive.weight=1,5"}, std::nullopt});
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  EXPECT_EQ(document.value().sweep->runs.size(), 2u);
-  EXPECT_EQ(document.value().sweep->metric, Metric::path_length);
+  EXPECT_EQ(std::get<SweepPlan>(document.value().study).runs.size(), 2u);
+  EXPECT_EQ(std::get<SweepPlan>(document.value().study).metric, Metric::path_length);
 }
 
 /// Each run keeps its own copy of the obstacles, so a sweep's runs times the obstacles each holds
@@ -203,7 +203,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(BasinSection, ReadsGridHeadingsAndColouring) {
   const auto document = parse("basin: {grid: 50, headings: 8, color: time}\n");
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  const BasinSpec& spec = *document.value().basin;
+  const BasinSpec& spec = std::get<BasinSpec>(document.value().study);
   EXPECT_EQ(spec.grid, 50);
   EXPECT_EQ(spec.headings, 8);
   EXPECT_FALSE(spec.heading);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <variant>
 
 #include "apfield/core/basin.h"
 #include "apfield/core/result.h"
@@ -30,17 +31,37 @@ struct ScenarioRun {
   Scenario scenario;
 };
 
-/// Everything a scenario file says: the scenario as written, how to draw it, and the runs its
-/// `figure.vary` asks for (just the scenario itself when it varies nothing).
+/// A file that runs its scenario once, as written.
+struct SingleRun {};
+
+/// A file whose `figure.vary` runs its scenario once per value of one key.
+struct VariedRuns {
+  std::string varied_key;         ///< the key path `figure.vary` changes
+  std::vector<ScenarioRun> runs;  ///< one per value, in the file's order
+};
+
+/// What a scenario file runs: its scenario once, once per `figure.vary` value, a sweep (the
+/// `sweep:` section or the command line's --set) or a basin map (the `basin:` section).
+using ScenarioStudy = std::variant<SingleRun, VariedRuns, SweepPlan, BasinSpec>;
+
+/// Everything a scenario file says: the scenario as written, how to draw it, and what it runs.
 struct ScenarioDocument {
   Scenario scenario;
   FigureSpec figure;
-  std::string varied_key;  ///< the key path `figure.vary` changes, empty for none
-  std::vector<ScenarioRun> runs;
-  std::optional<SweepPlan> sweep;  ///< the `sweep:` section (or the command line's --set)
-  std::optional<BasinSpec> basin;  ///< the `basin:` section
+  ScenarioStudy study;
   std::string text;  ///< the file's text as read, for what records its provenance (hashes)
 };
+
+/// The rules a basin map's options obey, wherever they are given (the `basin:` section or the
+/// command line), in the order they are checked.
+enum class BasinRule {
+  square_workspace,        ///< the N x N cells are square
+  heading_needs_unicycle,  ///< only a unicycle has a start heading
+  one_heading_option,      ///< a heading, or a number of headings, not both
+};
+
+/// The first rule a basin map of `scenario` breaks with these heading options, if any.
+std::optional<BasinRule> broken_basin_rule(const Scenario& scenario, bool heading, bool headings);
 
 /// Reads and checks a whole scenario file, figure section, variations, sweep and basin sections
 /// included; `sweep` adds the command line's sweep (and makes the document a sweep).

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/metric.h"
+#include "apfield/core/outcome.h"
 #include "apfield/core/result.h"
-#include "apfield/core/simulation.h"
-#include "apfield/figure/basin_figure.h"
 #include "apfield/figure/figure.h"
 #include "apfield/figure/image_format.h"
 #include "apfield/io/atomic_file.h"
@@ -51,17 +51,6 @@ struct RenderFailure {
 Result<RenderedScenario, RenderFailure> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats = std::nullopt, bool animate = false);
-
-/// The figure in each format as out_dir/STEM.EXT, in memory.
-Result<std::vector<FileContent>, RenderFailure> render_figure_files(
-    const Figure& figure, const std::filesystem::path& out_dir, const std::string& stem,
-    const std::vector<ImageFormat>& formats, double dpi);
-
-/// What a basin map draws of each run, cells in the runs' order.
-BasinMap basin_map(int grid, const std::vector<RunSummary>& runs);
-
-/// "Of 160000 starts: reached 27355, max_steps 131287, collided 1358."
-std::string outcome_shares(const BasinMap& map);
 
 /// render_scenario, then writes all of its files or none.
 Result<RenderedScenario, RenderFailure> render_scenario_file(

@@ -1,0 +1,192 @@
+#include "apfield/report/study.h"
+
+#include <atomic>
+#include <cstdlib>
+
+#include "support/lab_fixtures.h"
+#include "support/temporary_directory.h"
+#include <gtest/gtest.h>
+
+namespace apfield {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::read_file;
+using StudyTest = testing::TemporaryDirectoryTest;
+
+fs::path figure(const std::string& stem) { return testing::figures_dir() / (stem + ".yaml"); }
+
+/// Runs the apfield executable with `arguments` (shell words), its output thrown away; returns
+/// its exit code.
+int apfield(const std::string& arguments) {
+  const std::string command =
+      std::string("'") + APFIELD_EXECUTABLE + "' " + arguments + " >/dev/null 2>&1";
+  return std::system(command.c_str());
+}
+
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+ScenarioDocument load(const fs::path& file, const SweepRequest& sweep = {}) {
+  auto document = load_scenario_document(file, sweep);
+  EXPECT_TRUE(document.ok()) << to_string(document.error());
+  return std::move(document).value();
+}
+
+ScenarioDocument basin(const fs::path& file, const BasinOverrides& overrides) {
+  auto document = basin_document(load(file), file.string(), overrides, false);
+  EXPECT_TRUE(document.ok()) << document.error().message;
+  return std::move(document).value();
+}
+
+/// The study's output; fails the test when it failed or stopped.
+StudyOutput run(const ScenarioDocument& document, const StudyOptions& options) {
+  auto output = run_study(document, options);
+  EXPECT_TRUE(output.ok()) << output.error().message;
+  EXPECT_TRUE(output.value().has_value());
+  return *std::move(output).value();
+}
+
+std::vector<BasinRow> rows_of(const FileContent& table) {
+  auto rows = parse_basin_csv(table.content, table.path.string());
+  EXPECT_TRUE(rows.ok()) << to_string(rows.error());
+  return std::move(rows).value();
+}
+
+TEST_F(StudyTest, ABasinDocumentGivesTheFilesTheCliWrites) {
+  const fs::path file = figure("fig10_unicycle_two_discs_trajectory");
+  fs::create_directories(dir_ / "cli");
+  ASSERT_EQ(apfield("basin " + quoted(file) + " --grid 12 --color time --format png,svg --quiet " +
+                    "--out " + quoted(dir_ / "cli") + " --csv " + quoted(dir_ / "cli/map.csv")),
+            0);
+  const StudyOutput output = run(basin(file, {.grid = 12, .coloring = BasinColoring::time}),
+                                 {.scenario_file = file,
+                                  .out_dir = dir_,
+                                  .formats = std::vector{ImageFormat::png, ImageFormat::svg},
+                                  .table = dir_ / "map.csv"});
+  ASSERT_EQ(output.figures.size(), 2u);
+  for (const FileContent& written : output.figures) {
+    EXPECT_EQ(written.path.parent_path(), dir_);
+    EXPECT_EQ(written.content, read_file(dir_ / "cli" / written.path.filename())) << written.path;
+  }
+  ASSERT_TRUE(output.table);
+  EXPECT_EQ(output.table->content, read_file(dir_ / "cli/map.csv"));
+  EXPECT_EQ(output.summary.rfind("Of 144 starts: reached ", 0), 0u) << output.summary;
+  EXPECT_EQ(output.notes, std::vector{output.summary});
+  ASSERT_TRUE(output.throughput);
+  EXPECT_EQ(output.throughput->runs, 144u);
+}
+
+TEST_F(StudyTest, ASweepDocumentGivesTheFilesTheCliWrites) {
+  const fs::path file = figure("fig03_integrator_trajectory");
+  fs::create_directories(dir_ / "cli");
+  ASSERT_EQ(apfield("sweep " + quoted(file) + " --set potential.repulsive.weight=1,5,20 " +
+                    "--format png --quiet --out " + quoted(dir_ / "cli") + " --csv " +
+                    quoted(dir_ / "cli/sweep.csv")),
+            0);
+  auto document = sweep_document(load(file, {{"potential.repulsive.weight=1,5,20"}, std::nullopt}),
+                                 file.string());
+  ASSERT_TRUE(document.ok()) << document.error().message;
+  const StudyOutput output = run(document.value(), {.scenario_file = file,
+                                                    .out_dir = dir_,
+                                                    .formats = std::vector{ImageFormat::png},
+                                                    .table = dir_ / "sweep.csv"});
+  ASSERT_EQ(output.figures.size(), 1u);
+  EXPECT_EQ(output.figures[0].content, read_file(dir_ / "cli/fig03_integrator_trajectory.png"));
+  ASSERT_TRUE(output.table);
+  EXPECT_EQ(output.table->content, read_file(dir_ / "cli/sweep.csv"));
+  EXPECT_EQ(output.runs.size(), 3u);
+  EXPECT_EQ(output.summary.rfind("3 runs: ", 0), 0u) << output.summary;
+}
+
+TEST_F(StudyTest, MergingRefusesAMissingShardAndAcceptsAFullSetInAnyOrder) {
+  const fs::path file = figure("fig10_unicycle_two_discs_trajectory");
+  const ScenarioDocument document = basin(file, {.grid = 9});
+  const StudyOutput whole = run(document, {.scenario_file = file, .table = dir_ / "map.csv"});
+  std::vector<std::vector<BasinRow>> shards;
+  for (int k : {2, 0, 1}) {
+    const StudyOutput shard = run(
+        document,
+        {.scenario_file = file, .table = dir_ / "shard.csv", .cells = SimulatedCells{Shard{k, 3}}});
+    EXPECT_TRUE(shard.figures.empty());
+    ASSERT_TRUE(shard.table);
+    shards.push_back(rows_of(*shard.table));
+  }
+  const BasinSpec& spec = std::get<BasinSpec>(document.study);
+
+  const auto merged = merge_basin_shards(document.scenario, spec, shards, std::nullopt);
+  ASSERT_TRUE(merged.ok()) << merged.error();
+  EXPECT_EQ(merged.value().csv, whole.table->content);
+  EXPECT_EQ(merged.value().map.grid, 9);
+
+  const auto missing = merge_basin_shards(document.scenario, spec, {shards[0], shards[1]}, {});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().find("a shard is missing or given twice"), std::string::npos);
+  const auto twice =
+      merge_basin_shards(document.scenario, spec, {shards[0], shards[1], shards[1]}, {});
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.error().find("given twice"), std::string::npos) << twice.error();
+  const auto other_grid = merge_basin_shards(document.scenario, spec, shards, 10);
+  ASSERT_FALSE(other_grid.ok());
+  EXPECT_NE(other_grid.error().find("not --grid 10"), std::string::npos) << other_grid.error();
+  const ScenarioDocument other = basin(figure("fig09_unicycle_disc_trajectory"), {.grid = 9});
+  const auto foreign = merge_basin_shards(other.scenario, spec, shards, {});
+  ASSERT_FALSE(foreign.ok());
+  EXPECT_NE(foreign.error().find("another scenario"), std::string::npos) << foreign.error();
+
+  const StudyOutput drawn = run(document, {.scenario_file = file,
+                                           .out_dir = dir_,
+                                           .formats = std::vector{ImageFormat::png},
+                                           .table = dir_ / "merged.csv",
+                                           .cells = MergedCells{shards, 9}});
+  EXPECT_EQ(drawn.table->content, whole.table->content);
+  EXPECT_EQ(drawn.summary, whole.summary);
+}
+
+TEST_F(StudyTest, AStopFlagEndsABasinMapWithNothing) {
+  const fs::path file = figure("fig10_unicycle_two_discs_trajectory");
+  const std::atomic<bool> stop{true};
+  const auto output = run_study(basin(file, {.grid = 200}),
+                                {.scenario_file = file, .out_dir = dir_, .stop = &stop});
+  ASSERT_TRUE(output.ok()) << output.error().message;
+  EXPECT_FALSE(output.value().has_value());
+}
+
+TEST(BasinDocument, RefusesWhatABasinMapCannotDraw) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sweep_q3_4_beta_ratio", "a basin map draws one scenario"},
+      {"study_q3_4_beta_ratio", "a basin map draws one scenario"},
+      {"fig10_unicycle_two_discs_trajectory", "--grid N is required"},
+  };
+  for (const auto& [stem, says] : cases) {
+    const auto document = basin_document(load(figure(stem)), stem, {}, false);
+    ASSERT_FALSE(document.ok()) << stem;
+    EXPECT_TRUE(document.error().bad_input);
+    EXPECT_NE(document.error().message.find(says), std::string::npos) << document.error().message;
+  }
+  const auto integrator = basin_document(load(figure("fig03_integrator_trajectory")), "fig03",
+                                         {.grid = 10, .heading = 1.0}, false);
+  ASSERT_FALSE(integrator.ok());
+  EXPECT_EQ(integrator.error().message,
+            "fig03: --heading and --headings are for a unicycle; this scenario's robot is an "
+            "integrator");
+  const auto both = basin_document(load(figure("fig10_unicycle_two_discs_trajectory")), "fig10",
+                                   {.grid = 10, .heading = 1.0, .headings = 4}, false);
+  ASSERT_FALSE(both.ok());
+  EXPECT_EQ(both.error().message, "give --heading or --headings, not both");
+  EXPECT_TRUE(
+      basin_document(load(figure("fig10_unicycle_two_discs_trajectory")), "fig10", {}, true).ok());
+}
+
+TEST(BasinDocument, CommandLineOptionsReplaceTheBasinSection) {
+  const auto document = basin_document(load(figure("basin_two_discs_unicycle_headings")), "b",
+                                       {.grid = 7, .heading = 0.5}, false);
+  ASSERT_TRUE(document.ok()) << document.error().message;
+  const BasinSpec& spec = std::get<BasinSpec>(document.value().study);
+  EXPECT_EQ(spec.grid, 7);
+  EXPECT_EQ(spec.heading, 0.5);
+  EXPECT_EQ(spec.headings, 1);
+}
+
+}  // namespace
+}  // namespace apfield
