@@ -19,6 +19,7 @@ add_library(apfield_core
   core/metric.cpp
   core/obstacle.cpp
   core/controller.cpp
+  core/error.cpp
   core/field_grid.cpp
   core/outcome.cpp
   core/outcome_detection.cpp
@@ -94,7 +95,6 @@ add_library(apfield_io
   io/key_path.cpp
   io/study_output.cpp
   io/sweep_section.cpp
-  io/input_error.cpp
   io/number_format.cpp
   io/run_output.cpp
   io/scenario_file.cpp
@@ -144,6 +144,7 @@ target_link_libraries(apfield_compare
 
 add_executable(apfield
   cli/animate_command.cpp
+  cli/command.cpp
   cli/compare_command.cpp
   cli/long_run.cpp
   cli/main.cpp

@@ -30,6 +30,7 @@ add_test(NAME layering
 apfield_add_test(core_tests
   core/basin_test.cpp
   core/batch_simulation_test.cpp
+  core/error_test.cpp
   core/field_grid_test.cpp
   core/obstacle_test.cpp
   core/metric_test.cpp
@@ -46,7 +47,6 @@ apfield_add_test(io_tests
   io/atomic_file_test.cpp
   io/figure_section_test.cpp
   io/figures_test.cpp
-  io/input_error_test.cpp
   io/key_path_test.cpp
   io/run_output_test.cpp
   io/scenario_file_test.cpp

@@ -4,7 +4,9 @@
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
+#include "command.h"
 #include "exit_codes.h"
 #include "long_run.h"
 
@@ -16,20 +18,21 @@ namespace {
 /// The smallest animation side: below it, no text of a figure can be read.
 constexpr int kMinAnimationSide = 100;
 
-Result<int, std::string> parse_side(std::string_view text, const char* which) {
+Result<int, Error> parse_side(std::string_view text, const char* which) {
   int value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc() || end != text.data() + text.size() || value < kMinAnimationSide ||
       value > kMaxAnimationSide) {
-    return "--size: the " + std::string(which) + " '" + std::string(text) +
-           "' is not a whole number of pixels from " + std::to_string(kMinAnimationSide) + " to " +
-           std::to_string(kMaxAnimationSide);
+    return Error{ErrorKind::bad_input,
+                 "--size: the " + std::string(which) + " '" + std::string(text) +
+                     "' is not a whole number of pixels from " + std::to_string(kMinAnimationSide) +
+                     " to " + std::to_string(kMaxAnimationSide)};
   }
   return value;
 }
 
 /// "--size 600" sets the width, "--size 800x450" the width and height.
-std::optional<std::string> parse_size(const std::string& size, AnimationOptions& options) {
+std::optional<Error> parse_size(const std::string& size, AnimationOptions& options) {
   if (size.empty()) return std::nullopt;
   const std::size_t x = size.find('x');
   auto width = parse_side(std::string_view(size).substr(0, x), "width");
@@ -42,14 +45,17 @@ std::optional<std::string> parse_size(const std::string& size, AnimationOptions&
   return std::nullopt;
 }
 
-Result<std::vector<AnimationFormat>, std::string> parse_animation_formats(
+Result<std::vector<AnimationFormat>, Error> parse_animation_formats(
     const std::vector<std::string>& names) {
   std::vector<AnimationFormat> formats;
   for (const std::string& name : names) {
     const auto format = animation_format_from_string(name);
-    if (!format) return "--format: '" + name + "' is not an animation format (gif, webp)";
+    if (!format) {
+      return Error{ErrorKind::bad_input,
+                   "--format: '" + name + "' is not an animation format (gif, webp)"};
+    }
     if (std::find(formats.begin(), formats.end(), *format) != formats.end()) {
-      return "--format: '" + name + "' is named twice";
+      return Error{ErrorKind::bad_input, "--format: '" + name + "' is named twice"};
     }
     formats.push_back(*format);
   }
@@ -63,18 +69,12 @@ int run_animate(const AnimateOptions& command) {
   AnimationOptions options;
   options.timing = {command.fps, command.duration, command.stride, command.hold};
   auto formats = parse_animation_formats(command.formats);
-  if (!formats) {
-    std::cerr << "apfield: " << formats.error() << '\n';
-    return kExitBadInput;
-  }
+  if (!formats) return fail(formats.error());
   options.formats = std::move(formats).value();
-  if (const auto problem = parse_size(command.size, options)) {
-    std::cerr << "apfield: " << *problem << '\n';
-    return kExitBadInput;
-  }
+  if (const auto problem = parse_size(command.size, options)) return fail(*problem);
   if (!std::filesystem::is_directory(command.out_dir)) {
-    std::cerr << "apfield: --out: '" << command.out_dir << "' is not a directory\n";
-    return kExitRuntimeFailure;
+    return fail(
+        {ErrorKind::runtime_failure, "--out: '" + command.out_dir + "' is not a directory"});
   }
   const InterruptGuard guard;
   auto files = [&] {
@@ -86,22 +86,54 @@ int run_animate(const AnimateOptions& command) {
                               return !interrupted();
                             });
   }();
-  if (!files && interrupted()) {
-    std::cerr << "apfield: " << kInterruptedMessage << '\n';
-    return kExitInterrupted;
-  }
-  if (!files) {
-    std::cerr << "apfield: " << files.error().message << '\n';
-    return files.error().bad_input ? kExitBadInput : kExitRuntimeFailure;
-  }
-  if (const auto error = write_files_atomically(files.value())) {
-    std::cerr << "apfield: " << *error << '\n';
-    return kExitRuntimeFailure;
-  }
+  if (!files && interrupted()) return fail({ErrorKind::interrupted, kInterruptedMessage});
+  if (!files) return fail(files.error());
+  if (const auto error = write_files_atomically(files.value())) return fail(*error);
   for (const FileContent& file : files.value()) {
     std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";
   }
   return kExitOk;
+}
+
+void add_animate_command(CLI::App& app) {
+  auto options = std::make_shared<AnimateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "animate",
+      "Animate a scenario file's run: the robot moving over the field, into DIR/STEM.gif.");
+  command->add_option("SCENARIO", options->scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  command->add_option("--out", options->out_dir, "output directory (default: .)")
+      ->option_text("DIR");
+  command->add_option("--format", options->formats, "gif, webp or both (default: gif)")
+      ->delimiter(',')
+      ->option_text("LIST");
+  command->add_option("--fps", options->fps, "frames per second (default: 25)")
+      ->check(CLI::Range(1.0, kMaxAnimationFps))
+      ->option_text("N");
+  CLI::Option* duration =
+      command
+          ->add_option("--duration", options->duration,
+                       "seconds the motion plays (default: the simulated time, within 4 to 12 s)")
+          ->check(CLI::Range(0.1, kMaxAnimationSeconds))
+          ->option_text("S");
+  command
+      ->add_option("--stride", options->stride,
+                   "simulation steps per frame (instead of --duration)")
+      ->check(CLI::Range(1, 1'000'000))
+      ->excludes(duration)
+      ->option_text("N");
+  command->add_option("--hold", options->hold, "seconds the last frame stays (default: 2)")
+      ->check(CLI::Range(0.0, kMaxAnimationSeconds))
+      ->option_text("S");
+  command
+      ->add_option("--size", options->size,
+                   "frame width in px (the figure's shape kept), or WIDTHxHEIGHT (default: the "
+                   "figure's size)")
+      ->option_text("W[xH]");
+  command->add_flag("--quiet", options->quiet, "no progress bar on stderr");
+  command->footer(kExitCodesHelp);
+  on_run(*command, [options] { return run_animate(*options); });
 }
 
 }  // namespace apfield::cli

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace apfield::cli {
 
 /// What `apfield animate` was asked to do.
@@ -22,5 +26,8 @@ struct AnimateOptions {
 /// Animates one scenario file into DIR/STEM.gif (and .webp); prints what it wrote. Returns the
 /// exit code.
 int run_animate(const AnimateOptions& options);
+
+/// Adds `apfield animate`, its options and its run, to the command line.
+void add_animate_command(CLI::App& app);
 
 }  // namespace apfield::cli

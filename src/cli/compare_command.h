@@ -4,6 +4,10 @@
 
 #include "apfield/compare/image_compare.h"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace apfield::cli {
 
 /// What `apfield compare` was asked to do.
@@ -18,5 +22,8 @@ struct CompareOptions {
 
 /// Compares the two images and reports; exit 0 within tolerance, 1 not, 2 unreadable input.
 int run_compare(const CompareOptions& options);
+
+/// Adds `apfield compare`, its options and its run, to the command line.
+void add_compare_command(CLI::App& app);
 
 }  // namespace apfield::cli

@@ -54,11 +54,12 @@ void ProgressBar::update(std::size_t done, std::size_t total) {
   drawn_ = true;
 }
 
-Result<std::vector<ImageFormat>, std::string> parse_formats(const std::vector<std::string>& names) {
+Result<std::vector<ImageFormat>, Error> parse_formats(const std::vector<std::string>& names) {
   std::vector<ImageFormat> formats;
   for (const std::string& name : names) {
     const auto format = image_format_from_string(name);
-    if (!format) return "--format: '" + name + "' is not one of png, svg, pdf";
+    if (!format)
+      return Error{ErrorKind::bad_input, "--format: '" + name + "' is not one of png, svg, pdf"};
     formats.push_back(*format);
   }
   return formats;

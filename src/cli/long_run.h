@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/figure/image_format.h"
 
@@ -24,9 +25,6 @@ class InterruptGuard {
 
 /// True once Ctrl-C was pressed under an InterruptGuard.
 const std::atomic<bool>& interrupted();
-
-/// The exit code of a command stopped by Ctrl-C, as shells report a SIGINT.
-inline constexpr int kExitInterrupted = 130;
 
 /// What a command stopped by Ctrl-C says.
 inline constexpr const char* kInterruptedMessage = "interrupted: nothing was written";
@@ -49,7 +47,8 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// The formats named on the command line ("png", "svg", "pdf"), or what is wrong with them.
-Result<std::vector<ImageFormat>, std::string> parse_formats(const std::vector<std::string>& names);
+/// The formats named on the command line ("png", "svg", "pdf"), or what is wrong with them (bad
+/// input).
+Result<std::vector<ImageFormat>, Error> parse_formats(const std::vector<std::string>& names);
 
 }  // namespace apfield::cli

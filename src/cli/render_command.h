@@ -3,6 +3,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace apfield::cli {
 
 /// What `apfield render` was asked to do.
@@ -14,5 +18,8 @@ struct RenderOptions {
 
 /// Renders one scenario file; prints what it wrote. Returns the exit code.
 int run_render(const RenderOptions& options);
+
+/// Adds `apfield render`, its options and its run, to the command line.
+void add_render_command(CLI::App& app);
 
 }  // namespace apfield::cli

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
+#include "command.h"
 #include "exit_codes.h"
 
 #include "apfield/report/report.h"
@@ -15,10 +17,7 @@ int run_report(const ReportCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const auto report =
       build_report({.figures_dir = options.figures_dir, .out_dir = options.out_dir});
-  if (!report) {
-    std::cerr << "apfield: " << report.error().message << '\n';
-    return report.error().bad_input ? kExitBadInput : kExitRuntimeFailure;
-  }
+  if (!report) return fail(report.error());
   for (const ReportEntry& entry : report.value().entries) {
     std::cout << entry.figure.stem << ":";
     for (const RunRecord& run : entry.figure.runs) std::cout << ' ' << to_string(run.outcome);
@@ -31,6 +30,19 @@ int run_report(const ReportCommandOptions& options) {
   std::cout << "wrote " << report.value().files.size() << " files into " << options.out_dir
             << " in " << seconds.str() << " s (gallery: index.html)\n";
   return kExitOk;
+}
+
+void add_report_command(CLI::App& app) {
+  auto options = std::make_shared<ReportCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "report", "Render every scenario of a folder, with a gallery, a manifest and one PDF.");
+  command->add_option("--out", options->out_dir, "output directory (default: report)")
+      ->option_text("DIR");
+  command
+      ->add_option("--figures", options->figures_dir, "folder of scenario files (default: figures)")
+      ->option_text("DIR");
+  command->footer(kExitCodesHelp);
+  on_run(*command, [options] { return run_report(*options); });
 }
 
 }  // namespace apfield::cli

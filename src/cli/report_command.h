@@ -2,6 +2,10 @@
 
 #include <string>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace apfield::cli {
 
 /// What `apfield report` was asked to do.
@@ -12,5 +16,8 @@ struct ReportCommandOptions {
 
 /// Renders the figure set with its gallery, manifest and PDF. Returns the exit code.
 int run_report(const ReportCommandOptions& options);
+
+/// Adds `apfield report`, its options and its run, to the command line.
+void add_report_command(CLI::App& app);
 
 }  // namespace apfield::cli

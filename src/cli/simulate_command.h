@@ -2,6 +2,10 @@
 
 #include <string>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace apfield::cli {
 
 /// What `apfield simulate` was asked to do.
@@ -13,5 +17,8 @@ struct SimulateOptions {
 
 /// Simulates the scenario, prints a summary and writes the requested files. Returns the exit code.
 int run_simulate(const SimulateOptions& options);
+
+/// Adds `apfield simulate`, its options and its run, to the command line.
+void add_simulate_command(CLI::App& app);
 
 }  // namespace apfield::cli

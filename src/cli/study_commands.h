@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace apfield::cli {
 
 /// What `apfield basin` (and `apfield merge`) were asked to do.
@@ -41,5 +45,14 @@ int run_merge(const BasinOptions& options);
 
 /// Runs a parameter sweep and writes its figure and CSV.
 int run_sweep(const SweepOptions& options);
+
+/// Adds `apfield basin`, its options and its run, to the command line.
+void add_basin_command(CLI::App& app);
+
+/// Adds `apfield merge`, its options and its run, to the command line.
+void add_merge_command(CLI::App& app);
+
+/// Adds `apfield sweep`, its options and its run, to the command line.
+void add_sweep_command(CLI::App& app);
 
 }  // namespace apfield::cli

@@ -18,7 +18,7 @@ struct NamedImage {
 
 /// What compare_png_files does once both images are open: checks their sizes, reads every row of
 /// both, and writes the diff image when `diff_file` is given. Also serves images held in memory.
-Result<Comparison, CompareError> compare_images(
+Result<Comparison, Error> compare_images(
     const NamedImage& expected, const NamedImage& actual, const CompareTolerance& tolerance,
     const std::optional<std::filesystem::path>& diff_file = std::nullopt);
 

@@ -143,8 +143,8 @@ void put(unsigned char* rgb, std::uint32_t x, const Rgb& c) {
   rgb[3 * x + 2] = static_cast<unsigned char>(std::lround(std::clamp(c.b, 0.0, 255.0)));
 }
 
-CompareError unreadable(const std::string& name, const std::string& what) {
-  return {CompareError::Kind::unreadable, name + ": " + what};
+Error unreadable(const std::string& name, const std::string& what) {
+  return {ErrorKind::bad_input, name + ": " + what};
 }
 
 std::string fixed(double value, int decimals) {
@@ -165,23 +165,23 @@ std::string shortest(double value) {
 
 namespace detail {
 
-Result<Comparison, CompareError> compare_images(
-    const NamedImage& expected, const NamedImage& actual, const CompareTolerance& tolerance,
-    const std::optional<std::filesystem::path>& diff_file) {
+Result<Comparison, Error> compare_images(const NamedImage& expected, const NamedImage& actual,
+                                         const CompareTolerance& tolerance,
+                                         const std::optional<std::filesystem::path>& diff_file) {
   PngRowReader& a = expected.reader;
   PngRowReader& b = actual.reader;
   if (a.width() != b.width() || a.height() != b.height()) {
-    return CompareError{CompareError::Kind::size_mismatch,
-                        "sizes differ: expected " + std::to_string(a.width()) + " x " +
-                            std::to_string(a.height()) + " px, actual " +
-                            std::to_string(b.width()) + " x " + std::to_string(b.height()) + " px"};
+    return Error{ErrorKind::runtime_failure, "sizes differ: expected " + std::to_string(a.width()) +
+                                                 " x " + std::to_string(a.height()) +
+                                                 " px, actual " + std::to_string(b.width()) +
+                                                 " x " + std::to_string(b.height()) + " px"};
   }
   const std::uint32_t width = a.width();
   const std::uint32_t height = a.height();
   std::unique_ptr<PngRowWriter> diff;
   if (diff_file) {
     auto opened = PngRowWriter::open(*diff_file, 3 * width + 2 * kGap, height);
-    if (!opened) return CompareError{CompareError::Kind::output, opened.error()};
+    if (!opened) return Error{ErrorKind::runtime_failure, opened.error()};
     diff = std::move(opened).value();
   }
 
@@ -230,12 +230,12 @@ Result<Comparison, CompareError> compare_images(
     }
     if (diff) {
       if (auto error = diff->write_row(composite.data())) {
-        return CompareError{CompareError::Kind::output, *error};
+        return Error{ErrorKind::runtime_failure, *error};
       }
     }
   }
   if (diff) {
-    if (auto error = diff->finish()) return CompareError{CompareError::Kind::output, *error};
+    if (auto error = diff->finish()) return Error{ErrorKind::runtime_failure, *error};
   }
   const double pixels = static_cast<double>(width) * height;
   const double channels = opaque ? 3.0 : 4.0;
@@ -249,9 +249,10 @@ Result<Comparison, CompareError> compare_images(
 
 }  // namespace detail
 
-Result<Comparison, CompareError> compare_png_files(
-    const std::filesystem::path& expected, const std::filesystem::path& actual,
-    const CompareTolerance& tolerance, const std::optional<std::filesystem::path>& diff_file) {
+Result<Comparison, Error> compare_png_files(const std::filesystem::path& expected,
+                                            const std::filesystem::path& actual,
+                                            const CompareTolerance& tolerance,
+                                            const std::optional<std::filesystem::path>& diff_file) {
   auto expected_reader = detail::PngRowReader::open(expected);
   if (!expected_reader) return unreadable(expected.string(), expected_reader.error());
   auto actual_reader = detail::PngRowReader::open(actual);

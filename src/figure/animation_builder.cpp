@@ -143,22 +143,22 @@ bool animates(const FigureSpec& spec) {
   return spec.kind == FigureKind::map && spec.shows(FigureElement::path);
 }
 
-Result<std::vector<AnimationFrame>, AnimationError> plan_frames(std::size_t steps, double dt,
-                                                                const AnimationTiming& timing) {
+Result<std::vector<AnimationFrame>, Error> plan_frames(std::size_t steps, double dt,
+                                                       const AnimationTiming& timing) {
   if (!(timing.fps > 0 && timing.fps <= kMaxAnimationFps)) {
-    return AnimationError{"the frame rate must be more than 0 and at most " +
-                          format_tick(kMaxAnimationFps, 0) + " frames per second"};
+    return Error{ErrorKind::bad_input, "the frame rate must be more than 0 and at most " +
+                                           format_tick(kMaxAnimationFps, 0) + " frames per second"};
   }
   if (timing.duration && !(*timing.duration > 0 && *timing.duration <= kMaxAnimationSeconds)) {
-    return AnimationError{"the duration must be more than 0 and at most " +
-                          format_tick(kMaxAnimationSeconds, 0) + " s"};
+    return Error{ErrorKind::bad_input, "the duration must be more than 0 and at most " +
+                                           format_tick(kMaxAnimationSeconds, 0) + " s"};
   }
   if (!(timing.hold >= 0 && timing.hold <= kMaxAnimationSeconds)) {
-    return AnimationError{"the hold must be from 0 to " + format_tick(kMaxAnimationSeconds, 0) +
-                          " s"};
+    return Error{ErrorKind::bad_input,
+                 "the hold must be from 0 to " + format_tick(kMaxAnimationSeconds, 0) + " s"};
   }
   if (timing.stride && *timing.stride < 1) {
-    return AnimationError{"the stride must be at least 1 step per frame"};
+    return Error{ErrorKind::bad_input, "the stride must be at least 1 step per frame"};
   }
   std::size_t stride = 1;
   if (timing.stride) {
@@ -172,10 +172,11 @@ Result<std::vector<AnimationFrame>, AnimationError> plan_frames(std::size_t step
   }
   const std::size_t count = steps / stride + (steps % stride != 0 ? 1 : 0) + 1;
   if (count > kMaxAnimationFrames) {
-    return AnimationError{std::to_string(count) + " frames is more than the " +
-                          std::to_string(kMaxAnimationFrames) +
-                          " an animation may have: take more steps per frame or a shorter "
-                          "duration"};
+    return Error{ErrorKind::bad_input,
+                 std::to_string(count) + " frames is more than the " +
+                     std::to_string(kMaxAnimationFrames) +
+                     " an animation may have: take more steps per frame or a shorter "
+                     "duration"};
   }
   std::vector<AnimationFrame> frames(count);
   for (std::size_t k = 0; k < count; ++k) {
@@ -186,9 +187,8 @@ Result<std::vector<AnimationFrame>, AnimationError> plan_frames(std::size_t step
   return frames;
 }
 
-Result<Animation, AnimationError> build_animation(const FigureSpec& spec,
-                                                  const std::vector<FigureRun>& runs,
-                                                  const AnimationTiming& timing) {
+Result<Animation, Error> build_animation(const FigureSpec& spec, const std::vector<FigureRun>& runs,
+                                         const AnimationTiming& timing) {
   std::size_t steps = 0;
   for (const FigureRun& run : runs) {
     steps = std::max(steps, std::max<std::size_t>(drawable_states(run), 1) - 1);

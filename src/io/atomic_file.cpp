@@ -33,7 +33,7 @@ class TemporaryFile {
   }
 
   /// Creates the file and writes `content` into it; returns the error, if any.
-  std::optional<std::string> write(const std::string& content) {
+  std::optional<Error> write(const std::string& content) {
     std::string pattern = target_.string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(pattern.data());
     if (fd < 0) return failure("cannot create a file in its folder");
@@ -55,7 +55,7 @@ class TemporaryFile {
   }
 
   /// Moves the written file onto its target.
-  std::optional<std::string> commit() {
+  std::optional<Error> commit() {
     if (std::rename(path_.c_str(), target_.c_str()) != 0)
       return failure("cannot rename into place");
     path_.clear();
@@ -63,8 +63,9 @@ class TemporaryFile {
   }
 
  private:
-  std::string failure(const std::string& what) const {
-    return target_.string() + ": " + what + ": " + std::strerror(errno);
+  Error failure(const std::string& what) const {
+    return {ErrorKind::runtime_failure,
+            target_.string() + ": " + what + ": " + std::strerror(errno)};
   }
 
   std::filesystem::path target_;
@@ -73,7 +74,7 @@ class TemporaryFile {
 
 }  // namespace
 
-std::optional<std::string> write_files_atomically(const std::vector<FileContent>& files) {
+std::optional<Error> write_files_atomically(const std::vector<FileContent>& files) {
   std::vector<TemporaryFile> temporaries;
   temporaries.reserve(files.size());
   for (const FileContent& file : files) {

@@ -462,21 +462,21 @@ std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
   return std::nullopt;
 }
 
-InputError file_error(const std::filesystem::path& path, const std::string& message) {
-  return {path.string(), 0, 0, message};
+Error file_error(const std::filesystem::path& path, const std::string& message) {
+  return input_error({path.string(), 0, 0}, message);
 }
 
-InputError size_error(const std::string& file_name, std::uintmax_t size) {
-  return {file_name, 0, 0,
-          std::to_string(size) + " bytes is more than the limit of " +
-              std::to_string(kMaxScenarioFileBytes) + " bytes for a scenario file"};
+Error size_error(const std::string& file_name, std::uintmax_t size) {
+  return input_error({file_name, 0, 0}, std::to_string(size) + " bytes is more than the limit of " +
+                                            std::to_string(kMaxScenarioFileBytes) +
+                                            " bytes for a scenario file");
 }
 
 }  // namespace
 
-Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
-                                                             const std::string& file_name,
-                                                             const SweepRequest& sweep) {
+Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
+                                                        const std::string& file_name,
+                                                        const SweepRequest& sweep) {
   if (yaml.size() > kMaxScenarioFileBytes) return size_error(file_name, yaml.size());
   if (const auto bad = first_invalid_utf8(yaml)) {
     return file_error(file_name, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
@@ -518,13 +518,14 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
     return failure.error;
   } catch (const YAML::Exception& error) {
     const bool known = !error.mark.is_null();
-    return InputError{file_name, known ? error.mark.line + 1 : 0, known ? error.mark.column + 1 : 0,
-                      "not valid YAML: " + error.msg};
+    return input_error(
+        {file_name, known ? error.mark.line + 1 : 0, known ? error.mark.column + 1 : 0},
+        "not valid YAML: " + error.msg);
   }
 }
 
-Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path,
-                                                            const SweepRequest& sweep) {
+Result<ScenarioDocument, Error> load_scenario_document(const std::filesystem::path& path,
+                                                       const SweepRequest& sweep) {
   std::error_code status;
   if (!std::filesystem::exists(path, status)) return file_error(path, "no such file");
   if (!std::filesystem::is_regular_file(path, status)) {
@@ -541,13 +542,13 @@ Result<ScenarioDocument, InputError> load_scenario_document(const std::filesyste
   return parse_scenario_document(text.str(), path.string(), sweep);
 }
 
-Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name) {
+Result<Scenario, Error> parse_scenario(std::string_view yaml, const std::string& file_name) {
   auto document = parse_scenario_document(yaml, file_name);
   if (!document) return document.error();
   return std::move(document).value().scenario;
 }
 
-Result<Scenario, InputError> load_scenario(const std::filesystem::path& path) {
+Result<Scenario, Error> load_scenario(const std::filesystem::path& path) {
   auto document = load_scenario_document(path);
   if (!document) return document.error();
   return std::move(document).value().scenario;

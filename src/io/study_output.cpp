@@ -61,8 +61,8 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<SimulationResult>
   return csv;
 }
 
-Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
-                                                          const std::string& file) {
+Result<std::vector<BasinRow>, Error> parse_basin_csv(std::string_view text,
+                                                     const std::string& file) {
   const std::string header = basin_csv_header();
   const std::vector<std::string_view> columns = split(header, ',');
   std::size_t time_column = 0;
@@ -76,40 +76,39 @@ Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
     ++line;
     const std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) {
-      return InputError{file, line, 0, "the last line has no newline: the file is cut short"};
+      return input_error({file, line, 0}, "the last line has no newline: the file is cut short");
     }
     const std::string_view row = text.substr(start, end - start);
     const std::string_view with_newline = text.substr(start, end - start + 1);
     start = end + 1;
     if (line == 1) {
       if (row != header) {
-        return InputError{file, 1, 1, "not a basin CSV: the header must be " + header};
+        return input_error({file, 1, 1}, "not a basin CSV: the header must be " + header);
       }
       continue;
     }
     const std::vector<std::string_view> fields = split(row, ',');
     if (fields.size() != columns.size()) {
-      return InputError{file, line, 0,
-                        "expected " + std::to_string(columns.size()) + " fields, got " +
-                            std::to_string(fields.size())};
+      return input_error({file, line, 0}, "expected " + std::to_string(columns.size()) +
+                                              " fields, got " + std::to_string(fields.size()));
     }
     const auto x = read_number(fields[0]);
     const auto y = read_number(fields[1]);
     const auto outcome = outcome_from_string(fields[2]);
     if (!x || !y || !outcome) {
-      return InputError{file, line, 0, "expected x, y and an outcome name at the start"};
+      return input_error({file, line, 0}, "expected x, y and an outcome name at the start");
     }
     BasinRow parsed{
         .start = {*x, *y}, .cell = {*outcome, std::nullopt}, .text = std::string(with_newline)};
     if (!fields[time_column].empty()) {
       parsed.cell.time_to_reach = read_number(fields[time_column]);
       if (!parsed.cell.time_to_reach) {
-        return InputError{file, line, 0, "time_to_reach is not a number"};
+        return input_error({file, line, 0}, "time_to_reach is not a number");
       }
     }
     rows.push_back(std::move(parsed));
   }
-  if (line == 0) return InputError{file, 0, 0, "the file is empty"};
+  if (line == 0) return input_error({file, 0, 0}, "the file is empty");
   return rows;
 }
 

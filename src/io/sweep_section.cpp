@@ -19,7 +19,7 @@ struct Origin {
 
   [[noreturn]] void fail(const std::string& message) const {
     if (node.IsDefined()) yaml.fail(node, where, message);
-    throw ReadFailure{{where, 0, 0, message}};
+    throw ReadFailure{input_error({where, 0, 0}, message)};
   }
 };
 

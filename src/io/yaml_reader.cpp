@@ -63,7 +63,8 @@ std::optional<std::string_view> closest_match(std::string_view word,
 
 void YamlReader::fail_at(const YAML::Mark& mark, const std::string& message) const {
   const bool known = !mark.is_null();
-  throw ReadFailure{{file_name_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, message}};
+  throw ReadFailure{
+      input_error({file_name_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0}, message)};
 }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path,

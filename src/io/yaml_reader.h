@@ -7,14 +7,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "apfield/core/error.h"
 #include "apfield/core/vec2.h"
-#include "apfield/io/input_error.h"
 
 namespace apfield::detail {
 
-/// Thrown inside the reader only; parse_scenario turns it into a returned InputError.
+/// Thrown inside the reader only; parse_scenario turns it into a returned Error.
 struct ReadFailure {
-  InputError error;
+  Error error;  ///< a bad_input error with its location
 };
 
 /// Typed, checked access to a YAML document: every failure names the file, the node's line and

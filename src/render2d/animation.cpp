@@ -23,8 +23,9 @@ using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 /// Index 255 of a GIF's palette is its transparency.
 constexpr std::size_t kGifColors = 255;
 
-RenderError cairo_problem(cairo_status_t status) {
-  return {std::string("Cairo could not draw the animation: ") + cairo_status_to_string(status)};
+Error cairo_problem(cairo_status_t status) {
+  return {ErrorKind::runtime_failure,
+          std::string("Cairo could not draw the animation: ") + cairo_status_to_string(status)};
 }
 
 /// The part of a track a frame shows: its trail up to the step, and its robot there.
@@ -91,7 +92,7 @@ class FramePainter {
                               detail::text_measurer(font))) {}
 
   /// Draws the scene, without headings (each frame draws its own).
-  Result<std::monostate, RenderError> paint_scene(cairo_surface_t* surface) const {
+  Result<std::monostate, Error> paint_scene(cairo_surface_t* surface) const {
     Figure scene = animation_.scene;
     for (Axes& axes : scene.panels) axes.title.clear();
     scene.panel_letters = false;
@@ -108,8 +109,7 @@ class FramePainter {
   }
 
   /// Draws frame `index` over `surface`, which holds the scene.
-  Result<std::monostate, RenderError> paint_frame(cairo_surface_t* surface,
-                                                  std::size_t index) const {
+  Result<std::monostate, Error> paint_frame(cairo_surface_t* surface, std::size_t index) const {
     const AnimationFrame& frame = animation_.frames[index];
     const bool last = index + 1 == animation_.frames.size();
     ContextPtr cr(cairo_create(surface), cairo_destroy);
@@ -160,12 +160,13 @@ struct Canvas {
   SurfacePtr surface{nullptr, cairo_surface_destroy};
 };
 
-Result<Canvas, RenderError> canvas(std::size_t slot, int width, int height) {
+Result<Canvas, Error> canvas(std::size_t slot, int width, int height) {
   Canvas canvas;
   canvas.stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width);
   canvas.bytes = static_cast<std::size_t>(canvas.stride) * static_cast<std::size_t>(height);
   canvas.pixels = detail::scratch_memory(slot, canvas.bytes);
-  if (canvas.pixels == nullptr) return RenderError{"out of memory for the animation's frames"};
+  if (canvas.pixels == nullptr)
+    return Error{ErrorKind::runtime_failure, "out of memory for the animation's frames"};
   canvas.surface.reset(cairo_image_surface_create_for_data(canvas.pixels, CAIRO_FORMAT_ARGB32,
                                                            width, height, canvas.stride));
   if (cairo_surface_status(canvas.surface.get()) != CAIRO_STATUS_SUCCESS) {
@@ -176,9 +177,9 @@ Result<Canvas, RenderError> canvas(std::size_t slot, int width, int height) {
 
 /// The GIF palette: the colours of the scene and of the last frame, which between them hold
 /// nearly every colour any frame shows.
-Result<std::vector<detail::Rgb>, RenderError> gif_palette(const FramePainter& painter,
-                                                          const Canvas& scene, const Canvas& frame,
-                                                          std::size_t last, int width, int height) {
+Result<std::vector<detail::Rgb>, Error> gif_palette(const FramePainter& painter,
+                                                    const Canvas& scene, const Canvas& frame,
+                                                    std::size_t last, int width, int height) {
   detail::ColorHistogram histogram;
   detail::count_colors(scene.pixels, width, height, scene.stride, histogram);
   std::memcpy(frame.pixels, scene.pixels, scene.bytes);
@@ -201,27 +202,28 @@ std::optional<AnimationFormat> animation_format_from_string(std::string_view nam
   return std::nullopt;
 }
 
-Result<std::string, RenderError> render_animation(const Animation& animation,
-                                                  AnimationFormat format, double dpi,
-                                                  const FrameProgress& progress) {
+Result<std::string, Error> render_animation(const Animation& animation, AnimationFormat format,
+                                            double dpi, const FrameProgress& progress) {
   if (animation.frames.empty() || animation.scene.panels.empty()) {
-    return RenderError{"an animation needs at least one frame and one panel"};
+    return Error{ErrorKind::runtime_failure, "an animation needs at least one frame and one panel"};
   }
   const double scale = dpi / 72.0;
   const long width = std::lround(animation.scene.width * scale);
   const long height = std::lround(animation.scene.height * scale);
   if (!(width >= 1 && height >= 1 && width <= kMaxAnimationSide && height <= kMaxAnimationSide)) {
-    return RenderError{"a " + std::to_string(width) + " x " + std::to_string(height) +
-                       " px animation is outside the limit of 1 to " +
-                       std::to_string(kMaxAnimationSide) + " px a side"};
+    return Error{ErrorKind::runtime_failure, "a " + std::to_string(width) + " x " +
+                                                 std::to_string(height) +
+                                                 " px animation is outside the limit of 1 to " +
+                                                 std::to_string(kMaxAnimationSide) + " px a side"};
   }
   const double work = static_cast<double>(animation.frames.size()) * static_cast<double>(width) *
                       static_cast<double>(height);
   if (work > kMaxAnimationPixels) {
-    return RenderError{std::to_string(animation.frames.size()) + " frames of " +
-                       std::to_string(width) + " x " + std::to_string(height) +
-                       " px are more than the limit of 4 billion pixels in all: take a smaller "
-                       "size or fewer frames"};
+    return Error{ErrorKind::runtime_failure,
+                 std::to_string(animation.frames.size()) + " frames of " + std::to_string(width) +
+                     " x " + std::to_string(height) +
+                     " px are more than the limit of 4 billion pixels in all: take a smaller "
+                     "size or fewer frames"};
   }
   const auto font = detail::figure_font_face();
   if (!font) return font.error();
@@ -253,9 +255,10 @@ Result<std::string, RenderError> render_animation(const Animation& animation,
     }
     if (auto problem = encoder->add(frame.value().pixels, frame.value().stride,
                                     animation.frames[k].duration)) {
-      return RenderError{*problem};
+      return Error{ErrorKind::runtime_failure, *problem};
     }
-    if (progress && !progress(k + 1, animation.frames.size())) return RenderError{"stopped"};
+    if (progress && !progress(k + 1, animation.frames.size()))
+      return Error{ErrorKind::interrupted, "stopped"};
   }
   return encoder->finish();
 }

@@ -63,9 +63,9 @@ const LoadedFont& loaded_font() {
 
 }  // namespace
 
-Result<cairo_font_face_t*, RenderError> figure_font_face() {
+Result<cairo_font_face_t*, Error> figure_font_face() {
   const LoadedFont& font = loaded_font();
-  if (font.face == nullptr) return RenderError{font.error};
+  if (font.face == nullptr) return Error{ErrorKind::runtime_failure, font.error};
   return font.face;
 }
 
@@ -97,9 +97,9 @@ MeasureText text_measurer(cairo_font_face_t* face) {
 
 }  // namespace detail
 
-Result<FontInfo, RenderError> figure_font() {
+Result<FontInfo, Error> figure_font() {
   const detail::LoadedFont& font = detail::loaded_font();
-  if (font.face == nullptr) return RenderError{font.error};
+  if (font.face == nullptr) return Error{ErrorKind::runtime_failure, font.error};
   return font.info;
 }
 

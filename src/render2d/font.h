@@ -11,7 +11,7 @@ namespace apfield::detail {
 
 /// The one font face every figure uses, loaded from a fixed file so that text looks and measures
 /// the same on every machine. Shared by all threads (Cairo locks the FreeType face); never freed.
-Result<cairo_font_face_t*, RenderError> figure_font_face();
+Result<cairo_font_face_t*, Error> figure_font_face();
 
 /// Puts the figure font at `size` pt on `cr`, with metric hinting off so that text measures the
 /// same at every output resolution.

@@ -23,7 +23,7 @@ class FrameEncoder {
                                          double duration) = 0;
 
   /// The whole file.
-  virtual Result<std::string, RenderError> finish() = 0;
+  virtual Result<std::string, Error> finish() = 0;
 };
 
 /// An animated GIF that loops forever, in one global palette of up to 255 colours (the 256th

@@ -73,12 +73,14 @@ class GifEncoder final : public FrameEncoder {
     return std::nullopt;
   }
 
-  Result<std::string, RenderError> finish() override {
-    if (gif_ == nullptr) return RenderError{"an animation needs at least one frame"};
+  Result<std::string, Error> finish() override {
+    if (gif_ == nullptr)
+      return Error{ErrorKind::runtime_failure, "an animation needs at least one frame"};
     int error = 0;
     const int closed = EGifCloseFile(gif_, &error);
     gif_ = nullptr;
-    if (closed == GIF_ERROR) return RenderError{std::string("GIF: ") + GifErrorString(error)};
+    if (closed == GIF_ERROR)
+      return Error{ErrorKind::runtime_failure, std::string("GIF: ") + GifErrorString(error)};
     return std::move(bytes_);
   }
 

@@ -134,7 +134,7 @@ std::string physical_size(double dpi) {
 
 }  // namespace
 
-Result<std::string, RenderError> encode_png(cairo_surface_t* image, double dpi) {
+Result<std::string, Error> encode_png(cairo_surface_t* image, double dpi) {
   cairo_surface_flush(image);
   const auto width = static_cast<std::size_t>(cairo_image_surface_get_width(image));
   const auto height = static_cast<std::size_t>(cairo_image_surface_get_height(image));
@@ -144,13 +144,15 @@ Result<std::string, RenderError> encode_png(cairo_surface_t* image, double dpi) 
   Rows rows{pixels, width, stride, nullptr};
   const std::size_t size = rows.out_stride() * height;
   rows.out = scratch_memory(1, size);
-  if (rows.out == nullptr) return RenderError{"out of memory encoding the PNG"};
+  if (rows.out == nullptr)
+    return Error{ErrorKind::runtime_failure, "out of memory encoding the PNG"};
   std::string png("\x89PNG\r\n\x1a\n", 8);
   png.reserve(size / 4);
   append_chunk(png, "IHDR",
                header(static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)));
   append_chunk(png, "pHYs", physical_size(dpi));
-  if (!append_image_data(png, rows, height)) return RenderError{"the PNG compressor failed"};
+  if (!append_image_data(png, rows, height))
+    return Error{ErrorKind::runtime_failure, "the PNG compressor failed"};
   append_chunk(png, "IEND", "");
   return png;
 }

@@ -12,6 +12,6 @@ namespace apfield::detail {
 /// Rows are unfiltered and compressed by zlib at level 1 in fixed bands on several threads: for
 /// an 800 x 800 figure about 3 ms against Cairo's own writer's 15, for a somewhat larger file,
 /// and byte-identical from run to run and machine to machine (no time chunk, no per-core split).
-Result<std::string, RenderError> encode_png(cairo_surface_t* image, double dpi);
+Result<std::string, Error> encode_png(cairo_surface_t* image, double dpi);
 
 }  // namespace apfield::detail

@@ -31,8 +31,9 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
   return CAIRO_STATUS_SUCCESS;
 }
 
-RenderError cairo_problem(cairo_status_t status) {
-  return {std::string("Cairo could not draw the figure: ") + cairo_status_to_string(status)};
+Error cairo_problem(cairo_status_t status) {
+  return {ErrorKind::runtime_failure,
+          std::string("Cairo could not draw the figure: ") + cairo_status_to_string(status)};
 }
 
 /// Cairo numbers SVG image and surface ids from a counter shared by the whole process, so the
@@ -82,8 +83,8 @@ std::string mark_crisp_images(const std::string& svg, const std::vector<bool>& c
 }
 
 /// Draws `figure` on a fresh context over `surface`, scaled from pt by `scale`.
-Result<std::monostate, RenderError> draw_on(cairo_surface_t* surface, const Figure& figure,
-                                            double scale, cairo_font_face_t* font) {
+Result<std::monostate, Error> draw_on(cairo_surface_t* surface, const Figure& figure, double scale,
+                                      cairo_font_face_t* font) {
   ContextPtr cr(cairo_create(surface), cairo_destroy);
   // Every pixel painted, including a partly covered last column: image memory is reused.
   cairo_set_source_rgb(cr.get(), 1, 1, 1);
@@ -96,20 +97,20 @@ Result<std::monostate, RenderError> draw_on(cairo_surface_t* surface, const Figu
   return std::monostate{};
 }
 
-Result<std::string, RenderError> render_png(const Figure& figure, double dpi,
-                                            cairo_font_face_t* font) {
+Result<std::string, Error> render_png(const Figure& figure, double dpi, cairo_font_face_t* font) {
   const double scale = dpi / 72.0;
   const long width = std::lround(figure.width * scale);
   const long height = std::lround(figure.height * scale);
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
-    return RenderError{"a " + std::to_string(width) + " x " + std::to_string(height) +
-                       " px image is outside the limit of 1 to " + std::to_string(kMaxImageSide) +
-                       " px a side"};
+    return Error{ErrorKind::runtime_failure, "a " + std::to_string(width) + " x " +
+                                                 std::to_string(height) +
+                                                 " px image is outside the limit of 1 to " +
+                                                 std::to_string(kMaxImageSide) + " px a side"};
   }
   const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, static_cast<int>(width));
   unsigned char* pixels = detail::scratch_memory(
       0, static_cast<std::size_t>(stride) * static_cast<std::size_t>(height));
-  if (pixels == nullptr) return RenderError{"out of memory for the image"};
+  if (pixels == nullptr) return Error{ErrorKind::runtime_failure, "out of memory for the image"};
   SurfacePtr surface(
       cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, static_cast<int>(width),
                                           static_cast<int>(height), stride),
@@ -122,8 +123,8 @@ Result<std::string, RenderError> render_png(const Figure& figure, double dpi,
   return detail::encode_png(surface.get(), dpi);
 }
 
-Result<std::string, RenderError> render_vector(const Figure& figure, ImageFormat format,
-                                               cairo_font_face_t* font) {
+Result<std::string, Error> render_vector(const Figure& figure, ImageFormat format,
+                                         cairo_font_face_t* font) {
   std::string bytes;
   SurfacePtr surface(nullptr, cairo_surface_destroy);
   if (format == ImageFormat::svg) {
@@ -172,16 +173,15 @@ std::vector<std::string> wrap(const std::string& text, double width, double size
 
 }  // namespace
 
-Result<std::string, RenderError> render_figure(const Figure& figure, ImageFormat format,
-                                               double dpi) {
+Result<std::string, Error> render_figure(const Figure& figure, ImageFormat format, double dpi) {
   const auto font = detail::figure_font_face();
   if (!font) return font.error();
   if (format == ImageFormat::png) return render_png(figure, dpi, font.value());
   return render_vector(figure, format, font.value());
 }
 
-Result<std::string, RenderError> render_document(const std::vector<DocumentPage>& pages,
-                                                 const std::string& title) {
+Result<std::string, Error> render_document(const std::vector<DocumentPage>& pages,
+                                           const std::string& title) {
   const auto font = detail::figure_font_face();
   if (!font) return font.error();
   const MeasureText measure = detail::text_measurer(font.value());

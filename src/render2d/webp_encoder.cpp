@@ -57,14 +57,16 @@ class WebpEncoder final : public FrameEncoder {
     return std::nullopt;
   }
 
-  Result<std::string, RenderError> finish() override {
-    if (encoder_ == nullptr) return RenderError{"WebP: the encoder could not be set up"};
+  Result<std::string, Error> finish() override {
+    if (encoder_ == nullptr)
+      return Error{ErrorKind::runtime_failure, "WebP: the encoder could not be set up"};
     WebPData data;
     WebPDataInit(&data);
     if (WebPAnimEncoderAdd(encoder_, nullptr, timestamp(), nullptr) == 0 ||
         WebPAnimEncoderAssemble(encoder_, &data) == 0) {
       WebPDataClear(&data);
-      return RenderError{std::string("WebP: ") + WebPAnimEncoderGetError(encoder_)};
+      return Error{ErrorKind::runtime_failure,
+                   std::string("WebP: ") + WebPAnimEncoderGetError(encoder_)};
     }
     std::string bytes(reinterpret_cast<const char*>(data.bytes), data.size);
     WebPDataClear(&data);

@@ -304,16 +304,16 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  Result<RgbaImage, Render3dError> render(const Scene3d& scene) {
-    if (auto error = make_framebuffers()) return Render3dError{*error};
+  Result<RgbaImage, Error> render(const Scene3d& scene) {
+    if (auto error = make_framebuffers()) return Error{ErrorKind::runtime_failure, *error};
     const auto surface = program(kSurfaceVertex, nullptr, kSurfaceFragment);
     const auto lines = program(kLineVertex, kLineGeometry, kFlatFragment);
     const auto markers = program(kMarkerVertex, nullptr, kMarkerFragment);
     if (!surface || !lines || !markers) {
-      return Render3dError{"the GL cannot compile apfield's shaders: " + (!surface ? surface.error()
-                                                                          : !lines
-                                                                              ? lines.error()
-                                                                              : markers.error())};
+      return Error{ErrorKind::runtime_failure,
+                   "the GL cannot compile apfield's shaders: " + (!surface ? surface.error()
+                                                                  : !lines ? lines.error()
+                                                                           : markers.error())};
     }
     const Matrix4 transform = view_projection(scene, width_, height_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffers_[0]);
@@ -327,7 +327,8 @@ class Renderer {
     draw_lines(scene, lines.value(), transform);
     draw_markers(scene, markers.value(), transform);
     if (const GLenum error = gl_.GetError(); error != GL_NO_ERROR) {
-      return Render3dError{"the GL reported error " + std::to_string(error) + " while drawing"};
+      return Error{ErrorKind::runtime_failure,
+                   "the GL reported error " + std::to_string(error) + " while drawing"};
     }
     return read_back();
   }
@@ -526,7 +527,7 @@ class Renderer {
     }
   }
 
-  Result<RgbaImage, Render3dError> read_back() {
+  Result<RgbaImage, Error> read_back() {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers_[0]);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers_[1]);
     gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
@@ -539,7 +540,8 @@ class Renderer {
     gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     gl_.Finish();
     if (const GLenum error = gl_.GetError(); error != GL_NO_ERROR) {
-      return Render3dError{"the GL reported error " + std::to_string(error) + " reading the image"};
+      return Error{ErrorKind::runtime_failure,
+                   "the GL reported error " + std::to_string(error) + " reading the image"};
     }
     // GL rows run bottom-up.
     const std::size_t row = columns * 4;
@@ -559,23 +561,25 @@ class Renderer {
 
 }  // namespace
 
-Result<RgbaImage, Render3dError> render_scene(const Scene3d& scene, int width, int height,
-                                              GlBackend backend) {
+Result<RgbaImage, Error> render_scene(const Scene3d& scene, int width, int height,
+                                      GlBackend backend) {
   if (width < 16 || height < 16 || width > kMaxImage3dSide || height > kMaxImage3dSide) {
-    return Render3dError{"a " + std::to_string(width) + " x " + std::to_string(height) +
-                         " px 3D view is outside the limit of 16 to " +
-                         std::to_string(kMaxImage3dSide) + " px a side"};
+    return Error{ErrorKind::runtime_failure, "a " + std::to_string(width) + " x " +
+                                                 std::to_string(height) +
+                                                 " px 3D view is outside the limit of 16 to " +
+                                                 std::to_string(kMaxImage3dSide) + " px a side"};
   }
   const SurfaceMesh& s = scene.surface;
   if (s.columns < 2 || s.rows < 2 ||
       s.heights.size() != static_cast<std::size_t>(s.columns) * static_cast<std::size_t>(s.rows)) {
-    return Render3dError{"the surface mesh needs at least 2 x 2 heights, one per grid point"};
+    return Error{ErrorKind::runtime_failure,
+                 "the surface mesh needs at least 2 x 2 heights, one per grid point"};
   }
   auto context = detail::create_gl_context(backend);
-  if (!context) return Render3dError{context.error()};
+  if (!context) return Error{ErrorKind::runtime_failure, context.error()};
   Gl gl;
   if (const auto missing = gl.load(*context.value())) {
-    return Render3dError{context.value()->name() + " lacks " + *missing};
+    return Error{ErrorKind::runtime_failure, context.value()->name() + " lacks " + *missing};
   }
   Renderer renderer(gl, width, height);
   return renderer.render(scene);

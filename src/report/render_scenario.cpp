@@ -10,7 +10,6 @@
 #include "apfield/figure/figure_builder.h"
 #include "apfield/figure/sweep_figure.h"
 #include "apfield/io/atomic_file.h"
-#include "apfield/io/input_error.h"
 #include "apfield/io/run_output.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/io/study_output.h"
@@ -54,11 +53,10 @@ std::vector<FigureRun> record_runs(const std::vector<Run>& runs,
 
 /// The file's runs (one, or one per figure.vary value), drawn as a map or a surface, and with
 /// `animate` the map's animation as a GIF into `animations`.
-Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
-                                        const std::filesystem::path& scenario_file,
-                                        const std::filesystem::path& out_dir, bool animate,
-                                        RenderedScenario& rendered,
-                                        std::vector<FileContent>& animations) {
+Result<Figure, Error> draw_runs(const ScenarioDocument& document,
+                                const std::filesystem::path& scenario_file,
+                                const std::filesystem::path& out_dir, bool animate,
+                                RenderedScenario& rendered, std::vector<FileContent>& animations) {
   std::vector<SimulationResult> results;
   results.reserve(document.runs.size());
   for (const ScenarioRun& run : document.runs) results.push_back(simulate(run.scenario.simulation));
@@ -66,14 +64,15 @@ Result<Figure, RenderFailure> draw_runs(const ScenarioDocument& document,
       record_runs(document.runs, results, scenario_file, rendered);
   if (document.figure.kind == FigureKind::surface) {
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
-    if (!surface) return RenderFailure{false, scenario_file.string() + ": " + surface.error()};
+    if (!surface) {
+      return Error{ErrorKind::runtime_failure, scenario_file.string() + ": " + surface.error()};
+    }
     return std::move(surface).value();
   }
   if (animate && animates(document.figure)) {
     auto files = animation_files(document.figure, figure_runs, out_dir, rendered.stem, {});
     if (!files) {
-      return RenderFailure{files.error().bad_input,
-                           scenario_file.string() + ": " + files.error().message};
+      return Error{files.error().kind, scenario_file.string() + ": " + files.error().message};
     }
     animations = std::move(files).value();
   }
@@ -123,24 +122,26 @@ std::string outcome_shares(const BasinMap& map) {
   return "Of " + std::to_string(map.cells.size()) + " starts: " + text + ".";
 }
 
-Result<std::vector<FileContent>, RenderFailure> render_figure_files(
-    const Figure& figure, const std::filesystem::path& out_dir, const std::string& stem,
-    const std::vector<ImageFormat>& formats, double dpi) {
+Result<std::vector<FileContent>, Error> render_figure_files(const Figure& figure,
+                                                            const std::filesystem::path& out_dir,
+                                                            const std::string& stem,
+                                                            const std::vector<ImageFormat>& formats,
+                                                            double dpi) {
   std::vector<FileContent> files;
   for (ImageFormat format : formats) {
     auto bytes = render_figure(figure, format, dpi);
-    if (!bytes) return RenderFailure{false, stem + ": " + bytes.error().message};
+    if (!bytes) return Error{ErrorKind::runtime_failure, stem + ": " + bytes.error().message};
     files.push_back(
         {out_dir / (stem + "." + std::string(to_string(format))), std::move(bytes).value()});
   }
   return files;
 }
 
-Result<RenderedScenario, RenderFailure> render_scenario(
+Result<RenderedScenario, Error> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats, bool animate) {
   const auto loaded = load_scenario_document(scenario_file);
-  if (!loaded) return RenderFailure{true, to_string(loaded.error())};
+  if (!loaded) return loaded.error();
   const ScenarioDocument& document = loaded.value();
 
   RenderedScenario rendered;
@@ -167,20 +168,20 @@ Result<RenderedScenario, RenderFailure> render_scenario(
 
   auto files = render_figure_files(rendered.figure, out_dir, rendered.stem,
                                    formats.value_or(document.figure.formats), document.figure.dpi);
-  if (!files) return RenderFailure{false, scenario_file.string() + ": " + files.error().message};
+  if (!files) {
+    return Error{ErrorKind::runtime_failure, scenario_file.string() + ": " + files.error().message};
+  }
   for (FileContent& file : std::move(files).value()) rendered.outputs.push_back(std::move(file));
   for (FileContent& file : animations) rendered.outputs.push_back(std::move(file));
   return rendered;
 }
 
-Result<RenderedScenario, RenderFailure> render_scenario_file(
+Result<RenderedScenario, Error> render_scenario_file(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats) {
   auto rendered = render_scenario(scenario_file, out_dir, formats);
   if (!rendered) return rendered;
-  if (const auto error = write_files_atomically(rendered.value().outputs)) {
-    return RenderFailure{false, *error};
-  }
+  if (auto error = write_files_atomically(rendered.value().outputs)) return *error;
   return rendered;
 }
 

@@ -30,10 +30,10 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
 }
 
 /// Renders every file on `threads` workers; results keep the files' order whatever the timing.
-std::vector<Result<RenderedScenario, RenderFailure>> render_all(
+std::vector<Result<RenderedScenario, Error>> render_all(
     const std::vector<std::filesystem::path>& files, const std::filesystem::path& out_dir,
     unsigned threads) {
-  std::vector<std::optional<Result<RenderedScenario, RenderFailure>>> slots(files.size());
+  std::vector<std::optional<Result<RenderedScenario, Error>>> slots(files.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i = next++; i < files.size(); i = next++) {
@@ -44,7 +44,7 @@ std::vector<Result<RenderedScenario, RenderFailure>> render_all(
   for (unsigned t = 1; t < threads; ++t) workers.emplace_back(work);
   work();
   for (std::thread& worker : workers) worker.join();
-  std::vector<Result<RenderedScenario, RenderFailure>> results;
+  std::vector<Result<RenderedScenario, Error>> results;
   for (auto& slot : slots) results.push_back(std::move(*slot));
   return results;
 }
@@ -55,14 +55,13 @@ WrittenFile describe(const FileContent& file) {
 
 }  // namespace
 
-Result<Report, RenderFailure> build_report(const ReportOptions& options) {
+Result<Report, Error> build_report(const ReportOptions& options) {
   if (!std::filesystem::is_directory(options.figures_dir)) {
-    return RenderFailure{true,
-                         options.figures_dir.string() + ": not a directory of scenario files"};
+    return input_error({options.figures_dir.string()}, "not a directory of scenario files");
   }
   const std::vector<std::filesystem::path> files = scenario_files(options.figures_dir);
   if (files.empty()) {
-    return RenderFailure{true, options.figures_dir.string() + ": holds no .yaml scenario files"};
+    return input_error({options.figures_dir.string()}, "holds no .yaml scenario files");
   }
   const unsigned threads =
       options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -85,7 +84,8 @@ Result<Report, RenderFailure> build_report(const ReportOptions& options) {
     pages.push_back({entry.figure.figure, entry.figure.caption});
   }
   auto document = render_document(pages, "apfield figure set");
-  if (!document) return RenderFailure{false, "report.pdf: " + document.error().message};
+  if (!document)
+    return Error{ErrorKind::runtime_failure, "report.pdf: " + document.error().message};
   for (const ReportEntry& entry : report.entries) {
     report.files.insert(report.files.end(), entry.files.begin(), entry.files.end());
   }
@@ -100,9 +100,10 @@ Result<Report, RenderFailure> build_report(const ReportOptions& options) {
   std::error_code status;
   std::filesystem::create_directories(options.out_dir, status);
   if (status) {
-    return RenderFailure{false, options.out_dir.string() + ": cannot create: " + status.message()};
+    return Error{ErrorKind::runtime_failure,
+                 options.out_dir.string() + ": cannot create: " + status.message()};
   }
-  if (const auto error = write_files_atomically(outputs)) return RenderFailure{false, *error};
+  if (auto error = write_files_atomically(outputs)) return *error;
   return report;
 }
 

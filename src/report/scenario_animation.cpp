@@ -23,10 +23,12 @@ std::optional<std::string> not_animated(const ScenarioDocument& document) {
 
 }  // namespace
 
-Result<std::vector<FileContent>, RenderFailure> animation_files(
-    const FigureSpec& spec, const std::vector<FigureRun>& runs,
-    const std::filesystem::path& out_dir, const std::string& stem, const AnimationOptions& options,
-    const FrameProgress& progress) {
+Result<std::vector<FileContent>, Error> animation_files(const FigureSpec& spec,
+                                                        const std::vector<FigureRun>& runs,
+                                                        const std::filesystem::path& out_dir,
+                                                        const std::string& stem,
+                                                        const AnimationOptions& options,
+                                                        const FrameProgress& progress) {
   FigureSpec shaped = spec;
   const int width = options.width.value_or(spec.width);
   // The page keeps its width in pt, so text and lines keep their size relative to the figure;
@@ -37,7 +39,7 @@ Result<std::vector<FileContent>, RenderFailure> animation_files(
         static_cast<int>(std::lround(spec.width * *options.height / static_cast<double>(width)));
   }
   auto animation = build_animation(shaped, runs, options.timing);
-  if (!animation) return RenderFailure{true, animation.error().message};
+  if (!animation) return animation.error();
   std::vector<FileContent> files;
   for (std::size_t f = 0; f < options.formats.size(); ++f) {
     const AnimationFormat format = options.formats[f];
@@ -46,21 +48,22 @@ Result<std::vector<FileContent>, RenderFailure> animation_files(
       return !progress || progress(f * total + done, formats * total);
     };
     auto bytes = render_animation(animation.value(), format, dpi, overall);
-    if (!bytes) return RenderFailure{false, bytes.error().message};
+    if (!bytes) return bytes.error();
     files.push_back(
         {out_dir / (stem + "." + std::string(to_string(format))), std::move(bytes).value()});
   }
   return files;
 }
 
-Result<std::vector<FileContent>, RenderFailure> animate_scenario(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const AnimationOptions& options, const FrameProgress& progress) {
+Result<std::vector<FileContent>, Error> animate_scenario(const std::filesystem::path& scenario_file,
+                                                         const std::filesystem::path& out_dir,
+                                                         const AnimationOptions& options,
+                                                         const FrameProgress& progress) {
   const auto loaded = load_scenario_document(scenario_file);
-  if (!loaded) return RenderFailure{true, to_string(loaded.error())};
+  if (!loaded) return loaded.error();
   const ScenarioDocument& document = loaded.value();
   if (const auto reason = not_animated(document)) {
-    return RenderFailure{true, scenario_file.string() + ": cannot animate: " + *reason};
+    return input_error({scenario_file.string()}, "cannot animate: " + *reason);
   }
   std::vector<SimulationResult> results;
   results.reserve(document.runs.size());
@@ -72,8 +75,7 @@ Result<std::vector<FileContent>, RenderFailure> animate_scenario(
   auto files = animation_files(document.figure, runs, out_dir, scenario_file.stem().string(),
                                options, progress);
   if (!files) {
-    return RenderFailure{files.error().bad_input,
-                         scenario_file.string() + ": " + files.error().message};
+    return Error{files.error().kind, scenario_file.string() + ": " + files.error().message};
   }
   return files;
 }

@@ -91,8 +91,8 @@ const fs::path kGolden = fs::path(APFIELD_SNAPSHOTS_DIR) / "fig05_unicycle_traje
 
 class CompareTest : public testing::TemporaryDirectoryTest {
  protected:
-  Result<Comparison, CompareError> compare(const fs::path& actual, CompareTolerance tolerance = {},
-                                           std::optional<fs::path> diff = std::nullopt) {
+  Result<Comparison, Error> compare(const fs::path& actual, CompareTolerance tolerance = {},
+                                    std::optional<fs::path> diff = std::nullopt) {
     return compare_png_files(kGolden, actual, tolerance, diff);
   }
 };
@@ -193,7 +193,7 @@ TEST_F(CompareTest, ASizeMismatchFailsNamingBothSizes) {
   write_image(dir_ / "short.png", image);
   const auto result = compare(dir_ / "short.png");
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.error().kind, CompareError::Kind::size_mismatch);
+  EXPECT_EQ(result.error().kind, ErrorKind::runtime_failure);
   EXPECT_EQ(result.error().message, "sizes differ: expected 800 x 800 px, actual 800 x 600 px");
 }
 
@@ -215,7 +215,7 @@ TEST_F(CompareTest, UnreadableInputsAreNamed) {
   for (const auto& [file, message] : cases) {
     const auto result = compare(dir_ / file);
     ASSERT_FALSE(result.ok()) << file;
-    EXPECT_EQ(result.error().kind, CompareError::Kind::unreadable) << file;
+    EXPECT_EQ(result.error().kind, ErrorKind::bad_input) << file;
     EXPECT_NE(result.error().message.find(message), std::string::npos) << result.error().message;
     EXPECT_NE(result.error().message.find(file), std::string::npos) << result.error().message;
   }
@@ -236,7 +236,7 @@ TEST_F(CompareTest, RefusesAnImageClaimingToBeHuge) {
   std::ofstream(dir_ / "huge.png", std::ios::binary) << png;
   const auto result = compare(dir_ / "huge.png");
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.error().kind, CompareError::Kind::unreadable);
+  EXPECT_EQ(result.error().kind, ErrorKind::bad_input);
   EXPECT_NE(result.error().message.find("100000 x 100000 px, more than the limit"),
             std::string::npos)
       << result.error().message;

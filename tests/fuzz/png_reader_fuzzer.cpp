@@ -130,7 +130,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto itself = detail::compare_images({*expected.value(), "expected"}, {*actual, "actual"},
                                              {.rms = 0.0, .max_diff_pixels = 0});
   if (!itself) {
-    expect(itself.error().kind == CompareError::Kind::unreadable &&
+    expect(itself.error().kind == ErrorKind::bad_input &&
                itself.error().message.starts_with("expected: ") &&
                itself.error().message.size() > 10,
            "a corrupt image is not reported as unreadable, with a reason");

@@ -153,13 +153,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     // An error in a --set or the --metric is reported at the option, which has no place in the
     // file.
-    const InputError& error = document.error();
+    const Error& error = document.error();
+    expect(error.kind == ErrorKind::bad_input && error.location.has_value(),
+           "an error is no bad input at a location: " + to_string(error));
+    const std::string file = error.location ? error.location->file : "";
     const bool at_a_set =
         std::any_of(sweep.sets.begin(), sweep.sets.end(),
-                    [&](const std::string& set) { return error.file == "--set " + set; });
-    const bool at_the_metric = sweep.metric && error.file == "--metric";
-    expect(error.file == kFileName || at_a_set || at_the_metric,
-           "an error names neither the file nor an option: " + error.file);
+                    [&](const std::string& set) { return file == "--set " + set; });
+    const bool at_the_metric = sweep.metric && file == "--metric";
+    expect(file == kFileName || at_a_set || at_the_metric,
+           "an error names neither the file nor an option: " + file);
     expect(!error.message.empty(), "an error has no message");
   }
   return 0;

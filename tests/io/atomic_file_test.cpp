@@ -26,7 +26,7 @@ class WriteFilesAtomically : public testing::TemporaryDirectoryTest {
 
 TEST_F(WriteFilesAtomically, WritesEveryFile) {
   const auto error = write_files_atomically({{dir_ / "a.csv", "1,2\n"}, {dir_ / "b.json", "{}"}});
-  ASSERT_FALSE(error.has_value()) << *error;
+  ASSERT_FALSE(error.has_value()) << error->message;
   EXPECT_EQ(entries(), (std::vector<std::string>{"a.csv", "b.json"}));
   EXPECT_EQ(read(dir_ / "a.csv"), "1,2\n");
   EXPECT_EQ(read(dir_ / "b.json"), "{}");
@@ -43,7 +43,8 @@ TEST_F(WriteFilesAtomically, WritesNothingWhenOneFileCannotBeWritten) {
   const auto error =
       write_files_atomically({{dir_ / "a.csv", "1,2\n"}, {dir_ / "missing" / "b.json", "{}"}});
   ASSERT_TRUE(error.has_value());
-  EXPECT_NE(error->find("missing/b.json"), std::string::npos) << *error;
+  EXPECT_EQ(error->kind, ErrorKind::runtime_failure);
+  EXPECT_NE(error->message.find("missing/b.json"), std::string::npos) << error->message;
   EXPECT_TRUE(entries().empty());
 }
 

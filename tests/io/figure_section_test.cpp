@@ -14,7 +14,7 @@ robot:
   start: {position: [2, 1], speed: 1, heading: 0.785}
 )";
 
-Result<ScenarioDocument, InputError> parse_with_figure(const std::string& figure) {
+Result<ScenarioDocument, Error> parse_with_figure(const std::string& figure) {
   return parse_scenario_document(kScenario + "figure:\n" + figure, "f.yaml");
 }
 
@@ -115,7 +115,8 @@ class FigureSectionError : public ::testing::TestWithParam<BadFigure> {};
 TEST_P(FigureSectionError, NamesTheLineAndProblem) {
   const auto document = parse_with_figure(GetParam().figure);
   ASSERT_FALSE(document.ok());
-  EXPECT_EQ(document.error().line, GetParam().line) << document.error().message;
+  ASSERT_TRUE(document.error().location) << document.error().message;
+  EXPECT_EQ(document.error().location->line, GetParam().line) << document.error().message;
   EXPECT_NE(document.error().message.find(GetParam().message), std::string::npos)
       << document.error().message;
 }

@@ -105,10 +105,12 @@ TEST_P(ParseScenarioError, NamesTheFileLineColumnAndProblem) {
   const BadScenario& bad = GetParam();
   const auto parsed = parse_scenario(bad.yaml, "bad.yaml");
   ASSERT_FALSE(parsed.ok()) << "accepted:\n" << bad.yaml;
-  const InputError& error = parsed.error();
-  EXPECT_EQ(error.file, "bad.yaml");
-  EXPECT_EQ(error.line, bad.line) << error.message;
-  EXPECT_EQ(error.column, bad.column) << error.message;
+  const Error& error = parsed.error();
+  EXPECT_EQ(error.kind, ErrorKind::bad_input);
+  ASSERT_TRUE(error.location) << error.message;
+  EXPECT_EQ(error.location->file, "bad.yaml");
+  EXPECT_EQ(error.location->line, bad.line) << error.message;
+  EXPECT_EQ(error.location->column, bad.column) << error.message;
   EXPECT_NE(error.message.find(bad.message), std::string::npos)
       << "message: " << error.message << "\nexpected to contain: " << bad.message;
 }

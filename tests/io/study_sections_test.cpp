@@ -15,8 +15,7 @@ robot:
   start: {position: [2, 1], speed: 1, heading: 0.785}
 )";
 
-Result<ScenarioDocument, InputError> parse(const std::string& extra,
-                                           const SweepRequest& request = {}) {
+Result<ScenarioDocument, Error> parse(const std::string& extra, const SweepRequest& request = {}) {
   return parse_scenario_document(kScenario + extra, "s.yaml", request);
 }
 

@@ -21,7 +21,7 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
     if (entry.path().extension() != ".yaml") continue;
     const auto rendered = render_scenario_file(
         entry.path(), dir_, std::vector{ImageFormat::png, ImageFormat::svg, ImageFormat::pdf});
-    ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+    ASSERT_TRUE(rendered.ok()) << to_string(rendered.error());
     // The three formats, and a sweep's table of runs.
     const bool sweep = entry.path().stem().string().starts_with("sweep_");
     ASSERT_EQ(rendered.value().outputs.size(), sweep ? 4u : 3u) << entry.path();
@@ -36,7 +36,7 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
 TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
   const auto report =
       build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "out"});
-  ASSERT_TRUE(report.ok()) << report.error().message;
+  ASSERT_TRUE(report.ok()) << to_string(report.error());
   const fs::path out = dir_ / "out";
   const auto manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
   EXPECT_EQ(manifest["versions"]["apfield"], "0.1.0");
@@ -94,16 +94,16 @@ TEST_F(ReportTest, ABadScenarioFailsTheWholeReportAndWritesNothing) {
   std::ofstream(dir_ / "figures" / "b.yaml") << "workspace: [0, 10, 0]\n";
   const auto report = build_report({.figures_dir = dir_ / "figures", .out_dir = dir_ / "out"});
   ASSERT_FALSE(report.ok());
-  EXPECT_TRUE(report.error().bad_input);
-  EXPECT_NE(report.error().message.find("b.yaml:1:12"), std::string::npos)
-      << report.error().message;
+  EXPECT_EQ(report.error().kind, ErrorKind::bad_input);
+  EXPECT_NE(to_string(report.error()).find("b.yaml:1:12"), std::string::npos)
+      << to_string(report.error());
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
 TEST_F(ReportTest, AnEmptyFolderIsBadInput) {
   const auto report = build_report({.figures_dir = dir_, .out_dir = dir_ / "out"});
   ASSERT_FALSE(report.ok());
-  EXPECT_TRUE(report.error().bad_input);
+  EXPECT_EQ(report.error().kind, ErrorKind::bad_input);
 }
 
 TEST(Sha256, MatchesTheStandardTestVector) {

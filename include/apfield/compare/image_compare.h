@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 
 namespace apfield {
@@ -36,21 +37,12 @@ struct Comparison {
   bool passed = false;                   ///< within every tolerance
 };
 
-/// Why two images could not be compared: which file, and what is wrong with it.
-struct CompareError {
-  enum class Kind {
-    unreadable,     ///< missing, not a PNG, truncated, too large: exit code 2
-    size_mismatch,  ///< both readable, sizes differ: a failed comparison, exit code 1
-    output,         ///< the diff image could not be written: exit code 1
-  };
-  Kind kind = Kind::unreadable;
-  std::string message;
-};
-
 /// Compares two PNG files row by row (memory grows with the width, not the area). With
 /// `diff_file`, also writes expected | actual | difference side by side: changed pixels red and
-/// anti-aliasing yellow over a faded copy of the expected image.
-Result<Comparison, CompareError> compare_png_files(
+/// anti-aliasing yellow over a faded copy of the expected image. Fails, with a message naming the
+/// file, as bad_input when an image is missing, not a PNG, truncated or too large; as a
+/// runtime_failure when the sizes differ (a failed comparison) or the diff cannot be written.
+Result<Comparison, Error> compare_png_files(
     const std::filesystem::path& expected, const std::filesystem::path& actual,
     const CompareTolerance& tolerance,
     const std::optional<std::filesystem::path>& diff_file = std::nullopt);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/figure/figure.h"
 #include "apfield/figure/figure_builder.h"
@@ -60,23 +61,18 @@ inline constexpr double kMaxAnimationFps = 50.0;       ///< GIF delays are in 1/
 inline constexpr double kMaxAnimationSeconds = 600.0;  ///< duration and hold, each
 inline constexpr std::size_t kMaxAnimationFrames = 5'000;
 
-/// Why an animation cannot be made as asked: a sentence naming the limit or the value.
-struct AnimationError {
-  std::string message;
-};
-
 /// The frames' steps and durations for a run of `steps` steps of `dt` s: frame k shows step
-/// k * stride, the last the last step; or what is wrong with the timing.
-Result<std::vector<AnimationFrame>, AnimationError> plan_frames(std::size_t steps, double dt,
-                                                                const AnimationTiming& timing);
+/// k * stride, the last the last step; or, as bad_input, what is wrong with the timing: a
+/// sentence naming the limit or the value.
+Result<std::vector<AnimationFrame>, Error> plan_frames(std::size_t steps, double dt,
+                                                       const AnimationTiming& timing);
 
 /// Builds the animation of the runs as build_figure() draws them: one run, several overlaid, or
 /// one per panel. The last frame shows what the static figure shows, with the robot's glyph at
 /// every run's end and the frames' heading over each panel; the first shows the robots at their
 /// starts. Precondition: at least one run.
-Result<Animation, AnimationError> build_animation(const FigureSpec& spec,
-                                                  const std::vector<FigureRun>& runs,
-                                                  const AnimationTiming& timing);
+Result<Animation, Error> build_animation(const FigureSpec& spec, const std::vector<FigureRun>& runs,
+                                         const AnimationTiming& timing);
 
 /// Whether a figure of this spec draws trajectories that an animation can show: a map that
 /// shows the path.

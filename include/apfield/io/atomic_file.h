@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/error.h"
+
 namespace apfield {
 
 /// A file to be written, whole.
@@ -16,7 +18,7 @@ struct FileContent {
 /// Writes every file or none: each goes to a temporary file beside its target first, and only when
 /// all were written completely are they renamed into place, so a reader never sees a partial file
 /// and a failed write (a missing folder, a full disk) creates or changes no target and leaves no
-/// temporary file behind. Returns the error, naming the file, if any.
-std::optional<std::string> write_files_atomically(const std::vector<FileContent>& files);
+/// temporary file behind. Returns the runtime_failure, naming the file, if any.
+std::optional<Error> write_files_atomically(const std::vector<FileContent>& files);
 
 }  // namespace apfield

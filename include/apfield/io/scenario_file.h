@@ -5,11 +5,11 @@
 #include <string_view>
 
 #include "apfield/core/basin.h"
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/core/scenario.h"
 #include "apfield/core/sweep_plan.h"
 #include "apfield/figure/figure_builder.h"
-#include "apfield/io/input_error.h"
 
 namespace apfield {
 
@@ -44,20 +44,20 @@ struct ScenarioDocument {
 
 /// Reads and checks a whole scenario file, figure section, variations, sweep and basin sections
 /// included; `sweep` adds the command line's sweep (and makes the document a sweep).
-Result<ScenarioDocument, InputError> load_scenario_document(const std::filesystem::path& path,
-                                                            const SweepRequest& sweep = {});
+Result<ScenarioDocument, Error> load_scenario_document(const std::filesystem::path& path,
+                                                       const SweepRequest& sweep = {});
 
 /// The same for text in memory, checked as a file's is (at most kMaxScenarioFileBytes, UTF-8);
 /// `file_name` is used in error messages only.
-Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view yaml,
-                                                             const std::string& file_name,
-                                                             const SweepRequest& sweep = {});
+Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
+                                                        const std::string& file_name,
+                                                        const SweepRequest& sweep = {});
 
 /// Reads and checks a scenario file (YAML, schema in README.md). Every error names the file, line
 /// and column, what is wrong and what is allowed.
-Result<Scenario, InputError> load_scenario(const std::filesystem::path& path);
+Result<Scenario, Error> load_scenario(const std::filesystem::path& path);
 
 /// The same for YAML text already in memory; `file_name` is used in error messages only.
-Result<Scenario, InputError> parse_scenario(std::string_view yaml, const std::string& file_name);
+Result<Scenario, Error> parse_scenario(std::string_view yaml, const std::string& file_name);
 
 }  // namespace apfield

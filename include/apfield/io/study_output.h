@@ -5,10 +5,10 @@
 #include <string_view>
 #include <vector>
 
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/core/sweep_plan.h"
 #include "apfield/figure/basin_figure.h"
-#include "apfield/io/input_error.h"
 
 namespace apfield {
 
@@ -30,7 +30,7 @@ struct BasinRow {
 };
 
 /// The data rows of a basin CSV file's text (its header checked); `file` names it in errors.
-Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
-                                                          const std::string& file);
+Result<std::vector<BasinRow>, Error> parse_basin_csv(std::string_view text,
+                                                     const std::string& file);
 
 }  // namespace apfield

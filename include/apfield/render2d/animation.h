@@ -35,10 +35,9 @@ using FrameProgress = std::function<bool(std::size_t done, std::size_t total)>;
 /// then each frame over a copy of it, handing every frame to the encoder as it is drawn: memory
 /// holds a few frames, never all of them. The same animation gives the same bytes on every run.
 /// GIF frames share one palette, chosen by median cut from the first and last frames and used
-/// without dithering, so that the field stays clean. Fails with "stopped" when `progress` says
+/// without dithering, so that the field stays clean. Fails as interrupted when `progress` says
 /// not to go on.
-Result<std::string, RenderError> render_animation(const Animation& animation,
-                                                  AnimationFormat format, double dpi,
-                                                  const FrameProgress& progress = {});
+Result<std::string, Error> render_animation(const Animation& animation, AnimationFormat format,
+                                            double dpi, const FrameProgress& progress = {});
 
 }  // namespace apfield

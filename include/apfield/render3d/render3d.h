@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/figure/color.h"
 
@@ -69,16 +70,12 @@ struct RgbaImage {
 /// Which offscreen OpenGL to use.
 enum class GlBackend { automatic, osmesa, egl };
 
-/// Why a 3D view could not be drawn: no OpenGL to be had, or the GL failed.
-struct Render3dError {
-  std::string message;
-};
-
 /// Draws the scene offscreen with OpenGL 3.3 core (shaders, vertex buffers, 4x multisampling),
 /// through OSMesa or EGL's surfaceless platform, whichever is available (automatic tries OSMesa
-/// first). width and height: 16 to kMaxImage3dSide px.
-Result<RgbaImage, Render3dError> render_scene(const Scene3d& scene, int width, int height,
-                                              GlBackend backend = GlBackend::automatic);
+/// first). width and height: 16 to kMaxImage3dSide px. Fails as a runtime_failure when there is no
+/// OpenGL to be had or the GL fails.
+Result<RgbaImage, Error> render_scene(const Scene3d& scene, int width, int height,
+                                      GlBackend backend = GlBackend::automatic);
 
 /// Where a data point lands in the image of render_scene (x right, y down, px), for labelling
 /// the view in 2D.

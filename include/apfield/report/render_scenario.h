@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/core/simulation.h"
 #include "apfield/figure/basin_figure.h"
@@ -39,23 +40,19 @@ struct RenderedScenario {
   double dpi = 100.0;                ///< the figure section's: PNG pixels per inch
 };
 
-/// Why rendering failed: bad input (exit code 2) or a failure to draw or write (exit code 1).
-struct RenderFailure {
-  bool bad_input = false;
-  std::string message;
-};
-
 /// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format
 /// (the figure section's `formats` unless `formats` is given); with `animate`, a trajectory
 /// figure's animation too, as out_dir/STEM.gif after the figure's files.
-Result<RenderedScenario, RenderFailure> render_scenario(
+Result<RenderedScenario, Error> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats = std::nullopt, bool animate = false);
 
 /// The figure in each format as out_dir/STEM.EXT, in memory.
-Result<std::vector<FileContent>, RenderFailure> render_figure_files(
-    const Figure& figure, const std::filesystem::path& out_dir, const std::string& stem,
-    const std::vector<ImageFormat>& formats, double dpi);
+Result<std::vector<FileContent>, Error> render_figure_files(const Figure& figure,
+                                                            const std::filesystem::path& out_dir,
+                                                            const std::string& stem,
+                                                            const std::vector<ImageFormat>& formats,
+                                                            double dpi);
 
 /// What a basin map draws of each run, cells in the runs' order.
 BasinMap basin_map(int grid, const std::vector<RunSummary>& runs);
@@ -64,7 +61,7 @@ BasinMap basin_map(int grid, const std::vector<RunSummary>& runs);
 std::string outcome_shares(const BasinMap& map);
 
 /// render_scenario, then writes all of its files or none.
-Result<RenderedScenario, RenderFailure> render_scenario_file(
+Result<RenderedScenario, Error> render_scenario_file(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
 

@@ -40,6 +40,6 @@ struct Report {
 /// out_dir/index.html (an offline gallery), out_dir/report.pdf (every figure and its caption)
 /// and out_dir/manifest.json (every file's SHA-256 and size, outcomes, metrics, versions).
 /// Writes everything or nothing.
-Result<Report, RenderFailure> build_report(const ReportOptions& options);
+Result<Report, Error> build_report(const ReportOptions& options);
 
 }  // namespace apfield

@@ -23,15 +23,18 @@ struct AnimationOptions {
 };
 
 /// The runs animated, as `spec` draws them, in each format as out_dir/STEM.EXT, in memory.
-Result<std::vector<FileContent>, RenderFailure> animation_files(
-    const FigureSpec& spec, const std::vector<FigureRun>& runs,
-    const std::filesystem::path& out_dir, const std::string& stem, const AnimationOptions& options,
-    const FrameProgress& progress = {});
+Result<std::vector<FileContent>, Error> animation_files(const FigureSpec& spec,
+                                                        const std::vector<FigureRun>& runs,
+                                                        const std::filesystem::path& out_dir,
+                                                        const std::string& stem,
+                                                        const AnimationOptions& options,
+                                                        const FrameProgress& progress = {});
 
-/// Loads and simulates a scenario file and animates its runs, in memory. Bad input (exit code 2)
+/// Loads and simulates a scenario file and animates its runs, in memory. Fails as bad_input
 /// when the file draws no trajectory: a basin map, a sweep, a surface, or a figure without `path`.
-Result<std::vector<FileContent>, RenderFailure> animate_scenario(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const AnimationOptions& options, const FrameProgress& progress = {});
+Result<std::vector<FileContent>, Error> animate_scenario(const std::filesystem::path& scenario_file,
+                                                         const std::filesystem::path& out_dir,
+                                                         const AnimationOptions& options,
+                                                         const FrameProgress& progress = {});
 
 }  // namespace apfield
