@@ -80,7 +80,8 @@ apfield_add_test(report_tests report/report_test.cpp report/surface_figure_test.
   LIBRARIES apfield::report nlohmann_json::nlohmann_json)
 target_include_directories(report_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 
-apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
+apfield_add_test(cli_tests cli/cli_test.cpp cli/exit_codes_test.cpp LIBRARIES apfield::core)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>"
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 add_dependencies(cli_tests apfield)

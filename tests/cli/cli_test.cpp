@@ -85,6 +85,16 @@ TEST_F(Cli, VersionAndHelpSucceed) {
   EXPECT_NE(simulate_help.out.find("--csv"), std::string::npos);
 }
 
+TEST_F(Cli, HelpListsEverySubcommand) {
+  const CommandRun help = apfield("--help");
+  ASSERT_EQ(help.exit_code, 0);
+  const std::string listed = help.out.substr(help.out.find("Subcommands:"));
+  for (const char* name :
+       {"simulate", "render", "animate", "report", "compare", "basin", "merge", "sweep"}) {
+    EXPECT_NE(listed.find(std::string("\n  ") + name + " "), std::string::npos) << name;
+  }
+}
+
 TEST_F(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(apfield("").exit_code, 2);
   EXPECT_EQ(apfield("fly").exit_code, 2);
