@@ -30,6 +30,7 @@ add_test(NAME layering
 apfield_add_test(core_tests
   core/basin_test.cpp
   core/batch_simulation_test.cpp
+  core/error_test.cpp
   core/field_grid_test.cpp
   core/obstacle_test.cpp
   core/metric_test.cpp
@@ -46,7 +47,6 @@ apfield_add_test(io_tests
   io/atomic_file_test.cpp
   io/figure_section_test.cpp
   io/figures_test.cpp
-  io/input_error_test.cpp
   io/key_path_test.cpp
   io/run_output_test.cpp
   io/scenario_file_test.cpp
@@ -85,7 +85,8 @@ apfield_add_test(study_tests report/study_test.cpp LIBRARIES apfield::report)
 target_compile_definitions(study_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>")
 add_dependencies(study_tests apfield)
 
-apfield_add_test(cli_tests cli/cli_test.cpp LIBRARIES apfield::core)
+apfield_add_test(cli_tests cli/cli_test.cpp cli/exit_codes_test.cpp LIBRARIES apfield::core)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>"
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 add_dependencies(cli_tests apfield)

@@ -3,12 +3,15 @@
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <variant>
 
+#include "command.h"
 #include "exit_codes.h"
 #include "long_run.h"
 
+#include "apfield/core/basin.h"
 #include "apfield/io/atomic_file.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/io/study_output.h"
@@ -16,17 +19,6 @@
 
 namespace apfield::cli {
 namespace {
-
-/// A command's failure: the message and the exit code it ends with.
-struct Failure {
-  int exit_code = kExitBadInput;
-  std::string message;
-};
-
-int report(const Failure& failure) {
-  std::cerr << "apfield: " << failure.message << '\n';
-  return failure.exit_code;
-}
 
 std::optional<Shard> parse_shard(const std::string& text) {
   const std::size_t slash = text.find('/');
@@ -42,16 +34,12 @@ std::optional<Shard> parse_shard(const std::string& text) {
   return Shard{k - 1, n};
 }
 
-Failure failure_of(const RenderFailure& failure) {
-  return {failure.bad_input ? kExitBadInput : kExitRuntimeFailure, failure.message};
-}
-
 /// The formats the command line names; unset when it names none.
-std::variant<std::optional<std::vector<ImageFormat>>, Failure> chosen_formats(
+std::variant<std::optional<std::vector<ImageFormat>>, Error> chosen_formats(
     const std::vector<std::string>& names) {
   if (names.empty()) return std::nullopt;
   auto formats = parse_formats(names);
-  if (!formats) return Failure{kExitBadInput, formats.error()};
+  if (!formats) return formats.error();
   return std::move(formats).value();
 }
 
@@ -68,9 +56,9 @@ struct BasinJob {
 };
 
 /// `grid_known`: the grid comes from elsewhere (the shards being merged), so none is required.
-std::variant<BasinJob, Failure> prepare_basin(const BasinOptions& options, bool grid_known) {
+std::variant<BasinJob, Error> prepare_basin(const BasinOptions& options, bool grid_known) {
   auto loaded = load_scenario_document(options.scenario);
-  if (!loaded) return Failure{kExitBadInput, to_string(loaded.error())};
+  if (!loaded) return loaded.error();
   std::optional<BasinColoring> coloring;
   if (options.color) {
     coloring = *options.color == "time" ? BasinColoring::time : BasinColoring::outcome;
@@ -78,22 +66,23 @@ std::variant<BasinJob, Failure> prepare_basin(const BasinOptions& options, bool 
   auto document =
       basin_document(std::move(loaded).value(), options.scenario,
                      {options.grid, options.heading, options.headings, coloring}, grid_known);
-  if (!document) return failure_of(document.error());
+  if (!document) return document.error();
   auto formats = chosen_formats(options.formats);
-  if (auto* failure = std::get_if<Failure>(&formats)) return *failure;
+  if (auto* failure = std::get_if<Error>(&formats)) return *failure;
   return BasinJob{std::move(document).value(),
                   std::get<std::optional<std::vector<ImageFormat>>>(std::move(formats))};
 }
 
-std::optional<Failure> check_out_dir(const std::string& out_dir) {
+std::optional<Error> check_out_dir(const std::string& out_dir) {
   if (std::filesystem::is_directory(out_dir)) return std::nullopt;
-  return Failure{kExitRuntimeFailure, "--out: '" + out_dir + "' is not a directory"};
+  return Error{ErrorKind::runtime_failure, "--out: '" + out_dir + "' is not a directory"};
 }
 
 /// Runs the study, Ctrl-C stopping it (under the caller's InterruptGuard) and a progress bar
 /// named `what` showing it.
-Result<std::optional<StudyOutput>, RenderFailure> run_with_progress(
-    const ScenarioDocument& document, StudyOptions study, const std::string& what, bool quiet) {
+Result<std::optional<StudyOutput>, Error> run_with_progress(const ScenarioDocument& document,
+                                                            StudyOptions study,
+                                                            const std::string& what, bool quiet) {
   ProgressBar bar(what, quiet);
   study.stop = &interrupted();
   study.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
@@ -105,7 +94,7 @@ int write_study(const StudyOutput& output, bool list_files) {
   std::vector<FileContent> outputs = output.figures;
   if (output.table) outputs.push_back(*output.table);
   if (const auto error = write_files_atomically(outputs)) {
-    return report({kExitRuntimeFailure, *error});
+    return fail(*error);
   }
   std::cout << output.summary << '\n';
   if (!list_files) return kExitOk;
@@ -127,20 +116,20 @@ void print_throughput(const Throughput& throughput) {
 
 int run_basin(const BasinOptions& options) {
   auto prepared = prepare_basin(options, false);
-  if (auto* failure = std::get_if<Failure>(&prepared)) return report(*failure);
+  if (auto* failure = std::get_if<Error>(&prepared)) return fail(*failure);
   const BasinJob& job = std::get<BasinJob>(prepared);
   std::optional<Shard> shard;
   if (!options.shard.empty()) {
     shard = parse_shard(options.shard);
     if (!shard) {
-      return report(
-          {kExitBadInput, "--shard: expected K/N with 1 <= K <= N, got '" + options.shard + "'"});
+      return fail({ErrorKind::bad_input,
+                   "--shard: expected K/N with 1 <= K <= N, got '" + options.shard + "'"});
     }
     if (options.csv.empty()) {
-      return report({kExitBadInput, "--shard writes only its CSV rows: give --csv FILE"});
+      return fail({ErrorKind::bad_input, "--shard writes only its CSV rows: give --csv FILE"});
     }
   } else if (auto failure = check_out_dir(options.out_dir)) {
-    return report(*failure);
+    return fail(*failure);
   }
   const InterruptGuard guard;
   const auto study = run_with_progress(job.document,
@@ -150,8 +139,8 @@ int run_basin(const BasinOptions& options) {
                                         .table = csv_file(options.csv),
                                         .cells = SimulatedCells{shard}},
                                        "basin", options.quiet);
-  if (!study) return report(failure_of(study.error()));
-  if (!study.value()) return report({kExitInterrupted, kInterruptedMessage});
+  if (!study) return fail(study.error());
+  if (!study.value()) return fail({ErrorKind::interrupted, kInterruptedMessage});
   const StudyOutput& output = *study.value();
   if (!options.quiet) print_throughput(*output.throughput);
   return write_study(output, !shard);
@@ -159,13 +148,13 @@ int run_basin(const BasinOptions& options) {
 
 int run_merge(const BasinOptions& options) {
   auto prepared = prepare_basin(options, true);
-  if (auto* failure = std::get_if<Failure>(&prepared)) return report(*failure);
+  if (auto* failure = std::get_if<Error>(&prepared)) return fail(*failure);
   const BasinJob& job = std::get<BasinJob>(prepared);
-  if (auto failure = check_out_dir(options.out_dir)) return report(*failure);
+  if (auto failure = check_out_dir(options.out_dir)) return fail(*failure);
   MergedCells merged{.shards = {}, .grid = options.grid};
   for (const std::string& file : options.shard_files) {
     auto rows = load_basin_csv(file);
-    if (!rows) return report({kExitBadInput, to_string(rows.error())});
+    if (!rows) return fail(rows.error());
     merged.shards.push_back(std::move(rows).value());
   }
   const auto study = run_study(job.document, {.scenario_file = options.scenario,
@@ -173,19 +162,19 @@ int run_merge(const BasinOptions& options) {
                                               .formats = job.formats,
                                               .table = csv_file(options.csv),
                                               .cells = std::move(merged)});
-  if (!study) return report(failure_of(study.error()));
+  if (!study) return fail(study.error());
   return write_study(*study.value(), true);
 }
 
 int run_sweep(const SweepOptions& options) {
   const SweepRequest request{options.sets, options.metric};
   auto loaded = load_scenario_document(options.scenario, request);
-  if (!loaded) return report({kExitBadInput, to_string(loaded.error())});
+  if (!loaded) return fail(loaded.error());
   const auto document = sweep_document(std::move(loaded).value(), options.scenario);
-  if (!document) return report(failure_of(document.error()));
+  if (!document) return fail(document.error());
   auto formats = chosen_formats(options.formats);
-  if (auto* failure = std::get_if<Failure>(&formats)) return report(*failure);
-  if (auto failure = check_out_dir(options.out_dir)) return report(*failure);
+  if (auto* failure = std::get_if<Error>(&formats)) return fail(*failure);
+  if (auto failure = check_out_dir(options.out_dir)) return fail(*failure);
   const InterruptGuard guard;
   const auto study = run_with_progress(
       document.value(),
@@ -194,9 +183,101 @@ int run_sweep(const SweepOptions& options) {
        .formats = std::get<std::optional<std::vector<ImageFormat>>>(std::move(formats)),
        .table = csv_file(options.csv)},
       "sweep", options.quiet);
-  if (!study) return report(failure_of(study.error()));
-  if (!study.value()) return report({kExitInterrupted, kInterruptedMessage});
+  if (!study) return fail(study.error());
+  if (!study.value()) return fail({ErrorKind::interrupted, kInterruptedMessage});
   return write_study(*study.value(), true);
+}
+
+namespace {
+
+/// The output options of the commands that simulate many runs: basin, merge and sweep.
+void add_output_options(CLI::App& command, std::string& out_dir, std::string& csv,
+                        std::vector<std::string>& formats, bool& quiet,
+                        const std::string& csv_help) {
+  command.add_option("--out", out_dir, "output directory for the figure (default: .)")
+      ->option_text("DIR");
+  command.add_option("--csv", csv, csv_help)->option_text("FILE");
+  command
+      .add_option("--format", formats,
+                  "figure formats, e.g. png,svg,pdf (default: the figure section's)")
+      ->delimiter(',')
+      ->option_text("LIST");
+  command.add_flag("--quiet", quiet, "no progress bar or timing on stderr");
+  command.footer(kExitCodesHelp);
+}
+
+/// The options basin and merge share: how the map is drawn and where it goes.
+void add_basin_options(CLI::App& command, BasinOptions& basin) {
+  command.add_option("--heading", basin.heading, "unicycle start heading, rad")->option_text("RAD");
+  command
+      .add_option("--headings", basin.headings,
+                  "the worst case over H evenly spaced headings (unicycle)")
+      ->check(CLI::Range(2, kMaxBasinHeadings))
+      ->option_text("H");
+  command.add_option("--color", basin.color, "colour cells by outcome or by time to the goal")
+      ->check(CLI::IsMember({"outcome", "time"}))
+      ->option_text("outcome|time");
+  add_output_options(command, basin.out_dir, basin.csv, basin.formats, basin.quiet,
+                     "write one row per start: x,y,outcome, the metrics");
+}
+
+}  // namespace
+
+void add_basin_command(CLI::App& app) {
+  auto options = std::make_shared<BasinOptions>();
+  CLI::App* command = app.add_subcommand(
+      "basin",
+      "Simulate from the centre of every cell of an N x N grid and draw which starts reach the "
+      "goal.");
+  command->add_option("SCENARIO", options->scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  command
+      ->add_option("--grid", options->grid, "cells along each side (default: the basin: section's)")
+      ->check(CLI::Range(2, kMaxBasinGrid))
+      ->option_text("N");
+  command
+      ->add_option("--shard", options->shard,
+                   "compute only slice K of N (1-based) into --csv; combine with apfield merge")
+      ->option_text("K/N");
+  add_basin_options(*command, *options);
+  on_run(*command, [options] { return run_basin(*options); });
+}
+
+void add_merge_command(CLI::App& app) {
+  auto options = std::make_shared<BasinOptions>();
+  CLI::App* command = app.add_subcommand(
+      "merge", "Combine the CSV files of apfield basin --shard runs into one CSV and figure.");
+  command->add_option("SCENARIO", options->scenario, "the scenario file the shards ran")
+      ->required()
+      ->option_text("FILE");
+  command->add_option("SHARDS", options->shard_files, "the shards' CSV files, in any order")
+      ->required()
+      ->option_text("CSV...");
+  command->add_option("--grid", options->grid, "check that the shards hold an N x N map")
+      ->check(CLI::Range(2, kMaxBasinGrid))
+      ->option_text("N");
+  add_basin_options(*command, *options);
+  on_run(*command, [options] { return run_merge(*options); });
+}
+
+void add_sweep_command(CLI::App& app) {
+  auto options = std::make_shared<SweepOptions>();
+  CLI::App* command = app.add_subcommand(
+      "sweep", "Run a scenario for every combination of values and plot a metric against them.");
+  command->add_option("SCENARIO", options->scenario, "scenario file (YAML)")
+      ->required()
+      ->option_text("FILE");
+  command
+      ->add_option("--set", options->sets,
+                   "vary a value by its key path: potential.repulsive.weight=1,5,20 or "
+                   "obstacles[0].center=[3,3]:[7,7]:9 (FROM:TO:COUNT); several form a grid")
+      ->option_text("PATH=VALUES");
+  command->add_option("--metric", options->metric, "the metric to plot (default: path_length)")
+      ->option_text("NAME");
+  add_output_options(*command, options->out_dir, options->csv, options->formats, options->quiet,
+                     "write one row per run: the values, the metrics");
+  on_run(*command, [options] { return run_sweep(*options); });
 }
 
 }  // namespace apfield::cli

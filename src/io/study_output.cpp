@@ -95,8 +95,8 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<SimulationResult>
   return csv;
 }
 
-Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
-                                                          const std::string& file) {
+Result<std::vector<BasinRow>, Error> parse_basin_csv(std::string_view text,
+                                                     const std::string& file) {
   const std::string header = basin_csv_header();
   std::vector<BasinRow> rows;
   std::size_t start = 0;
@@ -105,27 +105,27 @@ Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
     ++line;
     const std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) {
-      return InputError{file, line, 0, "the last line has no newline: the file is cut short"};
+      return input_error({file, line, 0}, "the last line has no newline: the file is cut short");
     }
     const std::string_view row = text.substr(start, end - start + 1);
     start = end + 1;
     if (line == 1) {
       if (row.substr(0, row.size() - 1) != header) {
-        return InputError{file, 1, 1, "not a basin CSV: the header must be " + header};
+        return input_error({file, 1, 1}, "not a basin CSV: the header must be " + header);
       }
       continue;
     }
     auto parsed = read_basin_row(row);
-    if (!parsed) return InputError{file, line, 0, parsed.error()};
+    if (!parsed) return input_error({file, line, 0}, parsed.error());
     rows.push_back(std::move(parsed).value());
   }
-  if (line == 0) return InputError{file, 0, 0, "the file is empty"};
+  if (line == 0) return input_error({file, 0, 0}, "the file is empty");
   return rows;
 }
 
-Result<std::vector<BasinRow>, InputError> load_basin_csv(const std::filesystem::path& file) {
+Result<std::vector<BasinRow>, Error> load_basin_csv(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) return InputError{file.string(), 0, 0, "cannot read the file"};
+  if (!in) return input_error({file.string()}, "cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
   return parse_basin_csv(text.str(), file.string());

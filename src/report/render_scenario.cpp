@@ -6,7 +6,6 @@
 #include <sha2.h>
 
 #include "apfield/io/atomic_file.h"
-#include "apfield/io/input_error.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/report/study.h"
 
@@ -21,11 +20,11 @@ std::string sha256_hex(const std::string& bytes) {
   return hex.data();
 }
 
-Result<RenderedScenario, RenderFailure> render_scenario(
+Result<RenderedScenario, Error> render_scenario(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats, bool animate) {
   const auto loaded = load_scenario_document(scenario_file);
-  if (!loaded) return RenderFailure{true, to_string(loaded.error())};
+  if (!loaded) return loaded.error();
   const ScenarioDocument& document = loaded.value();
   const std::string stem = scenario_file.stem().string();
   // The figure set keeps a sweep's CSV beside its figure; a basin map's would hold a row per cell.
@@ -37,8 +36,9 @@ Result<RenderedScenario, RenderFailure> render_scenario(
                            .table = sweep ? std::optional(out_dir / (stem + ".csv")) : std::nullopt,
                            .animate = animate});
   if (!study) {
-    return RenderFailure{study.error().bad_input,
-                         scenario_file.string() + ": " + study.error().message};
+    Error error = study.error();
+    if (!error.location) error.location = FileLocation{scenario_file.string()};
+    return error;
   }
   StudyOutput output = *std::move(study).value();
   RenderedScenario rendered{.stem = stem,
@@ -58,14 +58,12 @@ Result<RenderedScenario, RenderFailure> render_scenario(
   return rendered;
 }
 
-Result<RenderedScenario, RenderFailure> render_scenario_file(
+Result<RenderedScenario, Error> render_scenario_file(
     const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
     const std::optional<std::vector<ImageFormat>>& formats) {
   auto rendered = render_scenario(scenario_file, out_dir, formats);
   if (!rendered) return rendered;
-  if (const auto error = write_files_atomically(rendered.value().outputs)) {
-    return RenderFailure{false, *error};
-  }
+  if (auto error = write_files_atomically(rendered.value().outputs)) return *error;
   return rendered;
 }
 

@@ -40,10 +40,12 @@ Result<std::vector<ScenarioRun>, std::string> animated_runs(const ScenarioDocume
 
 }  // namespace
 
-Result<std::vector<FileContent>, RenderFailure> animation_files(
-    const FigureSpec& spec, const std::vector<FigureRun>& runs,
-    const std::filesystem::path& out_dir, const std::string& stem, const AnimationOptions& options,
-    const FrameProgress& progress) {
+Result<std::vector<FileContent>, Error> animation_files(const FigureSpec& spec,
+                                                        const std::vector<FigureRun>& runs,
+                                                        const std::filesystem::path& out_dir,
+                                                        const std::string& stem,
+                                                        const AnimationOptions& options,
+                                                        const FrameProgress& progress) {
   FigureSpec shaped = spec;
   const int width = options.width.value_or(spec.width);
   // The page keeps its width in pt, so text and lines keep their size relative to the figure;
@@ -54,7 +56,7 @@ Result<std::vector<FileContent>, RenderFailure> animation_files(
         static_cast<int>(std::lround(spec.width * *options.height / static_cast<double>(width)));
   }
   auto animation = build_animation(shaped, runs, options.timing);
-  if (!animation) return RenderFailure{true, animation.error().message};
+  if (!animation) return animation.error();
   std::vector<FileContent> files;
   for (std::size_t f = 0; f < options.formats.size(); ++f) {
     const AnimationFormat format = options.formats[f];
@@ -63,22 +65,23 @@ Result<std::vector<FileContent>, RenderFailure> animation_files(
       return !progress || progress(f * total + done, formats * total);
     };
     auto bytes = render_animation(animation.value(), format, dpi, overall);
-    if (!bytes) return RenderFailure{false, bytes.error().message};
+    if (!bytes) return bytes.error();
     files.push_back(
         {out_dir / (stem + "." + std::string(to_string(format))), std::move(bytes).value()});
   }
   return files;
 }
 
-Result<std::vector<FileContent>, RenderFailure> animate_scenario(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const AnimationOptions& options, const FrameProgress& progress) {
+Result<std::vector<FileContent>, Error> animate_scenario(const std::filesystem::path& scenario_file,
+                                                         const std::filesystem::path& out_dir,
+                                                         const AnimationOptions& options,
+                                                         const FrameProgress& progress) {
   const auto loaded = load_scenario_document(scenario_file);
-  if (!loaded) return RenderFailure{true, to_string(loaded.error())};
+  if (!loaded) return loaded.error();
   const ScenarioDocument& document = loaded.value();
   const auto animated = animated_runs(document);
   if (!animated) {
-    return RenderFailure{true, scenario_file.string() + ": cannot animate: " + animated.error()};
+    return input_error({scenario_file.string()}, "cannot animate: " + animated.error());
   }
   std::vector<SimulationResult> results;
   results.reserve(animated.value().size());
@@ -90,8 +93,7 @@ Result<std::vector<FileContent>, RenderFailure> animate_scenario(
   auto files = animation_files(document.figure, runs, out_dir, scenario_file.stem().string(),
                                options, progress);
   if (!files) {
-    return RenderFailure{files.error().bad_input,
-                         scenario_file.string() + ": " + files.error().message};
+    return Error{files.error().kind, scenario_file.string() + ": " + files.error().message};
   }
   return files;
 }

@@ -19,14 +19,13 @@
 namespace apfield {
 namespace {
 
-using StudyResult = Result<std::optional<StudyOutput>, RenderFailure>;
+using StudyResult = Result<std::optional<StudyOutput>, Error>;
 
-RenderFailure bad_input(std::string message) { return {true, std::move(message)}; }
+Error bad_input(std::string message) { return {ErrorKind::bad_input, std::move(message)}; }
 
 /// Why the command line's basin options do not fit the scenario, worded for the command line.
-std::optional<RenderFailure> refused_overrides(const Scenario& scenario,
-                                               const std::string& scenario_file,
-                                               const BasinOverrides& overrides) {
+std::optional<Error> refused_overrides(const Scenario& scenario, const std::string& scenario_file,
+                                       const BasinOverrides& overrides) {
   const auto rule =
       broken_basin_rule(scenario, overrides.heading.has_value(), overrides.headings.has_value());
   if (!rule) return std::nullopt;
@@ -74,7 +73,7 @@ StudyResult drawn(Figure figure, const ScenarioDocument& document, const StudyOp
   std::vector<FileContent> files;
   for (ImageFormat format : options.formats.value_or(document.figure.formats)) {
     auto bytes = render_figure(figure, format, document.figure.dpi);
-    if (!bytes) return RenderFailure{false, stem + ": " + bytes.error().message};
+    if (!bytes) return Error{ErrorKind::runtime_failure, stem + ": " + bytes.error().message};
     files.push_back({options.out_dir / (stem + "." + std::string(to_string(format))),
                      std::move(bytes).value()});
   }
@@ -97,7 +96,7 @@ StudyResult draw_runs(const ScenarioDocument& document, const std::vector<Scenar
       record_runs(runs, results, options.scenario_file, output);
   if (document.figure.kind == FigureKind::surface) {
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
-    if (!surface) return RenderFailure{false, surface.error()};
+    if (!surface) return Error{ErrorKind::runtime_failure, surface.error()};
     return drawn(std::move(surface).value(), document, options, std::move(output));
   }
   if (options.animate && animates(document.figure)) {
@@ -214,11 +213,10 @@ StudyResult merge_basin_cells(const ScenarioDocument& document, const BasinSpec&
 
 }  // namespace
 
-Result<ScenarioDocument, RenderFailure> basin_document(ScenarioDocument document,
-                                                       const std::string& scenario_file,
-                                                       const BasinOverrides& overrides,
-                                                       bool grid_known) {
-  using Written = Result<std::optional<BasinSpec>, RenderFailure>;
+Result<ScenarioDocument, Error> basin_document(ScenarioDocument document,
+                                               const std::string& scenario_file,
+                                               const BasinOverrides& overrides, bool grid_known) {
+  using Written = Result<std::optional<BasinSpec>, Error>;
   const auto not_one = [&scenario_file] {
     return bad_input(scenario_file +
                      ": a basin map draws one scenario; this file is a sweep or varies a key");
@@ -251,15 +249,15 @@ Result<ScenarioDocument, RenderFailure> basin_document(ScenarioDocument document
   return document;
 }
 
-Result<ScenarioDocument, RenderFailure> sweep_document(ScenarioDocument document,
-                                                       const std::string& scenario_file) {
+Result<ScenarioDocument, Error> sweep_document(ScenarioDocument document,
+                                               const std::string& scenario_file) {
   if (std::holds_alternative<SweepPlan>(document.study)) return document;
   return bad_input(scenario_file +
                    ": nothing to sweep: give --set PATH=VALUES or a sweep: section");
 }
 
-Result<std::optional<StudyOutput>, RenderFailure> run_study(const ScenarioDocument& document,
-                                                            const StudyOptions& options) {
+Result<std::optional<StudyOutput>, Error> run_study(const ScenarioDocument& document,
+                                                    const StudyOptions& options) {
   return std::visit(
       overloaded{[&](const SingleRun&) {
                    return draw_runs(document, {{"", document.scenario}}, options, {});

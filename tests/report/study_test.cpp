@@ -161,7 +161,7 @@ TEST(BasinDocument, RefusesWhatABasinMapCannotDraw) {
   for (const auto& [stem, says] : cases) {
     const auto document = basin_document(load(figure(stem)), stem, {}, false);
     ASSERT_FALSE(document.ok()) << stem;
-    EXPECT_TRUE(document.error().bad_input);
+    EXPECT_EQ(document.error().kind, ErrorKind::bad_input);
     EXPECT_NE(document.error().message.find(says), std::string::npos) << document.error().message;
   }
   const auto integrator = basin_document(load(figure("fig03_integrator_trajectory")), "fig03",

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "apfield/core/basin.h"
+#include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/core/sweep_plan.h"
 #include "apfield/figure/basin_figure.h"
-#include "apfield/io/input_error.h"
 
 namespace apfield {
 
@@ -34,11 +34,11 @@ struct BasinRow {
 };
 
 /// The data rows of a basin CSV file's text (its header checked); `file` names it in errors.
-Result<std::vector<BasinRow>, InputError> parse_basin_csv(std::string_view text,
-                                                          const std::string& file);
+Result<std::vector<BasinRow>, Error> parse_basin_csv(std::string_view text,
+                                                     const std::string& file);
 
 /// The data rows of a basin CSV file, read as parse_basin_csv reads text.
-Result<std::vector<BasinRow>, InputError> load_basin_csv(const std::filesystem::path& file);
+Result<std::vector<BasinRow>, Error> load_basin_csv(const std::filesystem::path& file);
 
 /// A whole basin map put back together from the CSV rows of its shards.
 struct MergedBasin {

@@ -32,14 +32,13 @@ struct BasinOverrides {
 /// `overrides` applied. `grid_known`: the grid comes from elsewhere (the shards being merged), so
 /// a file without a `basin:` section needs no --grid. Bad input for a sweep, a `figure.vary`, or
 /// options the scenario cannot take; `scenario_file` names the file in the message.
-Result<ScenarioDocument, RenderFailure> basin_document(ScenarioDocument document,
-                                                       const std::string& scenario_file,
-                                                       const BasinOverrides& overrides,
-                                                       bool grid_known);
+Result<ScenarioDocument, Error> basin_document(ScenarioDocument document,
+                                               const std::string& scenario_file,
+                                               const BasinOverrides& overrides, bool grid_known);
 
 /// The document when it is a sweep, or bad input saying there is nothing to sweep.
-Result<ScenarioDocument, RenderFailure> sweep_document(ScenarioDocument document,
-                                                       const std::string& scenario_file);
+Result<ScenarioDocument, Error> sweep_document(ScenarioDocument document,
+                                               const std::string& scenario_file);
 
 /// A basin map's cells simulated here: the whole map, or only one shard's cells (then only the
 /// CSV rows are made, and StudyOptions::table must be given).
@@ -93,7 +92,7 @@ struct StudyOutput {
 /// Runs a scenario document, whichever study it holds (one run, its `figure.vary` runs, a sweep
 /// or a basin map), and draws it. Empty when `options.stop` ended it; a failure's message does not
 /// name the scenario file.
-Result<std::optional<StudyOutput>, RenderFailure> run_study(const ScenarioDocument& document,
-                                                            const StudyOptions& options);
+Result<std::optional<StudyOutput>, Error> run_study(const ScenarioDocument& document,
+                                                    const StudyOptions& options);
 
 }  // namespace apfield
