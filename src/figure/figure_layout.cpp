@@ -10,6 +10,9 @@
 #include <set>
 #include <tuple>
 #include <utility>
+#include <variant>
+
+#include "apfield/core/overloaded.h"
 
 namespace apfield {
 namespace {
@@ -365,37 +368,47 @@ Vec2 AxesLayout::to_page(const Vec2& p) const {
 std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
   std::vector<Rect> areas;
   for (const Layer& layer : axes.layers) {
-    if (std::holds_alternative<Heatmap>(layer) || std::holds_alternative<Picture>(layer)) {
-      areas.push_back(layout.frame);
-    } else if (const auto* quiver = std::get_if<Quiver>(&layer)) {
-      const double length = layout.to_page_length(quiver->length);
-      for (const Vec2& p : quiver->positions)
-        areas.push_back(marker_box(layout.to_page(p), length));
-    } else if (const auto* path = std::get_if<Path>(&layer)) {
-      for (std::size_t k = 1; k < path->points.size(); ++k) {
-        areas.push_back(segment_box(layout.to_page(path->points[k - 1]),
-                                    layout.to_page(path->points[k]), path->stroke.width));
-      }
-    } else if (const auto* lines = std::get_if<Lines>(&layer)) {
-      for (const auto& polyline : lines->polylines) {
-        for (std::size_t k = 1; k < polyline.size(); ++k) {
-          areas.push_back(segment_box(layout.to_page(polyline[k - 1]), layout.to_page(polyline[k]),
-                                      lines->stroke.width));
-        }
-      }
-    } else if (const auto* discs = std::get_if<Discs>(&layer)) {
-      for (std::size_t i = 0; i < discs->centers.size(); ++i) {
-        areas.push_back(marker_box(layout.to_page(discs->centers[i]),
-                                   2 * layout.to_page_length(discs->radii[i])));
-      }
-    } else if (const auto* markers = std::get_if<Markers>(&layer)) {
-      for (const Vec2& p : markers->positions)
-        areas.push_back(marker_box(layout.to_page(p), markers->size));
-    } else if (const auto* map = std::get_if<CategoryMap>(&layer)) {
-      if (const auto box = grid_box(*map, layout)) areas.push_back(*box);
-    } else if (const auto* series = std::get_if<Series>(&layer)) {
-      add_series_areas(*series, layout, areas);
-    }
+    std::visit(
+        overloaded{
+            [&](const Heatmap&) { areas.push_back(layout.frame); },
+            [&](const Picture&) { areas.push_back(layout.frame); },
+            [&](const Quiver& quiver) {
+              const double length = layout.to_page_length(quiver.length);
+              for (const Vec2& p : quiver.positions)
+                areas.push_back(marker_box(layout.to_page(p), length));
+            },
+            [&](const Path& path) {
+              for (std::size_t k = 1; k < path.points.size(); ++k) {
+                areas.push_back(segment_box(layout.to_page(path.points[k - 1]),
+                                            layout.to_page(path.points[k]), path.stroke.width));
+              }
+            },
+            [&](const Lines& lines) {
+              for (const auto& polyline : lines.polylines) {
+                for (std::size_t k = 1; k < polyline.size(); ++k) {
+                  areas.push_back(segment_box(layout.to_page(polyline[k - 1]),
+                                              layout.to_page(polyline[k]), lines.stroke.width));
+                }
+              }
+            },
+            [&](const Discs& discs) {
+              for (std::size_t i = 0; i < discs.centers.size(); ++i) {
+                areas.push_back(marker_box(layout.to_page(discs.centers[i]),
+                                           2 * layout.to_page_length(discs.radii[i])));
+              }
+            },
+            [&](const Markers& markers) {
+              for (const Vec2& p : markers.positions)
+                areas.push_back(marker_box(layout.to_page(p), markers.size));
+            },
+            [&](const CategoryMap& map) {
+              if (const auto box = grid_box(map, layout)) areas.push_back(*box);
+            },
+            [&](const Series& series) { add_series_areas(series, layout, areas); },
+            // Texts label a Picture, whose frame is already taken.
+            [](const Texts&) {},
+        },
+        layer);
   }
   return areas;
 }
@@ -410,35 +423,50 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
   };
   for (const Axes& axes : figure.panels) {
     for (const Layer& layer : axes.layers) {
-      if (const auto* quiver = std::get_if<Quiver>(&layer)) {
-        add(quiver->label,
-            {.symbol = LegendSymbol::arrow, .stroke = {on_white(quiver->color), 1.0}});
-      } else if (const auto* path = std::get_if<Path>(&layer)) {
-        add(path->label, {.symbol = LegendSymbol::line, .stroke = path->stroke});
-      } else if (const auto* lines = std::get_if<Lines>(&layer)) {
-        const LegendSymbol outline =
-            lines->legend_outline == OutlineKind::pose ? LegendSymbol::pose : LegendSymbol::outline;
-        add(lines->label, {.symbol = lines->closed ? outline : LegendSymbol::line,
-                           .stroke = lines->stroke,
-                           .fill = lines->fill});
-      } else if (const auto* discs = std::get_if<Discs>(&layer)) {
-        add(discs->label,
-            {.symbol = LegendSymbol::disc, .stroke = discs->edge, .fill = discs->fill});
-      } else if (const auto* markers = std::get_if<Markers>(&layer)) {
-        add(markers->label, {.symbol = LegendSymbol::marker,
-                             .stroke = markers->edge,
-                             .fill = markers->fill,
-                             .shape = markers->shape,
-                             .marker_size = std::min(markers->size, 12.0)});
-      } else if (const auto* series = std::get_if<Series>(&layer)) {
-        add(series->label, {.symbol = LegendSymbol::series,
-                            .stroke = series->stroke,
-                            .fill = series->marker_fill.value_or(series->stroke.color),
-                            .shape = series->marker,
-                            .marker_size = std::min(series->marker_size, 12.0)});
-      } else if (const auto* map = std::get_if<CategoryMap>(&layer)) {
-        for (const LegendItem& item : category_items(*map)) add(item.label, item);
-      }
+      std::visit(
+          overloaded{
+              [&](const Quiver& quiver) {
+                add(quiver.label,
+                    {.symbol = LegendSymbol::arrow, .stroke = {on_white(quiver.color), 1.0}});
+              },
+              [&](const Path& path) {
+                add(path.label, {.symbol = LegendSymbol::line, .stroke = path.stroke});
+              },
+              [&](const Lines& lines) {
+                const LegendSymbol outline = lines.legend_outline == OutlineKind::pose
+                                                 ? LegendSymbol::pose
+                                                 : LegendSymbol::outline;
+                add(lines.label, {.symbol = lines.closed ? outline : LegendSymbol::line,
+                                  .stroke = lines.stroke,
+                                  .fill = lines.fill});
+              },
+              [&](const Discs& discs) {
+                add(discs.label,
+                    {.symbol = LegendSymbol::disc, .stroke = discs.edge, .fill = discs.fill});
+              },
+              [&](const Markers& markers) {
+                add(markers.label, {.symbol = LegendSymbol::marker,
+                                    .stroke = markers.edge,
+                                    .fill = markers.fill,
+                                    .shape = markers.shape,
+                                    .marker_size = std::min(markers.size, 12.0)});
+              },
+              [&](const Series& series) {
+                add(series.label, {.symbol = LegendSymbol::series,
+                                   .stroke = series.stroke,
+                                   .fill = series.marker_fill.value_or(series.stroke.color),
+                                   .shape = series.marker,
+                                   .marker_size = std::min(series.marker_size, 12.0)});
+              },
+              [&](const CategoryMap& map) {
+                for (const LegendItem& item : category_items(map)) add(item.label, item);
+              },
+              // A heat map is explained by its colour bar, a picture and texts by themselves.
+              [](const Heatmap&) {},
+              [](const Picture&) {},
+              [](const Texts&) {},
+          },
+          layer);
     }
   }
   // Trajectories and series first, then markers, then shapes and categories, the field last: what

@@ -7,8 +7,11 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <variant>
 
 #include "font.h"
+
+#include "apfield/core/overloaded.h"
 
 namespace apfield::detail {
 namespace {
@@ -69,6 +72,31 @@ bool draws_image(const CategoryMap& map) {
   return map.columns > 0 && map.rows > 0 && map.spacing > 0 && is_point(map.origin) &&
          map.cells.size() >=
              static_cast<std::size_t>(map.columns) * static_cast<std::size_t>(map.rows);
+}
+
+/// Whether a layer puts an image on the page, and if so how the image is scaled.
+enum class ImageSmoothing { no_image, smoothed, crisp };
+
+ImageSmoothing image_smoothing(const Layer& layer) {
+  auto image = [](bool drawn, ImageSmoothing smoothing) {
+    return drawn ? smoothing : ImageSmoothing::no_image;
+  };
+  return std::visit(
+      overloaded{
+          [&](const Heatmap& map) { return image(draws_image(map), ImageSmoothing::smoothed); },
+          [&](const Picture& picture) {
+            return image(draws_image(picture), ImageSmoothing::smoothed);
+          },
+          [&](const CategoryMap& map) { return image(draws_image(map), ImageSmoothing::crisp); },
+          [](const Quiver&) { return ImageSmoothing::no_image; },
+          [](const Lines&) { return ImageSmoothing::no_image; },
+          [](const Discs&) { return ImageSmoothing::no_image; },
+          [](const Path&) { return ImageSmoothing::no_image; },
+          [](const Markers&) { return ImageSmoothing::no_image; },
+          [](const Texts&) { return ImageSmoothing::no_image; },
+          [](const Series&) { return ImageSmoothing::no_image; },
+      },
+      layer);
 }
 
 /// Fills a grid's cells with `image` (one pixel a cell, rows from the top), clipped to the frame.
@@ -447,16 +475,19 @@ void draw_texts(cairo_t* cr, cairo_font_face_t* font, const Texts& texts,
 
 void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
                 const AxesLayout& layout) {
-  if (const auto* texts = std::get_if<Texts>(&layer)) draw_texts(cr, font, *texts, layout);
-  if (const auto* map = std::get_if<Heatmap>(&layer)) draw_heatmap(cr, *map, layout);
-  if (const auto* quiver = std::get_if<Quiver>(&layer)) draw_quiver(cr, *quiver, layout);
-  if (const auto* lines = std::get_if<Lines>(&layer)) draw_lines(cr, *lines, layout);
-  if (const auto* discs = std::get_if<Discs>(&layer)) draw_discs(cr, *discs, layout);
-  if (const auto* path = std::get_if<Path>(&layer)) draw_path(cr, *path, layout);
-  if (const auto* markers = std::get_if<Markers>(&layer)) draw_markers(cr, *markers, layout);
-  if (const auto* picture = std::get_if<Picture>(&layer)) draw_picture(cr, *picture, layout);
-  if (const auto* map = std::get_if<CategoryMap>(&layer)) draw_category_map(cr, *map, layout);
-  if (const auto* series = std::get_if<Series>(&layer)) draw_series(cr, *series, layout);
+  std::visit(overloaded{
+                 [&](const Texts& texts) { draw_texts(cr, font, texts, layout); },
+                 [&](const Heatmap& map) { draw_heatmap(cr, map, layout); },
+                 [&](const Quiver& quiver) { draw_quiver(cr, quiver, layout); },
+                 [&](const Lines& lines) { draw_lines(cr, lines, layout); },
+                 [&](const Discs& discs) { draw_discs(cr, discs, layout); },
+                 [&](const Path& path) { draw_path(cr, path, layout); },
+                 [&](const Markers& markers) { draw_markers(cr, markers, layout); },
+                 [&](const Picture& picture) { draw_picture(cr, picture, layout); },
+                 [&](const CategoryMap& map) { draw_category_map(cr, map, layout); },
+                 [&](const Series& series) { draw_series(cr, series, layout); },
+             },
+             layer);
 }
 
 namespace {
@@ -702,12 +733,9 @@ std::vector<bool> crisp_images(const Figure& figure) {
   std::vector<bool> crisp;
   for (const Axes& axes : figure.panels) {
     for (const Layer& layer : axes.layers) {
-      if (const auto* map = std::get_if<Heatmap>(&layer); map && draws_image(*map))
-        crisp.push_back(false);
-      if (const auto* picture = std::get_if<Picture>(&layer); picture && draws_image(*picture))
-        crisp.push_back(false);
-      if (const auto* map = std::get_if<CategoryMap>(&layer); map && draws_image(*map))
-        crisp.push_back(true);
+      const ImageSmoothing smoothing = image_smoothing(layer);
+      if (smoothing != ImageSmoothing::no_image)
+        crisp.push_back(smoothing == ImageSmoothing::crisp);
     }
   }
   return crisp;
