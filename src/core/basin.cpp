@@ -7,12 +7,21 @@
 namespace apfield {
 namespace {
 
+/// How bad an outcome is, 0 for reached, for the worst case over headings.
 int severity(Outcome outcome) {
-  constexpr std::array<Outcome, 6> kBestToWorst{Outcome::reached,     Outcome::max_steps,
-                                                Outcome::oscillating, Outcome::stalled,
-                                                Outcome::diverged,    Outcome::collided};
-  for (std::size_t i = 0; i < kBestToWorst.size(); ++i) {
-    if (kBestToWorst[i] == outcome) return static_cast<int>(i);
+  switch (outcome) {
+    case Outcome::reached:
+      return 0;
+    case Outcome::max_steps:
+      return 1;
+    case Outcome::oscillating:
+      return 2;
+    case Outcome::stalled:
+      return 3;
+    case Outcome::diverged:
+      return 4;
+    case Outcome::collided:
+      return 5;
   }
   return 0;
 }

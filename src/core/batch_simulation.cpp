@@ -8,11 +8,13 @@
 #include <mutex>
 #include <numbers>
 #include <thread>
+#include <variant>
 
 #include "batch_kernel.h"
 #include <sys/mman.h>
 
 #include "apfield/core/outcome_detection.h"
+#include "apfield/core/overloaded.h"
 
 namespace apfield {
 namespace {
@@ -22,6 +24,27 @@ using detail::KernelTerm;
 using detail::kLanes;
 using detail::LaneBlock;
 
+/// Sets the robot's part of `problem`; false for a robot the kernel does not simulate: the
+/// kernel has the lab's unicycle law only, without limits.
+bool flatten_robot(const Robot& robot, KernelProblem& problem) {
+  return std::visit(overloaded{
+                        [](const IntegratorRobot&) { return true; },
+                        [&](const UnicycleRobot& unicycle) {
+                          const UnicycleLimits& limits = unicycle.limits;
+                          if (unicycle.controller != UnicycleController::lab ||
+                              std::isfinite(limits.speed) || std::isfinite(limits.turn_rate) ||
+                              std::isfinite(limits.acceleration)) {
+                            return false;
+                          }
+                          problem.unicycle = true;
+                          problem.speed_gain = unicycle.speed_gain;
+                          problem.heading_gain = unicycle.heading_gain;
+                          return true;
+                        },
+                    },
+                    robot);
+}
+
 /// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
 /// the batch runs simulate() for each start instead.
 std::optional<KernelProblem> flatten(const SimulationInput& input) {
@@ -30,14 +53,8 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
       settings.max_step_fraction || settings.escape.method != EscapeMethod::none) {
     return std::nullopt;
   }
-  if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {
-    const UnicycleLimits& limits = unicycle->limits;
-    if (unicycle->controller != UnicycleController::lab || std::isfinite(limits.speed) ||
-        std::isfinite(limits.turn_rate) || std::isfinite(limits.acceleration)) {
-      return std::nullopt;
-    }
-  }
   KernelProblem problem;
+  if (!flatten_robot(input.robot, problem)) return std::nullopt;
   const Environment& environment = input.field.environment;
   problem.goal_x = environment.goal.x();
   problem.goal_y = environment.goal.y();
@@ -66,11 +83,6 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
     problem.disc_x.push_back(disc.center.x());
     problem.disc_y.push_back(disc.center.y());
     problem.disc_radius.push_back(disc.radius);
-  }
-  if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {
-    problem.unicycle = true;
-    problem.speed_gain = unicycle->speed_gain;
-    problem.heading_gain = unicycle->heading_gain;
   }
   problem.settings = input.settings;
   return problem;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
+
+#include "apfield/core/overloaded.h"
 
 namespace apfield {
 namespace {
@@ -48,25 +51,46 @@ std::optional<Control> offset_point_law(const UnicycleRobot& robot, const RobotS
   return Control{-robot.speed_gain * (state.speed - speed), turn};
 }
 
+/// The unicycle's commands under its own controller, within its limits; `robot` holds `unicycle`.
+std::optional<Control> unicycle_command(const Robot& robot, const UnicycleRobot& unicycle,
+                                        const RobotState& state, const PotentialField& field) {
+  switch (unicycle.controller) {
+    case UnicycleController::lab: {
+      const std::optional<Vec2> gradient_here = gradient(field, state.position);
+      if (!gradient_here) return std::nullopt;
+      return within_limits(unicycle.limits, control(robot, state, *gradient_here));
+    }
+    case UnicycleController::saturated: {
+      const std::optional<Vec2> gradient_here = gradient(field, state.position);
+      if (!gradient_here) return std::nullopt;
+      return within_limits(unicycle.limits,
+                           saturated_law(unicycle, state, *gradient_here, field.environment.goal));
+    }
+    case UnicycleController::offset_point: {
+      if (touches_any(field.environment.obstacles, state.position)) return std::nullopt;
+      const std::optional<Control> u = offset_point_law(unicycle, state, field);
+      if (!u) return std::nullopt;
+      return within_limits(unicycle.limits, *u);
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Control> command(const Robot& robot, const RobotState& state,
                                const PotentialField& field) {
-  const auto* unicycle = std::get_if<UnicycleRobot>(&robot);
-  if (unicycle && unicycle->controller == UnicycleController::offset_point) {
-    if (touches_any(field.environment.obstacles, state.position)) return std::nullopt;
-    const std::optional<Control> u = offset_point_law(*unicycle, state, field);
-    if (!u) return std::nullopt;
-    return within_limits(unicycle->limits, *u);
-  }
-  const std::optional<Vec2> gradient_here = gradient(field, state.position);
-  if (!gradient_here) return std::nullopt;
-  if (!unicycle) return control(robot, state, *gradient_here);
-  if (unicycle->controller == UnicycleController::saturated) {
-    return within_limits(unicycle->limits,
-                         saturated_law(*unicycle, state, *gradient_here, field.environment.goal));
-  }
-  return within_limits(unicycle->limits, control(robot, state, *gradient_here));
+  return std::visit(overloaded{
+                        [&](const IntegratorRobot&) -> std::optional<Control> {
+                          const std::optional<Vec2> gradient_here = gradient(field, state.position);
+                          if (!gradient_here) return std::nullopt;
+                          return control(robot, state, *gradient_here);
+                        },
+                        [&](const UnicycleRobot& unicycle) {
+                          return unicycle_command(robot, unicycle, state, field);
+                        },
+                    },
+                    robot);
 }
 
 }  // namespace apfield

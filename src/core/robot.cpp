@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <variant>
+
+#include "apfield/core/overloaded.h"
 
 namespace apfield {
 namespace {
@@ -25,18 +28,26 @@ double half_heading_error(double heading, double reference_heading) {
 }
 
 Control control(const Robot& robot, const RobotState& state, const Vec2& gradient) {
-  if (const auto* unicycle = std::get_if<UnicycleRobot>(&robot)) {
-    return unicycle_control(*unicycle, state, gradient);
-  }
-  return -gradient;
+  return std::visit(overloaded{
+                        [&](const IntegratorRobot&) -> Control { return -gradient; },
+                        [&](const UnicycleRobot& unicycle) {
+                          return unicycle_control(unicycle, state, gradient);
+                        },
+                    },
+                    robot);
 }
 
 StateRate rate(const Robot& robot, const RobotState& state, const Control& control) {
-  if (!std::holds_alternative<UnicycleRobot>(robot)) return {.velocity = control};
-  return {
-      .velocity = {state.speed * std::cos(state.heading), state.speed * std::sin(state.heading)},
-      .acceleration = control.x(),
-      .turn_rate = control.y()};
+  return std::visit(overloaded{
+                        [&](const IntegratorRobot&) { return StateRate{.velocity = control}; },
+                        [&](const UnicycleRobot&) {
+                          return StateRate{.velocity = {state.speed * std::cos(state.heading),
+                                                        state.speed * std::sin(state.heading)},
+                                           .acceleration = control.x(),
+                                           .turn_rate = control.y()};
+                        },
+                    },
+                    robot);
 }
 
 RobotState advance(const RobotState& state, const StateRate& rate, double h) {

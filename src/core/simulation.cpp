@@ -7,9 +7,11 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <variant>
 
 #include "apfield/core/controller.h"
 #include "apfield/core/outcome_detection.h"
+#include "apfield/core/overloaded.h"
 
 namespace apfield {
 namespace {
@@ -191,11 +193,18 @@ class Integration {
       walk_heading_ = 2.0 * std::numbers::pi * static_cast<double>(random_() >> 11) * 0x1p-53;
     }
     const double speed = settings_.escape.speed;
-    if (const auto* unicycle = std::get_if<UnicycleRobot>(&input_.robot)) {
-      return Control{-unicycle->speed_gain * (state.speed - speed),
-                     -unicycle->heading_gain * half_heading_error(state.heading, walk_heading_)};
-    }
-    return Control{speed * std::cos(walk_heading_), speed * std::sin(walk_heading_)};
+    return std::visit(
+        overloaded{
+            [&](const IntegratorRobot&) {
+              return Control{speed * std::cos(walk_heading_), speed * std::sin(walk_heading_)};
+            },
+            [&](const UnicycleRobot& unicycle) {
+              return Control{
+                  -unicycle.speed_gain * (state.speed - speed),
+                  -unicycle.heading_gain * half_heading_error(state.heading, walk_heading_)};
+            },
+        },
+        input_.robot);
   }
 
   const SimulationInput& input_;
