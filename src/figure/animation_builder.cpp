@@ -82,9 +82,9 @@ class AnimationBuilder {
     track.trail.points.resize(drawable);
     if (!track.trail.values.empty()) track.trail.values.resize(drawable);
     const bool heading = std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot);
-    track.robot = Lines{.stroke = {detail::kPoseEdge, 1.1},
+    track.robot = Lines{.stroke = {palette::kPoseEdge, 1.1},
                         .closed = true,
-                        .fill = detail::kPoseFill,
+                        .fill = palette::kPoseFill,
                         .label = heading ? "robot pose" : "robot",
                         .legend_outline = heading ? OutlineKind::pose : OutlineKind::circle};
     const double size = builder_.pose_size(*run.scenario);
@@ -116,7 +116,7 @@ class AnimationBuilder {
     Axes ends;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       builder_.add_end(ends, *runs[i],
-                       runs.size() == 1 ? detail::kEnd : detail::series_color(i, runs.size()));
+                       runs.size() == 1 ? palette::kEnd : detail::series_color(i, runs.size()));
     }
     append(ends, true);
     Axes goal;
@@ -218,7 +218,7 @@ Result<Animation, AnimationError> build_animation(const FigureSpec& spec,
     for (std::size_t i = 0; i < runs.size(); ++i) {
       Axes axes = builder.scene_axes(animation, *runs[i].scenario, true);
       animation.tracks.push_back(
-          builder.track(i, runs[i], detail::kPath, "trajectory", axes, true));
+          builder.track(i, runs[i], palette::kPath, "trajectory", axes, true));
       scene.panels.push_back(std::move(axes));
       panel_runs.push_back({&runs[i]});
       labels.push_back(runs[i].label);
@@ -230,7 +230,7 @@ Result<Animation, AnimationError> build_animation(const FigureSpec& spec,
     std::vector<const FigureRun*> all;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const bool alone = runs.size() == 1;
-      const Color color = alone ? detail::kPath : detail::series_color(i, runs.size());
+      const Color color = alone ? palette::kPath : detail::series_color(i, runs.size());
       if (!shared) builder.add_outlines(axes, *runs[i].scenario, color);
       animation.tracks.push_back(
           builder.track(0, runs[i], color, alone ? "trajectory" : runs[i].label, axes, i == 0));

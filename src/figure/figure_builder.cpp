@@ -10,11 +10,11 @@ namespace apfield {
 namespace {
 
 using detail::FigureBuilder;
-using detail::kEnd;
-using detail::kPath;
 using detail::outcome_words;
 using detail::same_obstacles;
 using detail::series_color;
+using palette::kEnd;
+using palette::kPath;
 
 std::string number(double x) {
   std::ostringstream text;

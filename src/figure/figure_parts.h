@@ -17,16 +17,6 @@ namespace apfield::detail {
 
 // How build_figure draws each part of a workspace map, shared with the animations built from the
 // same parts (animation_builder.cpp), so that an animation's last frame is the static figure.
-const Color kArrow{0.50, 0.58, 0.70};
-const Color kArrowOnHeatmap{1.0, 1.0, 1.0, 0.75};
-const Color kObstacle{0.16, 0.16, 0.16};
-const Color kGoal{0.17, 0.63, 0.17};
-const Color kStart{0.84, 0.15, 0.16};
-const Color kEnd{1.0, 0.50, 0.05};
-const Color kPath{0.04, 0.24, 0.55};
-const Color kPoseEdge{0.05, 0.05, 0.05};
-const Color kPoseFill{1, 1, 1, 0.85};
-
 constexpr int kHeatmapColumns = 240;
 
 /// A scale over the bulk of `values` (2nd to 98th percentile, or 0th to 97th for a potential whose
@@ -68,10 +58,10 @@ class FigureBuilder {
 
   void add_obstacles(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::obstacles)) return;
-    Discs discs{.fill = kObstacle, .edge = {kObstacle, 0.0}, .label = "obstacle"};
+    Discs discs{.fill = palette::kObstacle, .edge = {palette::kObstacle, 0.0}, .label = "obstacle"};
     Markers points{.shape = MarkerShape::circle,
                    .size = 8.0,
-                   .fill = kObstacle,
+                   .fill = palette::kObstacle,
                    .edge = {{1, 1, 1}, 0.8},
                    .label = "point obstacle"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
@@ -135,7 +125,7 @@ class FigureBuilder {
     axes.layers.emplace_back(Markers{.positions = {scenario.simulation.start.position},
                                      .shape = MarkerShape::circle,
                                      .size = 9.0,
-                                     .fill = kStart,
+                                     .fill = palette::kStart,
                                      .edge = {{0.45, 0.05, 0.05}, 0.8},
                                      .label = "start"});
   }
@@ -144,12 +134,13 @@ class FigureBuilder {
   /// pose on the goal shows through it and the goal itself is never hidden.
   void add_goal(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::goal)) return;
-    axes.layers.emplace_back(Markers{.positions = {scenario.simulation.field.environment.goal},
-                                     .shape = MarkerShape::circle,
-                                     .size = 16.0,
-                                     .fill = {kGoal.red, kGoal.green, kGoal.blue, 0.2},
-                                     .edge = {kGoal, 2.4},
-                                     .label = "goal"});
+    axes.layers.emplace_back(
+        Markers{.positions = {scenario.simulation.field.environment.goal},
+                .shape = MarkerShape::circle,
+                .size = 16.0,
+                .fill = {palette::kGoal.red, palette::kGoal.green, palette::kGoal.blue, 0.2},
+                .edge = {palette::kGoal, 2.4},
+                .label = "goal"});
   }
 
   void add_end(Axes& axes, const FigureRun& run, const Color& fill) const {
@@ -196,9 +187,9 @@ class FigureBuilder {
       return;
     }
     const double size = pose_size(*run.scenario);
-    Lines glyphs{.stroke = {kPoseEdge, 1.1},
+    Lines glyphs{.stroke = {palette::kPoseEdge, 1.1},
                  .closed = true,
-                 .fill = kPoseFill,
+                 .fill = palette::kPoseFill,
                  .label = "robot pose",
                  .legend_outline = OutlineKind::pose};
     const auto& states = run.result->trajectory.states;
@@ -226,7 +217,7 @@ class FigureBuilder {
     const int columns = std::max(1, static_cast<int>(std::lround((w.x_max - w.x_min) / spacing)));
     const FieldGrid grid = sample_field_cells(scenario.simulation.field, w, columns);
     Quiver quiver{.length = 0.78 * grid.spacing,
-                  .color = on_heatmap ? kArrowOnHeatmap : kArrow,
+                  .color = on_heatmap ? palette::kArrowOnHeatmap : palette::kArrow,
                   .label = "−∇U (direction)"};
     for (int j = 0; j < grid.rows; ++j) {
       for (int i = 0; i < grid.columns; ++i) {

@@ -11,12 +11,6 @@
 namespace apfield::detail {
 namespace {
 
-const Color kPathColor{0.80, 0.08, 0.10};
-const Color kStartColor{0.84, 0.15, 0.16};
-const Color kGoalColor{0.17, 0.63, 0.17};
-const Color kEndColor{1.0, 0.50, 0.05};
-const Color kRimColor{0.15, 0.15, 0.15};
-
 double log_potential(const PotentialField& field, const Vec2& p, double cap) {
   const std::optional<FieldSample> at = sample(field, p);
   if (!at) return cap;  // inside an obstacle U is infinite: the clamp is all there is to draw
@@ -154,13 +148,13 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
   };
   const auto& states = run.result->trajectory.states;
   if (spec.shows(FigureElement::path)) {
-    Polyline3 path{.color = kPathColor, .width = 3.5};
+    Polyline3 path{.color = palette::kPathOnSurface, .width = 3.5};
     for (const RobotState& state : states) path.points.push_back(on_surface(state.position));
     scene.lines.push_back(std::move(path));
   }
   if (spec.shows(FigureElement::obstacles)) {
     for (const Disc& disc : field.environment.obstacles) {
-      Polyline3 rim{.color = kRimColor, .width = 2.0};
+      Polyline3 rim{.color = palette::kObstacleRim, .width = 2.0};
       const double radius = std::max(disc.radius, 0.004 * (w.x_max - w.x_min));
       for (int k = 0; k <= 48; ++k) {
         const double angle = 2 * std::numbers::pi * k / 48;
@@ -171,13 +165,14 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
     }
   }
   if (spec.shows(FigureElement::start)) {
-    scene.markers.push_back({on_surface(run.scenario->simulation.start.position), kStartColor, 13});
+    scene.markers.push_back(
+        {on_surface(run.scenario->simulation.start.position), palette::kStart, 13});
   }
   if (spec.shows(FigureElement::end)) {
-    scene.markers.push_back({on_surface(states.back().position), kEndColor, 12});
+    scene.markers.push_back({on_surface(states.back().position), palette::kEnd, 12});
   }
   if (spec.shows(FigureElement::goal)) {
-    scene.markers.push_back({on_surface(field.environment.goal), kGoalColor, 15});
+    scene.markers.push_back({on_surface(field.environment.goal), palette::kGoal, 15});
   }
   return scene;
 }
@@ -215,12 +210,12 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
                              "log₁₀ U, clamped at " + format_tick(scene.surface.z_max, 2)};
   // The markers and lines are drawn in the 3D image; these layers only name them in the legend.
   if (spec.shows(FigureElement::path)) {
-    axes.layers.emplace_back(Path{.stroke = {kPathColor, 2.5}, .label = "trajectory"});
+    axes.layers.emplace_back(Path{.stroke = {palette::kPathOnSurface, 2.5}, .label = "trajectory"});
   }
   for (const auto& [shown, color, label] :
-       {std::tuple{spec.shows(FigureElement::start), kStartColor, "start"},
-        std::tuple{spec.shows(FigureElement::end), kEndColor, "end"},
-        std::tuple{spec.shows(FigureElement::goal), kGoalColor, "goal"}}) {
+       {std::tuple{spec.shows(FigureElement::start), palette::kStart, "start"},
+        std::tuple{spec.shows(FigureElement::end), palette::kEnd, "end"},
+        std::tuple{spec.shows(FigureElement::goal), palette::kGoal, "goal"}}) {
     if (!shown) continue;
     axes.layers.emplace_back(Markers{.shape = MarkerShape::circle,
                                      .size = 9.0,
@@ -229,8 +224,9 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
                                      .label = label});
   }
   if (spec.shows(FigureElement::obstacles)) {
-    axes.layers.emplace_back(
-        Lines{.stroke = {kRimColor, 1.5}, .closed = true, .label = "obstacle rim (at the cap)"});
+    axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5},
+                                   .closed = true,
+                                   .label = "obstacle rim (at the cap)"});
   }
   figure.panels.push_back(std::move(axes));
   return figure;
