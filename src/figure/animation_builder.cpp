@@ -7,6 +7,7 @@
 
 #include "figure_parts.h"
 
+#include "apfield/core/outcome.h"
 #include "apfield/figure/ticks.h"
 
 namespace apfield {
@@ -49,7 +50,7 @@ std::string outcomes_words(const std::vector<const FigureRun*>& runs) {
   std::map<std::string, int> counts;
   std::vector<std::string> order;
   for (const FigureRun* run : runs) {
-    const std::string words = detail::outcome_words(run->result->outcome);
+    const std::string words(outcome_label(run->result->outcome));
     if (counts[words]++ == 0) order.push_back(words);
   }
   if (runs.size() == 1) return order.front();

@@ -7,30 +7,10 @@
 
 #include "map_layers.h"
 
+#include "apfield/core/outcome.h"
+
 namespace apfield {
 namespace {
-
-constexpr std::array<Outcome, 6> kOutcomes{Outcome::reached,     Outcome::stalled,
-                                           Outcome::oscillating, Outcome::max_steps,
-                                           Outcome::collided,    Outcome::diverged};
-
-std::string outcome_label(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::reached:
-      return "reached";
-    case Outcome::stalled:
-      return "stalled where ∇U vanishes";
-    case Outcome::oscillating:
-      return "oscillating";
-    case Outcome::max_steps:
-      return "not there in time";
-    case Outcome::collided:
-      return "collided";
-    case Outcome::diverged:
-      return "diverged";
-  }
-  return "";
-}
 
 std::string percent(std::size_t part, std::size_t whole) {
   const double share = 100.0 * static_cast<double>(part) / static_cast<double>(whole);
@@ -51,8 +31,8 @@ std::string heading_words(const BasinSpec& spec, const Scenario& scenario) {
 }  // namespace
 
 Color outcome_color(Outcome outcome) {
-  // Okabe–Ito colours, which stay apart for colour-blind readers; "not there in time" is a
-  // neutral grey because it is no verdict on the method.
+  // Okabe–Ito colours, which stay apart for colour-blind readers; max_steps is a neutral grey
+  // because it is no verdict on the method.
   switch (outcome) {
     case Outcome::reached:
       return {0.34, 0.71, 0.91};
@@ -86,7 +66,8 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
   const bool by_time = spec.coloring == BasinColoring::time;
   for (Outcome outcome : kOutcomes) {
     const std::size_t count = counts[static_cast<std::size_t>(outcome)];
-    std::string label = outcome_label(outcome) + " · " + percent(count, map.cells.size());
+    std::string label =
+        std::string(outcome_label(outcome)) + " · " + percent(count, map.cells.size());
     if (by_time && outcome == Outcome::reached) label.clear();
     categories.categories.push_back({outcome_color(outcome), label});
   }

@@ -6,11 +6,12 @@
 
 #include "figure_parts.h"
 
+#include "apfield/core/outcome.h"
+
 namespace apfield {
 namespace {
 
 using detail::FigureBuilder;
-using detail::outcome_words;
 using detail::same_obstacles;
 using detail::series_color;
 using palette::kEnd;
@@ -57,24 +58,6 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
 }  // namespace
 
 namespace detail {
-
-std::string outcome_words(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::reached:
-      return "reached";
-    case Outcome::stalled:
-      return "stalled";
-    case Outcome::oscillating:
-      return "oscillating";
-    case Outcome::max_steps:
-      return "not reached";
-    case Outcome::collided:
-      return "collided";
-    case Outcome::diverged:
-      return "diverged";
-  }
-  return "";
-}
 
 Color series_color(std::size_t index, std::size_t count) {
   if (count <= 1) return kPath;
@@ -223,7 +206,7 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   figure.panel_letters = true;
   for (const FigureRun& run : runs) {
     Axes axes = single_run_axes(builder, run);
-    axes.title = run.label + ": " + outcome_words(run.result->outcome);
+    axes.title = run.label + ": " + std::string(outcome_label(run.result->outcome));
     figure.panels.push_back(std::move(axes));
   }
   return figure;

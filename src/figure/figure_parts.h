@@ -277,9 +277,6 @@ class FigureBuilder {
   int columns_ = 1;
 };
 
-/// The outcome as a panel title says it.
-std::string outcome_words(Outcome outcome);
-
 /// The panel grid's columns for `runs` runs: 1 unless the spec lays them out in panels.
 int panel_columns(const FigureSpec& spec, std::size_t runs);
 

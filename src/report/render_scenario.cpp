@@ -6,6 +6,7 @@
 #include "surface_figure.h"
 #include <sha2.h>
 
+#include "apfield/core/outcome.h"
 #include "apfield/core/sweep_simulation.h"
 #include "apfield/figure/figure_builder.h"
 #include "apfield/figure/sweep_figure.h"
@@ -111,8 +112,7 @@ BasinMap basin_map(int grid, const std::vector<RunSummary>& runs) {
 
 std::string outcome_shares(const BasinMap& map) {
   std::string text;
-  for (Outcome outcome : {Outcome::reached, Outcome::stalled, Outcome::oscillating,
-                          Outcome::max_steps, Outcome::collided, Outcome::diverged}) {
+  for (Outcome outcome : kOutcomes) {
     const auto count = static_cast<std::size_t>(
         std::count_if(map.cells.begin(), map.cells.end(),
                       [outcome](const BasinCell& cell) { return cell.outcome == outcome; }));

@@ -119,10 +119,11 @@ TEST(BuildAnimation, OneRunMovesItsRobotAlongItsTrailAndEndsWithTheOutcome) {
   EXPECT_EQ(std::get<Markers>(a.overlays[0][3].layer).label, "goal");
   EXPECT_EQ(a.frames.front().headings, std::vector<std::string>{"t = 0.00 s"});
   EXPECT_EQ(a.frames[1].headings, std::vector<std::string>{"t = 0.03 s"});
-  EXPECT_EQ(a.frames.back().headings,
-            std::vector<std::string>{
-                "t = 2.99 s · " +
-                std::string(result.outcome == Outcome::reached ? "reached" : "not reached")});
+  EXPECT_EQ(
+      a.frames.back().headings,
+      std::vector<std::string>{"t = 2.99 s · " + std::string(result.outcome == Outcome::reached
+                                                                 ? "reached"
+                                                                 : "not reached in time")});
 }
 
 TEST(BuildAnimation, PanelsAnimateEachRunWithItsLabelAndOutcome) {
@@ -161,7 +162,8 @@ TEST(BuildAnimation, OverlaidRunsShareAPanelAndTheOutcomesAreCounted) {
   EXPECT_EQ(animation.value().tracks[1].trail.label, "b");
   EXPECT_NE(animation.value().tracks[0].trail.stroke.color.red,
             animation.value().tracks[1].trail.stroke.color.red);
-  EXPECT_EQ(animation.value().frames.back().headings[0], "t = 2.99 s · 1 reached, 1 not reached");
+  EXPECT_EQ(animation.value().frames.back().headings[0],
+            "t = 2.99 s · 1 reached, 1 not reached in time");
 }
 
 TEST(BuildAnimation, ADivergedRunIsDrawnUpToItsLastFinitePosition) {

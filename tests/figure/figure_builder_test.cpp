@@ -103,7 +103,10 @@ TEST(BuildFigure, OverlaysVariedRunsAndNamesWhatVaried) {
   EXPECT_EQ(panels.panels.size(), 3u);
   EXPECT_EQ(panels.columns, 2);
   EXPECT_TRUE(panels.panel_letters);
-  EXPECT_EQ(panels.panels[2].title.rfind("β = 2: ", 0), 0u) << panels.panels[2].title;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(panels.panels[i].title,
+              runs[i].label + ": " + std::string(outcome_label(results[i].outcome)));
+  }
 }
 
 TEST(BuildFigure, ColoursThePathByTimeWithAColourBar) {

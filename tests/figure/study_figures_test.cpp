@@ -48,12 +48,22 @@ TEST(BasinFigure, ColoursCellsByOutcomeWithEachSharedOutcomeInTheLegend) {
   EXPECT_EQ(map->categories[4].label, "collided · 25.0 %");
   std::vector<std::string> labels;
   for (const LegendItem& item : legend_items(figure)) labels.push_back(item.label);
-  EXPECT_NE(std::find(labels.begin(), labels.end(), "stalled where ∇U vanishes · 25.0 %"),
-            labels.end());
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "stalled · 25.0 %"), labels.end());
   EXPECT_EQ(std::find(labels.begin(), labels.end(), "oscillating · 0.0 %"), labels.end());
   EXPECT_NE(figure.subtitle.find("2 × 2 starts · θ₀ = 0 rad"), std::string::npos)
       << figure.subtitle;
   EXPECT_FALSE(figure.panels[0].colorbar);
+}
+
+TEST(BasinFigure, EachCategoryIsNamedByItsOutcomesLabel) {
+  const Figure figure = build_basin_figure({}, lab_scenario(), {.grid = 2}, two_by_two());
+  const auto* map = find_layer<CategoryMap>(figure.panels[0]);
+  ASSERT_NE(map, nullptr);
+  ASSERT_EQ(map->categories.size(), kOutcomes.size());
+  for (Outcome outcome : kOutcomes) {
+    const std::string& label = map->categories[static_cast<std::size_t>(outcome)].label;
+    EXPECT_EQ(label.rfind(std::string(outcome_label(outcome)) + " · ", 0), 0u) << label;
+  }
 }
 
 TEST(BasinFigure, ByTimeShadesReachedCellsAndKeepsTheRestByOutcome) {

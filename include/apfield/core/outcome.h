@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -15,8 +16,16 @@ enum class Outcome {
   diverged,     ///< it stopped before the first step that would make the state non-finite
 };
 
+/// Every outcome, in the enum's order: an outcome's value is its index here.
+inline constexpr std::array<Outcome, 6> kOutcomes{Outcome::reached,     Outcome::stalled,
+                                                  Outcome::oscillating, Outcome::max_steps,
+                                                  Outcome::collided,    Outcome::diverged};
+
 /// The outcome's name as scenario files, CSV and JSON spell it ("reached", "max_steps", ...).
 std::string_view to_string(Outcome outcome);
+
+/// The outcome in a reader's words, as legends and panel headings show it ("not reached in time").
+std::string_view outcome_label(Outcome outcome);
 
 /// The outcome named by `name`, or empty if no outcome has that name.
 std::optional<Outcome> outcome_from_string(std::string_view name);
