@@ -7,6 +7,7 @@
 
 #include "surface_figure.h"
 
+#include "apfield/core/outcome.h"
 #include "apfield/core/overloaded.h"
 #include "apfield/core/sweep_simulation.h"
 #include "apfield/figure/basin_figure.h"
@@ -143,8 +144,7 @@ BasinMap basin_map(int grid, const std::vector<RunSummary>& runs) {
 /// "Of 160000 starts: reached 27355, max_steps 131287, collided 1358."
 std::string outcome_shares(const BasinMap& map) {
   std::string text;
-  for (Outcome outcome : {Outcome::reached, Outcome::stalled, Outcome::oscillating,
-                          Outcome::max_steps, Outcome::collided, Outcome::diverged}) {
+  for (Outcome outcome : kOutcomes) {
     const auto count = static_cast<std::size_t>(
         std::count_if(map.cells.begin(), map.cells.end(),
                       [outcome](const BasinCell& cell) { return cell.outcome == outcome; }));

@@ -2,7 +2,7 @@
 
 namespace apfield {
 
-/// A visitor made of lambdas, one per alternative: std::visit(overloaded{...}, variant).
+/// One visitor from several lambdas: std::visit then fails to compile on an unhandled alternative.
 template <class... Ts>
 struct overloaded : Ts... {
   using Ts::operator()...;
