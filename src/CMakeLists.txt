@@ -17,6 +17,7 @@ add_library(apfield_core
   core/batch_kernel_baseline.cpp
   core/batch_simulation.cpp
   core/metric.cpp
+  core/number_format.cpp
   core/obstacle.cpp
   core/controller.cpp
   core/field_grid.cpp
@@ -95,7 +96,6 @@ add_library(apfield_io
   io/study_output.cpp
   io/sweep_section.cpp
   io/input_error.cpp
-  io/number_format.cpp
   io/run_output.cpp
   io/scenario_file.cpp
   io/yaml_reader.cpp)

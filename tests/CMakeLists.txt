@@ -33,6 +33,7 @@ apfield_add_test(core_tests
   core/field_grid_test.cpp
   core/obstacle_test.cpp
   core/metric_test.cpp
+  core/number_format_test.cpp
   core/outcome_detection_test.cpp
   core/outcome_test.cpp
   core/potential_test.cpp

@@ -10,6 +10,8 @@
 #include "compare_images.h"
 #include <nlohmann/json.hpp>
 
+#include "apfield/core/number_format.h"
+
 namespace apfield {
 namespace {
 
@@ -155,12 +157,6 @@ std::string fixed(double value, int decimals) {
   return text.str();
 }
 
-std::string shortest(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 }  // namespace
 
 namespace detail {
@@ -263,7 +259,7 @@ Result<Comparison, CompareError> compare_png_files(
 std::string comparison_line(const std::string& name, const Comparison& comparison,
                             const CompareTolerance& tolerance) {
   std::string line = name + ": " + (comparison.passed ? "PASS" : "FAIL") +
-                     " rms=" + fixed(comparison.rms, 3) + " (tol " + shortest(tolerance.rms) +
+                     " rms=" + fixed(comparison.rms, 3) + " (tol " + readable(tolerance.rms) +
                      "), " + std::to_string(comparison.diff_pixels) + " px (" +
                      fixed(100.0 * comparison.diff_ratio, 2) + "%) differ (max " +
                      std::to_string(tolerance.max_diff_pixels) + ")";

@@ -3,15 +3,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "number_format.h"
 #include <nlohmann/json.hpp>
 
 #include "apfield/core/metric.h"
+#include "apfield/core/number_format.h"
 
 namespace apfield {
 namespace {
-
-using detail::shortest;
 
 bool is_unicycle(const Scenario& scenario) {
   return std::holds_alternative<UnicycleRobot>(scenario.simulation.robot);
@@ -161,7 +159,7 @@ std::string summary_csv_cells(const RunSummary& run, double dt) {
   for (Metric metric : all_metrics()) {
     const std::optional<double> value = metric_value(run, dt, metric);
     cells += ',';
-    if (value) cells += shortest(detail::tidy(*value));
+    if (value) cells += shortest(tidy(*value));
   }
   return cells;
 }

@@ -6,9 +6,10 @@
 #include <system_error>
 
 #include "figure_section.h"
-#include "number_format.h"
 #include "sweep_section.h"
 #include "yaml_reader.h"
+
+#include "apfield/core/number_format.h"
 
 namespace apfield {
 namespace {
@@ -16,12 +17,12 @@ namespace {
 using detail::YamlReader;
 
 std::string describe_point(const Vec2& p) {
-  return "(" + detail::shortest(p.x()) + ", " + detail::shortest(p.y()) + ")";
+  return "(" + shortest(p.x()) + ", " + shortest(p.y()) + ")";
 }
 
 std::string describe_workspace(const Workspace& w) {
-  return "[" + detail::shortest(w.x_min) + ", " + detail::shortest(w.x_max) + "] x [" +
-         detail::shortest(w.y_min) + ", " + detail::shortest(w.y_max) + "]";
+  return "[" + shortest(w.x_min) + ", " + shortest(w.x_max) + "] x [" + shortest(w.y_min) + ", " +
+         shortest(w.y_max) + "]";
 }
 
 /// Reads one scenario document; each member reads one section of the schema.
@@ -95,7 +96,7 @@ class ScenarioReader {
         yaml_.fail(node, path,
                    describe_point(p) + " is inside obstacles[" + std::to_string(i) + "] (centre " +
                        describe_point(obstacles[i].center) + ", radius " +
-                       detail::shortest(obstacles[i].radius) + ")");
+                       shortest(obstacles[i].radius) + ")");
       }
     }
     if (!contains(scenario.workspace, p)) {
@@ -310,9 +311,9 @@ class ScenarioReader {
       settings.dt = yaml_.positive(node["dt"], "simulation.dt");
       if (settings.dt > kMaxTimeStep) {
         yaml_.fail(node["dt"], "simulation.dt",
-                   "must be at most " + detail::shortest(kMaxTimeStep) +
+                   "must be at most " + shortest(kMaxTimeStep) +
                        " s: an Euler step that long says nothing about the motion, got " +
-                       detail::shortest(settings.dt));
+                       shortest(settings.dt));
       }
     }
     if (node["steps"]) {

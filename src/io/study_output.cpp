@@ -3,14 +3,11 @@
 #include <charconv>
 #include <cmath>
 
-#include "number_format.h"
-
+#include "apfield/core/number_format.h"
 #include "apfield/io/run_output.h"
 
 namespace apfield {
 namespace {
-
-using detail::shortest;
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;

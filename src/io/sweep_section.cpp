@@ -6,7 +6,8 @@
 #include <regex>
 
 #include "key_path.h"
-#include "number_format.h"
+
+#include "apfield/core/number_format.h"
 
 namespace apfield::detail {
 namespace {

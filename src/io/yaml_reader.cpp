@@ -6,7 +6,7 @@
 #include <set>
 #include <vector>
 
-#include "number_format.h"
+#include "apfield/core/number_format.h"
 
 namespace apfield::detail {
 namespace {

@@ -1,16 +1,22 @@
-#include "number_format.h"
+#include "apfield/core/number_format.h"
 
 #include <array>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
 
-namespace apfield::detail {
+namespace apfield {
 
 std::string shortest(double x) {
   std::array<char, 32> buffer{};
   const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
   return error == std::errc{} ? std::string(buffer.data(), end) : std::string("?");
+}
+
+std::string readable(double x) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%g", x);
+  return text.data();
 }
 
 double tidy(double x) {
@@ -19,4 +25,4 @@ double tidy(double x) {
   return std::strtod(text.data(), nullptr);
 }
 
-}  // namespace apfield::detail
+}  // namespace apfield
