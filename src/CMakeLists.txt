@@ -61,6 +61,7 @@ add_library(apfield_figure
   figure/figure_builder.cpp
   figure/figure_layout.cpp
   figure/image_format.cpp
+  figure/parameters.cpp
   figure/sweep_figure.cpp
   figure/ticks.cpp)
 add_library(apfield::figure ALIAS apfield_figure)

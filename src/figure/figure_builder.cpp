@@ -2,9 +2,10 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "figure_parts.h"
+
+#include "apfield/figure/parameters.h"
 
 namespace apfield {
 namespace {
@@ -16,10 +17,68 @@ using detail::outcome_words;
 using detail::same_obstacles;
 using detail::series_color;
 
-std::string number(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
+/// Where an item sits in the runs' parameter lines: the part of the scenario it describes, and
+/// which of the items of that part (a scenario built in code may hold two terms of one kind).
+struct ItemSlot {
+  std::string key_path;
+  int occurrence = 0;
+  bool operator==(const ItemSlot&) const = default;
+};
+
+std::vector<ItemSlot> slots_of(const std::vector<ParameterItem>& items) {
+  std::vector<ItemSlot> slots;
+  for (const ParameterItem& item : items) {
+    const auto earlier = std::count_if(slots.begin(), slots.end(), [&](const ItemSlot& slot) {
+      return slot.key_path == item.key_path;
+    });
+    slots.push_back({item.key_path, static_cast<int>(earlier)});
+  }
+  return slots;
+}
+
+/// The slots of every run, each once, in the order of the lines: a slot only some runs have comes
+/// after the one it follows in them.
+std::vector<ItemSlot> common_slots(const std::vector<std::vector<ParameterItem>>& items) {
+  std::vector<ItemSlot> common;
+  for (const std::vector<ParameterItem>& run : items) {
+    auto next = common.begin();
+    for (const ItemSlot& slot : slots_of(run)) {
+      const auto found = std::find(common.begin(), common.end(), slot);
+      next = std::next(found != common.end() ? found : common.insert(next, slot));
+    }
+  }
+  return common;
+}
+
+/// The item in `slot` as every run has it: its numbers' values listed where they differ,
+/// "η ∈ {1, 5, 20} (FIRAS, ρ₀ = 2 m)"; where the runs have different items there, or only some
+/// have one, each version in turn, "{β = 20 | η = 20 (FIRAS, ρ₀ = 2 m)}".
+std::string common_item_text(const std::vector<std::vector<ParameterItem>>& items,
+                             const ItemSlot& slot) {
+  std::vector<std::optional<ParameterItem>> versions;
+  for (const std::vector<ParameterItem>& run : items) {
+    const std::vector<ItemSlot> slots = slots_of(run);
+    const auto found = std::find(slots.begin(), slots.end(), slot);
+    versions.push_back(found != slots.end()
+                           ? std::optional(run[static_cast<std::size_t>(found - slots.begin())])
+                           : std::nullopt);
+  }
+  const auto alike_first = [&](const std::optional<ParameterItem>& version) {
+    return version && versions.front() && alike(*version, *versions.front());
+  };
+  if (std::all_of(versions.begin(), versions.end(), alike_first)) {
+    std::vector<ParameterItem> present;
+    for (const auto& version : versions) present.push_back(*version);
+    return item_text(present);
+  }
+  std::vector<std::string> texts;
+  for (const auto& version : versions) {
+    const std::string text = version ? item_text({*version}) : "none";
+    if (std::find(texts.begin(), texts.end(), text) == texts.end()) texts.push_back(text);
+  }
+  std::string text = "{";
+  for (std::size_t t = 0; t < texts.size(); ++t) text += (t ? " | " : "") + texts[t];
+  return text + "}";
 }
 
 Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
@@ -118,46 +177,11 @@ bool FigureSpec::shows(FigureElement element) const {
 }
 
 std::string parameter_line(const Scenario& scenario) {
-  const SimulationInput& input = scenario.simulation;
   std::string line;
-  if (const auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) {
-    line = "unicycle (K₁ = " + number(unicycle->speed_gain) +
-           ", K₂ = " + number(unicycle->heading_gain);
-    if (unicycle->controller == UnicycleController::saturated) line += ", saturated";
-    if (unicycle->controller == UnicycleController::offset_point) {
-      line += ", offset point ℓ = " + number(unicycle->offset) + " m";
-    }
-    line += ")";
-  } else {
-    line = "single integrator";
+  for (const ParameterItem& item : parameter_items(scenario)) {
+    line += (line.empty() ? "" : " · ") + item_text({item});
   }
-  for (const PotentialTerm& term : input.field.terms) {
-    if (const auto* q = std::get_if<QuadraticAttraction>(&term))
-      line += " · α = " + number(q->weight);
-    if (const auto* c = std::get_if<ConicAttraction>(&term)) {
-      line += " · α = " + number(c->weight) + " (conic)";
-    }
-    if (const auto* r = std::get_if<InverseRepulsion>(&term)) line += " · β = " + number(r->weight);
-    if (const auto* h = std::get_if<HybridAttraction>(&term)) {
-      line += " · ζ = " + number(h->weight) + " (hybrid, d* = " + number(h->threshold) + " m)";
-    }
-    if (const auto* f = std::get_if<KhatibRepulsion>(&term)) {
-      line += " · η = " + number(f->weight) + " (FIRAS, ρ₀ = " + number(f->influence) + " m)";
-    }
-    if (const auto* g = std::get_if<GeCuiRepulsion>(&term)) {
-      line += " · η = " + number(g->weight) + " (Ge–Cui, ρ₀ = " + number(g->influence) +
-              " m, n = " + number(g->exponent) + ")";
-    }
-    if (const auto* v = std::get_if<VortexTerm>(&term)) {
-      line += " · vortex η = " + number(v->weight) + " (ρ₀ = " + number(v->influence) + " m)";
-    }
-    if (const auto* nf = std::get_if<NavigationFunction>(&term)) {
-      line += " · navigation function (k = " + number(nf->k) + ")";
-    }
-  }
-  if (input.settings.integrator == Integrator::rk4) line += " · RK4";
-  return line + " · dt = " + number(input.settings.dt) + " s · " +
-         std::to_string(input.settings.steps) + " steps";
+  return line;
 }
 
 double field_spacing(const FigureSpec& spec, const Workspace& workspace, int columns) {
@@ -167,38 +191,11 @@ double field_spacing(const FigureSpec& spec, const Workspace& workspace, int col
 }
 
 std::string common_parameter_line(const std::vector<FigureRun>& runs) {
-  auto items = [](const std::string& line) {
-    std::vector<std::string> parts;
-    const std::string separator = " · ";
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t end = line.find(separator, start);
-      parts.push_back(line.substr(start, end - start));
-      if (end == std::string::npos) return parts;
-      start = end + separator.size();
-    }
-  };
-  std::vector<std::vector<std::string>> lines;
-  for (const FigureRun& run : runs) lines.push_back(items(parameter_line(*run.scenario)));
+  std::vector<std::vector<ParameterItem>> items;
+  for (const FigureRun& run : runs) items.push_back(parameter_items(*run.scenario));
   std::string line;
-  for (std::size_t i = 0; i < lines.front().size(); ++i) {
-    std::string item = lines.front()[i];
-    const std::size_t equals = item.find(" = ");
-    const bool differs = std::any_of(lines.begin(), lines.end(), [&](const auto& other) {
-      return i >= other.size() || other[i] != lines.front()[i];
-    });
-    if (differs && equals != std::string::npos) {
-      // "β = 1" in one run, "β = 5" in another: "β ∈ {1, 5}".
-      std::vector<std::string> values;
-      for (const auto& other : lines) {
-        const std::string value = i < other.size() ? other[i].substr(equals + 3) : "?";
-        if (std::find(values.begin(), values.end(), value) == values.end()) values.push_back(value);
-      }
-      item = item.substr(0, equals) + " ∈ {";
-      for (std::size_t v = 0; v < values.size(); ++v) item += (v ? ", " : "") + values[v];
-      item += "}";
-    }
-    line += (line.empty() ? "" : " · ") + item;
+  for (const ItemSlot& slot : common_slots(items)) {
+    line += (line.empty() ? "" : " · ") + common_item_text(items, slot);
   }
   return line;
 }

@@ -509,9 +509,9 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
       document.runs.push_back({"", document.scenario});
     }
     if (sweeps) {
-      document.sweep = detail::read_sweep(yaml_reader, root, sweep, [&](const YAML::Node& variant) {
-        return ScenarioReader(file_name).read(variant);
-      });
+      document.sweep = detail::read_sweep(
+          yaml_reader, root, document.scenario, sweep,
+          [&](const YAML::Node& variant) { return ScenarioReader(file_name).read(variant); });
     }
     if (root["basin"]) document.basin = read_basin(yaml_reader, root["basin"], document.scenario);
     return document;

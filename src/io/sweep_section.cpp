@@ -1,13 +1,13 @@
 #include "sweep_section.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <regex>
 
 #include "key_path.h"
 
 #include "apfield/core/number_format.h"
+#include "apfield/figure/parameters.h"
 
 namespace apfield::detail {
 namespace {
@@ -150,33 +150,15 @@ std::vector<YAML::Node> file_values(const Origin& origin) {
   return {node.begin(), node.end()};
 }
 
-struct KeySymbol {
-  std::string_view key;
-  std::string_view symbol;
-  std::string_view unit;
-};
-
-constexpr std::array<KeySymbol, 9> kSymbols{{
-    {"potential.attractive.weight", "α", ""},
-    {"potential.repulsive.weight", "β", ""},
-    {"robot.gains.speed", "K₁", " [1/s]"},
-    {"robot.gains.heading", "K₂", " [1/s]"},
-    {"robot.start.speed", "v₀", " [m/s]"},
-    {"robot.start.heading", "θ₀", " [rad]"},
-    {"simulation.dt", "dt", " [s]"},
-    {"simulation.goal_tolerance", "goal tolerance", " [m]"},
-    {"simulation.steps", "steps", ""},
-}};
-
-/// Fills the axis' label and plot positions from its key and values.
-void describe_axis(SweepAxis& axis, const std::vector<YAML::Node>& values) {
+/// Fills the axis' label and plot positions from its key and values; a key that sets a parameter
+/// of `scenario` is labelled as figures name that parameter.
+void describe_axis(SweepAxis& axis, const std::vector<YAML::Node>& values,
+                   const Scenario& scenario) {
   std::string unit;
   axis.label = axis.key;
-  for (const KeySymbol& entry : kSymbols) {
-    if (entry.key == axis.key) {
-      axis.label = entry.symbol;
-      unit = entry.unit;
-    }
+  if (const std::optional<Parameter> parameter = parameter_at(scenario, axis.key)) {
+    axis.label = parameter_label(*parameter);
+    if (!parameter->unit.empty()) unit = " [" + parameter->unit + "]";
   }
   static const std::regex obstacle(R"(obstacles\[(\d+)\]\.(radius|center))");
   std::smatch match;
@@ -234,7 +216,7 @@ void describe_axis(SweepAxis& axis, const std::vector<YAML::Node>& values) {
 }
 
 SweepAxis make_axis(const Origin& origin, const std::string& key,
-                    const std::vector<YAML::Node>& values) {
+                    const std::vector<YAML::Node>& values, const Scenario& scenario) {
   if (parse_key_path(key).empty()) {
     origin.fail("'" + key +
                 "' is not a key path such as potential.repulsive.weight or obstacles[0].center");
@@ -248,7 +230,7 @@ SweepAxis make_axis(const Origin& origin, const std::string& key,
   }
   SweepAxis axis{.key = key};
   for (const YAML::Node& value : values) axis.values.push_back(flow_text(value));
-  describe_axis(axis, values);
+  describe_axis(axis, values, scenario);
   return axis;
 }
 
@@ -274,8 +256,8 @@ std::size_t most_obstacles(const YAML::Node& root, const std::vector<SweepAxis>&
 
 }  // namespace
 
-SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const SweepRequest& request,
-                     const ReadScenario& read) {
+SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const Scenario& scenario,
+                     const SweepRequest& request, const ReadScenario& read) {
   const YAML::Node section = root["sweep"];
   if (section) yaml.expect_keys(section, "sweep", {"set", "metric"});
   SweepPlan plan;
@@ -288,7 +270,7 @@ SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const Sweep
       if (equals == std::string::npos) origin.fail("expected PATH=VALUES");
       const std::string key = set.substr(0, equals);
       values.push_back(command_line_values(origin, set.substr(equals + 1)));
-      plan.axes.push_back(make_axis(origin, key, values.back()));
+      plan.axes.push_back(make_axis(origin, key, values.back(), scenario));
       origins.push_back(origin);
     }
   } else {
@@ -301,7 +283,7 @@ SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const Sweep
       const std::string key = entry.first.Scalar();
       const Origin origin{yaml, entry.second, "sweep.set." + key};
       values.push_back(file_values(origin));
-      plan.axes.push_back(make_axis(origin, key, values.back()));
+      plan.axes.push_back(make_axis(origin, key, values.back(), scenario));
       origins.push_back(origin);
     }
   }

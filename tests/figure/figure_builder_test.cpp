@@ -142,5 +142,45 @@ TEST(ParameterLine, NamesTheModelWeightsAndStep) {
             "single integrator · α = 1 · β = 1 · dt = 0.01 s · 299 steps");
 }
 
+/// Unsimulated runs of the scenarios: the parameter line needs no result.
+std::vector<FigureRun> runs_of(const std::vector<Scenario>& scenarios) {
+  std::vector<FigureRun> runs;
+  for (const Scenario& scenario : scenarios) runs.push_back({"", &scenario, nullptr});
+  return runs;
+}
+
+Scenario with_repulsion(PotentialTerm repulsion) {
+  Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  scenario.simulation.field.terms[1] = std::move(repulsion);
+  return scenario;
+}
+
+TEST(CommonParameterLine, ListsTheValuesOfTheNumberThatDiffersWithItsTermOnce) {
+  const std::vector<Scenario> scenarios{with_repulsion(KhatibRepulsion{1, 2}),
+                                        with_repulsion(KhatibRepulsion{5, 2}),
+                                        with_repulsion(KhatibRepulsion{20, 2})};
+  EXPECT_EQ(common_parameter_line(runs_of(scenarios)),
+            "single integrator · α = 1 · η ∈ {1, 5, 20} (FIRAS, ρ₀ = 2 m) · dt = 0.01 s · 299 "
+            "steps");
+}
+
+TEST(CommonParameterLine, ListsEachVersionOfAnItemTheRunsHaveInDifferentShapes) {
+  const std::vector<Scenario> scenarios{with_repulsion(InverseRepulsion{20}),
+                                        with_repulsion(KhatibRepulsion{20, 2})};
+  EXPECT_EQ(common_parameter_line(runs_of(scenarios)),
+            "single integrator · α = 1 · {β = 20 | η = 20 (FIRAS, ρ₀ = 2 m)} · dt = 0.01 s · 299 "
+            "steps");
+  std::vector<Scenario> integrators(2, lab_scenario(testing::lab_integrator_one_point_obstacle()));
+  integrators[1].simulation.settings.integrator = Integrator::rk4;
+  EXPECT_EQ(common_parameter_line(runs_of(integrators)),
+            "single integrator · α = 1 · β = 1 · {none | RK4} · dt = 0.01 s · 299 steps");
+}
+
+TEST(CommonParameterLine, OfOneRunIsItsParameterLine) {
+  Scenario scenario = lab_scenario(testing::lab_unicycle_two_disc_obstacles());
+  scenario.simulation.field.terms.push_back(VortexTerm{2, 1.5, {}});
+  EXPECT_EQ(common_parameter_line(runs_of({scenario})), parameter_line(scenario));
+}
+
 }  // namespace
 }  // namespace apfield

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "apfield/figure/sweep_figure.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/io/study_output.h"
 
@@ -199,6 +200,95 @@ INSTANTIATE_TEST_SUITE_P(
                  "--set obstacles[0].center=[6,6],[1,1]",
                  "inside obstacles[0]"}),
     [](const ::testing::TestParamInfo<BadSweep>& param) { return param.param.name; });
+
+struct SweptParameter {
+  const char* name;
+  std::string extra;           ///< added to kScenario: the term or controller that has the key
+  std::string set;             ///< KEY=VALUES
+  std::string label;           ///< the axis' and the legend's name for the key
+  std::string position_label;  ///< the plot's x axis
+};
+
+void PrintTo(const SweptParameter& c, std::ostream* os) { *os << c.name; }
+
+class SweptParameterLabels : public ::testing::TestWithParam<SweptParameter> {};
+
+/// A swept key is named as the parameter line names what it sets in that scenario.
+TEST_P(SweptParameterLabels, NameTheKeyAsTheParameterLineDoes) {
+  const SweptParameter& c = GetParam();
+  const auto document = parse(c.extra, {{c.set}, std::nullopt});
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const SweepPlan& plan = *document.value().sweep;
+  EXPECT_EQ(plan.axes[0].label, c.label);
+  EXPECT_EQ(plan.axes[0].position_label, c.position_label);
+  EXPECT_EQ(plan.runs[0].label, c.label + " = " + plan.axes[0].values[0]);
+}
+
+const std::string kConic = "potential:\n  attractive: {shape: conic}\n";
+const std::string kHybrid = "potential:\n  attractive: {shape: hybrid, threshold: 1}\n";
+const std::string kNavigation =
+    "potential:\n  attractive: {shape: navigation_function, bound: {center: [5, 5], radius: 7}}\n";
+const std::string kKhatib = "potential:\n  repulsive: {shape: khatib, weight: 20, influence: 2}\n";
+const std::string kGeCui = "potential:\n  repulsive: {shape: ge_cui, influence: 2}\n";
+const std::string kVortex = "potential:\n  vortex: {weight: 1, influence: 1.5}\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryTermAndRobot, SweptParameterLabels,
+    ::testing::Values(
+        SweptParameter{"quadratic", "", "potential.attractive.weight=1,2", "α", "α"},
+        SweptParameter{"conic", kConic, "potential.attractive.weight=1,2", "α", "α"},
+        SweptParameter{"hybrid", kHybrid, "potential.attractive.weight=1,2", "ζ", "ζ"},
+        SweptParameter{"hybrid_threshold", kHybrid, "potential.attractive.threshold=1,2", "d*",
+                       "d* [m]"},
+        SweptParameter{"navigation_function", kNavigation, "potential.attractive.k=2,4", "k", "k"},
+        SweptParameter{"inverse", "", "potential.repulsive.weight=1,2", "β", "β"},
+        SweptParameter{"khatib", kKhatib, "potential.repulsive.weight=1,2", "η", "η"},
+        SweptParameter{"khatib_influence", kKhatib, "potential.repulsive.influence=1,2", "ρ₀",
+                       "ρ₀ [m]"},
+        SweptParameter{"ge_cui", kGeCui, "potential.repulsive.weight=1,2", "η", "η"},
+        SweptParameter{"ge_cui_influence", kGeCui, "potential.repulsive.influence=1,2", "ρ₀",
+                       "ρ₀ [m]"},
+        SweptParameter{"ge_cui_exponent", kGeCui, "potential.repulsive.exponent=1,2", "n", "n"},
+        SweptParameter{"vortex", kVortex, "potential.vortex.weight=1,2", "vortex η", "vortex η"},
+        SweptParameter{"vortex_influence", kVortex, "potential.vortex.influence=1,2", "ρ₀",
+                       "ρ₀ [m]"},
+        SweptParameter{"speed_gain", "", "robot.gains.speed=1,2", "K₁", "K₁ [1/s]"},
+        SweptParameter{"heading_gain", "", "robot.gains.heading=5,10", "K₂", "K₂ [1/s]"},
+        SweptParameter{"offset", "  controller: offset_point\n", "robot.offset=0.1,0.2",
+                       "offset point ℓ", "offset point ℓ [m]"},
+        SweptParameter{"start_speed", "", "robot.start.speed=0,1", "v₀", "v₀ [m/s]"},
+        SweptParameter{"start_heading", "", "robot.start.heading=0,1", "θ₀", "θ₀ [rad]"},
+        SweptParameter{"dt", "", "simulation.dt=0.01,0.02", "dt", "dt [s]"},
+        SweptParameter{"steps", "", "simulation.steps=100,200", "steps", "steps"},
+        SweptParameter{"goal_tolerance", "", "simulation.goal_tolerance=0.1,0.2", "goal tolerance",
+                       "goal tolerance [m]"},
+        SweptParameter{"not_a_parameter", "", "robot.limits.speed=1,2", "robot.limits.speed",
+                       "robot.limits.speed"}),
+    [](const ::testing::TestParamInfo<SweptParameter>& param) { return param.param.name; });
+
+/// Issue 14: a sweep of a FIRAS weight was labelled β, and its subtitle repeated ρ₀ per value.
+TEST(SweepSection, NamesAKhatibWeightEtaOnItsAxisLegendAndSubtitle) {
+  const auto document = parse(kKhatib, {{"potential.repulsive.weight=1,5,20"}, std::nullopt});
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const SweepPlan& plan = *document.value().sweep;
+  EXPECT_EQ(plan.axes[0].label, "η");
+  EXPECT_EQ(plan.axes[0].position_label, "η");
+  std::vector<SimulationResult> results;
+  for (const SweepRun& run : plan.runs) results.push_back(simulate(run.scenario.simulation));
+  const Figure figure = build_sweep_figure(document.value().figure, plan, results);
+  EXPECT_EQ(figure.subtitle,
+            "unicycle (K₁ = 1, K₂ = 10) · α = 1 · η ∈ {1, 5, 20} (FIRAS, ρ₀ = 2 m) · dt = 0.01 s "
+            "· 299 steps");
+  EXPECT_EQ(figure.subtitle.find("β"), std::string::npos);
+  ASSERT_EQ(figure.panels.size(), 2u);  // the trajectories, and the metric against η
+  std::vector<std::string> legend;
+  for (const Layer& layer : figure.panels[0].layers) {
+    if (const auto* path = std::get_if<Path>(&layer)) legend.push_back(path->label);
+  }
+  EXPECT_EQ(legend, (std::vector<std::string>{"η = 1", "η = 5", "η = 20"}));
+  EXPECT_EQ(figure.panels[1].x.label, "η");
+  EXPECT_EQ(figure.panels[1].title, "path length against η");
+}
 
 TEST(BasinSection, ReadsGridHeadingsAndColouring) {
   const auto document = parse("basin: {grid: 50, headings: 8, color: time}\n");

@@ -87,8 +87,9 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs);
 /// "unicycle (K₁ = 1, K₂ = 10) · α = 1 · β = 20 · dt = 0.01 s · 299 steps".
 std::string parameter_line(const Scenario& scenario);
 
-/// The parameter line of several runs: an item that differs between them lists its values,
-/// "β ∈ {1, 5, 20}".
+/// The parameter line of several runs: a number that differs between them lists its values,
+/// "η ∈ {1, 5, 20} (FIRAS, ρ₀ = 2 m)"; where they differ in a whole item (another repulsion, say),
+/// it lists each version, "{β = 20 | η = 20 (FIRAS, ρ₀ = 2 m)}". Precondition: at least one run.
 std::string common_parameter_line(const std::vector<FigureRun>& runs);
 
 /// The field arrows' spacing for a panel of a figure with `columns` panel columns, m.
