@@ -5,6 +5,8 @@
 
 #include "key_path.h"
 
+#include "apfield/figure/parameters.h"
+
 namespace apfield::detail {
 namespace {
 
@@ -265,6 +267,7 @@ std::string varied_key(const YamlReader& yaml, const YAML::Node& vary) {
 
 std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& yaml,
                                                             const YAML::Node& root,
+                                                            const Scenario& scenario,
                                                             const YAML::Node& vary,
                                                             const ReadScenario& read) {
   const YAML::Node key_node = vary["key"];
@@ -282,7 +285,9 @@ std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& ya
               "expected one label per value (" + std::to_string(values.size()) + "), got " +
                   describe(labels));
   }
+  const std::optional<Parameter> parameter = parameter_at(scenario, key);
   const std::string name = vary["name"]         ? yaml.text(vary["name"], "figure.vary.name")
+                           : parameter          ? parameter_label(*parameter)
                            : steps.back().index ? key
                                                 : steps.back().key;
   std::vector<std::pair<std::string, Scenario>> scenarios;

@@ -31,11 +31,14 @@ void check_figure_fits(const YamlReader& yaml, const YAML::Node& where, const Fi
 /// The key path that `figure.vary` changes, checked for form ("obstacles[0].center").
 std::string varied_key(const YamlReader& yaml, const YAML::Node& vary);
 
-/// One scenario per value of `figure.vary`, each read with `read` from a copy of `root` with the
-/// key set to the value, and labelled for the legend or panel title. Each copy is dropped once
-/// read, so that only one is in memory however large the file.
+/// One scenario per value of `figure.vary`, each read with `read` from a copy of `root` (which
+/// reads as `scenario`) with the key set to the value, and labelled for the legend or panel title:
+/// by `labels`, or NAME = VALUE, NAME being `name` or else how figures name the parameter the key
+/// sets in `scenario`. Each copy is dropped once read, so that only one is in memory however large
+/// the file.
 std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& yaml,
                                                             const YAML::Node& root,
+                                                            const Scenario& scenario,
                                                             const YAML::Node& vary,
                                                             const ReadScenario& read);
 

@@ -501,7 +501,8 @@ Result<ScenarioDocument, InputError> parse_scenario_document(std::string_view ya
       const auto read = [&](const YAML::Node& variant) {
         return ScenarioReader(file_name).read(variant);
       };
-      for (auto& [label, scenario] : detail::read_variants(yaml_reader, root, vary, read)) {
+      for (auto& [label, scenario] :
+           detail::read_variants(yaml_reader, root, document.scenario, vary, read)) {
         detail::check_figure_fits(yaml_reader, vary, document.figure, scenario);
         document.runs.push_back({label, std::move(scenario)});
       }

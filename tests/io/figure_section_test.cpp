@@ -89,6 +89,17 @@ TEST(FigureSection, VaryReadsOneScenarioPerValue) {
   EXPECT_EQ(d.figure.layout, VariationLayout::panels);
 }
 
+TEST(FigureSection, VaryNamesTheParameterAsTheParameterLineDoes) {
+  const auto document = parse_scenario_document(kScenario + R"(potential:
+  repulsive: {shape: khatib, weight: 20, influence: 2}
+figure:
+  vary: {key: potential.repulsive.weight, values: [1, 5]}
+)",
+                                                "f.yaml");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  EXPECT_EQ(document.value().runs[1].label, "η = 5");
+}
+
 TEST(FigureSection, VaryReachesIntoLists) {
   const auto document = parse_with_figure(R"(  vary:
     key: obstacles[0].center
