@@ -17,6 +17,7 @@ add_library(apfield_core
   core/batch_kernel_baseline.cpp
   core/batch_simulation.cpp
   core/metric.cpp
+  core/number_format.cpp
   core/obstacle.cpp
   core/controller.cpp
   core/error.cpp
@@ -61,6 +62,7 @@ add_library(apfield_figure
   figure/figure_builder.cpp
   figure/figure_layout.cpp
   figure/image_format.cpp
+  figure/parameters.cpp
   figure/sweep_figure.cpp
   figure/ticks.cpp)
 add_library(apfield::figure ALIAS apfield_figure)
@@ -95,7 +97,6 @@ add_library(apfield_io
   io/key_path.cpp
   io/study_output.cpp
   io/sweep_section.cpp
-  io/number_format.cpp
   io/run_output.cpp
   io/scenario_file.cpp
   io/yaml_reader.cpp)

@@ -34,6 +34,7 @@ apfield_add_test(core_tests
   core/field_grid_test.cpp
   core/obstacle_test.cpp
   core/metric_test.cpp
+  core/number_format_test.cpp
   core/outcome_detection_test.cpp
   core/outcome_test.cpp
   core/potential_test.cpp
@@ -60,6 +61,7 @@ apfield_add_test(figure_tests
   figure/contours_test.cpp
   figure/figure_builder_test.cpp
   figure/figure_layout_test.cpp
+  figure/parameters_test.cpp
   figure/study_figures_test.cpp
   figure/ticks_test.cpp
   LIBRARIES apfield::figure)
