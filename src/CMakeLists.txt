@@ -12,8 +12,6 @@ endfunction()
 # The simulation core: Eigen and the standard library only.
 add_library(apfield_core
   core/basin.cpp
-  core/batch_kernel_avx2.cpp
-  core/batch_kernel_avx512.cpp
   core/batch_kernel_baseline.cpp
   core/batch_simulation.cpp
   core/metric.cpp
@@ -22,6 +20,7 @@ add_library(apfield_core
   core/field_grid.cpp
   core/outcome.cpp
   core/outcome_detection.cpp
+  core/platform.cpp
   core/potential.cpp
   core/robot.cpp
   core/scenario.cpp
@@ -39,16 +38,28 @@ target_link_libraries(apfield_core
 # atan2 (libmvec), but glibc declares them only while __FAST_MATH__ is defined, and GCC stops
 # defining it once -fno-finite-math-only brings back the NaN and infinity semantics that the
 # divergence checks need, so the macro is set by hand. No FMA contraction, as everywhere else.
-# glibc offers the vector declarations to GCC only; under Clang (the sanitize build) the kernel
-# calls the scalar functions: slower, and as fast-math allows, different in the last bits.
+# glibc offers the vector declarations to GCC only, and in Debian 12's glibc (2.36) for x86-64
+# only (aarch64's came in 2.38): under Clang (the sanitize build) and on aarch64 the kernel calls
+# the scalar functions: slower, and as fast-math allows, different in the last bits.
 set(apfield_kernel_options -O3 -ffast-math -fno-finite-math-only -ffp-contract=off
     $<$<CXX_COMPILER_ID:GNU>:-D__FAST_MATH__>)
 set_source_files_properties(core/batch_kernel_baseline.cpp PROPERTIES
   COMPILE_OPTIONS "${apfield_kernel_options}")
-set_source_files_properties(core/batch_kernel_avx2.cpp PROPERTIES
-  COMPILE_OPTIONS "${apfield_kernel_options};-mavx2")
-set_source_files_properties(core/batch_kernel_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "${apfield_kernel_options};-march=x86-64-v4;-mprefer-vector-width=512")
+# APFIELD_SIMD adds a build of the kernel per wider x86-64 instruction set; batch_simulation.cpp
+# runs the widest the processor has (platform.h).
+if(APFIELD_SIMD)
+  target_sources(apfield_core PRIVATE core/batch_kernel_avx2.cpp core/batch_kernel_avx512.cpp)
+  set_source_files_properties(core/batch_kernel_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "${apfield_kernel_options};-mavx2")
+  set_source_files_properties(core/batch_kernel_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "${apfield_kernel_options};-march=x86-64-v4;-mprefer-vector-width=512")
+endif()
+set_source_files_properties(core/batch_simulation.cpp PROPERTIES
+  COMPILE_DEFINITIONS "APFIELD_SIMD=$<BOOL:${APFIELD_SIMD}>")
+
+if(APFIELD_CORE_ONLY)
+  return()
+endif()
 
 # The data-only figure description, its layout, and building it from scenarios and results.
 add_library(apfield_figure

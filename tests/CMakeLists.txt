@@ -1,4 +1,13 @@
-find_package(GTest REQUIRED)
+# A cross build has no GoogleTest for its target installed: it builds GoogleTest from source
+# (Debian's googletest package ships it in /usr/src/googletest).
+set(APFIELD_GOOGLETEST_SOURCE_DIR "" CACHE PATH
+    "GoogleTest sources to build the tests with, instead of the installed GoogleTest")
+if(APFIELD_GOOGLETEST_SOURCE_DIR)
+  add_subdirectory(${APFIELD_GOOGLETEST_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/googletest
+                   EXCLUDE_FROM_ALL SYSTEM)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Fixtures shared by the tests of every layer: the lab's scenarios and trajectory files.
@@ -41,6 +50,10 @@ apfield_add_test(core_tests
   core/simulation_test.cpp
   core/trajectory_test.cpp
   LIBRARIES apfield::core)
+
+if(APFIELD_CORE_ONLY)
+  return()
+endif()
 
 apfield_add_test(io_tests
   io/atomic_file_test.cpp

@@ -51,10 +51,13 @@ struct LaneBlock {
 };
 
 /// Runs the block's robots through every step, each lane exactly as simulate() would (up to
-/// floating-point rounding). Three builds of the same code, each with glibc's vector maths for its
-/// instruction set: the x86-64 baseline, AVX2, and AVX-512 (x86-64-v4).
+/// floating-point rounding). Up to three builds of the same code, each with glibc's vector maths
+/// for its instruction set where glibc has them: the compiler's default target, and on x86-64
+/// with APFIELD_SIMD (src/CMakeLists.txt) AVX2 and AVX-512 (x86-64-v4) too.
 void run_lanes_baseline(const KernelProblem& problem, LaneBlock& block);
+/// The AVX2 build; defined only when APFIELD_SIMD is on.
 void run_lanes_avx2(const KernelProblem& problem, LaneBlock& block);
+/// The x86-64-v4 build; defined only when APFIELD_SIMD is on.
 void run_lanes_avx512(const KernelProblem& problem, LaneBlock& block);
 
 }  // namespace apfield::detail

@@ -4,13 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstdint>
 #include <mutex>
 #include <numbers>
 #include <thread>
 
 #include "batch_kernel.h"
-#include <sys/mman.h>
+#include "platform.h"
 
 #include "apfield/core/outcome_detection.h"
 
@@ -76,38 +75,23 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
   return problem;
 }
 
-/// A map of every start's summary is tens of megabytes, written once: backed by huge pages it
-/// costs a few page faults instead of thousands (a tenth of a 400 x 400 basin map's time).
-void advise_huge_pages(void* data, std::size_t bytes) {
-  constexpr std::uintptr_t kHugePage = 2u << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHugePage - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-
 using LaneFunction = void (*)(const KernelProblem&, LaneBlock&);
 
-/// What batch_kernel_avx512.cpp is built for (-march=x86-64-v4), feature by feature: Clang 14
-/// knows no level names in __builtin_cpu_supports.
-bool supports_x86_64_v4() {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi") &&
-         __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("fma") &&
-         __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
-         __builtin_cpu_supports("avx512vl");
-}
-
-LaneFunction choose_kernel(BatchKernel kernel) {
+/// The widest build of the kernel that `kernel` allows, this library has and the processor runs.
+LaneFunction choose_kernel([[maybe_unused]] BatchKernel kernel) {
+#if APFIELD_SIMD
+  const detail::InstructionSet available = detail::widest_instruction_set();
   switch (kernel) {
     case BatchKernel::automatic:
-      if (supports_x86_64_v4()) return detail::run_lanes_avx512;
-      if (__builtin_cpu_supports("avx2")) return detail::run_lanes_avx2;
-      return detail::run_lanes_baseline;
+      if (available == detail::InstructionSet::x86_64_v4) return detail::run_lanes_avx512;
+      [[fallthrough]];
     case BatchKernel::avx2:
-      return __builtin_cpu_supports("avx2") ? detail::run_lanes_avx2 : detail::run_lanes_baseline;
+      if (available >= detail::InstructionSet::avx2) return detail::run_lanes_avx2;
+      [[fallthrough]];
     case BatchKernel::baseline:
       return detail::run_lanes_baseline;
   }
+#endif
   return detail::run_lanes_baseline;
 }
 
@@ -198,7 +182,9 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
-  advise_huge_pages(results.data(), results.capacity() * sizeof(RunSummary));
+  // A map of every start's summary is tens of megabytes, written once: backed by huge pages it
+  // costs a few page faults instead of thousands (a tenth of a 400 x 400 basin map's time).
+  detail::advise_huge_pages(results.data(), results.capacity() * sizeof(RunSummary));
   results.resize(starts.size());
   const std::size_t blocks = (starts.size() + kLanes - 1) / kLanes;
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());

@@ -11,11 +11,12 @@
 
 namespace apfield {
 
-/// Which build of the batch kernel runs.
+/// Which build of the batch kernel runs. The AVX2 and AVX-512 builds exist in x86-64 builds
+/// configured with APFIELD_SIMD (the default there); without them every choice runs the baseline.
 enum class BatchKernel {
   automatic,  ///< the widest the processor has: AVX-512 (x86-64-v4), AVX2, else the baseline
   avx2,       ///< AVX2 where the processor has it, else the baseline
-  baseline,   ///< the x86-64 baseline build everywhere
+  baseline,   ///< the build for the compiler's default target (x86-64: its baseline) everywhere
 };
 
 /// How a batch runs. The results do not depend on the thread count.
