@@ -55,6 +55,16 @@ if(APFIELD_CORE_ONLY)
   return()
 endif()
 
+# The core on another processor: core and core_tests cross-compiled for aarch64 and run under
+# qemu-user (scripts/setup --portability installs both). It takes minutes, so the release and
+# sanitize presets leave label `portability` out and `ctest --preset portability` runs it.
+add_test(NAME portability.aarch64
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DBINARY_DIR=${PROJECT_BINARY_DIR}/portability/aarch64
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/portability/cross_aarch64.cmake)
+set_tests_properties(portability.aarch64 PROPERTIES LABELS portability TIMEOUT 1800)
+
 apfield_add_test(io_tests
   io/atomic_file_test.cpp
   io/figure_section_test.cpp
