@@ -1,4 +1,13 @@
-find_package(GTest REQUIRED)
+# A cross build has no GoogleTest for its target installed: it builds GoogleTest from source
+# (Debian's googletest package ships it in /usr/src/googletest).
+set(APFIELD_GOOGLETEST_SOURCE_DIR "" CACHE PATH
+    "GoogleTest sources to build the tests with, instead of the installed GoogleTest")
+if(APFIELD_GOOGLETEST_SOURCE_DIR)
+  add_subdirectory(${APFIELD_GOOGLETEST_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/googletest
+                   EXCLUDE_FROM_ALL SYSTEM)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Fixtures shared by the tests of every layer: the lab's scenarios and trajectory files.
@@ -43,6 +52,20 @@ apfield_add_test(core_tests
   core/simulation_test.cpp
   core/trajectory_test.cpp
   LIBRARIES apfield::core)
+
+if(APFIELD_CORE_ONLY)
+  return()
+endif()
+
+# The core on another processor: core and core_tests cross-compiled for aarch64 and run under
+# qemu-user (scripts/setup --portability installs both). It takes minutes, so the release and
+# sanitize presets leave label `portability` out and `ctest --preset portability` runs it.
+add_test(NAME portability.aarch64
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DBINARY_DIR=${PROJECT_BINARY_DIR}/portability/aarch64
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/portability/cross_aarch64.cmake)
+set_tests_properties(portability.aarch64 PROPERTIES LABELS portability TIMEOUT 1800)
 
 apfield_add_test(io_tests
   io/atomic_file_test.cpp
