@@ -181,7 +181,7 @@ TEST(CommonParameterLine, ListsEachVersionOfAnItemTheRunsHaveInDifferentShapes) 
 
 TEST(CommonParameterLine, OfOneRunIsItsParameterLine) {
   Scenario scenario = lab_scenario(testing::lab_unicycle_two_disc_obstacles());
-  scenario.simulation.field.terms.push_back(VortexTerm{2, 1.5, {}});
+  scenario.simulation.field.terms.push_back(VortexTerm{2, 1.5});
   EXPECT_EQ(common_parameter_line(runs_of({scenario})), parameter_line(scenario));
 }
 
