@@ -32,7 +32,7 @@ const std::array<TermCase, std::variant_size_v<PotentialTerm>> kTermCases{{
     {KhatibRepulsion{20, 2}, "η = 20 (FIRAS, ρ₀ = 2 m)", "potential.repulsive.weight", "η"},
     {GeCuiRepulsion{20, 2, 3}, "η = 20 (Ge–Cui, ρ₀ = 2 m, n = 3)", "potential.repulsive.weight",
      "η"},
-    {VortexTerm{2, 1.5, {}}, "vortex η = 2 (ρ₀ = 1.5 m)", "potential.vortex.weight", "vortex η"},
+    {VortexTerm{2, 1.5}, "vortex η = 2 (ρ₀ = 1.5 m)", "potential.vortex.weight", "vortex η"},
     {NavigationFunction{4, {}}, "navigation function (k = 4)", "potential.attractive.k", "k"},
 }};
 

@@ -99,7 +99,7 @@ figure:
 )",
                                                 "f.yaml");
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  EXPECT_EQ(document.value().runs[1].label, "η = 5");
+  EXPECT_EQ(std::get<VariedRuns>(document.value().study).runs[1].label, "η = 5");
 }
 
 TEST(FigureSection, VaryReachesIntoLists) {

@@ -217,7 +217,7 @@ TEST_P(SweptParameterLabels, NameTheKeyAsTheParameterLineDoes) {
   const SweptParameter& c = GetParam();
   const auto document = parse(c.extra, {{c.set}, std::nullopt});
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  const SweepPlan& plan = *document.value().sweep;
+  const SweepPlan& plan = std::get<SweepPlan>(document.value().study);
   EXPECT_EQ(plan.axes[0].label, c.label);
   EXPECT_EQ(plan.axes[0].position_label, c.position_label);
   EXPECT_EQ(plan.runs[0].label, c.label + " = " + plan.axes[0].values[0]);
@@ -269,7 +269,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(SweepSection, NamesAKhatibWeightEtaOnItsAxisLegendAndSubtitle) {
   const auto document = parse(kKhatib, {{"potential.repulsive.weight=1,5,20"}, std::nullopt});
   ASSERT_TRUE(document.ok()) << to_string(document.error());
-  const SweepPlan& plan = *document.value().sweep;
+  const SweepPlan& plan = std::get<SweepPlan>(document.value().study);
   EXPECT_EQ(plan.axes[0].label, "η");
   EXPECT_EQ(plan.axes[0].position_label, "η");
   std::vector<SimulationResult> results;
