@@ -2,7 +2,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <string_view>
 #include <vector>
@@ -123,29 +125,38 @@ Result<std::string, Error> render_png(const Figure& figure, double dpi, cairo_fo
   return detail::encode_png(surface.get(), dpi);
 }
 
-Result<std::string, Error> render_vector(const Figure& figure, ImageFormat format,
-                                         cairo_font_face_t* font) {
-  std::string bytes;
-  SurfacePtr surface(nullptr, cairo_surface_destroy);
-  if (format == ImageFormat::svg) {
-    surface.reset(
-        cairo_svg_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height));
-    cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
-  } else {
-    surface.reset(
-        cairo_pdf_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height));
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, figure.title.c_str());
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "apfield");
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
-  }
-  const auto drawn = draw_on(surface.get(), figure, 1.0, font);
+/// Draws the figure on a vector surface and finishes it, so that its stream holds the whole file.
+std::optional<Error> draw_vector(cairo_surface_t* surface, const Figure& figure,
+                                 cairo_font_face_t* font) {
+  const auto drawn = draw_on(surface, figure, 1.0, font);
   if (!drawn) return drawn.error();
-  cairo_surface_finish(surface.get());
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    return cairo_problem(cairo_surface_status(surface.get()));
+  cairo_surface_finish(surface);
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
+    return cairo_problem(cairo_surface_status(surface));
   }
-  if (format == ImageFormat::pdf) return bytes;
+  return std::nullopt;
+}
+
+Result<std::string, Error> render_svg(const Figure& figure, cairo_font_face_t* font) {
+  std::string bytes;
+  const SurfacePtr surface(
+      cairo_svg_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height),
+      cairo_surface_destroy);
+  cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
+  if (auto error = draw_vector(surface.get(), figure, font)) return *error;
   return mark_crisp_images(renumber_svg_ids(bytes), detail::crisp_images(figure));
+}
+
+Result<std::string, Error> render_pdf(const Figure& figure, cairo_font_face_t* font) {
+  std::string bytes;
+  const SurfacePtr surface(
+      cairo_pdf_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height),
+      cairo_surface_destroy);
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, figure.title.c_str());
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "apfield");
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
+  if (auto error = draw_vector(surface.get(), figure, font)) return *error;
+  return bytes;
 }
 
 /// Breaks `text` into lines no wider than `width` pt.
@@ -176,8 +187,15 @@ std::vector<std::string> wrap(const std::string& text, double width, double size
 Result<std::string, Error> render_figure(const Figure& figure, ImageFormat format, double dpi) {
   const auto font = detail::figure_font_face();
   if (!font) return font.error();
-  if (format == ImageFormat::png) return render_png(figure, dpi, font.value());
-  return render_vector(figure, format, font.value());
+  switch (format) {
+    case ImageFormat::png:
+      return render_png(figure, dpi, font.value());
+    case ImageFormat::svg:
+      return render_svg(figure, font.value());
+    case ImageFormat::pdf:
+      return render_pdf(figure, font.value());
+  }
+  std::abort();  // not reached: the switch names every format
 }
 
 Result<std::string, Error> render_document(const std::vector<DocumentPage>& pages,
