@@ -27,6 +27,15 @@ add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
 
+# The documents: every relative link leads to a file of the repository, and the README opens with
+# the two commands it promises, the second being what .ci/run runs.
+add_test(NAME docs_links
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.cmake)
+add_test(NAME readme_commands
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_commands.cmake)
+
 apfield_add_test(core_tests
   core/basin_test.cpp
   core/batch_simulation_test.cpp
