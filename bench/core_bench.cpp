@@ -1,5 +1,5 @@
 // Gradient evaluations and simulation steps per second for 1, 2 and 16 obstacles.
-// Run: build/release/bench/core_bench  (Release build; numbers in the closing notes and README).
+// Run: build/release/bench/core_bench  (Release build; numbers in docs/speed.md).
 #include <cmath>
 #include <numbers>
 #include <vector>

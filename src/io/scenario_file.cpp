@@ -34,7 +34,7 @@ class ScenarioReader {
     if (!root.IsDefined() || root.IsNull()) {
       yaml_.fail_at(YAML::Mark::null_mark(),
                     "the file is empty; a scenario is a mapping with keys workspace, goal, "
-                    "obstacles and robot (see README.md)");
+                    "obstacles and robot (see docs/scenarios.md)");
     }
     yaml_.expect_keys(root, "",
                       {"title", "workspace", "goal", "obstacles", "robot", "potential",

@@ -54,7 +54,7 @@ void check_free(const Scenario& scenario, const Vec2& p, const std::string& what
   }
 }
 
-/// What README.md's schema tables promise of every scenario the reader accepts.
+/// What docs/scenarios.md's schema tables promise of every scenario the reader accepts.
 void check_scenario(const Scenario& scenario) {
   const Workspace& w = scenario.workspace;
   expect(std::isfinite(w.x_min) && std::isfinite(w.x_max) && std::isfinite(w.y_min) &&

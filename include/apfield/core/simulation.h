@@ -49,7 +49,7 @@ struct EscapeSettings {
 };
 
 /// How to integrate and how to judge a run. Defaults are the lab's; the outcome thresholds are
-/// apfield's (README.md, "Outcomes").
+/// apfield's (docs/scenarios.md, "How a run ends").
 struct SimulationSettings {
   double dt = 0.01;             ///< Euler step, s, > 0
   int steps = 299;              ///< steps to run (the lab's 300 iterations), 1..kMaxSteps

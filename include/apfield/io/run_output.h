@@ -12,7 +12,7 @@ namespace apfield {
 /// reads back to the same double.
 std::string trajectory_csv(const Scenario& scenario, const SimulationResult& result);
 
-/// The run's outcome and metrics as a JSON object (see README.md for the keys).
+/// The run's outcome and metrics as a JSON object (docs/commands.md lists the keys).
 std::string run_json(const Scenario& scenario, const std::string& scenario_file,
                      const SimulationResult& result);
 

@@ -74,8 +74,8 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
                                                         const std::string& file_name,
                                                         const SweepRequest& sweep = {});
 
-/// Reads and checks a scenario file (YAML, schema in README.md). Every error names the file, line
-/// and column, what is wrong and what is allowed.
+/// Reads and checks a scenario file (YAML, schema in docs/scenarios.md). Every error names the
+/// file, line and column, what is wrong and what is allowed.
 Result<Scenario, Error> load_scenario(const std::filesystem::path& path);
 
 /// The same for YAML text already in memory; `file_name` is used in error messages only.
