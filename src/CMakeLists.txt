@@ -165,6 +165,9 @@ add_executable(apfield
   cli/report_command.cpp
   cli/simulate_command.cpp
   cli/study_commands.cpp)
+# The command line only parses options and prints. Each command file instantiates CLI11's templates,
+# which compile in half the time at -O1; nothing there is hot.
+target_compile_options(apfield PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 target_link_libraries(apfield PRIVATE apfield::report apfield::compare CLI11::CLI11
                                       nlohmann_json::nlohmann_json apfield::warnings)
 if(APFIELD_STATIC_DEPS)

@@ -28,6 +28,9 @@ function(apfield_add_test name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} apfield_test_support GTest::gtest_main
                                         apfield::warnings apfield::determinism)
+  # The code under test is built as it ships; the tests' own code, mostly GoogleTest's macros,
+  # compiles in two thirds of the time at -O1 and runs no slower that anyone would notice.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${APFIELD_TEST_TIMEOUT})
 endfunction()
 
