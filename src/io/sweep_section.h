@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "apfield/core/sweep_plan.h"
+#include "apfield/io/scenario_file.h"
 
 namespace apfield::detail {
 

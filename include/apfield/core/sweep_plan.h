@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,13 +34,6 @@ struct SweepRun {
   std::vector<std::size_t> value_index;  ///< one per axis
   std::string label;                     ///< "β = 20, obstacles[0].center = [3, 3]"
   Scenario scenario;
-};
-
-/// What the command line adds to a sweep: `--set PATH=VALUES` (replacing the file's `sweep.set`)
-/// and `--metric NAME` (replacing `sweep.metric`).
-struct SweepRequest {
-  std::vector<std::string> sets;
-  std::optional<std::string> metric;
 };
 
 /// What a sweep runs: the grid of every axis' values, first axis fastest, and the metric its plot

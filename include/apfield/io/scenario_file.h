@@ -1,9 +1,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "apfield/core/basin.h"
 #include "apfield/core/error.h"
@@ -62,6 +64,13 @@ enum class BasinRule {
 
 /// The first rule a basin map of `scenario` breaks with these heading options, if any.
 std::optional<BasinRule> broken_basin_rule(const Scenario& scenario, bool heading, bool headings);
+
+/// What the command line adds to a sweep: `--set PATH=VALUES` (replacing the file's `sweep.set`)
+/// and `--metric NAME` (replacing `sweep.metric`).
+struct SweepRequest {
+  std::vector<std::string> sets;
+  std::optional<std::string> metric;
+};
 
 /// Reads and checks a whole scenario file, figure section, variations, sweep and basin sections
 /// included; `sweep` adds the command line's sweep (and makes the document a sweep).
