@@ -73,6 +73,7 @@ add_library(apfield_figure
   figure/figure_builder.cpp
   figure/figure_layout.cpp
   figure/image_format.cpp
+  figure/metric_label.cpp
   figure/parameters.cpp
   figure/sweep_figure.cpp
   figure/ticks.cpp)

@@ -84,6 +84,7 @@ apfield_add_test(figure_tests
   figure/contours_test.cpp
   figure/figure_builder_test.cpp
   figure/figure_layout_test.cpp
+  figure/metric_label_test.cpp
   figure/parameters_test.cpp
   figure/study_figures_test.cpp
   figure/ticks_test.cpp

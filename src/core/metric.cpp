@@ -9,23 +9,22 @@ namespace {
 struct MetricName {
   Metric metric;
   std::string_view name;
-  std::string_view label;
 };
 
 constexpr std::array<MetricName, 13> kMetrics{{
-    {Metric::outcome_time, "outcome_time", "time of the outcome [s]"},
-    {Metric::steps, "steps", "steps"},
-    {Metric::final_distance, "final_distance", "final distance to the goal [m]"},
-    {Metric::final_gradient_norm, "final_gradient_norm", "final |∇U|"},
-    {Metric::path_length, "path_length", "path length [m]"},
-    {Metric::path_ratio, "path_ratio", "path length / straight line"},
-    {Metric::time_to_reach, "time_to_reach", "time to reach the goal [s]"},
-    {Metric::time_to_settle, "time_to_settle", "time to settle at the goal [s]"},
-    {Metric::least_clearance, "least_clearance", "least clearance [m]"},
-    {Metric::time_near_obstacles, "time_near_obstacles", "time near obstacles [s]"},
-    {Metric::control_effort, "control_effort", "control effort ∫|u|² dt"},
-    {Metric::turn_effort, "turn_effort", "turning ∫|ω| dt [rad]"},
-    {Metric::revolutions, "revolutions", "revolutions around the goal"},
+    {Metric::outcome_time, "outcome_time"},
+    {Metric::steps, "steps"},
+    {Metric::final_distance, "final_distance"},
+    {Metric::final_gradient_norm, "final_gradient_norm"},
+    {Metric::path_length, "path_length"},
+    {Metric::path_ratio, "path_ratio"},
+    {Metric::time_to_reach, "time_to_reach"},
+    {Metric::time_to_settle, "time_to_settle"},
+    {Metric::least_clearance, "least_clearance"},
+    {Metric::time_near_obstacles, "time_near_obstacles"},
+    {Metric::control_effort, "control_effort"},
+    {Metric::turn_effort, "turn_effort"},
+    {Metric::revolutions, "revolutions"},
 }};
 
 constexpr std::array<Metric, kMetrics.size()> kOrder = [] {
@@ -46,8 +45,6 @@ std::optional<double> finite(double x) {
 std::span<const Metric> all_metrics() { return kOrder; }
 
 std::string_view to_string(Metric metric) { return entry(metric).name; }
-
-std::string_view axis_label(Metric metric) { return entry(metric).label; }
 
 std::optional<Metric> metric_from_string(std::string_view name) {
   for (const MetricName& candidate : kMetrics) {

@@ -7,6 +7,8 @@
 
 #include "map_layers.h"
 
+#include "apfield/figure/metric_label.h"
+
 namespace apfield {
 namespace {
 
@@ -52,7 +54,7 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
   const SweepAxis& axis = plan.axes.front();
   Axes axes;
   axes.equal_aspect = false;
-  axes.title = without_unit(std::string(axis_label(plan.metric))) + " against " + axis.label;
+  axes.title = without_unit(std::string(metric_axis_label(plan.metric))) + " against " + axis.label;
   const auto [x_low, x_high] = std::minmax_element(axis.positions.begin(), axis.positions.end());
   const auto [x_min, x_max] = padded(*x_low, *x_high, false);
   axes.x = {x_min, x_max, axis.position_label};
@@ -87,7 +89,7 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
     for (Markers& point : points) axes.layers.emplace_back(std::move(point));
   }
   const auto [y_min, y_max] = padded(y_low, y_high, true);
-  axes.y = {y_min, y_max, std::string(axis_label(plan.metric))};
+  axes.y = {y_min, y_max, std::string(metric_axis_label(plan.metric))};
   return axes;
 }
 

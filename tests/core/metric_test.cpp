@@ -14,7 +14,6 @@ TEST(Metric, NamesAreUniqueAndReadBack) {
     const std::string name(to_string(metric));
     EXPECT_TRUE(names.insert(name).second) << name;
     EXPECT_EQ(metric_from_string(name), metric);
-    EXPECT_FALSE(axis_label(metric).empty());
   }
   EXPECT_EQ(names.size(), 13u);
   EXPECT_FALSE(metric_from_string("path length"));

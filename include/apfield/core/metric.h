@@ -35,9 +35,6 @@ std::string_view to_string(Metric metric);
 /// The metric named `name`, or empty if none is.
 std::optional<Metric> metric_from_string(std::string_view name);
 
-/// An axis label with units, "path length [m]".
-std::string_view axis_label(Metric metric);
-
 /// The run's value of the metric; empty when the run has none (never reached, not a unicycle, no
 /// obstacles).
 std::optional<double> metric_value(const RunSummary& run, double dt, Metric metric);
