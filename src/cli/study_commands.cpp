@@ -12,6 +12,7 @@
 #include "long_run.h"
 
 #include "apfield/core/basin.h"
+#include "apfield/figure/figure_builder.h"
 #include "apfield/io/atomic_file.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/io/study_output.h"

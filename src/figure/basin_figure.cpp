@@ -63,7 +63,7 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
                          .rows = map.grid};
   std::array<std::size_t, kOutcomes.size()> counts{};
   for (const BasinCell& cell : map.cells) ++counts[static_cast<std::size_t>(cell.outcome)];
-  const bool by_time = spec.coloring == BasinColoring::time;
+  const bool by_time = figure.basin_coloring == BasinColoring::time;
   for (Outcome outcome : kOutcomes) {
     const std::size_t count = counts[static_cast<std::size_t>(outcome)];
     std::string label =

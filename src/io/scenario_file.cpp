@@ -421,12 +421,13 @@ BasinSpec read_basin(const YamlReader& yaml, const YAML::Node& node, const Scena
     spec.headings = static_cast<int>(yaml.whole_number(
         node["headings"], "basin.headings", 2, kMaxBasinHeadings, "each heading is a whole map"));
   }
-  if (node["color"]) {
-    spec.coloring = yaml.choice(node["color"], "basin.color", {"outcome", "time"}) == "time"
-                        ? BasinColoring::time
-                        : BasinColoring::outcome;
-  }
   return spec;
+}
+
+/// How the `basin:` section's `color` has the map drawn.
+BasinColoring read_basin_coloring(const YamlReader& yaml, const YAML::Node& color) {
+  return yaml.choice(color, "basin.color", {"outcome", "time"}) == "time" ? BasinColoring::time
+                                                                          : BasinColoring::outcome;
 }
 
 /// Fails when the file asks for two ways of running at once.
@@ -520,6 +521,9 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
       document.study = detail::read_sweep(yaml_reader, root, document.scenario, sweep, read);
     } else if (root["basin"]) {
       document.study = read_basin(yaml_reader, root["basin"], document.scenario);
+      if (const YAML::Node color = root["basin"]["color"]) {
+        document.figure.basin_coloring = read_basin_coloring(yaml_reader, color);
+      }
     }
     return document;
   } catch (const detail::ReadFailure& failure) {

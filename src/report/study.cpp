@@ -244,7 +244,7 @@ Result<ScenarioDocument, Error> basin_document(ScenarioDocument document,
     spec.headings = *overrides.headings;
     spec.heading.reset();
   }
-  if (overrides.coloring) spec.coloring = *overrides.coloring;
+  if (overrides.coloring) document.figure.basin_coloring = *overrides.coloring;
   document.study = spec;
   return document;
 }

@@ -67,9 +67,8 @@ TEST(BasinFigure, EachCategoryIsNamedByItsOutcomesLabel) {
 }
 
 TEST(BasinFigure, ByTimeShadesReachedCellsAndKeepsTheRestByOutcome) {
-  const Figure figure =
-      build_basin_figure({}, lab_scenario(),
-                         {.grid = 2, .headings = 8, .coloring = BasinColoring::time}, two_by_two());
+  const Figure figure = build_basin_figure({.basin_coloring = BasinColoring::time}, lab_scenario(),
+                                           {.grid = 2, .headings = 8}, two_by_two());
   const auto* times = find_layer<Heatmap>(figure.panels[0]);
   const auto* map = find_layer<CategoryMap>(figure.panels[0]);
   ASSERT_NE(times, nullptr);

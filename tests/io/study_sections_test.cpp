@@ -296,7 +296,7 @@ TEST(BasinSection, ReadsGridHeadingsAndColouring) {
   EXPECT_EQ(spec.grid, 50);
   EXPECT_EQ(spec.headings, 8);
   EXPECT_FALSE(spec.heading);
-  EXPECT_EQ(spec.coloring, BasinColoring::time);
+  EXPECT_EQ(document.value().figure.basin_coloring, BasinColoring::time);
 }
 
 TEST(BasinSection, RejectsWhatCannotBeMapped) {

@@ -16,19 +16,12 @@ inline constexpr int kMaxBasinGrid = 2000;
 /// The most start headings one unicycle map may take its worst case over.
 inline constexpr int kMaxBasinHeadings = 64;
 
-/// How a basin map colours its cells.
-enum class BasinColoring {
-  outcome,  ///< by how the run from the cell ended
-  time,     ///< by the time the run took to reach the goal; other outcomes by category
-};
-
-/// What a basin map simulates and how it is drawn.
+/// What a basin map simulates.
 struct BasinSpec {
   int grid = 100;                 ///< cells along each side of the workspace, 2..kMaxBasinGrid
   std::optional<double> heading;  ///< unicycle start heading, rad; unset: the scenario's
   int headings = 1;               ///< > 1: the worst case over this many headings, evenly spaced
                                   ///< from -pi (unicycle only)
-  BasinColoring coloring = BasinColoring::outcome;
 };
 
 /// A deterministic slice of a batch of work: shard `index` (0-based) of `count`.

@@ -30,6 +30,12 @@ enum class FieldColoring { uniform, magnitude };
 /// How trajectories are coloured.
 enum class PathColoring { uniform, time, speed };
 
+/// How a basin map colours its cells.
+enum class BasinColoring {
+  outcome,  ///< by how the run from the cell ended
+  time,     ///< by the time the run took to reach the goal; other outcomes by category
+};
+
 /// How the runs of a varied parameter are shown.
 enum class VariationLayout { overlay, panels };
 
@@ -63,6 +69,8 @@ struct FigureSpec {
   FieldColoring field_coloring = FieldColoring::uniform;
   int contour_levels = 12;
   PathColoring path_coloring = PathColoring::uniform;
+  BasinColoring basin_coloring = BasinColoring::outcome;  ///< set by the scenario file's
+                                                          ///< basin.color
   LegendPlacement legend = LegendPlacement::automatic;
   bool parameters = true;  ///< the parameter line under the title
   VariationLayout layout = VariationLayout::overlay;

@@ -12,6 +12,7 @@
 #include "apfield/core/basin.h"
 #include "apfield/core/result.h"
 #include "apfield/figure/figure.h"
+#include "apfield/figure/figure_builder.h"
 #include "apfield/figure/image_format.h"
 #include "apfield/io/atomic_file.h"
 #include "apfield/io/scenario_file.h"
