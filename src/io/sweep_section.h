@@ -8,7 +8,6 @@
 #include "yaml_reader.h"
 #include <yaml-cpp/yaml.h>
 
-#include "apfield/core/sweep_plan.h"
 #include "apfield/io/scenario_file.h"
 
 namespace apfield::detail {

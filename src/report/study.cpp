@@ -122,8 +122,10 @@ std::string sweep_summary(const std::vector<SimulationResult>& results) {
 
 StudyResult draw_sweep(const ScenarioDocument& document, const SweepPlan& plan,
                        const StudyOptions& options) {
-  const auto results = simulate_sweep(plan, sweep_draws_trajectories(plan),
-                                      {.stop = options.stop, .progress = options.progress});
+  const auto results = simulate_sweep(
+      plan.runs.size(),
+      [&plan](std::size_t r) -> const SimulationInput& { return plan.runs[r].scenario.simulation; },
+      sweep_draws_trajectories(plan), {.stop = options.stop, .progress = options.progress});
   if (!results) return std::optional<StudyOutput>();
   StudyOutput output;
   record_runs(plan.runs, *results, options.scenario_file, output);

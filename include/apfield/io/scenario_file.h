@@ -11,8 +11,8 @@
 #include "apfield/core/error.h"
 #include "apfield/core/result.h"
 #include "apfield/core/scenario.h"
-#include "apfield/core/sweep_plan.h"
 #include "apfield/figure/figure_builder.h"
+#include "apfield/figure/sweep_figure.h"
 
 namespace apfield {
 
@@ -26,6 +26,16 @@ inline constexpr double kMaxTimeStep = 60.0;
 
 /// The largest number of obstacles one scenario may hold: each costs work at every step.
 inline constexpr std::size_t kMaxObstacles = 10'000;
+
+/// The most runs one sweep may ask for: each is a full simulation.
+inline constexpr std::size_t kMaxSweepRuns = 100'000;
+
+/// The most values one swept key may take.
+inline constexpr std::size_t kMaxSweepValues = 1'000;
+
+/// The most obstacles a sweep's runs may hold in all: each run keeps a copy of its scenario, so
+/// 100,000 runs of 10,000 discs would take minutes to read and 24 GB to hold.
+inline constexpr std::size_t kMaxSweepObstacles = 1'000'000;
 
 /// One run of a scenario file: the scenario with one value of the varied key set.
 struct ScenarioRun {

@@ -10,8 +10,8 @@
 #include "apfield/core/basin.h"
 #include "apfield/core/error.h"
 #include "apfield/core/result.h"
-#include "apfield/core/sweep_plan.h"
 #include "apfield/figure/basin_figure.h"
+#include "apfield/figure/sweep_figure.h"
 
 namespace apfield {
 
