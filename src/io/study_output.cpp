@@ -41,7 +41,8 @@ std::optional<double> read_number(std::string_view text) {
 
 /// The column of `metric` in a basin CSV.
 std::size_t basin_column(Metric metric) {
-  const std::vector<std::string_view> columns = split(basin_csv_header(), ',');
+  const std::string header = basin_csv_header();  // the columns below are views into it
+  const std::vector<std::string_view> columns = split(header, ',');
   return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), to_string(metric)) -
                                   columns.begin());
 }
