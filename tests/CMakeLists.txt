@@ -93,6 +93,7 @@ target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 apfield_add_test(figure_tests
   figure/animation_builder_test.cpp
   figure/color_test.cpp
+  figure/marks_test.cpp
   figure/contours_test.cpp
   figure/figure_builder_test.cpp
   figure/figure_layout_test.cpp

@@ -337,6 +337,12 @@ void add_marker(cairo_t* cr, MarkerShape shape, double x, double y, double size)
       cairo_line_to(cr, x - r, y + r * 0.75);
       cairo_close_path(cr);
       break;
+    case MarkerShape::triangle_down:
+      cairo_move_to(cr, x, y + r * 1.15);
+      cairo_line_to(cr, x + r, y - r * 0.75);
+      cairo_line_to(cr, x - r, y - r * 0.75);
+      cairo_close_path(cr);
+      break;
     case MarkerShape::star:
       for (int k = 0; k < 10; ++k) {
         const double angle = -std::numbers::pi / 2 + k * std::numbers::pi / 5;

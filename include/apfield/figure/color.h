@@ -13,6 +13,19 @@ struct Color {
   bool operator==(const Color&) const = default;
 };
 
+/// Okabe and Ito's eight colours (2008), chosen to stay distinct under every common colour
+/// vision deficiency.
+namespace okabe_ito {
+inline constexpr Color kBlack{0.0, 0.0, 0.0};
+inline constexpr Color kOrange{0.902, 0.624, 0.0};           ///< #E69F00
+inline constexpr Color kSkyBlue{0.337, 0.706, 0.914};        ///< #56B4E9
+inline constexpr Color kBluishGreen{0.0, 0.620, 0.451};      ///< #009E73
+inline constexpr Color kYellow{0.941, 0.894, 0.259};         ///< #F0E442
+inline constexpr Color kBlue{0.0, 0.447, 0.698};             ///< #0072B2
+inline constexpr Color kVermillion{0.835, 0.369, 0.0};       ///< #D55E00
+inline constexpr Color kReddishPurple{0.800, 0.475, 0.655};  ///< #CC79A7
+}  // namespace okabe_ito
+
 /// The colours figures give the things they show, one definition each, for 2D and 3D figures alike.
 namespace palette {
 inline constexpr Color kStart{0.84, 0.15, 0.16};          ///< the start marker

@@ -83,7 +83,7 @@ struct Discs {
 };
 
 /// Marker glyphs.
-enum class MarkerShape { circle, square, diamond, triangle, star, cross };
+enum class MarkerShape { circle, square, diamond, triangle, triangle_down, star, cross };
 
 /// Markers of one kind at data positions, sized in points.
 struct Markers {
