@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 
 #include "figure_parts.h"
 
@@ -83,16 +82,19 @@ class AnimationBuilder {
     track.trail.points.resize(drawable);
     if (!track.trail.values.empty()) track.trail.values.resize(drawable);
     const bool heading = std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot);
-    track.robot = Lines{.stroke = {palette::kPoseEdge, 1.1},
+    // The unicycle is its pose glyph; a point robot is the robot mark, a triangle unlike the
+    // start's circle.
+    const MarkStyle& mark = mark_style(Mark::robot);
+    track.robot = Lines{.stroke = {heading ? palette::kPoseEdge : mark.edge, 1.1},
                         .closed = true,
-                        .fill = palette::kPoseFill,
-                        .label = heading ? "robot pose" : "robot",
-                        .legend_outline = heading ? OutlineKind::pose : OutlineKind::circle};
+                        .fill = heading ? palette::kPoseFill : mark.fill,
+                        .label = heading ? "robot pose" : std::string(mark.label),
+                        .legend_outline = heading ? OutlineKind::pose : OutlineKind::triangle};
     const double size = builder_.pose_size(*run.scenario);
     const auto& states = run.result->trajectory.states;
     for (std::size_t k = 0; k < drawable; ++k) {
       track.robot.polylines.push_back(heading ? FigureBuilder::pose_outline(states[k], size)
-                                              : ring(states[k].position, 0.2 * size));
+                                              : triangle(states[k].position, 0.22 * size));
     }
     return track;
   }
@@ -103,7 +105,7 @@ class AnimationBuilder {
   }
 
   /// What is drawn over the tracks, in the static figure's order: the start pose, the start
-  /// marker, the ends (on the last frame) and the goal ring.
+  /// marker, the goal, the ends (on the last frame) and the goal's tolerance.
   void add_overlays(Animation& animation, const std::vector<const FigureRun*>& runs) const {
     const Scenario& scenario = *runs.front()->scenario;
     std::vector<Overlay>& overlays = animation.overlays.back();
@@ -113,26 +115,26 @@ class AnimationBuilder {
     Axes start;
     if (runs.size() == 1) builder_.add_start_pose(start, *runs.front());
     builder_.add_start(start, scenario);
+    builder_.add_goal(start, scenario);
     append(start, false);
     Axes ends;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      builder_.add_end(ends, *runs[i],
-                       runs.size() == 1 ? palette::kEnd : detail::series_color(i, runs.size()));
+      builder_.add_end(
+          ends, *runs[i],
+          runs.size() == 1 ? mark_style(Mark::end).fill : detail::series_color(i, runs.size()));
     }
     append(ends, true);
-    Axes goal;
-    builder_.add_goal(goal, scenario);
-    append(goal, false);
+    Axes tolerance;
+    builder_.add_goal_tolerance(tolerance, scenario);
+    append(tolerance, false);
   }
 
  private:
-  static std::vector<Vec2> ring(const Vec2& center, double radius) {
-    std::vector<Vec2> outline;
-    for (int k = 0; k < 24; ++k) {
-      const double angle = 2 * std::numbers::pi * k / 24;
-      outline.push_back(center + radius * Vec2(std::cos(angle), std::sin(angle)));
-    }
-    return outline;
+  /// The robot mark's triangle about `center`, `half_width` m from its axis to a base corner, in
+  /// the proportions of the triangle marker.
+  static std::vector<Vec2> triangle(const Vec2& center, double half_width) {
+    return {center + half_width * Vec2(0.0, 1.15), center + half_width * Vec2(1.0, -0.75),
+            center + half_width * Vec2(-1.0, -0.75)};
   }
 
   FigureBuilder builder_;

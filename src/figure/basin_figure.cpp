@@ -1,5 +1,6 @@
 #include "apfield/figure/basin_figure.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -83,8 +84,10 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
     // The scale ends at the 99th percentile: a few very slow starts would otherwise squeeze every
     // other cell into the dark end of the map.
     const double top = detail::percentile(reached_times, 0.99);
-    const ColorScale scale{ColorMap::viridis, 0.0, top > 0.0 ? top : 1.0,
-                           "time to reach the goal [s]"};
+    ColorScale scale{ColorMap::viridis, 0.0, top > 0.0 ? top : 1.0, "time to reach the goal [s]"};
+    scale.clipped_high = std::any_of(reached_times.begin(), reached_times.end(),
+                                     [&scale](double time) { return time > scale.max; });
+    scale.label = detail::clipped_label(scale);
     axes.layers.emplace_back(
         Heatmap{categories.origin, cell_width, map.grid, map.grid, std::move(times), scale});
     axes.colorbar = scale;

@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "figure_parts.h"
@@ -13,8 +15,6 @@ namespace {
 
 using detail::FigureBuilder;
 using detail::same_obstacles;
-using detail::series_color;
-using palette::kEnd;
 using palette::kPath;
 
 /// Where an item sits in the runs' parameter lines: the part of the scenario it describes, and
@@ -81,6 +81,13 @@ std::string common_item_text(const std::vector<std::vector<ParameterItem>>& item
   return text + "}";
 }
 
+/// A scale's end in three significant digits: the bar's ticks give the finer values.
+std::string scale_end(double value) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.3g", value);
+  return text.data();
+}
+
 Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   Axes axes = builder.base_axes(*run.scenario);
   builder.add_background(axes, *run.scenario);
@@ -88,28 +95,32 @@ Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   builder.add_path(axes, run, kPath, "trajectory", true);
   builder.add_poses(axes, run);
   builder.add_start(axes, *run.scenario);
-  builder.add_end(axes, run, kEnd);
   builder.add_goal(axes, *run.scenario);
+  builder.add_end(axes, run, mark_style(Mark::end).fill);
+  builder.add_goal_tolerance(axes, *run.scenario);
   return axes;
 }
 
-Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& runs) {
+/// The runs overlaid, run i in `colors[i]`.
+Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& runs,
+                  const std::vector<Color>& colors) {
   const Scenario& first = *runs.front().scenario;
   Axes axes = builder.base_axes(first);
   builder.add_background(axes, first);
   const bool shared_obstacles = same_obstacles(runs);
   if (shared_obstacles) builder.add_obstacles(axes, first);
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const Color color = series_color(i, runs.size());
+    const Color& color = colors[i];
     if (!shared_obstacles) builder.add_obstacle_outlines(axes, *runs[i].scenario, color);
     builder.add_path(axes, runs[i], color, runs[i].label, i == 0);
   }
   builder.add_start(axes, first);
+  builder.add_goal(axes, first);
   // Each run's end in its own colour, so that a reader can tell which path ended where.
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    builder.add_end(axes, runs[i], series_color(i, runs.size()));
+    builder.add_end(axes, runs[i], colors[i]);
   }
-  builder.add_goal(axes, first);
+  builder.add_goal_tolerance(axes, first);
   return axes;
 }
 
@@ -119,8 +130,26 @@ namespace detail {
 
 Color series_color(std::size_t index, std::size_t count) {
   if (count <= 1) return kPath;
+  // Okabe and Ito's colours, without the yellow that fades on white, in an order whose first few
+  // differ most in lightness as well as hue; beyond them, viridis, which stays ordered and apart
+  // for colour-blind readers too.
+  static constexpr std::array kRunColors{okabe_ito::kBlue,          okabe_ito::kOrange,
+                                         okabe_ito::kBluishGreen,   okabe_ito::kVermillion,
+                                         okabe_ito::kReddishPurple, okabe_ito::kSkyBlue,
+                                         okabe_ito::kBlack};
+  if (count <= kRunColors.size()) return kRunColors[index];
   return color_at(ColorMap::viridis,
                   0.82 * static_cast<double>(index) / static_cast<double>(count - 1));
+}
+
+std::string clipped_label(const ColorScale& scale) {
+  if (scale.clipped_low && scale.clipped_high) {
+    return scale.label + " (clipped outside " + scale_end(scale.min) + " to " +
+           scale_end(scale.max) + ")";
+  }
+  if (scale.clipped_low) return scale.label + " (clipped below " + scale_end(scale.min) + ")";
+  if (scale.clipped_high) return scale.label + " (clipped above " + scale_end(scale.max) + ")";
+  return scale.label;
 }
 
 int panel_columns(const FigureSpec& spec, std::size_t runs) {
@@ -144,12 +173,22 @@ void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& sce
 }
 
 void add_goal_layer(const FigureSpec& spec, Axes& axes, const Scenario& scenario) {
-  FigureBuilder(spec, 1).add_goal(axes, scenario);
+  const FigureBuilder builder(spec, 1);
+  builder.add_goal(axes, scenario);
+  builder.add_goal_tolerance(axes, scenario);
 }
 
-Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& runs) {
+std::vector<Color> series_colors(std::size_t count) {
+  std::vector<Color> colors;
+  for (std::size_t i = 0; i < count; ++i) colors.push_back(series_color(i, count));
+  return colors;
+}
+
+Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& runs,
+                       const std::vector<Color>& colors) {
   const FigureBuilder builder(spec, 1);
-  return runs.size() == 1 ? single_run_axes(builder, runs.front()) : overlay_axes(builder, runs);
+  return runs.size() == 1 ? single_run_axes(builder, runs.front())
+                          : overlay_axes(builder, runs, colors);
 }
 
 }  // namespace detail
@@ -194,8 +233,9 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   if (spec.parameters) figure.subtitle = common_parameter_line(runs);
   figure.legend = spec.legend;
   if (!panels) {
-    figure.panels.push_back(runs.size() == 1 ? single_run_axes(builder, runs.front())
-                                             : overlay_axes(builder, runs));
+    figure.panels.push_back(runs.size() == 1
+                                ? single_run_axes(builder, runs.front())
+                                : overlay_axes(builder, runs, detail::series_colors(runs.size())));
     return figure;
   }
   figure.columns = columns;

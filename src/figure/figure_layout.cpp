@@ -52,6 +52,18 @@ struct Margins {
   double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;
 };
 
+/// The colour bar beside `frame`: as tall as the frame, less a triangle at each clipped end.
+Rect colorbar_rect(const ColorScale& scale, const Rect& frame) {
+  Rect bar{frame.right() + kColorbarGap, frame.y, kColorbarWidth, frame.height};
+  if (scale.clipped_high) {
+    bar.y += kColorbarTriangle;
+    bar.height -= kColorbarTriangle;
+  }
+  if (scale.clipped_low) bar.height -= kColorbarTriangle;
+  bar.height = std::max(bar.height, 1.0);
+  return bar;
+}
+
 class PanelLayouter {
  public:
   PanelLayouter(const Axes& axes, const Typography& typography, const MeasureText& measure)
@@ -77,9 +89,7 @@ class PanelLayouter {
     const Margins m = margins(layout, lettered);
     layout.extent = {frame.x - m.left, frame.y - m.top, frame.width + m.left + m.right,
                      frame.height + m.top + m.bottom};
-    if (axes_.colorbar) {
-      layout.colorbar = Rect{frame.right() + kColorbarGap, frame.y, kColorbarWidth, frame.height};
-    }
+    if (axes_.colorbar) layout.colorbar = colorbar_rect(*axes_.colorbar, frame);
     return layout;
   }
 
@@ -302,6 +312,25 @@ std::vector<LegendItem> category_items(const CategoryMap& map) {
   return items;
 }
 
+/// The legend entry of closed outlines shows what they stand for; of open lines, a line.
+LegendItem lines_item(const Lines& lines) {
+  const LegendItem line{.symbol = LegendSymbol::line, .stroke = lines.stroke, .fill = lines.fill};
+  if (!lines.closed) return line;
+  switch (lines.legend_outline) {
+    case OutlineKind::circle:
+      return {.symbol = LegendSymbol::outline, .stroke = lines.stroke, .fill = lines.fill};
+    case OutlineKind::pose:
+      return {.symbol = LegendSymbol::pose, .stroke = lines.stroke, .fill = lines.fill};
+    case OutlineKind::triangle:
+      return {.symbol = LegendSymbol::marker,
+              .stroke = {lines.stroke.color, 0.8},
+              .fill = lines.fill,
+              .shape = MarkerShape::triangle,
+              .marker_size = 11.0};
+  }
+  return line;
+}
+
 /// A colour drawn on the legend's white box: light or translucent colours (arrows drawn over a
 /// heat map) would vanish there, so they become a mid grey.
 Color on_white(const Color& color) {
@@ -432,14 +461,7 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
               [&](const Path& path) {
                 add(path.label, {.symbol = LegendSymbol::line, .stroke = path.stroke});
               },
-              [&](const Lines& lines) {
-                const LegendSymbol outline = lines.legend_outline == OutlineKind::pose
-                                                 ? LegendSymbol::pose
-                                                 : LegendSymbol::outline;
-                add(lines.label, {.symbol = lines.closed ? outline : LegendSymbol::line,
-                                  .stroke = lines.stroke,
-                                  .fill = lines.fill});
-              },
+              [&](const Lines& lines) { add(lines.label, lines_item(lines)); },
               [&](const Discs& discs) {
                 add(discs.label,
                     {.symbol = LegendSymbol::disc, .stroke = discs.edge, .fill = discs.fill});

@@ -10,8 +10,10 @@
 #include "map_layers.h"
 
 #include "apfield/core/field_grid.h"
+#include "apfield/core/number_format.h"
 #include "apfield/figure/contours.h"
 #include "apfield/figure/figure_builder.h"
+#include "apfield/figure/marks.h"
 
 namespace apfield::detail {
 
@@ -19,13 +21,21 @@ namespace apfield::detail {
 // same parts (animation_builder.cpp), so that an animation's last frame is the static figure.
 constexpr int kHeatmapColumns = 240;
 
+/// The casing under a path drawn over a heat map: near-white reads on every colour of viridis.
+constexpr Color kPathCasing{1.0, 1.0, 1.0, 0.85};
+
 /// A scale over the bulk of `values` (2nd to 98th percentile, or 0th to 97th for a potential whose
-/// spikes at point obstacles would otherwise flatten everything else).
+/// spikes at point obstacles would otherwise flatten everything else), flagged and labelled as
+/// clipped at the ends that some values lie beyond.
 inline ColorScale bulk_scale(const std::vector<double>& values, double low, double high,
                              ColorMap map, std::string label) {
   ColorScale scale{map, detail::percentile(values, low), detail::percentile(values, high),
                    std::move(label)};
   if (!(scale.max > scale.min)) scale.max = scale.min + 1.0;
+  const auto [least, most] = std::minmax_element(values.begin(), values.end());
+  scale.clipped_low = least != values.end() && *least < scale.min;
+  scale.clipped_high = most != values.end() && *most > scale.max;
+  scale.label = clipped_label(scale);
   return scale;
 }
 
@@ -83,13 +93,7 @@ class FigureBuilder {
     Lines outlines{
         .stroke = {color, 1.4, {4.0, 2.5}}, .closed = true, .label = "obstacle (each run)"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
-      std::vector<Vec2> circle;
-      const double radius = std::max(disc.radius, 0.03);
-      for (int k = 0; k < 72; ++k) {
-        const double angle = 2 * std::numbers::pi * k / 72;
-        circle.push_back(disc.center + radius * Vec2(std::cos(angle), std::sin(angle)));
-      }
-      outlines.polylines.push_back(std::move(circle));
+      outlines.polylines.push_back(circle_outline(disc.center, std::max(disc.radius, 0.03), 72));
     }
     axes.layers.emplace_back(std::move(outlines));
   }
@@ -97,6 +101,7 @@ class FigureBuilder {
   /// The run's trajectory as build_figure draws it, with its scale when coloured by time or speed.
   Path path_layer(const FigureRun& run, const Color& color, const std::string& label) const {
     Path path{.stroke = {color, 2.0}, .label = label};
+    if (spec_.shows(FigureElement::potential)) path.casing = Stroke{kPathCasing, 4.4};
     const auto& states = run.result->trajectory.states;
     for (const RobotState& state : states) path.points.push_back(state.position);
     if (spec_.path_coloring != PathColoring::uniform) {
@@ -122,35 +127,47 @@ class FigureBuilder {
 
   void add_start(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::start)) return;
-    axes.layers.emplace_back(Markers{.positions = {scenario.simulation.start.position},
-                                     .shape = MarkerShape::circle,
-                                     .size = 9.0,
-                                     .fill = palette::kStart,
-                                     .edge = {{0.45, 0.05, 0.05}, 0.8},
-                                     .label = "start"});
+    axes.layers.emplace_back(mark_layer(Mark::start, scenario.simulation.start.position, 9.0));
   }
 
-  /// Drawn after everything else: a ring with a translucent fill, so that an end position or a
-  /// pose on the goal shows through it and the goal itself is never hidden.
+  /// The goal's star, drawn over the paths and under the ends: an end on the goal covers its
+  /// middle, and its points still show.
   void add_goal(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::goal)) return;
     axes.layers.emplace_back(
-        Markers{.positions = {scenario.simulation.field.environment.goal},
-                .shape = MarkerShape::circle,
-                .size = 16.0,
-                .fill = {palette::kGoal.red, palette::kGoal.green, palette::kGoal.blue, 0.2},
-                .edge = {palette::kGoal, 2.4},
-                .label = "goal"});
+        mark_layer(Mark::goal, scenario.simulation.field.environment.goal, 10.0));
   }
 
+  /// Drawn after everything else: the goal's tolerance to scale, a ring of radius goal_tolerance
+  /// about the goal, so that every end shows whether it lies inside, as a run reported reached
+  /// does.
+  void add_goal_tolerance(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::goal)) return;
+    const double tolerance = scenario.simulation.settings.goal_tolerance;
+    Lines ring{.stroke = {mark_style(Mark::goal).fill, 1.2},
+               .closed = true,
+               .label = "goal tolerance (" + readable(tolerance) + " m)"};
+    ring.polylines.push_back(
+        circle_outline(scenario.simulation.field.environment.goal, tolerance, 96));
+    axes.layers.emplace_back(std::move(ring));
+  }
+
+  /// Where the run ended: the end mark, in `fill` (the end's own colour, or an overlaid run's).
   void add_end(Axes& axes, const FigureRun& run, const Color& fill) const {
     if (!spec_.shows(FigureElement::end)) return;
-    axes.layers.emplace_back(Markers{.positions = {run.result->trajectory.states.back().position},
-                                     .shape = MarkerShape::square,
-                                     .size = 7.0,
-                                     .fill = fill,
-                                     .edge = {{0.2, 0.1, 0.0}, 0.8},
-                                     .label = "end"});
+    Markers end = mark_layer(Mark::end, run.result->trajectory.states.back().position, 7.5);
+    end.fill = fill;
+    axes.layers.emplace_back(std::move(end));
+  }
+
+  /// A closed polygon of `corners` points on the circle about `center`, m.
+  static std::vector<Vec2> circle_outline(const Vec2& center, double radius, int corners) {
+    std::vector<Vec2> outline;
+    for (int k = 0; k < corners; ++k) {
+      const double angle = 2 * std::numbers::pi * k / corners;
+      outline.push_back(center + radius * Vec2(std::cos(angle), std::sin(angle)));
+    }
+    return outline;
   }
 
   void add_poses(Axes& axes, const FigureRun& run) const { add_pose_glyphs(axes, run, true); }
@@ -181,6 +198,17 @@ class FigureBuilder {
   }
 
  private:
+  /// One mark at `position`, as the table of marks draws it, `size` pt across.
+  static Markers mark_layer(Mark mark, const Vec2& position, double size) {
+    const MarkStyle& style = mark_style(mark);
+    return Markers{.positions = {position},
+                   .shape = style.shape,
+                   .size = size,
+                   .fill = style.fill,
+                   .edge = {style.edge, 0.8},
+                   .label = std::string(style.label)};
+  }
+
   void add_pose_glyphs(Axes& axes, const FigureRun& run, bool end) const {
     if (!spec_.shows(FigureElement::pose) ||
         !std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot)) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "apfield/figure/figure.h"
@@ -14,19 +15,27 @@ namespace apfield::detail {
 /// The value a `fraction` of the way up the sorted values; 0 for none.
 double percentile(std::vector<double> values, double fraction);
 
+/// The scale's label, saying where it is clipped when it is: "log₁₀ U (clipped above 2.1)".
+std::string clipped_label(const ColorScale& scale);
+
 /// Axes over the scenario's workspace, labelled in metres.
 Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario);
 
 /// The obstacles as discs and point markers, when the spec shows them.
 void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& scenario);
 
-/// The goal ring, when the spec shows it; drawn last.
+/// The goal's star and its tolerance ring to scale, when the spec shows the goal; drawn last.
 void add_goal_layer(const FigureSpec& spec, Axes& axes, const Scenario& scenario);
 
-/// One run, or several overlaid, as build_figure draws them.
-Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& runs);
+/// One run, or several overlaid, as build_figure draws them, overlaid run i in `colors[i]` (one
+/// colour per run).
+Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& runs,
+                       const std::vector<Color>& colors);
 
 /// The colour of run `index` of `count` overlaid runs.
 Color series_color(std::size_t index, std::size_t count);
+
+/// The colours of `count` overlaid runs, by series_color.
+std::vector<Color> series_colors(std::size_t count);
 
 }  // namespace apfield::detail

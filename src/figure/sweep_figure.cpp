@@ -4,9 +4,12 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "map_layers.h"
 
+#include "apfield/core/outcome.h"
 #include "apfield/figure/metric_label.h"
 
 namespace apfield {
@@ -49,8 +52,58 @@ std::string series_label(const SweepPlan& plan, const SweepRun& run) {
   return label;
 }
 
+/// Whether a run's metric says nothing about the method: the robot hit an obstacle or the
+/// numbers overflowed. The metric plot draws no line through such a run.
+bool failed(const SimulationResult& result) {
+  switch (result.outcome) {
+    case Outcome::collided:
+    case Outcome::diverged:
+      return true;
+    case Outcome::reached:
+    case Outcome::stalled:
+    case Outcome::oscillating:
+    case Outcome::max_steps:
+      return false;
+  }
+  return false;
+}
+
+/// The runs' colours where the trajectories are drawn: by series_color, or, for more runs than a
+/// legend should list, viridis by the swept value, explained by `scale`.
+struct RunColors {
+  std::vector<Color> colors;
+  std::optional<ColorScale> scale;
+};
+
+RunColors run_colors(const SweepPlan& plan) {
+  if (plan.runs.size() <= kMaxLegendRuns) return {detail::series_colors(plan.runs.size()), {}};
+  const SweepAxis& axis = plan.axes.front();
+  const auto [low, high] = std::minmax_element(axis.positions.begin(), axis.positions.end());
+  const ColorScale scale{ColorMap::viridis, *low, *high > *low ? *high : *low + 1.0,
+                         axis.position_label};
+  RunColors result{{}, scale};
+  for (const SweepRun& run : plan.runs) {
+    const double t =
+        (axis.positions[run.value_index.front()] - scale.min) / (scale.max - scale.min);
+    result.colors.push_back(color_at(ColorMap::viridis, t));
+  }
+  return result;
+}
+
+/// A failed run's point, when it has a value: a cross, its outcome in the legend.
+Markers failed_point(const Vec2& point, const Color& color, Outcome outcome) {
+  return {.positions = {point},
+          .shape = MarkerShape::cross,
+          .size = 8.0,
+          .fill = color,
+          .edge = {color, 1.6},
+          .label = std::string(outcome_label(outcome)) + " (point not joined)"};
+}
+
+/// The metric against the first key, one series per combination of the other keys; with
+/// `point_colors` (the trajectories drawn beside it), each point in its run's colour there.
 Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& results,
-                 bool colour_points) {
+                 const std::optional<std::vector<Color>>& point_colors) {
   const SweepAxis& axis = plan.axes.front();
   Axes axes;
   axes.equal_aspect = false;
@@ -61,26 +114,30 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
   double y_low = std::numeric_limits<double>::infinity();
   double y_high = -y_low;
   const auto all_series = series_of(plan);
+  const double missing = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t s = 0; s < all_series.size(); ++s) {
     const Color color =
         all_series.size() == 1 ? kSeries : detail::series_color(s, all_series.size());
-    Series series{.stroke = {color, 1.6}, .marker_size = colour_points ? 0.0 : 6.0};
-    // With the trajectories beside it, each point takes its run's colour there.
+    Series series{.stroke = {color, 1.6}, .marker_size = point_colors ? 0.0 : 6.0};
     std::vector<Markers> points;
     for (std::size_t r : all_series[s]) {
       const SweepRun& run = plan.runs[r];
       const double x = axis.positions[run.value_index.front()];
       const std::optional<double> y =
           metric_value(results[r], run.scenario.simulation.settings.dt, plan.metric);
-      series.points.push_back({x, y.value_or(std::numeric_limits<double>::quiet_NaN())});
+      const bool broken = failed(results[r]);
+      series.points.push_back({x, y && !broken ? *y : missing});
       if (!y) continue;
       y_low = std::min(y_low, *y);
       y_high = std::max(y_high, *y);
-      if (colour_points) {
+      const Color point_color = point_colors ? (*point_colors)[r] : color;
+      if (broken) {
+        points.push_back(failed_point({x, *y}, point_color, results[r].outcome));
+      } else if (point_colors) {
         points.push_back({.positions = {{x, *y}},
                           .shape = MarkerShape::circle,
                           .size = 7.0,
-                          .fill = detail::series_color(r, plan.runs.size()),
+                          .fill = point_color,
                           .edge = {{0.1, 0.1, 0.1}, 0.6}});
       }
     }
@@ -111,19 +168,24 @@ Figure build_sweep_figure(const FigureSpec& figure, const SweepPlan& plan,
   const Scenario& first = plan.runs.front().scenario;
   result.title = figure.title.empty() ? first.title : figure.title;
   result.legend = figure.legend;
+  const RunColors colors = run_colors(plan);
   std::vector<FigureRun> runs;
   for (std::size_t r = 0; r < plan.runs.size(); ++r) {
-    runs.push_back({plan.runs[r].label, &plan.runs[r].scenario, &results[r]});
+    // Runs coloured by value are told apart by the colour bar, not by a legend entry each.
+    const std::string label = colors.scale ? std::string() : plan.runs[r].label;
+    runs.push_back({label, &plan.runs[r].scenario, &results[r]});
   }
   if (figure.parameters) result.subtitle = common_parameter_line(runs);
   if (trajectories) {
     result.columns = 2;
     result.panel_letters = true;
-    Axes map = detail::trajectories_axes(figure, runs);
+    Axes map = detail::trajectories_axes(figure, runs, colors.colors);
     map.title = "trajectories";
+    if (colors.scale) map.colorbar = colors.scale;
     result.panels.push_back(std::move(map));
   }
-  result.panels.push_back(metric_axes(plan, results, trajectories));
+  result.panels.push_back(
+      metric_axes(plan, results, trajectories ? std::optional(colors.colors) : std::nullopt));
   return result;
 }
 

@@ -39,7 +39,8 @@ TrackAt track_at(const Track& track, std::size_t step) {
   if (track.robot.polylines.empty()) return shown;
   const std::size_t last = std::min(step, track.robot.polylines.size() - 1);
   const auto points = static_cast<std::ptrdiff_t>(std::min(last + 1, track.trail.points.size()));
-  shown.trail = Path{.stroke = track.trail.stroke, .scale = track.trail.scale};
+  shown.trail =
+      Path{.stroke = track.trail.stroke, .scale = track.trail.scale, .casing = track.trail.casing};
   shown.trail.points.assign(track.trail.points.begin(), track.trail.points.begin() + points);
   if (track.trail.values.size() == track.trail.points.size()) {
     shown.trail.values.assign(track.trail.values.begin(), track.trail.values.begin() + points);

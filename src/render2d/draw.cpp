@@ -272,11 +272,24 @@ void draw_lines(cairo_t* cr, const Lines& lines, const AxesLayout& layout) {
   }
 }
 
+/// The path's casing, when it has one: its whole polyline in the wider light stroke, under it.
+void draw_path_casing(cairo_t* cr, const Path& path, const AxesLayout& layout) {
+  if (!path.casing) return;
+  cairo_new_path(cr);
+  for (const Vec2& p : path.points) {
+    const Vec2 page = layout.to_page(p);
+    cairo_line_to(cr, page.x(), page.y());
+  }
+  set_stroke(cr, *path.casing);
+  cairo_stroke(cr);
+}
+
 void draw_path(cairo_t* cr, const Path& path, const AxesLayout& layout) {
   if (path.points.size() < 2) return;
   FrameClip clip(cr, layout.frame);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  draw_path_casing(cr, path, layout);
   cairo_set_line_width(cr, path.stroke.width);
   if (path.scale && path.values.size() == path.points.size()) {
     for (std::size_t k = 1; k < path.points.size(); ++k) {
@@ -554,9 +567,31 @@ void draw_axis_labels(cairo_t* cr, cairo_font_face_t* font, const Axes& axes,
   }
 }
 
+/// A triangle beyond each clipped end of the bar, in the colour of that end: values lie beyond it.
+void draw_colorbar_extensions(cairo_t* cr, const ColorScale& scale, const Rect& bar) {
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  auto triangle = [&](double base, double tip, const Color& color) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, bar.x, base);
+    cairo_line_to(cr, bar.x + bar.width / 2, tip);
+    cairo_line_to(cr, bar.right(), base);
+    cairo_close_path(cr);
+    set_color(cr, color);
+    cairo_fill_preserve(cr);
+    set_color(cr, kFrame);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+  };
+  if (scale.clipped_high) triangle(bar.y, bar.y - kColorbarTriangle, color_at(scale.map, 1.0));
+  if (scale.clipped_low) {
+    triangle(bar.bottom(), bar.bottom() + kColorbarTriangle, color_at(scale.map, 0.0));
+  }
+}
+
 void draw_colorbar(cairo_t* cr, cairo_font_face_t* font, const ColorScale& scale,
                    const AxesLayout& layout, const Typography& type) {
   const Rect& bar = *layout.colorbar;
+  draw_colorbar_extensions(cr, scale, bar);
   cairo_pattern_t* gradient = cairo_pattern_create_linear(0, bar.bottom(), 0, bar.y);
   for (int k = 0; k <= 32; ++k) {
     const Color c = color_at(scale.map, k / 32.0);

@@ -110,13 +110,15 @@ TEST(BuildAnimation, OneRunMovesItsRobotAlongItsTrailAndEndsWithTheOutcome) {
   // The scene moves nothing: no path in it.
   for (const Layer& layer : a.scene.panels[0].layers)
     EXPECT_FALSE(std::holds_alternative<Path>(layer));
-  // Start pose, start, end (last frame only), goal, in the static figure's order.
+  // Start pose, start, goal, end (last frame only) and the goal's tolerance, in the static
+  // figure's order.
   ASSERT_EQ(a.overlays.size(), 1u);
-  ASSERT_EQ(a.overlays[0].size(), 4u);
+  ASSERT_EQ(a.overlays[0].size(), 5u);
   EXPECT_TRUE(std::holds_alternative<Lines>(a.overlays[0][0].layer));
   EXPECT_FALSE(a.overlays[0][1].last_frame_only);
-  EXPECT_TRUE(a.overlays[0][2].last_frame_only);
-  EXPECT_EQ(std::get<Markers>(a.overlays[0][3].layer).label, "goal");
+  EXPECT_EQ(std::get<Markers>(a.overlays[0][2].layer).label, "goal");
+  EXPECT_TRUE(a.overlays[0][3].last_frame_only);
+  EXPECT_EQ(std::get<Lines>(a.overlays[0][4].layer).label, "goal tolerance (0.1 m)");
   EXPECT_EQ(a.frames.front().headings, std::vector<std::string>{"t = 0.00 s"});
   EXPECT_EQ(a.frames[1].headings, std::vector<std::string>{"t = 0.03 s"});
   EXPECT_EQ(

@@ -1,10 +1,21 @@
 #include "apfield/figure/figure_builder.h"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 
+#include "apfield/figure/figure_layout.h"
+
 namespace apfield {
 namespace {
+
+/// A stand-in for the font: 0.55 em per character, ascent 0.75 em, descent 0.25 em.
+TextSize fake_measure(const std::string& text, double size) {
+  return {0.55 * size * static_cast<double>(text.size()), 0.75 * size, 0.25 * size};
+}
 
 Scenario lab_scenario(SimulationInput input) {
   return {.title = "Lab", .workspace = {}, .simulation = std::move(input)};
@@ -135,7 +146,68 @@ TEST(BuildFigure, DrawsThePotentialAsAHeatMapWithContours) {
   EXPECT_LT(map.scale.min, map.scale.max);
   ASSERT_EQ(layers_of<Lines>(axes).size(), 1u);
   EXPECT_GT(layers_of<Lines>(axes)[0]->polylines.size(), 100u);
-  EXPECT_EQ(axes.colorbar->label, "log₁₀ U");
+  // The scale ends at the 97th percentile: the spike at the point obstacle lies beyond it.
+  EXPECT_FALSE(axes.colorbar->clipped_low);
+  EXPECT_TRUE(axes.colorbar->clipped_high);
+  EXPECT_EQ(axes.colorbar->label.rfind("log₁₀ U (clipped above ", 0), 0u) << axes.colorbar->label;
+}
+
+TEST(BuildFigure, LeavesRoomForTheTriangleAtAClippedEndOfTheColourBar) {
+  const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::potential};
+  const Figure figure = build_figure(spec, {{"", &scenario, &result}});
+  const FigureLayout layout = layout_figure(figure, fake_measure);
+  const AxesLayout& panel = layout.panels[0];
+  ASSERT_TRUE(panel.colorbar.has_value());
+  EXPECT_NEAR(panel.colorbar->y, panel.frame.y + kColorbarTriangle, 1e-9);
+  EXPECT_NEAR(panel.colorbar->bottom(), panel.frame.bottom(), 1e-9);
+}
+
+TEST(BuildFigure, DrawsTheGoalToleranceToScaleAroundTheGoalsStar) {
+  for (const double tolerance : {0.05, 0.5}) {
+    Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+    scenario.simulation.settings.goal_tolerance = tolerance;
+    const SimulationResult result = simulate(scenario.simulation);
+    const Figure figure = build_figure(FigureSpec{}, {{"", &scenario, &result}});
+    const Vec2 goal = scenario.simulation.field.environment.goal;
+    const Lines* ring = nullptr;
+    for (const Lines* lines : layers_of<Lines>(figure.panels[0])) {
+      if (lines->label.rfind("goal tolerance", 0) == 0) ring = lines;
+    }
+    ASSERT_NE(ring, nullptr);
+    EXPECT_EQ(ring->label,
+              tolerance == 0.05 ? "goal tolerance (0.05 m)" : "goal tolerance (0.5 m)");
+    const Markers& star = *layers_of<Markers>(figure.panels[0])[2];  // after start, before end
+    EXPECT_EQ(star.label, "goal");
+    EXPECT_EQ(star.shape, MarkerShape::star);
+    EXPECT_EQ(star.positions, std::vector<Vec2>{goal});
+    // On the page the ring's radius is the tolerance at the frame's scale, whatever its size.
+    const AxesLayout panel = layout_figure(figure, fake_measure).panels[0];
+    const Vec2 centre = panel.to_page(goal);
+    for (const Vec2& point : ring->polylines.at(0)) {
+      EXPECT_NEAR((panel.to_page(point) - centre).norm(),
+                  tolerance * panel.frame.width / (panel.x_max - panel.x_min), 1e-9);
+    }
+  }
+}
+
+TEST(BuildFigure, CasesAPathOverAHeatMapInALightWiderStroke) {
+  const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::potential, FigureElement::path};
+  const Figure on_heatmap = build_figure(spec, {{"", &scenario, &result}});
+  const Path& cased = *layers_of<Path>(on_heatmap.panels[0])[0];
+  ASSERT_TRUE(cased.casing.has_value());
+  EXPECT_GT(cased.casing->width, cased.stroke.width + 2.0);
+  const Color& light = cased.casing->color;
+  EXPECT_GT(std::min({light.red, light.green, light.blue}), 0.9);
+  spec.show = {FigureElement::field, FigureElement::path};
+  const Figure on_white = build_figure(spec, {{"", &scenario, &result}});
+  const Path& plain = *layers_of<Path>(on_white.panels[0])[0];
+  EXPECT_FALSE(plain.casing.has_value());
 }
 
 TEST(ParameterLine, NamesTheModelWeightsAndStep) {

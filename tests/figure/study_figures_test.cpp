@@ -125,6 +125,61 @@ TEST(SweepFigure, DrawsTrajectoriesBesideTheMetricWithGapsForMissingValues) {
   EXPECT_LT(metric.x.min, 1.0);
 }
 
+TEST(SweepFigure, DrawsNoLineThroughARunThatCollidedOrDiverged) {
+  const SweepPlan plan = beta_sweep(4);
+  std::vector<SimulationResult> results = results_for(plan);
+  results[2].outcome = Outcome::collided;  // with a value: a cross, not joined to the others
+  results[3].outcome = Outcome::diverged;
+  results[3].metrics.time_to_reach.reset();  // without one: nothing at all
+  const Figure figure = build_sweep_figure({}, plan, results);
+  const Axes& metric = figure.panels[1];
+  const auto* series = find_layer<Series>(metric);
+  ASSERT_NE(series, nullptr);
+  ASSERT_EQ(series->points.size(), 4u);
+  EXPECT_EQ(series->points[0], Vec2(1, 0));
+  EXPECT_TRUE(std::isnan(series->points[2].y()));
+  EXPECT_TRUE(std::isnan(series->points[3].y()));
+  std::vector<const Markers*> crosses;
+  for (const Layer& layer : metric.layers) {
+    const auto* markers = std::get_if<Markers>(&layer);
+    if (markers && markers->shape == MarkerShape::cross) crosses.push_back(markers);
+  }
+  ASSERT_EQ(crosses.size(), 1u);
+  EXPECT_EQ(crosses[0]->positions, std::vector<Vec2>{Vec2(3, 4)});
+  EXPECT_EQ(crosses[0]->label, "collided (point not joined)");
+  EXPECT_GT(metric.y.max, 4.0);  // the cross is inside the axes
+}
+
+TEST(SweepFigure, NamesUpToEightRunsInTheLegend) {
+  const SweepPlan plan = beta_sweep(kMaxLegendRuns);
+  const Figure figure = build_sweep_figure({}, plan, results_for(plan));
+  EXPECT_FALSE(figure.panels[0].colorbar.has_value());
+  std::size_t named = 0;
+  for (const LegendItem& item : legend_items(figure)) named += item.label.starts_with("β = ");
+  EXPECT_EQ(named, kMaxLegendRuns);
+}
+
+TEST(SweepFigure, ColoursMoreThanEightRunsByValueWithAColourBarInsteadOfALegend) {
+  const SweepPlan plan = beta_sweep(11);
+  const Figure figure = build_sweep_figure({}, plan, results_for(plan));
+  const Axes& map = figure.panels[0];
+  ASSERT_TRUE(map.colorbar.has_value());
+  EXPECT_EQ(map.colorbar->label, "β");
+  EXPECT_EQ(map.colorbar->min, 1.0);
+  EXPECT_EQ(map.colorbar->max, 11.0);
+  for (const LegendItem& item : legend_items(figure)) {
+    EXPECT_FALSE(item.label.starts_with("β = ")) << item.label;
+  }
+  std::vector<Color> path_colors;
+  for (const Layer& layer : map.layers) {
+    if (const auto* path = std::get_if<Path>(&layer)) path_colors.push_back(path->stroke.color);
+  }
+  ASSERT_EQ(path_colors.size(), 11u);
+  EXPECT_EQ(path_colors.front(), color_at(ColorMap::viridis, 0.0));
+  EXPECT_EQ(path_colors[5], color_at(ColorMap::viridis, 0.5));
+  EXPECT_EQ(path_colors.back(), color_at(ColorMap::viridis, 1.0));
+}
+
 TEST(SweepFigure, BeyondTheTrajectoryLimitDrawsOnlyTheMetric) {
   const SweepPlan plan = beta_sweep(kMaxSweepTrajectories + 1);
   EXPECT_FALSE(sweep_draws_trajectories(plan));

@@ -25,9 +25,11 @@ struct Stroke {
 /// Values mapped to colours, with the colour bar that explains them.
 struct ColorScale {
   ColorMap map = ColorMap::viridis;
-  double min = 0.0;   ///< value drawn at the map's start
-  double max = 1.0;   ///< value drawn at the map's end
-  std::string label;  ///< colour bar label, with units
+  double min = 0.0;           ///< value drawn at the map's start
+  double max = 1.0;           ///< value drawn at the map's end
+  std::string label;          ///< colour bar label, with units
+  bool clipped_low = false;   ///< some values lie below `min`: the bar ends in a triangle there
+  bool clipped_high = false;  ///< some values lie above `max`: the bar ends in a triangle there
 };
 
 /// Arrows of equal length centred on their grid points: the normalised field.
@@ -51,8 +53,9 @@ struct Heatmap {
   ColorScale scale;
 };
 
-/// What a closed outline stands for in the legend.
-enum class OutlineKind { circle, pose };
+/// What a closed outline stands for in the legend: a ring, the unicycle's pose glyph, or the
+/// robot mark's triangle (an integrator's robot in an animation).
+enum class OutlineKind { circle, pose, triangle };
 
 /// Straight polylines in one style: contour lines, outlines.
 struct Lines {
@@ -71,6 +74,8 @@ struct Path {
   std::vector<double> values;  ///< optional, one per point (time, speed)
   std::optional<ColorScale> scale;
   std::string label;
+  std::optional<Stroke> casing;  ///< a wider light stroke drawn under the line, so that the path
+                                 ///< reads over any colour of a heat map
 };
 
 /// Filled discs in true data units.

@@ -73,7 +73,7 @@ struct AxesLayout {
   Rect extent;  ///< the frame with its tick labels, axis labels, heading and colour bar
   Ticks x_ticks;
   Ticks y_ticks;
-  std::optional<Rect> colorbar;
+  std::optional<Rect> colorbar;  ///< the bar's gradient; a clipped end's triangle lies beyond it
   Ticks colorbar_ticks;
   /// Data range of the frame: the axes' range, made drawable (see drawable_range()).
   double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
@@ -103,6 +103,7 @@ inline constexpr double kTickLabelGap = 3.0;
 inline constexpr double kLabelGap = 5.0;
 inline constexpr double kColorbarGap = 10.0;
 inline constexpr double kColorbarWidth = 12.0;
+inline constexpr double kColorbarTriangle = 10.0;  ///< the height of a clipped end's triangle
 inline constexpr double kLegendPadding = 6.0;
 inline constexpr double kLegendSymbolWidth = 24.0;
 inline constexpr double kLegendGap = 12.0;
