@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -259,6 +260,70 @@ TEST(RenderCategoryMap, AsksSvgViewersForCrispCellsAndLeavesHeatMapsSmooth) {
 
 const Color kLine{0, 0, 1};
 const Color kMarker{1, 0, 0};
+
+/// A bare figure of one dark heat map (the low end of viridis) over axes [0, 4] x [0, 3], with
+/// `layer` over it.
+Figure dark_heatmap_figure(std::optional<Layer> layer, std::optional<ColorScale> colorbar) {
+  Figure figure = bare_figure(Heatmap{.origin = {0.5, 0.5},
+                                      .spacing = 1,
+                                      .columns = 4,
+                                      .rows = 3,
+                                      .values = std::vector<double>(12, 0.0),
+                                      .scale = {}});
+  if (layer) figure.panels[0].layers.push_back(std::move(*layer));
+  figure.panels[0].colorbar = std::move(colorbar);
+  return figure;
+}
+
+TEST(RenderPath, DrawsItsCasingUnderTheLineSoThatItReadsOnADarkHeatMap) {
+  const Path path{.points = {{0.2, 1.5}, {3.8, 1.5}}, .stroke = {{0.04, 0.24, 0.55}, 2.0}};
+  Path cased = path;
+  cased.casing = Stroke{{1, 1, 1}, 8.0};
+  for (const bool with_casing : {false, true}) {
+    const Figure figure = dark_heatmap_figure(with_casing ? cased : path, std::nullopt);
+    const AxesLayout layout = bare_layout(figure);
+    const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
+    const Vec2 centre = layout.to_page({2.0, 1.5});
+    expect_color(pixels.at(centre), {10, 61, 140}, "on the line");
+    // 3 pt from the line's centre: outside its 2 pt stroke, inside the 8 pt casing.
+    const Rgb beside = pixels.at(centre + Vec2(0.5, 3.5));
+    if (with_casing) {
+      expect_color(beside, {255, 255, 255}, "beside the line, on the casing");
+    } else {
+      expect_color(beside, on_white(color_at(ColorMap::viridis, 0.0)), "beside the line");
+    }
+  }
+}
+
+/// The pixels of row `y` in the yellow of viridis' top end.
+int yellow_pixels(const Pixels& pixels, double y) {
+  int count = 0;
+  for (int x = 0; x < pixels.width; ++x) {
+    const Rgb p = pixels.at({x + 0.5, y});
+    count += p[0] > 200 && p[1] > 180 && p[2] < 120;
+  }
+  return count;
+}
+
+TEST(RenderColorbar, EndsAScaleClippedAboveInATriangleOfItsTopColour) {
+  ColorScale scale{.map = ColorMap::viridis, .min = 0.0, .max = 1.0};
+  const double frame_top = layout_figure(dark_heatmap_figure(std::nullopt, scale),
+                                         [](const std::string&, double) { return TextSize{}; })
+                               .panels[0]
+                               .frame.y;
+  const auto row_width = [&](bool clipped, double below_top) {
+    scale.clipped_high = clipped;
+    const Figure figure = dark_heatmap_figure(std::nullopt, scale);
+    return yellow_pixels(decode_png(render_figure(figure, ImageFormat::png, 72.0).value()),
+                         frame_top + below_top);
+  };
+  // 3 pt below the frame's top the full bar is 12 pt wide; the triangle, whose tip is there,
+  // about 4 pt; below the triangle's base the bar is whole again.
+  EXPECT_GE(row_width(false, 3.5), 10);
+  EXPECT_LE(row_width(true, 3.5), 6);
+  EXPECT_GE(row_width(true, 3.5), 1);
+  EXPECT_GE(row_width(true, kColorbarTriangle + 2.5), 10);
+}
 
 TEST(RenderSeries, DrawsMarkersOnTheLineAndBreaksItAtMissingValues) {
   Series series{.points = {{1, 1}, {2, std::nan("")}, {3, 2}, {4, 2}},
