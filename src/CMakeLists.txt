@@ -86,6 +86,7 @@ target_link_libraries(apfield_figure
 # Cairo: a Figure in, PNG / SVG / PDF bytes out. Knows nothing of scenarios or the simulator.
 add_library(apfield_render2d
   render2d/animation.cpp
+  render2d/cairo_canvas.cpp
   render2d/draw.cpp
   render2d/font.cpp
   render2d/gif_encoder.cpp

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 
+#include "cairo_canvas.h"
 #include "draw.h"
 #include "font.h"
 #include "frame_encoder.h"
@@ -101,7 +102,8 @@ class FramePainter {
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_paint(cr.get());
     cairo_scale(cr.get(), scale_, scale_);
-    detail::draw_figure(cr.get(), scene, layout_, font_);
+    detail::CairoCanvas canvas(cr.get(), font_);
+    detail::draw_figure(canvas, scene, layout_);
     cairo_surface_flush(surface);
     if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
       return cairo_problem(cairo_status(cr.get()));
@@ -114,24 +116,25 @@ class FramePainter {
     const bool last = index + 1 == animation_.frames.size();
     ContextPtr cr(cairo_create(surface), cairo_destroy);
     cairo_scale(cr.get(), scale_, scale_);
+    detail::CairoCanvas canvas(cr.get(), font_);
     std::vector<TrackAt> shown;
     for (const Track& track : animation_.tracks) shown.push_back(track_at(track, frame.step));
     for (std::size_t p = 0; p < animation_.scene.panels.size(); ++p) {
       const AxesLayout& panel = layout_.panels[p];
       // Every trail first, then every robot: no robot is hidden under another run's trail.
       for (std::size_t t = 0; t < shown.size(); ++t) {
-        if (animation_.tracks[t].panel == p) draw(cr.get(), shown[t].trail, panel);
+        if (animation_.tracks[t].panel == p) draw(canvas, shown[t].trail, panel);
       }
       for (std::size_t t = 0; t < shown.size(); ++t) {
-        if (animation_.tracks[t].panel == p) draw(cr.get(), shown[t].robot, panel);
+        if (animation_.tracks[t].panel == p) draw(canvas, shown[t].robot, panel);
       }
       if (p < animation_.overlays.size()) {
         for (const Overlay& overlay : animation_.overlays[p]) {
-          if (last || !overlay.last_frame_only) draw(cr.get(), overlay.layer, panel);
+          if (last || !overlay.last_frame_only) draw(canvas, overlay.layer, panel);
         }
       }
       const std::string heading = p < frame.headings.size() ? frame.headings[p] : std::string();
-      detail::draw_heading(cr.get(), font_, heading,
+      detail::draw_heading(canvas, heading,
                            animation_.scene.panel_letters ? detail::panel_letter(p) : std::string(),
                            panel, layout_.typography.panel_title);
     }
@@ -142,8 +145,8 @@ class FramePainter {
   }
 
  private:
-  void draw(cairo_t* cr, const Layer& layer, const AxesLayout& panel) const {
-    detail::draw_layer(cr, font_, layer, panel);
+  static void draw(detail::Canvas& canvas, const Layer& layer, const AxesLayout& panel) {
+    detail::draw_layer(canvas, layer, panel);
   }
 
   const Animation& animation_;

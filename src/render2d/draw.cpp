@@ -9,25 +9,22 @@
 #include <string>
 #include <variant>
 
-#include "font.h"
-
 #include "apfield/core/overloaded.h"
 
 namespace apfield::detail {
 namespace {
 
+/// The font's ascent and descent at `size` pt.
+TextSize font_metrics(Canvas& canvas, double size) { return canvas.measure_text({}, size); }
+
 const Color kInk{0.15, 0.15, 0.15};
 const Color kFrame{0.25, 0.25, 0.25};
 const Color kSubtle{0.35, 0.35, 0.35};
 
-void set_color(cairo_t* cr, const Color& c) {
-  cairo_set_source_rgba(cr, c.red, c.green, c.blue, c.alpha);
-}
-
-void set_stroke(cairo_t* cr, const Stroke& stroke) {
-  set_color(cr, stroke.color);
-  cairo_set_line_width(cr, stroke.width);
-  cairo_set_dash(cr, stroke.dash.data(), static_cast<int>(stroke.dash.size()), 0.0);
+void set_stroke(Canvas& canvas, const Stroke& stroke) {
+  canvas.set_color(stroke.color);
+  canvas.set_line_width(stroke.width);
+  canvas.set_dash(stroke.dash);
 }
 
 bool visible(const Color& c) { return c.alpha > 0.0; }
@@ -35,17 +32,17 @@ bool visible(const Color& c) { return c.alpha > 0.0; }
 /// Saves the state and clips to the frame; restores on destruction.
 class FrameClip {
  public:
-  FrameClip(cairo_t* cr, const Rect& frame) : cr_(cr) {
-    cairo_save(cr_);
-    cairo_rectangle(cr_, frame.x, frame.y, frame.width, frame.height);
-    cairo_clip(cr_);
+  FrameClip(Canvas& canvas, const Rect& frame) : canvas_(canvas) {
+    canvas_.save();
+    canvas_.rectangle(frame.x, frame.y, frame.width, frame.height);
+    canvas_.clip();
   }
-  ~FrameClip() { cairo_restore(cr_); }
+  ~FrameClip() { canvas_.restore(); }
   FrameClip(const FrameClip&) = delete;
   FrameClip& operator=(const FrameClip&) = delete;
 
  private:
-  cairo_t* cr_;
+  Canvas& canvas_;
 };
 
 Color scale_color(const ColorScale& scale, double value) {
@@ -55,7 +52,7 @@ Color scale_color(const ColorScale& scale, double value) {
 
 bool is_point(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
-/// A colour as a pixel of Cairo's ARGB32 image surfaces: premultiplied, native-endian.
+/// A colour as a pixel of an Image: premultiplied, native-endian ARGB32.
 std::uint32_t argb32(const Color& c) {
   auto channel = [](double x) {
     return static_cast<std::uint32_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255));
@@ -100,33 +97,25 @@ ImageSmoothing image_smoothing(const Layer& layer) {
 }
 
 /// Fills a grid's cells with `image` (one pixel a cell, rows from the top), clipped to the frame.
-void paint_cells(cairo_t* cr, cairo_surface_t* image, const Vec2& origin, double spacing, int rows,
-                 const AxesLayout& layout, cairo_filter_t filter) {
-  const int columns = cairo_image_surface_get_width(image);
+void paint_cells(Canvas& canvas, const Image& image, const Vec2& origin, double spacing,
+                 const AxesLayout& layout, ImageFilter filter) {
+  const int rows = image.height;
   const Vec2 top_left = layout.to_page(origin + Vec2(-spacing / 2, spacing * (rows - 0.5)));
   const double cell_width = layout.to_page_length(spacing);
   const double cell_height = spacing * layout.frame.height / (layout.y_max - layout.y_min);
-  FrameClip clip(cr, layout.frame);
-  cairo_translate(cr, top_left.x(), top_left.y());
-  cairo_scale(cr, cell_width, cell_height);
-  cairo_set_source_surface(cr, image, 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(cr), filter);
-  cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
-  cairo_rectangle(cr, 0, 0, columns, rows);
-  cairo_fill(cr);
+  FrameClip clip(canvas, layout.frame);
+  canvas.draw_image(image, top_left.x(), top_left.y(), cell_width, cell_height, filter,
+                    ImageExtend::pad);
 }
 
 // --- layers -------------------------------------------------------------------------------
 
-void draw_heatmap(cairo_t* cr, const Heatmap& map, const AxesLayout& layout) {
+void draw_heatmap(Canvas& canvas, const Heatmap& map, const AxesLayout& layout) {
   if (!draws_image(map)) return;
-  cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, map.columns, map.rows);
-  unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
+  Image image(map.columns, map.rows);
   for (int j = 0; j < map.rows; ++j) {
     // Image rows run top-down; the heat map's rows bottom-up.
-    auto* row = reinterpret_cast<std::uint32_t*>(
-        data + static_cast<std::ptrdiff_t>(map.rows - 1 - j) * stride);
+    std::uint32_t* row = image.row(map.rows - 1 - j);
     for (int i = 0; i < map.columns; ++i) {
       const double value =
           map.values[static_cast<std::size_t>(j) * static_cast<std::size_t>(map.columns) +
@@ -142,36 +131,29 @@ void draw_heatmap(cairo_t* cr, const Heatmap& map, const AxesLayout& layout) {
       row[i] = 0xff000000u | channel(c.red) << 16 | channel(c.green) << 8 | channel(c.blue);
     }
   }
-  cairo_surface_mark_dirty(image);
-  paint_cells(cr, image, map.origin, map.spacing, map.rows, layout, CAIRO_FILTER_BILINEAR);
-  cairo_surface_destroy(image);
+  paint_cells(canvas, image, map.origin, map.spacing, layout, ImageFilter::bilinear);
 }
 
 /// One pixel a cell, scaled up without smoothing: crisp cells, no seams between them (as
 /// rectangles would have), and one small image in SVG and PDF however many cells there are.
-void draw_category_map(cairo_t* cr, const CategoryMap& map, const AxesLayout& layout) {
+void draw_category_map(Canvas& canvas, const CategoryMap& map, const AxesLayout& layout) {
   if (!draws_image(map)) return;
   std::array<std::uint32_t, 256> palette{};  // transparent unless a category says otherwise
   for (std::size_t k = 0; k < map.categories.size() && k < kNoCategory; ++k)
     palette[k] = argb32(map.categories[k].color);
-  cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, map.columns, map.rows);
-  unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
+  Image image(map.columns, map.rows);
   const auto columns = static_cast<std::size_t>(map.columns);
   for (int j = 0; j < map.rows; ++j) {
     // Image rows run top-down; the map's rows bottom-up.
-    auto* row = reinterpret_cast<std::uint32_t*>(
-        data + static_cast<std::ptrdiff_t>(map.rows - 1 - j) * stride);
+    std::uint32_t* row = image.row(map.rows - 1 - j);
     const std::uint8_t* cells = map.cells.data() + static_cast<std::size_t>(j) * columns;
     for (std::size_t i = 0; i < columns; ++i) row[i] = palette[cells[i]];
   }
-  cairo_surface_mark_dirty(image);
-  paint_cells(cr, image, map.origin, map.spacing, map.rows, layout, CAIRO_FILTER_NEAREST);
-  cairo_surface_destroy(image);
+  paint_cells(canvas, image, map.origin, map.spacing, layout, ImageFilter::nearest);
 }
 
 /// Adds one arrow's shaft (to the current path) and returns its head triangle's points.
-void add_arrow(cairo_t* cr, const Vec2& center, const Vec2& direction, double length,
+void add_arrow(Canvas& canvas, const Vec2& center, const Vec2& direction, double length,
                std::vector<std::array<Vec2, 3>>& heads) {
   const double head_length = 0.38 * length;
   const double head_half_width = 0.17 * length;
@@ -179,31 +161,32 @@ void add_arrow(cairo_t* cr, const Vec2& center, const Vec2& direction, double le
   const Vec2 tip = center + direction * (length / 2);
   const Vec2 base = tip - direction * head_length;
   const Vec2 normal{-direction.y(), direction.x()};
-  cairo_move_to(cr, tail.x(), tail.y());
-  cairo_line_to(cr, base.x(), base.y());
+  canvas.move_to(tail.x(), tail.y());
+  canvas.line_to(base.x(), base.y());
   heads.push_back({tip, base + normal * head_half_width, base - normal * head_half_width});
 }
 
 /// Draws arrows in one colour: all shafts as one stroke, all heads as one fill (fast in every
 /// backend, and small in SVG and PDF).
-void draw_arrow_batch(cairo_t* cr, const std::vector<std::pair<Vec2, Vec2>>& arrows, double length,
-                      const Color& color) {
+void draw_arrow_batch(Canvas& canvas, const std::vector<std::pair<Vec2, Vec2>>& arrows,
+                      double length, const Color& color) {
   if (arrows.empty()) return;
   std::vector<std::array<Vec2, 3>> heads;
   heads.reserve(arrows.size());
-  cairo_new_path(cr);
-  for (const auto& [center, direction] : arrows) add_arrow(cr, center, direction, length, heads);
-  set_color(cr, color);
-  cairo_set_line_width(cr, std::max(0.5, 0.09 * length));
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  cairo_stroke(cr);
+  canvas.new_path();
+  for (const auto& [center, direction] : arrows)
+    add_arrow(canvas, center, direction, length, heads);
+  canvas.set_color(color);
+  canvas.set_line_width(std::max(0.5, 0.09 * length));
+  canvas.set_line_cap(LineCap::butt);
+  canvas.stroke();
   for (const auto& head : heads) {
-    cairo_move_to(cr, head[0].x(), head[0].y());
-    cairo_line_to(cr, head[1].x(), head[1].y());
-    cairo_line_to(cr, head[2].x(), head[2].y());
-    cairo_close_path(cr);
+    canvas.move_to(head[0].x(), head[0].y());
+    canvas.line_to(head[1].x(), head[1].y());
+    canvas.line_to(head[2].x(), head[2].y());
+    canvas.close_path();
   }
-  cairo_fill(cr);
+  canvas.fill();
 }
 
 /// A data direction as drawn on the page (y flips; unequal axis scales stretch it), unit length.
@@ -215,7 +198,7 @@ Vec2 page_direction(const AxesLayout& layout, const Vec2& direction) {
   return norm > 0 ? Vec2(page / norm) : Vec2::Zero();
 }
 
-void draw_quiver(cairo_t* cr, const Quiver& quiver, const AxesLayout& layout) {
+void draw_quiver(Canvas& canvas, const Quiver& quiver, const AxesLayout& layout) {
   const double length = layout.to_page_length(quiver.length);
   const bool colored = quiver.scale && quiver.values.size() == quiver.positions.size();
   // Arrows coloured by value are batched by colour, in 64 bins of the scale.
@@ -231,10 +214,10 @@ void draw_quiver(cairo_t* cr, const Quiver& quiver, const AxesLayout& layout) {
     }
     batches[bin].push_back({layout.to_page(quiver.positions[i]), direction});
   }
-  FrameClip clip(cr, layout.frame);
+  FrameClip clip(canvas, layout.frame);
   // Arrows are a few pixels across: 4 x 4 coverage sampling draws them as cleanly as Cairo's
   // 256 x 15 default at a quarter of the cost (the quiver was most of a figure's drawing time).
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_FAST);
+  canvas.set_antialias(Antialias::fast);
   // Chunks of a few hundred arrows: Cairo's rasteriser then reuses its memory from chunk to
   // chunk instead of building one polygon of every arrow (a cold figure's page faults, measured).
   constexpr std::size_t kChunk = 256;
@@ -244,161 +227,162 @@ void draw_quiver(cairo_t* cr, const Quiver& quiver, const AxesLayout& layout) {
       const auto first = arrows.begin() + static_cast<std::ptrdiff_t>(start);
       const auto last =
           arrows.begin() + static_cast<std::ptrdiff_t>(std::min(start + kChunk, arrows.size()));
-      draw_arrow_batch(cr, {first, last}, length, color);
+      draw_arrow_batch(canvas, {first, last}, length, color);
     }
   }
 }
 
-void draw_lines(cairo_t* cr, const Lines& lines, const AxesLayout& layout) {
-  FrameClip clip(cr, layout.frame);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+void draw_lines(Canvas& canvas, const Lines& lines, const AxesLayout& layout) {
+  FrameClip clip(canvas, layout.frame);
+  canvas.set_line_join(LineJoin::round);
+  canvas.set_line_cap(LineCap::round);
   for (const auto& polyline : lines.polylines) {
     if (polyline.size() < 2) continue;
-    cairo_new_path(cr);
+    canvas.new_path();
     for (const Vec2& p : polyline) {
       const Vec2 page = layout.to_page(p);
-      cairo_line_to(cr, page.x(), page.y());
+      canvas.line_to(page.x(), page.y());
     }
     if (lines.closed) {
-      cairo_close_path(cr);
+      canvas.close_path();
       if (visible(lines.fill)) {
-        set_color(cr, lines.fill);
-        cairo_fill_preserve(cr);
+        canvas.set_color(lines.fill);
+        canvas.fill_preserve();
       }
     }
-    set_stroke(cr, lines.stroke);
-    cairo_stroke(cr);
+    set_stroke(canvas, lines.stroke);
+    canvas.stroke();
   }
 }
 
-void draw_path(cairo_t* cr, const Path& path, const AxesLayout& layout) {
+void draw_path(Canvas& canvas, const Path& path, const AxesLayout& layout) {
   if (path.points.size() < 2) return;
-  FrameClip clip(cr, layout.frame);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_width(cr, path.stroke.width);
+  FrameClip clip(canvas, layout.frame);
+  canvas.set_line_join(LineJoin::round);
+  canvas.set_line_cap(LineCap::round);
+  canvas.set_line_width(path.stroke.width);
   if (path.scale && path.values.size() == path.points.size()) {
     for (std::size_t k = 1; k < path.points.size(); ++k) {
       const Vec2 a = layout.to_page(path.points[k - 1]);
       const Vec2 b = layout.to_page(path.points[k]);
-      set_color(cr, scale_color(*path.scale, (path.values[k - 1] + path.values[k]) / 2));
-      cairo_move_to(cr, a.x(), a.y());
-      cairo_line_to(cr, b.x(), b.y());
-      cairo_stroke(cr);
+      canvas.set_color(scale_color(*path.scale, (path.values[k - 1] + path.values[k]) / 2));
+      canvas.move_to(a.x(), a.y());
+      canvas.line_to(b.x(), b.y());
+      canvas.stroke();
     }
     return;
   }
-  cairo_new_path(cr);
+  canvas.new_path();
   for (const Vec2& p : path.points) {
     const Vec2 page = layout.to_page(p);
-    cairo_line_to(cr, page.x(), page.y());
+    canvas.line_to(page.x(), page.y());
   }
-  set_color(cr, path.stroke.color);
-  cairo_stroke(cr);
+  canvas.set_color(path.stroke.color);
+  canvas.stroke();
 }
 
-void draw_discs(cairo_t* cr, const Discs& discs, const AxesLayout& layout) {
-  FrameClip clip(cr, layout.frame);
+void draw_discs(Canvas& canvas, const Discs& discs, const AxesLayout& layout) {
+  FrameClip clip(canvas, layout.frame);
   for (std::size_t i = 0; i < discs.centers.size(); ++i) {
     const Vec2 center = layout.to_page(discs.centers[i]);
-    cairo_new_path(cr);
-    cairo_arc(cr, center.x(), center.y(), layout.to_page_length(discs.radii[i]), 0,
-              2 * std::numbers::pi);
-    set_color(cr, discs.fill);
-    cairo_fill_preserve(cr);
-    set_stroke(cr, discs.edge);
-    if (discs.edge.width > 0) cairo_stroke(cr);
-    cairo_new_path(cr);
+    canvas.new_path();
+    canvas.arc(center.x(), center.y(), layout.to_page_length(discs.radii[i]), 0,
+               2 * std::numbers::pi);
+    canvas.set_color(discs.fill);
+    canvas.fill_preserve();
+    set_stroke(canvas, discs.edge);
+    if (discs.edge.width > 0) canvas.stroke();
+    canvas.new_path();
   }
 }
 
 /// Adds a marker's outline centred at (x, y), `size` pt across, to the current path.
-void add_marker(cairo_t* cr, MarkerShape shape, double x, double y, double size) {
+void add_marker(Canvas& canvas, MarkerShape shape, double x, double y, double size) {
   const double r = size / 2;
-  cairo_new_sub_path(cr);
+  canvas.new_sub_path();
   switch (shape) {
     case MarkerShape::circle:
-      cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi);
+      canvas.arc(x, y, r, 0, 2 * std::numbers::pi);
       break;
     case MarkerShape::square:
-      cairo_rectangle(cr, x - r * 0.89, y - r * 0.89, 1.78 * r, 1.78 * r);
+      canvas.rectangle(x - r * 0.89, y - r * 0.89, 1.78 * r, 1.78 * r);
       break;
     case MarkerShape::diamond:
-      cairo_move_to(cr, x, y - r * 1.2);
-      cairo_line_to(cr, x + r * 0.9, y);
-      cairo_line_to(cr, x, y + r * 1.2);
-      cairo_line_to(cr, x - r * 0.9, y);
-      cairo_close_path(cr);
+      canvas.move_to(x, y - r * 1.2);
+      canvas.line_to(x + r * 0.9, y);
+      canvas.line_to(x, y + r * 1.2);
+      canvas.line_to(x - r * 0.9, y);
+      canvas.close_path();
       break;
     case MarkerShape::triangle:
-      cairo_move_to(cr, x, y - r * 1.15);
-      cairo_line_to(cr, x + r, y + r * 0.75);
-      cairo_line_to(cr, x - r, y + r * 0.75);
-      cairo_close_path(cr);
+      canvas.move_to(x, y - r * 1.15);
+      canvas.line_to(x + r, y + r * 0.75);
+      canvas.line_to(x - r, y + r * 0.75);
+      canvas.close_path();
       break;
     case MarkerShape::triangle_down:
-      cairo_move_to(cr, x, y + r * 1.15);
-      cairo_line_to(cr, x + r, y - r * 0.75);
-      cairo_line_to(cr, x - r, y - r * 0.75);
-      cairo_close_path(cr);
+      canvas.move_to(x, y + r * 1.15);
+      canvas.line_to(x + r, y - r * 0.75);
+      canvas.line_to(x - r, y - r * 0.75);
+      canvas.close_path();
       break;
     case MarkerShape::star:
       for (int k = 0; k < 10; ++k) {
         const double angle = -std::numbers::pi / 2 + k * std::numbers::pi / 5;
         const double radius = k % 2 == 0 ? r * 1.25 : r * 0.5;
-        cairo_line_to(cr, x + radius * std::cos(angle), y + radius * std::sin(angle));
+        canvas.line_to(x + radius * std::cos(angle), y + radius * std::sin(angle));
       }
-      cairo_close_path(cr);
+      canvas.close_path();
       break;
     case MarkerShape::cross:
-      cairo_move_to(cr, x - r, y - r);
-      cairo_line_to(cr, x + r, y + r);
-      cairo_move_to(cr, x + r, y - r);
-      cairo_line_to(cr, x - r, y + r);
+      canvas.move_to(x - r, y - r);
+      canvas.line_to(x + r, y + r);
+      canvas.move_to(x + r, y - r);
+      canvas.line_to(x - r, y + r);
       break;
   }
 }
 
-void draw_marker(cairo_t* cr, MarkerShape shape, double x, double y, double size, const Color& fill,
-                 const Stroke& edge) {
-  cairo_new_path(cr);
-  add_marker(cr, shape, x, y, size);
+void draw_marker(Canvas& canvas, MarkerShape shape, double x, double y, double size,
+                 const Color& fill, const Stroke& edge) {
+  canvas.new_path();
+  add_marker(canvas, shape, x, y, size);
   if (shape == MarkerShape::cross) {
-    set_color(cr, fill);
-    cairo_set_line_width(cr, std::max(1.5, edge.width));
-    cairo_stroke(cr);
+    canvas.set_color(fill);
+    canvas.set_line_width(std::max(1.5, edge.width));
+    canvas.stroke();
     return;
   }
-  set_color(cr, fill);
-  cairo_fill_preserve(cr);
-  set_stroke(cr, edge);
-  if (edge.width > 0) cairo_stroke(cr);
-  cairo_new_path(cr);
+  canvas.set_color(fill);
+  canvas.fill_preserve();
+  set_stroke(canvas, edge);
+  if (edge.width > 0) canvas.stroke();
+  canvas.new_path();
 }
 
-void draw_markers(cairo_t* cr, const Markers& markers, const AxesLayout& layout) {
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+void draw_markers(Canvas& canvas, const Markers& markers, const AxesLayout& layout) {
+  canvas.set_line_join(LineJoin::miter);
   for (const Vec2& p : markers.positions) {
     const Vec2 page = layout.to_page(p);
-    draw_marker(cr, markers.shape, page.x(), page.y(), markers.size, markers.fill, markers.edge);
+    draw_marker(canvas, markers.shape, page.x(), page.y(), markers.size, markers.fill,
+                markers.edge);
   }
 }
 
 /// A series' marker: filled, edged in the line's colour when the fill differs from it.
-void draw_series_marker(cairo_t* cr, const Series& series, double x, double y, double size) {
+void draw_series_marker(Canvas& canvas, const Series& series, double x, double y, double size) {
   const Color fill = series.marker_fill.value_or(series.stroke.color);
   const Stroke edge{series.stroke.color, fill == series.stroke.color ? 0.0 : 0.8};
-  draw_marker(cr, series.marker, x, y, size, fill, edge);
+  draw_marker(canvas, series.marker, x, y, size, fill, edge);
 }
 
-void draw_series(cairo_t* cr, const Series& series, const AxesLayout& layout) {
-  cairo_save(cr);
+void draw_series(Canvas& canvas, const Series& series, const AxesLayout& layout) {
+  canvas.save();
   {
-    FrameClip clip(cr, layout.frame);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_new_path(cr);
+    FrameClip clip(canvas, layout.frame);
+    canvas.set_line_join(LineJoin::round);
+    canvas.set_line_cap(LineCap::round);
+    canvas.new_path();
     bool drawing = false;  // a missing value lifts the pen
     for (const Vec2& p : series.points) {
       if (!is_point(p)) {
@@ -407,38 +391,35 @@ void draw_series(cairo_t* cr, const Series& series, const AxesLayout& layout) {
       }
       const Vec2 page = layout.to_page(p);
       if (drawing) {
-        cairo_line_to(cr, page.x(), page.y());
+        canvas.line_to(page.x(), page.y());
       } else {
-        cairo_move_to(cr, page.x(), page.y());
+        canvas.move_to(page.x(), page.y());
       }
       drawing = true;
     }
-    set_stroke(cr, series.stroke);
-    if (series.stroke.width > 0) cairo_stroke(cr);
-    cairo_new_path(cr);
+    set_stroke(canvas, series.stroke);
+    if (series.stroke.width > 0) canvas.stroke();
+    canvas.new_path();
   }
   // Markers are not clipped, so that one on the frame's edge shows whole; those whose point lies
   // outside the frame are left out.
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  canvas.set_line_join(LineJoin::miter);
   const Rect& f = layout.frame;
   for (const Vec2& p : series.points) {
     if (!is_point(p) || series.marker_size <= 0) continue;
     const Vec2 page = layout.to_page(p);
     if (!f.contains({page.x(), page.y(), 0.0, 0.0})) continue;
-    draw_series_marker(cr, series, page.x(), page.y(), series.marker_size);
+    draw_series_marker(canvas, series, page.x(), page.y(), series.marker_size);
   }
-  cairo_restore(cr);
+  canvas.restore();
 }
 
-/// Straight RGBA rows in Cairo's premultiplied native-endian ARGB32, scaled into the frame.
-void draw_picture(cairo_t* cr, const Picture& picture, const AxesLayout& layout) {
+/// Straight RGBA rows as premultiplied ARGB32, scaled into the frame.
+void draw_picture(Canvas& canvas, const Picture& picture, const AxesLayout& layout) {
   if (!draws_image(picture)) return;
-  cairo_surface_t* image =
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, picture.width, picture.height);
-  unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
+  Image image(picture.width, picture.height);
   for (int y = 0; y < picture.height; ++y) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    std::uint32_t* row = image.row(y);
     for (int x = 0; x < picture.width; ++x) {
       const std::uint8_t* p =
           picture.rgba.data() +
@@ -449,49 +430,37 @@ void draw_picture(cairo_t* cr, const Picture& picture, const AxesLayout& layout)
       row[x] = a << 24 | premultiplied(p[0]) << 16 | premultiplied(p[1]) << 8 | premultiplied(p[2]);
     }
   }
-  cairo_surface_mark_dirty(image);
-  cairo_save(cr);
-  cairo_translate(cr, layout.frame.x, layout.frame.y);
-  cairo_scale(cr, layout.frame.width / picture.width, layout.frame.height / picture.height);
-  cairo_set_source_surface(cr, image, 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
-  cairo_rectangle(cr, 0, 0, picture.width, picture.height);
-  cairo_fill(cr);
-  cairo_restore(cr);
-  cairo_surface_destroy(image);
+  canvas.draw_image(image, layout.frame.x, layout.frame.y, layout.frame.width / picture.width,
+                    layout.frame.height / picture.height, ImageFilter::good, ImageExtend::none);
 }
 
-void draw_texts(cairo_t* cr, cairo_font_face_t* font, const Texts& texts,
-                const AxesLayout& layout) {
-  use_figure_font(cr, font, texts.size);
-  cairo_font_extents_t extents;
-  cairo_font_extents(cr, &extents);
+void draw_texts(Canvas& canvas, const Texts& texts, const AxesLayout& layout) {
+  const TextSize extents = font_metrics(canvas, texts.size);
   for (std::size_t i = 0; i < texts.positions.size() && i < texts.texts.size(); ++i) {
     const Vec2 page = layout.to_page(texts.positions[i]);
     const TextAnchor anchor = i < texts.anchors.size() ? texts.anchors[i] : TextAnchor::center;
     const Align align = anchor == TextAnchor::left    ? Align::left
                         : anchor == TextAnchor::right ? Align::right
                                                       : Align::center;
-    draw_text(cr, font, texts.texts[i], texts.size, page.x(),
+    draw_text(canvas, texts.texts[i], texts.size, page.x(),
               page.y() + (extents.ascent - extents.descent) / 2, align, texts.color);
   }
 }
 
 }  // namespace
 
-void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
-                const AxesLayout& layout) {
+void draw_layer(Canvas& canvas, const Layer& layer, const AxesLayout& layout) {
   std::visit(overloaded{
-                 [&](const Texts& texts) { draw_texts(cr, font, texts, layout); },
-                 [&](const Heatmap& map) { draw_heatmap(cr, map, layout); },
-                 [&](const Quiver& quiver) { draw_quiver(cr, quiver, layout); },
-                 [&](const Lines& lines) { draw_lines(cr, lines, layout); },
-                 [&](const Discs& discs) { draw_discs(cr, discs, layout); },
-                 [&](const Path& path) { draw_path(cr, path, layout); },
-                 [&](const Markers& markers) { draw_markers(cr, markers, layout); },
-                 [&](const Picture& picture) { draw_picture(cr, picture, layout); },
-                 [&](const CategoryMap& map) { draw_category_map(cr, map, layout); },
-                 [&](const Series& series) { draw_series(cr, series, layout); },
+                 [&](const Texts& texts) { draw_texts(canvas, texts, layout); },
+                 [&](const Heatmap& map) { draw_heatmap(canvas, map, layout); },
+                 [&](const Quiver& quiver) { draw_quiver(canvas, quiver, layout); },
+                 [&](const Lines& lines) { draw_lines(canvas, lines, layout); },
+                 [&](const Discs& discs) { draw_discs(canvas, discs, layout); },
+                 [&](const Path& path) { draw_path(canvas, path, layout); },
+                 [&](const Markers& markers) { draw_markers(canvas, markers, layout); },
+                 [&](const Picture& picture) { draw_picture(canvas, picture, layout); },
+                 [&](const CategoryMap& map) { draw_category_map(canvas, map, layout); },
+                 [&](const Series& series) { draw_series(canvas, series, layout); },
              },
              layer);
 }
@@ -500,232 +469,216 @@ namespace {
 
 // --- axes furniture -----------------------------------------------------------------------
 
-double centred_baseline(cairo_t* cr, double y) {
-  cairo_font_extents_t extents;
-  cairo_font_extents(cr, &extents);
+/// The baseline that centres text of `size` pt on height y.
+double centred_baseline(Canvas& canvas, double size, double y) {
+  const TextSize extents = font_metrics(canvas, size);
   return y + (extents.ascent - extents.descent) / 2;
 }
 
-void draw_ticks(cairo_t* cr, cairo_font_face_t* font, const AxesLayout& layout, double size) {
+void draw_ticks(Canvas& canvas, const AxesLayout& layout, double size) {
   const Rect& f = layout.frame;
-  set_color(cr, kFrame);
-  cairo_set_line_width(cr, 0.8);
-  use_figure_font(cr, font, size);
-  cairo_font_extents_t extents;
-  cairo_font_extents(cr, &extents);
+  canvas.set_color(kFrame);
+  canvas.set_line_width(0.8);
+  const TextSize extents = font_metrics(canvas, size);
   for (std::size_t i = 0; i < layout.x_ticks.values.size(); ++i) {
     const double x = layout.to_page({layout.x_ticks.values[i], layout.y_min}).x();
-    cairo_move_to(cr, x, f.bottom());
-    cairo_line_to(cr, x, f.bottom() + kTickLength);
-    cairo_stroke(cr);
-    draw_text(cr, font, layout.x_ticks.labels[i], size, x,
+    canvas.move_to(x, f.bottom());
+    canvas.line_to(x, f.bottom() + kTickLength);
+    canvas.stroke();
+    draw_text(canvas, layout.x_ticks.labels[i], size, x,
               f.bottom() + kTickLength + kTickLabelGap + extents.ascent, Align::center, kInk);
   }
   for (std::size_t i = 0; i < layout.y_ticks.values.size(); ++i) {
     const double y = layout.to_page({layout.x_min, layout.y_ticks.values[i]}).y();
-    set_color(cr, kFrame);
-    cairo_move_to(cr, f.x, y);
-    cairo_line_to(cr, f.x - kTickLength, y);
-    cairo_stroke(cr);
-    use_figure_font(cr, font, size);
-    draw_text(cr, font, layout.y_ticks.labels[i], size, f.x - kTickLength - kTickLabelGap,
-              centred_baseline(cr, y), Align::right, kInk);
+    canvas.set_color(kFrame);
+    canvas.move_to(f.x, y);
+    canvas.line_to(f.x - kTickLength, y);
+    canvas.stroke();
+    draw_text(canvas, layout.y_ticks.labels[i], size, f.x - kTickLength - kTickLabelGap,
+              centred_baseline(canvas, size, y), Align::right, kInk);
   }
 }
 
-void draw_axis_labels(cairo_t* cr, cairo_font_face_t* font, const Axes& axes,
-                      const AxesLayout& layout, const Typography& type) {
+void draw_axis_labels(Canvas& canvas, const Axes& axes, const AxesLayout& layout,
+                      const Typography& type) {
   const Rect& f = layout.frame;
   if (!axes.x.label.empty()) {
-    use_figure_font(cr, font, type.axis_label);
-    cairo_font_extents_t label;
-    cairo_font_extents(cr, &label);
+    const TextSize label = font_metrics(canvas, type.axis_label);
     const double baseline = layout.extent.bottom() - label.descent;
-    draw_text(cr, font, axes.x.label, type.axis_label, f.x + f.width / 2, baseline, Align::center,
+    draw_text(canvas, axes.x.label, type.axis_label, f.x + f.width / 2, baseline, Align::center,
               kInk);
   }
   if (!axes.y.label.empty()) {
-    use_figure_font(cr, font, type.axis_label);
-    cairo_font_extents_t label;
-    cairo_font_extents(cr, &label);
+    const TextSize label = font_metrics(canvas, type.axis_label);
     const double baseline = layout.extent.x + label.ascent;
-    draw_text(cr, font, axes.y.label, type.axis_label, baseline, f.y + f.height / 2, Align::center,
+    draw_text(canvas, axes.y.label, type.axis_label, baseline, f.y + f.height / 2, Align::center,
               kInk, -std::numbers::pi / 2);
   }
 }
 
-void draw_colorbar(cairo_t* cr, cairo_font_face_t* font, const ColorScale& scale,
-                   const AxesLayout& layout, const Typography& type) {
+void draw_colorbar(Canvas& canvas, const ColorScale& scale, const AxesLayout& layout,
+                   const Typography& type) {
   const Rect& bar = *layout.colorbar;
-  cairo_pattern_t* gradient = cairo_pattern_create_linear(0, bar.bottom(), 0, bar.y);
-  for (int k = 0; k <= 32; ++k) {
-    const Color c = color_at(scale.map, k / 32.0);
-    cairo_pattern_add_color_stop_rgb(gradient, k / 32.0, c.red, c.green, c.blue);
+  std::array<ColorStop, 33> stops;
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    const double offset = static_cast<double>(k) / 32.0;
+    const Color c = color_at(scale.map, offset);
+    stops[k] = {offset, {c.red, c.green, c.blue}};
   }
-  cairo_rectangle(cr, bar.x, bar.y, bar.width, bar.height);
-  cairo_set_source(cr, gradient);
-  cairo_fill(cr);
-  cairo_pattern_destroy(gradient);
-  set_color(cr, kFrame);
-  cairo_set_line_width(cr, 0.8);
-  cairo_rectangle(cr, bar.x, bar.y, bar.width, bar.height);
-  cairo_stroke(cr);
+  canvas.rectangle(bar.x, bar.y, bar.width, bar.height);
+  canvas.set_linear_gradient(0, bar.bottom(), 0, bar.y, stops);
+  canvas.fill();
+  canvas.set_color(kFrame);
+  canvas.set_line_width(0.8);
+  canvas.rectangle(bar.x, bar.y, bar.width, bar.height);
+  canvas.stroke();
   double widest = 0.0;
-  use_figure_font(cr, font, type.tick_label);
   for (std::size_t i = 0; i < layout.colorbar_ticks.values.size(); ++i) {
     const double t = (layout.colorbar_ticks.values[i] - layout.colorbar_min) /
                      (layout.colorbar_max - layout.colorbar_min);
     const double y = bar.bottom() - t * bar.height;
-    set_color(cr, kFrame);
-    cairo_move_to(cr, bar.right(), y);
-    cairo_line_to(cr, bar.right() + kTickLength, y);
-    cairo_stroke(cr);
-    use_figure_font(cr, font, type.tick_label);
-    cairo_text_extents_t extents;
-    cairo_text_extents(cr, layout.colorbar_ticks.labels[i].c_str(), &extents);
-    widest = std::max(widest, extents.x_advance);
-    draw_text(cr, font, layout.colorbar_ticks.labels[i], type.tick_label,
-              bar.right() + kTickLength + kTickLabelGap, centred_baseline(cr, y), Align::left,
-              kInk);
+    canvas.set_color(kFrame);
+    canvas.move_to(bar.right(), y);
+    canvas.line_to(bar.right() + kTickLength, y);
+    canvas.stroke();
+    widest = std::max(widest,
+                      canvas.measure_text(layout.colorbar_ticks.labels[i], type.tick_label).width);
+    draw_text(canvas, layout.colorbar_ticks.labels[i], type.tick_label,
+              bar.right() + kTickLength + kTickLabelGap,
+              centred_baseline(canvas, type.tick_label, y), Align::left, kInk);
   }
   if (!scale.label.empty()) {
-    use_figure_font(cr, font, type.axis_label);
-    cairo_font_extents_t label;
-    cairo_font_extents(cr, &label);
+    const TextSize label = font_metrics(canvas, type.axis_label);
     const double x = bar.right() + kTickLength + kTickLabelGap + widest + kLabelGap + label.descent;
-    draw_text(cr, font, scale.label, type.axis_label, x, bar.y + bar.height / 2, Align::center,
-              kInk, std::numbers::pi / 2);
+    draw_text(canvas, scale.label, type.axis_label, x, bar.y + bar.height / 2, Align::center, kInk,
+              std::numbers::pi / 2);
   }
 }
 
 }  // namespace
 
-void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title,
-                  const std::string& letter, const AxesLayout& layout, double size) {
+void draw_heading(Canvas& canvas, const std::string& title, const std::string& letter,
+                  const AxesLayout& layout, double size) {
   const std::string heading = letter.empty()  ? title
                               : title.empty() ? letter
                                               : letter + "  " + title;
   if (heading.empty()) return;
-  use_figure_font(cr, font, size);
-  cairo_text_extents_t extents;
-  cairo_text_extents(cr, heading.c_str(), &extents);
+  const double advance = canvas.measure_text(heading, size).width;
   const Rect& f = layout.frame;
   const double available = std::max(f.width, layout.extent.width * 0.98);
-  const double fitted = extents.x_advance > available ? size * available / extents.x_advance : size;
+  const double fitted = advance > available ? size * available / advance : size;
   const double x = letter.empty() ? f.x + f.width / 2 : std::max(layout.extent.x, f.x - 2.0);
-  draw_text(cr, font, heading, fitted, x, f.y - kLabelGap,
+  draw_text(canvas, heading, fitted, x, f.y - kLabelGap,
             letter.empty() ? Align::center : Align::left, kInk);
 }
 
 namespace {
 
-void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const AxesLayout& layout,
-               const Typography& type, const std::string& letter) {
+void draw_axes(Canvas& canvas, const Axes& axes, const AxesLayout& layout, const Typography& type,
+               const std::string& letter) {
   const Rect& f = layout.frame;
-  cairo_rectangle(cr, f.x, f.y, f.width, f.height);
-  set_color(cr, {1, 1, 1});
-  cairo_fill(cr);
-  for (const Layer& layer : axes.layers) draw_layer(cr, font, layer, layout);
+  canvas.rectangle(f.x, f.y, f.width, f.height);
+  canvas.set_color({1, 1, 1});
+  canvas.fill();
+  for (const Layer& layer : axes.layers) draw_layer(canvas, layer, layout);
   if (axes.decorations) {
-    set_color(cr, kFrame);
-    cairo_set_line_width(cr, 0.9);
-    cairo_rectangle(cr, f.x, f.y, f.width, f.height);
-    cairo_stroke(cr);
-    draw_ticks(cr, font, layout, type.tick_label);
-    draw_axis_labels(cr, font, axes, layout, type);
+    canvas.set_color(kFrame);
+    canvas.set_line_width(0.9);
+    canvas.rectangle(f.x, f.y, f.width, f.height);
+    canvas.stroke();
+    draw_ticks(canvas, layout, type.tick_label);
+    draw_axis_labels(canvas, axes, layout, type);
   }
-  if (axes.colorbar && layout.colorbar) draw_colorbar(cr, font, *axes.colorbar, layout, type);
-  draw_heading(cr, font, axes.title, letter, layout, type.panel_title);
+  if (axes.colorbar && layout.colorbar) draw_colorbar(canvas, *axes.colorbar, layout, type);
+  draw_heading(canvas, axes.title, letter, layout, type.panel_title);
 }
 
 // --- legend -------------------------------------------------------------------------------
 
-void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y) {
+void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double y) {
   const double w = kLegendSymbolWidth;
   switch (item.symbol) {
     case LegendSymbol::line:
-      set_stroke(cr, item.stroke);
-      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-      cairo_move_to(cr, x + 2, y);
-      cairo_line_to(cr, x + w - 2, y);
-      cairo_stroke(cr);
+      set_stroke(canvas, item.stroke);
+      canvas.set_line_cap(LineCap::round);
+      canvas.move_to(x + 2, y);
+      canvas.line_to(x + w - 2, y);
+      canvas.stroke();
       break;
     case LegendSymbol::arrow: {
-      draw_arrow_batch(cr, {{Vec2(x + w / 2, y), Vec2(1, 0)}}, w * 0.7, item.stroke.color);
+      draw_arrow_batch(canvas, {{Vec2(x + w / 2, y), Vec2(1, 0)}}, w * 0.7, item.stroke.color);
       break;
     }
     case LegendSymbol::marker:
-      draw_marker(cr, item.shape, x + w / 2, y, item.marker_size, item.fill, item.stroke);
+      draw_marker(canvas, item.shape, x + w / 2, y, item.marker_size, item.fill, item.stroke);
       break;
     case LegendSymbol::disc:
-      draw_marker(cr, MarkerShape::circle, x + w / 2, y, 10.0, item.fill, item.stroke);
+      draw_marker(canvas, MarkerShape::circle, x + w / 2, y, 10.0, item.fill, item.stroke);
       break;
     case LegendSymbol::pose:
       // The pose glyph of figure_builder.cpp, pointing right.
-      cairo_new_path(cr);
-      cairo_move_to(cr, x + w / 2 + 7.0, y);
-      cairo_line_to(cr, x + w / 2 + 1.6, y - 4.1);
-      cairo_line_to(cr, x + w / 2 - 4.9, y - 4.1);
-      cairo_line_to(cr, x + w / 2 - 4.9, y + 4.1);
-      cairo_line_to(cr, x + w / 2 + 1.6, y + 4.1);
-      cairo_close_path(cr);
-      set_color(cr, item.fill);
-      cairo_fill_preserve(cr);
-      set_stroke(cr, item.stroke);
-      cairo_stroke(cr);
+      canvas.new_path();
+      canvas.move_to(x + w / 2 + 7.0, y);
+      canvas.line_to(x + w / 2 + 1.6, y - 4.1);
+      canvas.line_to(x + w / 2 - 4.9, y - 4.1);
+      canvas.line_to(x + w / 2 - 4.9, y + 4.1);
+      canvas.line_to(x + w / 2 + 1.6, y + 4.1);
+      canvas.close_path();
+      canvas.set_color(item.fill);
+      canvas.fill_preserve();
+      set_stroke(canvas, item.stroke);
+      canvas.stroke();
       break;
     case LegendSymbol::outline:
-      cairo_new_path(cr);
-      cairo_arc(cr, x + w / 2, y, 5.0, 0, 2 * std::numbers::pi);
+      canvas.new_path();
+      canvas.arc(x + w / 2, y, 5.0, 0, 2 * std::numbers::pi);
       if (visible(item.fill)) {
-        set_color(cr, item.fill);
-        cairo_fill_preserve(cr);
+        canvas.set_color(item.fill);
+        canvas.fill_preserve();
       }
-      set_stroke(cr, item.stroke);
-      cairo_stroke(cr);
+      set_stroke(canvas, item.stroke);
+      canvas.stroke();
       break;
     case LegendSymbol::patch:
-      cairo_new_path(cr);
-      cairo_rectangle(cr, x + w / 2 - 8.0, y - 5.0, 16.0, 10.0);
-      set_color(cr, item.fill);
-      cairo_fill_preserve(cr);
-      set_stroke(cr, item.stroke);
-      cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
-      cairo_stroke(cr);
+      canvas.new_path();
+      canvas.rectangle(x + w / 2 - 8.0, y - 5.0, 16.0, 10.0);
+      canvas.set_color(item.fill);
+      canvas.fill_preserve();
+      set_stroke(canvas, item.stroke);
+      canvas.set_line_join(LineJoin::miter);
+      canvas.stroke();
       break;
     case LegendSymbol::series: {
-      set_stroke(cr, item.stroke);
-      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-      cairo_move_to(cr, x + 2, y);
-      cairo_line_to(cr, x + w - 2, y);
-      if (item.stroke.width > 0) cairo_stroke(cr);
-      cairo_new_path(cr);
+      set_stroke(canvas, item.stroke);
+      canvas.set_line_cap(LineCap::round);
+      canvas.move_to(x + 2, y);
+      canvas.line_to(x + w - 2, y);
+      if (item.stroke.width > 0) canvas.stroke();
+      canvas.new_path();
       const Series marker{
           .stroke = {item.stroke.color}, .marker = item.shape, .marker_fill = item.fill};
-      cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
-      if (item.marker_size > 0) draw_series_marker(cr, marker, x + w / 2, y, item.marker_size);
+      canvas.set_line_join(LineJoin::miter);
+      if (item.marker_size > 0) draw_series_marker(canvas, marker, x + w / 2, y, item.marker_size);
       break;
     }
   }
 }
 
-void draw_legend(cairo_t* cr, cairo_font_face_t* font, const FigureLayout& layout) {
+void draw_legend(Canvas& canvas, const FigureLayout& layout) {
   if (!layout.legend || layout.legend_items.empty()) return;
   const Rect& box = *layout.legend;
-  cairo_rectangle(cr, box.x, box.y, box.width, box.height);
-  set_color(cr, {1, 1, 1, 0.92});
-  cairo_fill_preserve(cr);
-  set_color(cr, {0.6, 0.6, 0.6});
-  cairo_set_line_width(cr, 0.7);
-  cairo_stroke(cr);
-  use_figure_font(cr, font, layout.typography.legend);
+  canvas.rectangle(box.x, box.y, box.width, box.height);
+  canvas.set_color({1, 1, 1, 0.92});
+  canvas.fill_preserve();
+  canvas.set_color({0.6, 0.6, 0.6});
+  canvas.set_line_width(0.7);
+  canvas.stroke();
   for (std::size_t i = 0; i < layout.legend_items.size(); ++i) {
     const Vec2& anchor = layout.legend_anchors[i];
-    draw_legend_symbol(cr, layout.legend_items[i], anchor.x(), anchor.y());
-    use_figure_font(cr, font, layout.typography.legend);
-    draw_text(cr, font, layout.legend_items[i].label, layout.typography.legend,
-              anchor.x() + kLegendSymbolWidth + kLegendPadding, centred_baseline(cr, anchor.y()),
-              Align::left, kInk);
+    draw_legend_symbol(canvas, layout.legend_items[i], anchor.x(), anchor.y());
+    draw_text(canvas, layout.legend_items[i].label, layout.typography.legend,
+              anchor.x() + kLegendSymbolWidth + kLegendPadding,
+              centred_baseline(canvas, layout.typography.legend, anchor.y()), Align::left, kInk);
   }
 }
 
@@ -747,43 +700,33 @@ std::vector<bool> crisp_images(const Figure& figure) {
   return crisp;
 }
 
-void draw_text(cairo_t* cr, cairo_font_face_t* font, const std::string& text, double size, double x,
-               double y, Align align, const Color& color, double angle) {
+void draw_text(Canvas& canvas, const std::string& text, double size, double x, double y,
+               Align align, const Color& color, double angle) {
   if (text.empty()) return;
-  cairo_save(cr);
-  use_figure_font(cr, font, size);
-  cairo_text_extents_t extents;
-  cairo_text_extents(cr, text.c_str(), &extents);
-  cairo_translate(cr, x, y);
-  cairo_rotate(cr, angle);
-  const double offset = align == Align::left     ? 0.0
-                        : align == Align::center ? -extents.x_advance / 2
-                                                 : -extents.x_advance;
-  cairo_move_to(cr, offset, 0);
-  set_color(cr, color);
-  cairo_show_text(cr, text.c_str());
-  cairo_restore(cr);
+  canvas.save();
+  canvas.set_color(color);
+  canvas.show_text(text, size, x, y, align, angle);
+  canvas.restore();
 }
 
-void draw_figure(cairo_t* cr, const Figure& figure, const FigureLayout& layout,
-                 cairo_font_face_t* font) {
-  cairo_rectangle(cr, 0, 0, figure.width, figure.height);
-  set_color(cr, {1, 1, 1});
-  cairo_fill(cr);
+void draw_figure(Canvas& canvas, const Figure& figure, const FigureLayout& layout) {
+  canvas.rectangle(0, 0, figure.width, figure.height);
+  canvas.set_color({1, 1, 1});
+  canvas.fill();
   const Typography& type = layout.typography;
   if (layout.title_baseline) {
-    draw_text(cr, font, figure.title, type.title, figure.width / 2, *layout.title_baseline,
+    draw_text(canvas, figure.title, type.title, figure.width / 2, *layout.title_baseline,
               Align::center, kInk);
   }
   if (layout.subtitle_baseline) {
-    draw_text(cr, font, figure.subtitle, type.subtitle, figure.width / 2, *layout.subtitle_baseline,
+    draw_text(canvas, figure.subtitle, type.subtitle, figure.width / 2, *layout.subtitle_baseline,
               Align::center, kSubtle);
   }
   for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-    draw_axes(cr, font, figure.panels[i], layout.panels[i], type,
+    draw_axes(canvas, figure.panels[i], layout.panels[i], type,
               figure.panel_letters ? panel_letter(i) : std::string());
   }
-  draw_legend(cr, font, layout);
+  draw_legend(canvas, layout);
 }
 
 }  // namespace apfield::detail

@@ -3,16 +3,15 @@
 #include <string>
 #include <vector>
 
-#include <cairo.h>
+#include "canvas.h"
 
 #include "apfield/figure/figure.h"
 #include "apfield/figure/figure_layout.h"
 
 namespace apfield::detail {
 
-/// Draws a laid-out figure on `cr`, whose user space is the figure's page in pt.
-void draw_figure(cairo_t* cr, const Figure& figure, const FigureLayout& layout,
-                 cairo_font_face_t* font);
+/// Draws a laid-out figure on `canvas`, whose coordinates are the figure's page in pt.
+void draw_figure(Canvas& canvas, const Figure& figure, const FigureLayout& layout);
 
 /// For each image draw_figure() puts on the page, in drawing order: whether it is to be shown
 /// without smoothing (a CategoryMap's cells) rather than smoothed (a Heatmap, a Picture). Cairo's
@@ -20,21 +19,18 @@ void draw_figure(cairo_t* cr, const Figure& figure, const FigureLayout& layout,
 std::vector<bool> crisp_images(const Figure& figure);
 
 /// Draws one layer over a laid-out axes.
-void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer, const AxesLayout& layout);
+void draw_layer(Canvas& canvas, const Layer& layer, const AxesLayout& layout);
 
 /// The panel letter and title above the frame: "(b) title", left-aligned with a letter, centred
 /// without; shrunk to the panel's width when too long for it.
-void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title,
-                  const std::string& letter, const AxesLayout& layout, double size);
+void draw_heading(Canvas& canvas, const std::string& title, const std::string& letter,
+                  const AxesLayout& layout, double size);
 
 /// "(a)" for panel 0, "(b)" for panel 1, ...
 std::string panel_letter(std::size_t index);
 
-/// How a line of text sits on its anchor point.
-enum class Align { left, center, right };
-
 /// Draws one line of text with its baseline at (x, y), rotated by `angle` rad about that point.
-void draw_text(cairo_t* cr, cairo_font_face_t* font, const std::string& text, double size, double x,
-               double y, Align align, const Color& color, double angle = 0.0);
+void draw_text(Canvas& canvas, const std::string& text, double size, double x, double y,
+               Align align, const Color& color, double angle = 0.0);
 
 }  // namespace apfield::detail

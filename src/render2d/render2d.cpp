@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cairo_canvas.h"
 #include "draw.h"
 #include "font.h"
 #include "pixel_buffer.h"
@@ -93,7 +94,8 @@ Result<std::monostate, Error> draw_on(cairo_surface_t* surface, const Figure& fi
   cairo_paint(cr.get());
   cairo_scale(cr.get(), scale, scale);
   const FigureLayout layout = layout_figure(figure, detail::text_measurer(font));
-  detail::draw_figure(cr.get(), figure, layout, font);
+  detail::CairoCanvas canvas(cr.get(), font);
+  detail::draw_figure(canvas, figure, layout);
   cairo_show_page(cr.get());
   if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) return cairo_problem(cairo_status(cr.get()));
   return std::monostate{};
@@ -222,9 +224,10 @@ Result<std::string, Error> render_document(const std::vector<DocumentPage>& page
     cairo_rectangle(cr.get(), 0, 0, page.figure.width, page.figure.height + caption_height);
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_fill(cr.get());
-    detail::draw_figure(cr.get(), page.figure, layout_figure(page.figure, measure), font.value());
+    detail::CairoCanvas canvas(cr.get(), font.value());
+    detail::draw_figure(canvas, page.figure, layout_figure(page.figure, measure));
     for (std::size_t i = 0; i < caption.size(); ++i) {
-      detail::draw_text(cr.get(), font.value(), caption[i], kCaptionSize, margin,
+      detail::draw_text(canvas, caption[i], kCaptionSize, margin,
                         page.figure.height + kCaptionLine * static_cast<double>(i + 1),
                         detail::Align::left, {0.1, 0.1, 0.1});
     }
