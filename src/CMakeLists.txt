@@ -87,6 +87,7 @@ target_link_libraries(apfield_figure
 add_library(apfield_render2d
   render2d/animation.cpp
   render2d/cairo_canvas.cpp
+  render2d/svg_canvas.cpp
   render2d/draw.cpp
   render2d/font.cpp
   render2d/gif_encoder.cpp

@@ -103,6 +103,9 @@ apfield_add_test(figure_tests
   figure/ticks_test.cpp
   LIBRARIES apfield::figure)
 
+# libxml2 reads the SVG documents back, as the editors that open them would.
+pkg_check_modules(Xml2 REQUIRED IMPORTED_TARGET libxml-2.0)
+
 # libpng decodes rendered PNGs so that tests can check the colours of pixels.
 # giflib and libwebp's demuxer read animations back, frame by frame, with their timing.
 apfield_add_test(render2d_tests
@@ -110,8 +113,17 @@ apfield_add_test(render2d_tests
   render2d/palette_test.cpp
   render2d/png_pixels.cpp
   render2d/render2d_test.cpp
-  LIBRARIES apfield::render2d PkgConfig::Png PkgConfig::Gif PkgConfig::WebP PkgConfig::WebPDemux)
+  render2d/svg_canvas_test.cpp
+  LIBRARIES apfield::render2d apfield::compare PkgConfig::Png PkgConfig::Gif PkgConfig::WebP
+            PkgConfig::WebPDemux PkgConfig::Xml2 PkgConfig::Cairo)
 target_include_directories(render2d_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render2d)
+# librsvg rasterises the SVGs, which must then look like Cairo's PNGs of the same figures.
+find_program(RSVG_CONVERT rsvg-convert)
+if(RSVG_CONVERT)
+  target_compile_definitions(render2d_tests PRIVATE APFIELD_RSVG_CONVERT="${RSVG_CONVERT}")
+else()
+  message(WARNING "rsvg-convert not found (scripts/setup installs it): SVG raster checks skipped")
+endif()
 
 apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::render3d)
 
@@ -196,6 +208,7 @@ set_tests_properties(render_fig07_all_formats PROPERTIES FIXTURES_REQUIRED rende
                                                          FIXTURES_SETUP rendered_fig07)
 find_program(XMLLINT xmllint)
 find_program(PDFFONTS pdffonts)
+find_program(PDFTOTEXT pdftotext)
 if(XMLLINT)
   # render2d_tests parse the SVG of figures that no scenario file draws (yet) with it too.
   target_compile_definitions(render2d_tests PRIVATE APFIELD_XMLLINT="${XMLLINT}")
@@ -211,6 +224,49 @@ if(XMLLINT AND PDFFONTS)
                        PROPERTIES FIXTURES_REQUIRED rendered_fig07)
 else()
   message(WARNING "xmllint or pdffonts not found (scripts/setup installs them): SVG and PDF checks skipped")
+endif()
+if(PDFTOTEXT)
+  add_test(NAME pdf_text_is_selectable
+           COMMAND ${CMAKE_COMMAND} -DPDFTOTEXT=${PDFTOTEXT}
+                   -DPDF=${rendered_dir}/fig07_unicycle_beta20_trajectory.pdf
+                   "-DTEXTS=Unicycle, β = 20α|x [m]|y [m]|trajectory"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/render2d/check_pdf_text.cmake)
+  set_tests_properties(pdf_text_is_selectable PROPERTIES FIXTURES_REQUIRED rendered_fig07)
+else()
+  message(WARNING "pdftotext not found (scripts/setup installs it): the PDF text check is skipped")
+endif()
+
+# The SVGs of figures of every kind against their PNGs: labels kept as <text>, no glyph outlines,
+# and, rasterised by librsvg, close to Cairo's PNG. The metric: matplotlib's RMS over RGB (0-255)
+# and the fraction of pixels further apart than pixelmatch's threshold 0.1 (anti-aliasing not
+# counted). What differs is the edge of glyphs, which Pango (in librsvg) hints and Cairo does not:
+# RMS 6-8, under 0.5 % of the pixels. A basin map differs more: librsvg 2.54 ignores
+# image-rendering and smooths the cells' edges (browsers and Inkscape keep them crisp).
+# Each entry: figure|RMS|differing fraction|labels the SVG must hold as <text>...
+if(XMLLINT AND RSVG_CONVERT)
+  set(svg_figures
+    "fig06_unicycle_beta20_field|8|0.005|Unicycle, β = 20α: initial pose and gradient field|x [m]|y [m]|10|point obstacle|−∇U (direction)"
+    "fig10_unicycle_two_discs_trajectory|8|0.005|K₁ = 1, K₂ = 10|trajectory|robot pose|obstacle"
+    "sweep_q3_4_beta_ratio|8|0.005|(a)  trajectories|(b)  final distance to the goal against β|final distance to the goal [m]|β = 0.5|β = 20"
+    "basin_two_discs_unicycle|9|0.015|reached · 17.1 %|oscillating · 31.3 %|collided · 0.9 %")
+  foreach(entry IN LISTS svg_figures)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(POP_FRONT parts name rms ratio)
+    string(REPLACE ";" "|" texts "${parts}")
+    add_test(NAME svg_text_${name}
+             COMMAND ${CMAKE_COMMAND} -DXMLLINT=${XMLLINT} -DRSVG_CONVERT=${RSVG_CONVERT}
+                     -DAPFIELD=$<TARGET_FILE:apfield> -DSVG=${rendered_dir}/${name}.svg
+                     -DPNG=${rendered_dir}/${name}.png "-DTEXTS=${texts}"
+                     -DTOLERANCE=${rms} -DMAX_DIFF_RATIO=${ratio}
+                     -DRESULTS=${rendered_dir}/svg-raster
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/render2d/check_svg_figure.cmake)
+    add_test(NAME render_${name}_png_svg
+             COMMAND apfield render ${PROJECT_SOURCE_DIR}/figures/${name}.yaml
+                     --out ${rendered_dir} --format png,svg)
+    set_tests_properties(render_${name}_png_svg PROPERTIES FIXTURES_REQUIRED rendered_dir
+                                                          FIXTURES_SETUP rendered_${name})
+    set_tests_properties(svg_text_${name} PROPERTIES FIXTURES_REQUIRED rendered_${name})
+  endforeach()
 endif()
 
 # Formatting is part of the build's contract: a diff from .clang-format fails the suite.

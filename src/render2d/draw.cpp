@@ -62,38 +62,13 @@ std::uint32_t argb32(const Color& c) {
          channel(c.blue * alpha);
 }
 
-// Which layers draw an image: the drawing functions and crisp_images() must agree.
+// Whether a layer has an image to draw.
 bool draws_image(const Heatmap& map) { return map.columns > 0 && map.rows > 0; }
 bool draws_image(const Picture& picture) { return picture.width > 0 && picture.height > 0; }
 bool draws_image(const CategoryMap& map) {
   return map.columns > 0 && map.rows > 0 && map.spacing > 0 && is_point(map.origin) &&
          map.cells.size() >=
              static_cast<std::size_t>(map.columns) * static_cast<std::size_t>(map.rows);
-}
-
-/// Whether a layer puts an image on the page, and if so how the image is scaled.
-enum class ImageSmoothing { no_image, smoothed, crisp };
-
-ImageSmoothing image_smoothing(const Layer& layer) {
-  auto image = [](bool drawn, ImageSmoothing smoothing) {
-    return drawn ? smoothing : ImageSmoothing::no_image;
-  };
-  return std::visit(
-      overloaded{
-          [&](const Heatmap& map) { return image(draws_image(map), ImageSmoothing::smoothed); },
-          [&](const Picture& picture) {
-            return image(draws_image(picture), ImageSmoothing::smoothed);
-          },
-          [&](const CategoryMap& map) { return image(draws_image(map), ImageSmoothing::crisp); },
-          [](const Quiver&) { return ImageSmoothing::no_image; },
-          [](const Lines&) { return ImageSmoothing::no_image; },
-          [](const Discs&) { return ImageSmoothing::no_image; },
-          [](const Path&) { return ImageSmoothing::no_image; },
-          [](const Markers&) { return ImageSmoothing::no_image; },
-          [](const Texts&) { return ImageSmoothing::no_image; },
-          [](const Series&) { return ImageSmoothing::no_image; },
-      },
-      layer);
 }
 
 /// Fills a grid's cells with `image` (one pixel a cell, rows from the top), clipped to the frame.
@@ -686,18 +661,6 @@ void draw_legend(Canvas& canvas, const FigureLayout& layout) {
 
 std::string panel_letter(std::size_t index) {
   return "(" + std::string(1, static_cast<char>('a' + static_cast<int>(index % 26))) + ")";
-}
-
-std::vector<bool> crisp_images(const Figure& figure) {
-  std::vector<bool> crisp;
-  for (const Axes& axes : figure.panels) {
-    for (const Layer& layer : axes.layers) {
-      const ImageSmoothing smoothing = image_smoothing(layer);
-      if (smoothing != ImageSmoothing::no_image)
-        crisp.push_back(smoothing == ImageSmoothing::crisp);
-    }
-  }
-  return crisp;
 }
 
 void draw_text(Canvas& canvas, const std::string& text, double size, double x, double y,

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "canvas.h"
 
@@ -12,11 +11,6 @@ namespace apfield::detail {
 
 /// Draws a laid-out figure on `canvas`, whose coordinates are the figure's page in pt.
 void draw_figure(Canvas& canvas, const Figure& figure, const FigureLayout& layout);
-
-/// For each image draw_figure() puts on the page, in drawing order: whether it is to be shown
-/// without smoothing (a CategoryMap's cells) rather than smoothed (a Heatmap, a Picture). Cairo's
-/// SVG writer drops the pattern filter, so render_figure() marks the crisp ones in the SVG text.
-std::vector<bool> crisp_images(const Figure& figure);
 
 /// Draws one layer over a laid-out axes.
 void draw_layer(Canvas& canvas, const Layer& layer, const AxesLayout& layout);

@@ -5,8 +5,6 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
-#include <regex>
-#include <string_view>
 #include <vector>
 
 #include "cairo_canvas.h"
@@ -14,8 +12,8 @@
 #include "font.h"
 #include "pixel_buffer.h"
 #include "png_writer.h"
+#include "svg_canvas.h"
 #include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include "apfield/figure/figure_layout.h"
@@ -37,52 +35,6 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 Error cairo_problem(cairo_status_t status) {
   return {ErrorKind::runtime_failure,
           std::string("Cairo could not draw the figure: ") + cairo_status_to_string(status)};
-}
-
-/// Cairo numbers SVG image and surface ids from a counter shared by the whole process, so the
-/// same figure drawn second in a process would get other ids: renumber them from 1 in order of
-/// appearance so the file depends on the figure alone.
-std::string renumber_svg_ids(const std::string& svg) {
-  static const std::regex id(R"((surface|image|source|pattern)(\d+))");
-  std::map<std::string, int> numbers;
-  std::string out;
-  out.reserve(svg.size());
-  auto last = svg.cbegin();
-  for (std::sregex_iterator it(svg.begin(), svg.end(), id), end; it != end; ++it) {
-    const std::smatch& match = *it;
-    out.append(last, match[0].first);
-    const std::string key = match[0].str();
-    auto [entry, inserted] = numbers.try_emplace(key, 0);
-    if (inserted) {
-      entry->second = static_cast<int>(numbers.size());
-    }
-    out += match[1].str() + "-" + std::to_string(entry->second);
-    last = match[0].second;
-  }
-  out.append(last, svg.cend());
-  return out;
-}
-
-/// Asks SVG viewers to scale the crisp images (`crisp`: one flag per image, in drawing order)
-/// without smoothing, as the PNG and PDF show them. Cairo writes one <image> per image drawn; when
-/// the count differs (a fallback image Cairo added) the text is left as it is rather than guessed.
-std::string mark_crisp_images(const std::string& svg, const std::vector<bool>& crisp) {
-  static constexpr std::string_view kImage = "<image ";
-  std::vector<std::size_t> images;
-  for (std::size_t at = svg.find(kImage); at != std::string::npos; at = svg.find(kImage, at + 1))
-    images.push_back(at + kImage.size());
-  if (images.size() != crisp.size()) return svg;
-  std::string out;
-  out.reserve(svg.size() + 80 * crisp.size());
-  std::size_t last = 0;
-  for (std::size_t k = 0; k < images.size(); ++k) {
-    if (!crisp[k]) continue;
-    out.append(svg, last, images[k] - last);
-    out += R"(image-rendering="optimizeSpeed" style="image-rendering:pixelated" )";
-    last = images[k];
-  }
-  out.append(svg, last);
-  return out;
 }
 
 /// Draws `figure` on a fresh context over `surface`, scaled from pt by `scale`.
@@ -139,14 +91,13 @@ std::optional<Error> draw_vector(cairo_surface_t* surface, const Figure& figure,
   return std::nullopt;
 }
 
-Result<std::string, Error> render_svg(const Figure& figure, cairo_font_face_t* font) {
-  std::string bytes;
-  const SurfacePtr surface(
-      cairo_svg_surface_create_for_stream(append_to_string, &bytes, figure.width, figure.height),
-      cairo_surface_destroy);
-  cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
-  if (auto error = draw_vector(surface.get(), figure, font)) return *error;
-  return mark_crisp_images(renumber_svg_ids(bytes), detail::crisp_images(figure));
+/// Written by apfield's own SVG canvas, not Cairo's SVG surface: Cairo outlines every glyph,
+/// and text in an SVG must stay text that editors can change and search.
+std::string render_svg(const Figure& figure, cairo_font_face_t* font) {
+  const MeasureText measure = detail::text_measurer(font);
+  detail::SvgCanvas canvas(figure.width, figure.height, measure);
+  detail::draw_figure(canvas, figure, layout_figure(figure, measure));
+  return canvas.finish();
 }
 
 Result<std::string, Error> render_pdf(const Figure& figure, cairo_font_face_t* font) {

@@ -16,8 +16,9 @@ namespace apfield {
 inline constexpr int kMaxImageSide = 10'000;
 
 /// Draws the figure into a file's bytes. PNG is width x height pt at `dpi` (pixels = pt * dpi /
-/// 72); SVG and PDF are in pt. The same figure gives the same bytes on every run. Fails (with a
-/// runtime_failure naming the cause) when the font cannot be loaded or Cairo reports an error.
+/// 72); SVG and PDF are in pt, SVG with its labels as <text> in DejaVu Sans and PDF with the font
+/// embedded. The same figure gives the same bytes on every run. Fails (with a runtime_failure
+/// naming the cause) when the font cannot be loaded or Cairo reports an error.
 Result<std::string, Error> render_figure(const Figure& figure, ImageFormat format,
                                          double dpi = 100.0);
 
