@@ -115,8 +115,10 @@ target_include_directories(render2d_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/rend
 
 apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::render3d)
 
+# libpng decodes the surface figure so that a test can look at the marks drawn over the 3D view.
 apfield_add_test(report_tests report/report_test.cpp report/surface_figure_test.cpp
-  LIBRARIES apfield::report nlohmann_json::nlohmann_json)
+  render2d/png_pixels.cpp
+  LIBRARIES apfield::report nlohmann_json::nlohmann_json PkgConfig::Png)
 target_include_directories(report_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 
 # The study pipeline, checked against the files the command line writes.

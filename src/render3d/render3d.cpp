@@ -29,6 +29,8 @@ struct Gl {
   X(PFNGLBLENDFUNCPROC, BlendFunc)                                           \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
+  X(PFNGLSTENCILFUNCPROC, StencilFunc)                                       \
+  X(PFNGLSTENCILOPPROC, StencilOp)                                           \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                               \
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                               \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)               \
@@ -134,10 +136,14 @@ void main() {
 }
 )";
 
+// Lines are pulled a little towards the eye, so that a line lying on the surface is not hidden by
+// the facets it crosses.
 constexpr const char* kLineVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 view_projection;
-void main() { gl_Position = view_projection * vec4(position, 1.0); }
+uniform vec3 toward_eye;
+uniform float depth_bias;
+void main() { gl_Position = view_projection * vec4(position + toward_eye * depth_bias, 1.0); }
 )";
 
 // Core profile lines are one pixel wide: widen each segment into a screen-space quad.
@@ -165,27 +171,16 @@ out vec4 color;
 void main() { color = flat_color; }
 )";
 
-constexpr const char* kMarkerVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 view_projection;
-uniform float size;
-void main() {
-  gl_Position = view_projection * vec4(position, 1.0);
-  gl_PointSize = size;
-}
-)";
+/// How far lines are pulled towards the eye, in the box's units (its largest x-y side is 1).
+constexpr float kLineDepthBias = 0.01f;
 
-// A round marker with a dark rim.
-constexpr const char* kMarkerFragment = R"(#version 330 core
-uniform vec4 flat_color;
-out vec4 color;
-void main() {
-  vec2 c = gl_PointCoord * 2.0 - 1.0;
-  float r = dot(c, c);
-  if (r > 1.0) discard;
-  color = r > 0.62 ? vec4(0.1, 0.1, 0.1, 1.0) : flat_color;
-}
-)";
+/// How much farther from the eye than the surface at its pixel a marker's point may lie and
+/// still count as in front: the marker is lifted onto the surface, which the mesh only
+/// approximates. In the box's units.
+constexpr float kMarkerDepthTolerance = 0.02f;
+
+/// The eye's distance from the box's centre, in the box's units.
+constexpr float kEyeDistance = 4.0f;
 
 /// The scene's data space mapped into a box centred on the origin, largest x-y side 1.
 struct Box {
@@ -196,6 +191,13 @@ struct Box {
                     static_cast<float>(((p.z() - z_min) / z_span - 0.5) * height));
   }
 };
+
+/// The surface's grid point (i, j), in data space.
+Vec3 surface_point(const SurfaceMesh& s, int i, int j) {
+  const double x = s.x_min + (s.x_max - s.x_min) * i / (s.columns - 1);
+  const double y = s.y_min + (s.y_max - s.y_min) * j / (s.rows - 1);
+  return {x, y, s.heights[static_cast<std::size_t>(j * s.columns + i)]};
+}
 
 Box box_of(const Scene3d& scene) {
   const SurfaceMesh& s = scene.surface;
@@ -233,55 +235,120 @@ Matrix4 look_at(const Vector3f& eye, const Vector3f& up) {
   return view;
 }
 
-/// The view and projection that fit the scene's box into a width x height image.
-Matrix4 view_projection(const Scene3d& scene, int width, int height) {
+/// The view of the scene from the camera, and how far everything drawn in it reaches: the
+/// surface's grid points and the lines' and markers' points.
+struct Framing {
+  Matrix4 view;
+  Eigen::Vector2f low,
+      high;  ///< the projected scene's bounds in view x, y (over depth in perspective)
+  float nearest, farthest;  ///< the depth of its nearest and farthest points
+};
+
+Framing framing(const Scene3d& scene) {
   const Box box = box_of(scene);
-  const double hx = (scene.surface.x_max - scene.surface.x_min) / box.size / 2;
-  const double hy = (scene.surface.y_max - scene.surface.y_min) / box.size / 2;
-  const double hz = box.height / 2;
-  const float distance = 4.0f;
-  const Vector3f eye = eye_direction(scene.camera) * distance;
-  const Matrix4 view = look_at(eye, Vector3f(0, 0, 1));
-  // The box's corners in view space decide how much of the image it may fill.
-  float extent_x = 0, extent_y = 0;
-  float nearest = 1e9f, farthest = 0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector4f p(static_cast<float>(corner & 1 ? hx : -hx),
-                            static_cast<float>(corner & 2 ? hy : -hy),
-                            static_cast<float>(corner & 4 ? hz : -hz), 1.0f);
-    const Eigen::Vector4f v = view * p;
+  Framing bounds{look_at(eye_direction(scene.camera) * kEyeDistance, Vector3f(0, 0, 1)),
+                 Eigen::Vector2f::Constant(1e9f), Eigen::Vector2f::Constant(-1e9f), 1e9f, 0.0f};
+  auto include = [&](const Vec3& point) {
+    const Vector3f p = box(point);
+    const Eigen::Vector4f v = bounds.view * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
     const float depth = -v.z();
-    if (scene.camera.perspective) {
-      extent_x = std::max(extent_x, std::abs(v.x()) / depth);
-      extent_y = std::max(extent_y, std::abs(v.y()) / depth);
-    } else {
-      extent_x = std::max(extent_x, std::abs(v.x()));
-      extent_y = std::max(extent_y, std::abs(v.y()));
-    }
-    nearest = std::min(nearest, depth);
-    farthest = std::max(farthest, depth);
+    Eigen::Vector2f at(v.x(), v.y());
+    if (scene.camera.perspective) at /= depth;
+    bounds.low = bounds.low.cwiseMin(at);
+    bounds.high = bounds.high.cwiseMax(at);
+    bounds.nearest = std::min(bounds.nearest, depth);
+    bounds.farthest = std::max(bounds.farthest, depth);
+  };
+  const SurfaceMesh& s = scene.surface;
+  for (int j = 0; j < s.rows; ++j) {
+    for (int i = 0; i < s.columns; ++i) include(surface_point(s, i, j));
   }
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  const float margin = 1.04f;
-  const float half_height = std::max(extent_y, extent_x / aspect) * margin;
-  const float half_width = half_height * aspect;
-  const float near_plane = std::max(0.05f, nearest - 0.5f);
-  const float far_plane = farthest + 0.5f;
+  for (const Polyline3& line : scene.lines) {
+    for (const Vec3& p : line.points) include(p);
+  }
+  for (const Marker3& marker : scene.markers) include(marker.position);
+  return bounds;
+}
+
+/// The margin on a side `length` px long: the scene's, but at most a quarter of the side.
+float margin_on(const Scene3d& scene, int length) {
+  return static_cast<float>(std::clamp(scene.margin, 0.0, length / 4.0));
+}
+
+/// The projected scene's width and height in view units, never zero.
+Eigen::Vector2f extent_of(const Framing& framing) {
+  return (framing.high - framing.low).cwiseMax(1e-6f);
+}
+
+/// Whether a point resting on the surface (at most kMarkerDepthTolerance above it) lies on the side
+/// of it that the camera cannot see: the drawn triangle under it faces away from the eye, so the
+/// sheet it rests on hides it, however close the depth buffer puts the two.
+bool on_far_side(const Scene3d& scene, const Vec3& point) {
+  const SurfaceMesh& s = scene.surface;
+  const double u = (point.x() - s.x_min) / (s.x_max - s.x_min) * (s.columns - 1);
+  const double v = (point.y() - s.y_min) / (s.y_max - s.y_min) * (s.rows - 1);
+  if (!(u >= 0 && u <= s.columns - 1 && v >= 0 && v <= s.rows - 1)) return false;
+  const int i = std::min(static_cast<int>(u), s.columns - 2);
+  const int j = std::min(static_cast<int>(v), s.rows - 2);
+  // draw_surface's two triangles of the cell, both counterclockwise seen from above: the one
+  // below the diagonal and the one above it.
+  const bool below_diagonal = u - i >= v - j;
+  const Box box = box_of(scene);
+  const Vector3f a = box(surface_point(s, i, j));
+  const Vector3f b = box(surface_point(s, i + 1, below_diagonal ? j : j + 1));
+  const Vector3f c = box(surface_point(s, below_diagonal ? i + 1 : i, j + 1));
+  const Vector3f up = (b - a).cross(c - a);
+  const Vector3f q = box(point);
+  const float ground = a.z() - (up.x() * (q.x() - a.x()) + up.y() * (q.y() - a.y())) / up.z();
+  if (q.z() - ground > kMarkerDepthTolerance) return false;
+  const Vector3f eye = eye_direction(scene.camera);
+  const Vector3f toward_eye = scene.camera.perspective ? Vector3f(eye * kEyeDistance - q) : eye;
+  return up.dot(toward_eye) < 0.0f;
+}
+
+/// The view and projection that fit the projected scene into a width x height image within the
+/// margin, and the depth range they keep.
+struct Projection {
+  Matrix4 transform;
+  float near_plane, far_plane;
+  bool perspective;
+
+  /// The distance from the eye along the view axis of a window depth in [0, 1].
+  float view_distance(float window_depth) const {
+    const float ndc = 2.0f * window_depth - 1.0f;
+    const float n = near_plane, f = far_plane;
+    return perspective ? 2.0f * f * n / ((f + n) - ndc * (f - n)) : (ndc * (f - n) + f + n) / 2.0f;
+  }
+};
+
+Projection view_projection(const Scene3d& scene, int width, int height) {
+  const Framing fit = framing(scene);
+  const Eigen::Vector2f extent = extent_of(fit);
+  const Eigen::Vector2f centre = (fit.low + fit.high) / 2.0f;
+  const float usable_width = static_cast<float>(width) - 2.0f * margin_on(scene, width);
+  const float usable_height = static_cast<float>(height) - 2.0f * margin_on(scene, height);
+  const float pixels_per_unit = std::min(usable_width / extent.x(), usable_height / extent.y());
+  const float half_width = static_cast<float>(width) / pixels_per_unit / 2.0f;
+  const float half_height = static_cast<float>(height) / pixels_per_unit / 2.0f;
+  const float near_plane = std::max(0.05f, fit.nearest - 0.5f);
+  const float far_plane = fit.farthest + 0.5f;
   Matrix4 projection = Matrix4::Zero();
+  projection(0, 0) = 1.0f / half_width;
+  projection(1, 1) = 1.0f / half_height;
   if (scene.camera.perspective) {
-    projection(0, 0) = 1.0f / half_width;
-    projection(1, 1) = 1.0f / half_height;
+    projection(0, 2) = centre.x() / half_width;
+    projection(1, 2) = centre.y() / half_height;
     projection(2, 2) = -(far_plane + near_plane) / (far_plane - near_plane);
     projection(2, 3) = -2.0f * far_plane * near_plane / (far_plane - near_plane);
     projection(3, 2) = -1.0f;
   } else {
-    projection(0, 0) = 1.0f / half_width;
-    projection(1, 1) = 1.0f / half_height;
+    projection(0, 3) = -centre.x() / half_width;
+    projection(1, 3) = -centre.y() / half_height;
     projection(2, 2) = -2.0f / (far_plane - near_plane);
     projection(2, 3) = -(far_plane + near_plane) / (far_plane - near_plane);
     projection(3, 3) = 1.0f;
   }
-  return projection * view;
+  return {projection * fit.view, near_plane, far_plane, scene.camera.perspective};
 }
 
 /// Owns the GL objects of one render; deletes them however the render ends.
@@ -304,50 +371,56 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  Result<RgbaImage, Error> render(const Scene3d& scene) {
+  Result<SceneImage, Error> render(const Scene3d& scene) {
     if (auto error = make_framebuffers()) return Error{ErrorKind::runtime_failure, *error};
     const auto surface = program(kSurfaceVertex, nullptr, kSurfaceFragment);
     const auto lines = program(kLineVertex, kLineGeometry, kFlatFragment);
-    const auto markers = program(kMarkerVertex, nullptr, kMarkerFragment);
-    if (!surface || !lines || !markers) {
-      return Error{ErrorKind::runtime_failure,
-                   "the GL cannot compile apfield's shaders: " + (!surface ? surface.error()
-                                                                  : !lines ? lines.error()
-                                                                           : markers.error())};
+    if (!surface || !lines) {
+      return Error{ErrorKind::runtime_failure, "the GL cannot compile apfield's shaders: " +
+                                                   (!surface ? surface.error() : lines.error())};
     }
-    const Matrix4 transform = view_projection(scene, width_, height_);
+    const Projection projection = view_projection(scene, width_, height_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffers_[0]);
     gl_.Viewport(0, 0, width_, height_);
     gl_.ClearColor(1.0f, 1.0f, 1.0f, 1.0f);
-    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LEQUAL);
     gl_.Enable(GL_MULTISAMPLE);
-    draw_surface(scene, surface.value(), transform);
-    draw_lines(scene, lines.value(), transform);
-    draw_markers(scene, markers.value(), transform);
+    draw_surface(scene, surface.value(), projection.transform);
+    draw_lines(scene, lines.value(), projection.transform);
     if (const GLenum error = gl_.GetError(); error != GL_NO_ERROR) {
       return Error{ErrorKind::runtime_failure,
                    "the GL reported error " + std::to_string(error) + " while drawing"};
     }
-    return read_back();
+    auto image = read_back();
+    if (!image) return image.error();
+    SceneImage result{std::move(image).value(), {}};
+    const std::vector<float> depth = read_depth();
+    for (const Marker3& marker : scene.markers) {
+      result.markers.push_back(marker_view(scene, projection, depth, marker));
+    }
+    return result;
   }
 
  private:
   std::optional<std::string> make_framebuffers() {
     framebuffers_.resize(2);
-    renderbuffers_.resize(3);
+    renderbuffers_.resize(4);
     gl_.GenFramebuffers(2, framebuffers_.data());
-    gl_.GenRenderbuffers(3, renderbuffers_.data());
-    // 4x multisampled colour and depth, resolved into a plain colour buffer for reading.
+    gl_.GenRenderbuffers(4, renderbuffers_.data());
+    // 4x multisampled colour, depth and stencil, resolved into plain colour and depth buffers for
+    // reading.
     gl_.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
     gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width_, height_);
     gl_.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width_, height_);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH24_STENCIL8, width_, height_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffers_[0]);
     gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                 renderbuffers_[0]);
     gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                renderbuffers_[1]);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                 renderbuffers_[1]);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       return "the GL has no multisampled framebuffer of this size";
@@ -357,6 +430,10 @@ class Renderer {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffers_[1]);
     gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                 renderbuffers_[2]);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[3]);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                renderbuffers_[3]);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       return "the GL has no framebuffer of this size";
     }
@@ -429,11 +506,7 @@ class Renderer {
   void draw_surface(const Scene3d& scene, GLuint program, const Matrix4& transform) {
     const SurfaceMesh& s = scene.surface;
     const Box box = box_of(scene);
-    auto point = [&](int i, int j) {
-      const double x = s.x_min + (s.x_max - s.x_min) * i / (s.columns - 1);
-      const double y = s.y_min + (s.y_max - s.y_min) * j / (s.rows - 1);
-      return Vec3(x, y, s.heights[static_cast<std::size_t>(j * s.columns + i)]);
-    };
+    auto point = [&](int i, int j) { return surface_point(s, i, j); };
     std::vector<float> vertices;
     vertices.reserve(static_cast<std::size_t>(s.columns * s.rows) * 7);
     for (int j = 0; j < s.rows; ++j) {
@@ -487,11 +560,21 @@ class Renderer {
     gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
   }
 
+  /// Each line twice: at full strength where it lies in front of the surface, then faded where
+  /// the surface hides it. Lines leave the depth buffer to the surface alone, so that markers are
+  /// tested against the surface only.
   void draw_lines(const Scene3d& scene, GLuint program, const Matrix4& transform) {
     const Box box = box_of(scene);
     set_transform(program, transform);
     gl_.Uniform2f(gl_.GetUniformLocation(program, "viewport"), static_cast<float>(width_),
                   static_cast<float>(height_));
+    const Vector3f eye = eye_direction(scene.camera);
+    gl_.Uniform3f(gl_.GetUniformLocation(program, "toward_eye"), eye.x(), eye.y(), eye.z());
+    gl_.Uniform1f(gl_.GetUniformLocation(program, "depth_bias"), kLineDepthBias);
+    gl_.DepthMask(GL_FALSE);
+    gl_.Enable(GL_BLEND);
+    gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl_.Enable(GL_STENCIL_TEST);
     for (const Polyline3& line : scene.lines) {
       if (line.points.size() < 2) continue;
       std::vector<float> segments;
@@ -503,28 +586,63 @@ class Renderer {
       }
       upload(segments, {3});
       gl_.Uniform1f(gl_.GetUniformLocation(program, "width"), static_cast<float>(line.width / 2));
-      gl_.Uniform4f(gl_.GetUniformLocation(program, "flat_color"),
-                    static_cast<float>(line.color.red), static_cast<float>(line.color.green),
-                    static_cast<float>(line.color.blue), 1.0f);
-      gl_.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(segments.size() / 3));
+      const auto count = static_cast<GLsizei>(segments.size() / 3);
+      gl_.DepthFunc(GL_LEQUAL);
+      gl_.StencilFunc(GL_ALWAYS, 0, 0xff);
+      gl_.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      set_color(program, line.color, 1.0);
+      gl_.DrawArrays(GL_LINES, 0, count);
+      // Each hidden sample is drawn once, so that overlapping segments do not add up their alpha.
+      gl_.Clear(GL_STENCIL_BUFFER_BIT);
+      gl_.DepthFunc(GL_GREATER);
+      gl_.StencilFunc(GL_EQUAL, 0, 0xff);
+      gl_.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+      set_color(program, line.color, kHiddenOpacity);
+      gl_.DrawArrays(GL_LINES, 0, count);
     }
+    gl_.Disable(GL_STENCIL_TEST);
+    gl_.Disable(GL_BLEND);
+    gl_.DepthFunc(GL_LEQUAL);
+    gl_.DepthMask(GL_TRUE);
   }
 
-  /// Markers are drawn last and over everything: start, end and goal must always show.
-  void draw_markers(const Scene3d& scene, GLuint program, const Matrix4& transform) {
-    const Box box = box_of(scene);
-    gl_.Disable(GL_DEPTH_TEST);
-    gl_.Enable(GL_PROGRAM_POINT_SIZE);
-    set_transform(program, transform);
-    for (const Marker3& marker : scene.markers) {
-      const Vector3f q = box(marker.position);
-      upload({q.x(), q.y(), q.z()}, {3});
-      gl_.Uniform1f(gl_.GetUniformLocation(program, "size"), static_cast<float>(marker.size));
-      gl_.Uniform4f(gl_.GetUniformLocation(program, "flat_color"),
-                    static_cast<float>(marker.color.red), static_cast<float>(marker.color.green),
-                    static_cast<float>(marker.color.blue), 1.0f);
-      gl_.DrawArrays(GL_POINTS, 0, 1);
-    }
+  void set_color(GLuint program, const Color& color, double opacity) {
+    gl_.Uniform4f(gl_.GetUniformLocation(program, "flat_color"), static_cast<float>(color.red),
+                  static_cast<float>(color.green), static_cast<float>(color.blue),
+                  static_cast<float>(color.alpha * opacity));
+  }
+
+  /// The surface's depth at every pixel, window depth in [0, 1], rows from the bottom.
+  std::vector<float> read_depth() {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers_[0]);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers_[1]);
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_DEPTH_BUFFER_BIT,
+                        GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers_[1]);
+    std::vector<float> depth(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    return depth;
+  }
+
+  /// Where the marker lands, and whether the surface hides it: it lies on the surface's far side,
+  /// or the surface at its pixel lies in front of it.
+  MarkerView marker_view(const Scene3d& scene, const Projection& projection,
+                         const std::vector<float>& depth, const Marker3& marker) const {
+    const Vector3f q = box_of(scene)(marker.position);
+    const Eigen::Vector4f clip = projection.transform * Eigen::Vector4f(q.x(), q.y(), q.z(), 1.0f);
+    const Eigen::Vector3d ndc = (clip.head<3>() / clip.w()).cast<double>();
+    MarkerView view{{(ndc.x() + 1.0) / 2.0 * width_, (1.0 - ndc.y()) / 2.0 * height_},
+                    on_far_side(scene, marker.position)};
+    const auto column = static_cast<int>(std::floor(view.pixel.x()));
+    const auto row = static_cast<int>(std::floor((ndc.y() + 1.0) / 2.0 * height_));  // GL's, up
+    if (column < 0 || column >= width_ || row < 0 || row >= height_) return view;
+    const float surface = depth[static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) +
+                                static_cast<std::size_t>(column)];
+    view.hidden =
+        view.hidden || projection.view_distance(static_cast<float>((ndc.z() + 1.0) / 2.0)) >
+                           projection.view_distance(surface) + kMarkerDepthTolerance;
+    return view;
   }
 
   Result<RgbaImage, Error> read_back() {
@@ -561,8 +679,8 @@ class Renderer {
 
 }  // namespace
 
-Result<RgbaImage, Error> render_scene(const Scene3d& scene, int width, int height,
-                                      GlBackend backend) {
+Result<SceneImage, Error> render_scene(const Scene3d& scene, int width, int height,
+                                       GlBackend backend) {
   if (width < 16 || height < 16 || width > kMaxImage3dSide || height > kMaxImage3dSide) {
     return Error{ErrorKind::runtime_failure, "a " + std::to_string(width) + " x " +
                                                  std::to_string(height) +
@@ -588,10 +706,18 @@ Result<RgbaImage, Error> render_scene(const Scene3d& scene, int width, int heigh
 Eigen::Vector2d project(const Scene3d& scene, int width, int height, const Vec3& point) {
   const Vector3f q = box_of(scene)(point);
   const Eigen::Vector4f clip =
-      view_projection(scene, width, height) * Eigen::Vector4f(q.x(), q.y(), q.z(), 1.0f);
+      view_projection(scene, width, height).transform * Eigen::Vector4f(q.x(), q.y(), q.z(), 1.0f);
   const auto x = static_cast<double>(clip.x() / clip.w());
   const auto y = static_cast<double>(clip.y() / clip.w());
   return {(x + 1) / 2 * width, (1 - y) / 2 * height};
+}
+
+int fitted_height(const Scene3d& scene, int width) {
+  const Eigen::Vector2f extent = extent_of(framing(scene));
+  const float margin = margin_on(scene, width);
+  const float usable_width = static_cast<float>(width) - 2.0f * margin;
+  const float height = usable_width * extent.y() / extent.x() + 2.0f * margin;
+  return std::clamp(static_cast<int>(std::lround(height)), 16, kMaxImage3dSide);
 }
 
 }  // namespace apfield

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "apfield/core/field_grid.h"
+#include "apfield/figure/marks.h"
 #include "apfield/figure/ticks.h"
 
 namespace apfield::detail {
@@ -95,6 +96,67 @@ class RimLabeller {
   Eigen::Vector2d centre_;
 };
 
+/// The glyph's size, pt, of each mark drawn over a 3D view.
+double mark_size(Mark mark) {
+  switch (mark) {
+    case Mark::start:
+      return 9.0;
+    case Mark::goal:
+      return 14.0;
+    case Mark::end:
+      return 8.0;
+    case Mark::robot:
+      return 10.0;
+    case Mark::local_minimum:
+      return 10.0;
+    case Mark::saddle:
+      return 10.0;
+    case Mark::local_maximum:
+      return 10.0;
+  }
+  return 10.0;
+}
+
+/// A mark's glyphs at picture pixels, faded to kHiddenOpacity when the surface hides them.
+Markers mark_layer(Mark mark, bool hidden) {
+  const MarkStyle& style = mark_style(mark);
+  const double opacity = hidden ? kHiddenOpacity : 1.0;
+  auto faded = [opacity](Color c) {
+    c.alpha *= opacity;
+    return c;
+  };
+  // The legend names each mark once, by its layer in front.
+  return Markers{.shape = style.shape,
+                 .size = mark_size(mark),
+                 .fill = faded(style.fill),
+                 .edge = {faded(style.edge), 1.0},
+                 .label = hidden ? "" : std::string(style.label)};
+}
+
+/// The scene's markers as 2D marks over the picture, in the scene's order: every hidden one,
+/// faded, under every one in front; one legend entry per kind of mark.
+void add_marks(Axes& axes, const Scene3d& scene, const std::vector<MarkerView>& views, int height) {
+  std::vector<Markers> hidden, in_front;
+  std::vector<Mark> kinds;
+  for (std::size_t k = 0; k < scene.markers.size(); ++k) {
+    const Mark mark = scene.markers[k].mark;
+    const auto at =
+        static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), mark) - kinds.begin());
+    if (at == kinds.size()) {
+      kinds.push_back(mark);
+      hidden.push_back(mark_layer(mark, true));
+      in_front.push_back(mark_layer(mark, false));
+    }
+    // Picture pixels run down from the top; the axes' y runs up.
+    const Vec2 position(views[k].pixel.x(), height - views[k].pixel.y());
+    (views[k].hidden ? hidden : in_front)[at].positions.push_back(position);
+  }
+  for (Markers& layer : hidden) {
+    if (!layer.positions.empty()) axes.layers.emplace_back(std::move(layer));
+  }
+  for (Markers& layer : in_front) axes.layers.emplace_back(std::move(layer));
+}
+
 }  // namespace
 
 Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
@@ -164,15 +226,15 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
       scene.lines.push_back(std::move(rim));
     }
   }
+  // In drawing order: the end over the goal it often lies on, as in the 2D figures.
   if (spec.shows(FigureElement::start)) {
-    scene.markers.push_back(
-        {on_surface(run.scenario->simulation.start.position), palette::kStart, 13});
-  }
-  if (spec.shows(FigureElement::end)) {
-    scene.markers.push_back({on_surface(states.back().position), palette::kEnd, 12});
+    scene.markers.push_back({on_surface(run.scenario->simulation.start.position), Mark::start});
   }
   if (spec.shows(FigureElement::goal)) {
-    scene.markers.push_back({on_surface(field.environment.goal), palette::kGoal, 15});
+    scene.markers.push_back({on_surface(field.environment.goal), Mark::goal});
+  }
+  if (spec.shows(FigureElement::end)) {
+    scene.markers.push_back({on_surface(states.back().position), Mark::end});
   }
   return scene;
 }
@@ -181,11 +243,13 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
                                                  const std::vector<FigureRun>& runs) {
   const FigureRun& run = runs.front();
   const Scene3d scene = surface_scene(spec, run);
-  // Rendered at about the size it is shown, 3:2, so that the figure scales it little.
+  // Rendered at about the size it is shown, in the projected scene's own aspect, so that the
+  // figure scales it little and the surface fills it.
   const int width = std::clamp(spec.width, 200, kMaxImage3dSide);
-  const int height = std::clamp(width * 2 / 3, 16, kMaxImage3dSide);
-  auto image = render_scene(scene, width, height);
-  if (!image) return "the 3D view: " + image.error().message;
+  const int height = fitted_height(scene, width);
+  auto view = render_scene(scene, width, height);
+  if (!view) return "the 3D view: " + view.error().message;
+  SceneImage image = std::move(view).value();
 
   Figure figure;
   figure.width = spec.width * 72.0 / spec.dpi;
@@ -203,26 +267,16 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   axes.x = {0, static_cast<double>(width), ""};
   axes.y = {0, static_cast<double>(height), ""};
   axes.layers.emplace_back(
-      Picture{image.value().width, image.value().height, std::move(image).value().pixels});
+      Picture{image.image.width, image.image.height, std::move(image.image.pixels)});
   axes.layers.emplace_back(
       RimLabeller(scene, run.scenario->simulation.field, width, height).labels());
   axes.colorbar = ColorScale{ColorMap::viridis, scene.surface.z_min, scene.surface.z_max,
                              "log₁₀ U, clamped at " + format_tick(scene.surface.z_max, 2)};
-  // The markers and lines are drawn in the 3D image; these layers only name them in the legend.
+  // The lines are drawn in the 3D image; this layer only names the path in the legend.
   if (spec.shows(FigureElement::path)) {
     axes.layers.emplace_back(Path{.stroke = {palette::kPathOnSurface, 2.5}, .label = "trajectory"});
   }
-  for (const auto& [shown, color, label] :
-       {std::tuple{spec.shows(FigureElement::start), palette::kStart, "start"},
-        std::tuple{spec.shows(FigureElement::end), palette::kEnd, "end"},
-        std::tuple{spec.shows(FigureElement::goal), palette::kGoal, "goal"}}) {
-    if (!shown) continue;
-    axes.layers.emplace_back(Markers{.shape = MarkerShape::circle,
-                                     .size = 9.0,
-                                     .fill = color,
-                                     .edge = {{0.1, 0.1, 0.1}, 1.2},
-                                     .label = label});
-  }
+  add_marks(axes, scene, image.markers, height);
   if (spec.shows(FigureElement::obstacles)) {
     axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5},
                                    .closed = true,
