@@ -19,5 +19,5 @@ figure:
     path runs down the valley around the spike.
   show: [contours, obstacles, goal, start, end, path]
   size: [1200, 900]
-  view: {azimuth: -37.5, elevation: 35}
+  view: {azimuth: -37.5, elevation: 50}
   formats: [png, svg, pdf]

@@ -20,5 +20,5 @@ figure:
     cap), and the path threading between them down to the goal, where it circles.
   show: [contours, obstacles, goal, start, end, path]
   size: [1200, 900]
-  view: {azimuth: -20, elevation: 38}
+  view: {azimuth: -20, elevation: 50}
   formats: [png, svg, pdf]
