@@ -81,7 +81,7 @@ void BM_Surface1024(benchmark::State& state) {
       state.SkipWithError(image.error().message.c_str());
       return;
     }
-    benchmark::DoNotOptimize(image.value().pixels.data());
+    benchmark::DoNotOptimize(image.value().image.pixels.data());
   }
 }
 BENCHMARK(BM_Surface1024)->Unit(benchmark::kMillisecond);

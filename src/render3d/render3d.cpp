@@ -239,8 +239,8 @@ Matrix4 look_at(const Vector3f& eye, const Vector3f& up) {
 /// surface's grid points and the lines' and markers' points.
 struct Framing {
   Matrix4 view;
-  Eigen::Vector2f low,
-      high;  ///< the projected scene's bounds in view x, y (over depth in perspective)
+  Eigen::Vector2f low;      ///< the projected scene's least view x, y (over depth in perspective)
+  Eigen::Vector2f high;     ///< its greatest
   float nearest, farthest;  ///< the depth of its nearest and farthest points
 };
 
@@ -393,10 +393,10 @@ class Renderer {
       return Error{ErrorKind::runtime_failure,
                    "the GL reported error " + std::to_string(error) + " while drawing"};
     }
+    const std::vector<float> depth = read_depth();
     auto image = read_back();
     if (!image) return image.error();
     SceneImage result{std::move(image).value(), {}};
-    const std::vector<float> depth = read_depth();
     for (const Marker3& marker : scene.markers) {
       result.markers.push_back(marker_view(scene, projection, depth, marker));
     }
@@ -612,7 +612,8 @@ class Renderer {
                   static_cast<float>(color.alpha * opacity));
   }
 
-  /// The surface's depth at every pixel, window depth in [0, 1], rows from the bottom.
+  /// The surface's depth at every pixel, window depth in [0, 1], rows from the bottom. read_back,
+  /// called next, reports the GL's errors.
   std::vector<float> read_depth() {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers_[0]);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers_[1]);
