@@ -18,6 +18,7 @@ add_library(apfield_core
   core/number_format.cpp
   core/obstacle.cpp
   core/controller.cpp
+  core/critical_points.cpp
   core/error.cpp
   core/field_grid.cpp
   core/outcome.cpp

@@ -51,6 +51,7 @@ add_test(NAME readme_commands
 apfield_add_test(core_tests
   core/basin_test.cpp
   core/batch_simulation_test.cpp
+  core/critical_points_test.cpp
   core/error_test.cpp
   core/field_grid_test.cpp
   core/obstacle_test.cpp
