@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/metric.h"
 #include "apfield/core/number_format.h"
 
@@ -48,6 +49,33 @@ std::string fixed(double x, int decimals) {
 
 std::string point_text(const Vec2& p) {
   return "(" + fixed(p.x(), 4) + ", " + fixed(p.y(), 4) + ")";
+}
+
+nlohmann::ordered_json critical_points_json(const Scenario& scenario) {
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  for (const CriticalPoint& point :
+       find_critical_points(scenario.simulation.field, scenario.workspace)) {
+    points.push_back({{"kind", to_string(point.kind)},
+                      {"position", {point.position.x(), point.position.y()}},
+                      {"potential", point.potential}});
+  }
+  return points;
+}
+
+/// One line per critical point of U, with its distance to the goal: where the robot may really be
+/// going.
+std::string critical_points_text(const Scenario& scenario) {
+  const std::vector<CriticalPoint> points =
+      find_critical_points(scenario.simulation.field, scenario.workspace);
+  if (points.empty()) return "  no critical point of U in the free workspace\n";
+  const Vec2 goal = scenario.simulation.field.environment.goal;
+  std::string text = "  critical points of U:\n";
+  for (const CriticalPoint& point : points) {
+    text += "    " + std::string(to_string(point.kind)) + " at " + point_text(point.position) +
+            ", U = " + readable(point.potential) + ", " + fixed((point.position - goal).norm(), 4) +
+            " m from the goal\n";
+  }
+  return text;
 }
 
 }  // namespace
@@ -96,6 +124,7 @@ std::string run_json(const Scenario& scenario, const std::string& scenario_file,
                        {"y", escape.position.y()}});
   }
   with_metrics["escapes"] = escapes;
+  with_metrics["critical_points"] = critical_points_json(scenario);
   for (Metric metric : all_metrics()) {
     if (metric == Metric::steps || metric == Metric::final_distance ||
         metric == Metric::final_gradient_norm) {
@@ -145,7 +174,7 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
   text += "  control effort " + fixed(m.control_effort, 3);
   if (m.turn_effort) text += ", turning " + fixed(*m.turn_effort, 3) + " rad";
   text += ", " + fixed(m.revolutions, 2) + " revolutions around the goal\n";
-  return text;
+  return text + critical_points_text(scenario);
 }
 
 std::string summary_csv_header() {

@@ -114,6 +114,22 @@ TEST_F(Cli, SimulatePrintsASummaryAndWritesBothFiles) {
   EXPECT_NE(read_file(dir_ / "run.json").find("\"outcome\": \"max_steps\""), std::string::npos);
 }
 
+TEST_F(Cli, SimulateListsTheCriticalPointsOfU) {
+  const CommandRun run = apfield("simulate " + figure("fig07_unicycle_beta20_trajectory") +
+                                 " --json " + path("run.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("  critical points of U:\n    minimum at (6.9397, 6.9397)"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("1.3289 m from the goal"), std::string::npos) << run.out;
+  const std::string json = read_file(dir_ / "run.json");
+  const std::size_t list = json.find("\"critical_points\": [");
+  ASSERT_NE(list, std::string::npos) << json;
+  EXPECT_NE(json.find("\"kind\": \"minimum\"", list), std::string::npos) << json;
+  EXPECT_NE(json.find("\"kind\": \"saddle\"", list), std::string::npos) << json;
+  EXPECT_NE(json.find("\"potential\": ", list), std::string::npos) << json;
+}
+
 TEST_F(Cli, ABadScenarioExitsWithTwoNamesTheLineAndWritesNothing) {
   {
     std::ofstream bad(dir_ / "bad.yaml");

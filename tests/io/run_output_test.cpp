@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "apfield/core/critical_points.h"
+
 namespace apfield {
 namespace {
 
@@ -63,6 +65,57 @@ TEST(RunJson, WritesNullForAGoalNeverReached) {
   const auto json = nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input)));
   EXPECT_TRUE(json["time_to_reach"].is_null());
   EXPECT_EQ(json["outcome"], "max_steps");
+}
+
+/// The lab's Figure 7 case: beta = 20 alpha, the point obstacle at (5, 5) next to the goal.
+Scenario beta20_scenario() {
+  SimulationInput input = testing::lab_integrator_one_point_obstacle();
+  input.field.environment.obstacles = {{.center = {5, 5}, .radius = 0}};
+  input.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{20.0}};
+  return scenario_of(input);
+}
+
+TEST(RunJson, ListsTheCriticalPointsOfU) {
+  const Scenario scenario = beta20_scenario();
+  const auto json =
+      nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(scenario.simulation)));
+  const std::vector<CriticalPoint> expected =
+      find_critical_points(scenario.simulation.field, scenario.workspace);
+  ASSERT_EQ(expected.size(), 2u);
+  const auto& points = json.at("critical_points");
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0]["kind"], "minimum");
+  EXPECT_EQ(points[1]["kind"], "saddle");
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(points[i]["position"].size(), 2u);
+    EXPECT_EQ(points[i]["position"][0].get<double>(), expected[i].position.x());
+    EXPECT_EQ(points[i]["position"][1].get<double>(), expected[i].position.y());
+    EXPECT_EQ(points[i]["potential"].get<double>(), expected[i].potential);
+  }
+}
+
+TEST(RunJson, AnEmptyListWhenUHasNoCriticalPoint) {
+  SimulationInput input = testing::lab_integrator_one_point_obstacle();
+  input.field.terms = {KhatibRepulsion{.weight = 1.0, .influence = 2.0}};
+  const Scenario scenario = scenario_of(input);
+  const auto json = nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input)));
+  EXPECT_TRUE(json.at("critical_points").is_array());
+  EXPECT_TRUE(json.at("critical_points").empty());
+  EXPECT_NE(run_summary(scenario, "s.yaml", simulate(input))
+                .find("no critical point of U in the free workspace"),
+            std::string::npos);
+}
+
+TEST(RunSummary, ListsTheCriticalPointsOfU) {
+  const Scenario scenario = beta20_scenario();
+  const std::string summary = run_summary(scenario, "s.yaml", simulate(scenario.simulation));
+  // The closed form puts the minimum 1.3289 m beyond the goal and the saddle 1.7717 m behind the
+  // obstacle, both on the diagonal (critical_points_test.cpp).
+  EXPECT_NE(summary.find("  critical points of U:\n"
+                         "    minimum at (6.9397, 6.9397), U = 9.05696, 1.3289 m from the goal\n"
+                         "    saddle at (3.7472, 3.7472), U = 21.4386, 3.1859 m from the goal\n"),
+            std::string::npos)
+      << summary;
 }
 
 TEST(RunSummary, SaysHowTheRunEndedAndWhere) {
