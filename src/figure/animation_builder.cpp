@@ -103,7 +103,7 @@ class AnimationBuilder {
   }
 
   /// What is drawn over the tracks, in the static figure's order: the start pose, the start
-  /// marker, the ends (on the last frame) and the goal ring.
+  /// marker, the ends (on the last frame), the critical points of U and the goal ring.
   void add_overlays(Animation& animation, const std::vector<const FigureRun*>& runs) const {
     const Scenario& scenario = *runs.front()->scenario;
     std::vector<Overlay>& overlays = animation.overlays.back();
@@ -121,6 +121,7 @@ class AnimationBuilder {
     }
     append(ends, true);
     Axes goal;
+    builder_.add_critical_points(goal, scenario);
     builder_.add_goal(goal, scenario);
     append(goal, false);
   }

@@ -89,6 +89,7 @@ Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   builder.add_poses(axes, run);
   builder.add_start(axes, *run.scenario);
   builder.add_end(axes, run, kEnd);
+  builder.add_critical_points(axes, *run.scenario);
   builder.add_goal(axes, *run.scenario);
   return axes;
 }
@@ -109,6 +110,8 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
   for (std::size_t i = 0; i < runs.size(); ++i) {
     builder.add_end(axes, runs[i], series_color(i, runs.size()));
   }
+  // Those of the field the background shows, the first run's.
+  builder.add_critical_points(axes, first);
   builder.add_goal(axes, first);
   return axes;
 }

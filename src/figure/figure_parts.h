@@ -9,15 +9,18 @@
 
 #include "map_layers.h"
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/field_grid.h"
 #include "apfield/figure/contours.h"
 #include "apfield/figure/figure_builder.h"
+#include "apfield/figure/marks.h"
 
 namespace apfield::detail {
 
 // How build_figure draws each part of a workspace map, shared with the animations built from the
 // same parts (animation_builder.cpp), so that an animation's last frame is the static figure.
 constexpr int kHeatmapColumns = 240;
+constexpr double kCriticalPointSize = 10.0;  // pt
 
 /// A scale over the bulk of `values` (2nd to 98th percentile, or 0th to 97th for a potential whose
 /// spikes at point obstacles would otherwise flatten everything else).
@@ -141,6 +144,27 @@ class FigureBuilder {
                 .fill = {palette::kGoal.red, palette::kGoal.green, palette::kGoal.blue, 0.2},
                 .edge = {palette::kGoal, 2.4},
                 .label = "goal"});
+  }
+
+  /// The minima, saddles and maxima of U, one layer per kind present, each with its mark and
+  /// legend entry. Drawn over the end marker: a robot that stalls does so at a minimum, and the
+  /// minimum is what explains it.
+  void add_critical_points(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::critical_points)) return;
+    const std::vector<CriticalPoint> points =
+        find_critical_points(scenario.simulation.field, scenario.workspace);
+    for (CriticalKind kind : {CriticalKind::minimum, CriticalKind::saddle, CriticalKind::maximum}) {
+      const MarkStyle& style = mark_style(critical_point_mark(kind));
+      Markers markers{.shape = style.shape,
+                      .size = kCriticalPointSize,
+                      .fill = style.fill,
+                      .edge = {style.edge, 0.8},
+                      .label = std::string(style.label)};
+      for (const CriticalPoint& point : points) {
+        if (point.kind == kind) markers.positions.push_back(point.position);
+      }
+      if (!markers.positions.empty()) axes.layers.emplace_back(std::move(markers));
+    }
   }
 
   void add_end(Axes& axes, const FigureRun& run, const Color& fill) const {

@@ -15,7 +15,7 @@ struct ElementName {
   FigureElement element;
 };
 
-constexpr std::array<ElementName, 9> kElements{{
+constexpr std::array<ElementName, 10> kElements{{
     {"field", FigureElement::field},
     {"potential", FigureElement::potential},
     {"contours", FigureElement::contours},
@@ -25,6 +25,7 @@ constexpr std::array<ElementName, 9> kElements{{
     {"end", FigureElement::end},
     {"path", FigureElement::path},
     {"pose", FigureElement::pose},
+    {"critical_points", FigureElement::critical_points},
 }};
 
 std::string element_names() {

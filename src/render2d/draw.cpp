@@ -365,9 +365,23 @@ void draw_marker(cairo_t* cr, MarkerShape shape, double x, double y, double size
   cairo_new_path(cr);
   add_marker(cr, shape, x, y, size);
   if (shape == MarkerShape::cross) {
+    // A cross has no inside to fill: its strokes are drawn in the fill colour over strokes of the
+    // edge colour, and those over a light halo, so that it reads on white and on a dark heat map.
+    const double core = std::max(1.5, edge.width);
+    const double outline = edge.width > 0 ? core + 2.0 * edge.width : core;
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    set_color(cr, palette::kMarkHalo);
+    cairo_set_line_width(cr, outline + 2.0);
+    cairo_stroke_preserve(cr);
+    if (edge.width > 0) {
+      set_color(cr, edge.color);
+      cairo_set_line_width(cr, outline);
+      cairo_stroke_preserve(cr);
+    }
     set_color(cr, fill);
-    cairo_set_line_width(cr, std::max(1.5, edge.width));
+    cairo_set_line_width(cr, core);
     cairo_stroke(cr);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     return;
   }
   set_color(cr, fill);

@@ -5,11 +5,36 @@
 #include <limits>
 #include <numbers>
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/field_grid.h"
+#include "apfield/figure/marks.h"
 #include "apfield/figure/ticks.h"
 
 namespace apfield::detail {
 namespace {
+
+constexpr double kCriticalPointSize = 12.0;  // px
+
+/// The kinds of critical point of the run's U, each once, in the order of CriticalKind.
+std::vector<CriticalKind> critical_kinds(const FigureRun& run) {
+  std::vector<CriticalKind> kinds;
+  for (const CriticalPoint& point :
+       find_critical_points(run.scenario->simulation.field, run.scenario->workspace)) {
+    if (std::find(kinds.begin(), kinds.end(), point.kind) == kinds.end()) {
+      kinds.push_back(point.kind);
+    }
+  }
+  return kinds;
+}
+
+/// A legend entry for round 3D markers of this colour.
+Markers marker_legend(const Color& color, std::string label) {
+  return Markers{.shape = MarkerShape::circle,
+                 .size = 9.0,
+                 .fill = color,
+                 .edge = {{0.1, 0.1, 0.1}, 1.2},
+                 .label = std::move(label)};
+}
 
 double log_potential(const PotentialField& field, const Vec2& p, double cap) {
   const std::optional<FieldSample> at = sample(field, p);
@@ -164,6 +189,13 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
       scene.lines.push_back(std::move(rim));
     }
   }
+  if (spec.shows(FigureElement::critical_points)) {
+    for (const CriticalPoint& point : find_critical_points(field, w)) {
+      scene.markers.push_back({on_surface(point.position),
+                               mark_style(critical_point_mark(point.kind)).fill,
+                               kCriticalPointSize});
+    }
+  }
   if (spec.shows(FigureElement::start)) {
     scene.markers.push_back(
         {on_surface(run.scenario->simulation.start.position), palette::kStart, 13});
@@ -216,12 +248,13 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
        {std::tuple{spec.shows(FigureElement::start), palette::kStart, "start"},
         std::tuple{spec.shows(FigureElement::end), palette::kEnd, "end"},
         std::tuple{spec.shows(FigureElement::goal), palette::kGoal, "goal"}}) {
-    if (!shown) continue;
-    axes.layers.emplace_back(Markers{.shape = MarkerShape::circle,
-                                     .size = 9.0,
-                                     .fill = color,
-                                     .edge = {{0.1, 0.1, 0.1}, 1.2},
-                                     .label = label});
+    if (shown) axes.layers.emplace_back(marker_legend(color, label));
+  }
+  if (spec.shows(FigureElement::critical_points)) {
+    for (CriticalKind kind : critical_kinds(run)) {
+      const MarkStyle& style = mark_style(critical_point_mark(kind));
+      axes.layers.emplace_back(marker_legend(style.fill, std::string(style.label)));
+    }
   }
   if (spec.shows(FigureElement::obstacles)) {
     axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5},

@@ -3,6 +3,10 @@
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 
+#include "apfield/core/critical_points.h"
+#include "apfield/figure/figure_layout.h"
+#include "apfield/figure/marks.h"
+
 namespace apfield {
 namespace {
 
@@ -73,6 +77,41 @@ TEST(BuildFigure, ShowsOnlyTheChosenLayers) {
   EXPECT_EQ(layers_of<Discs>(axes)[0]->radii, (std::vector<double>{0.2, 0.2}));
   ASSERT_EQ(layers_of<Lines>(axes).size(), 1u);  // the start pose glyph
   EXPECT_EQ(layers_of<Lines>(axes)[0]->polylines.size(), 1u);
+}
+
+TEST(BuildFigure, MarksEachKindOfCriticalPointWithItsOwnMarkAndLegendEntry) {
+  const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::path, FigureElement::critical_points};
+  const Figure figure = build_figure(spec, {{"", &scenario, &result}});
+  const std::vector<const Markers*> markers = layers_of<Markers>(figure.panels[0]);
+  ASSERT_EQ(markers.size(), 2u);  // a minimum and a saddle; no maximum, so no layer for one
+  const std::vector<CriticalPoint> points =
+      find_critical_points(scenario.simulation.field, scenario.workspace);
+  const std::array kinds{CriticalKind::minimum, CriticalKind::saddle};
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    const MarkStyle& style = mark_style(critical_point_mark(kinds[i]));
+    EXPECT_EQ(markers[i]->shape, style.shape);
+    EXPECT_EQ(markers[i]->fill, style.fill);
+    EXPECT_EQ(markers[i]->edge.color, style.edge);
+    EXPECT_EQ(markers[i]->label, style.label);
+    ASSERT_EQ(markers[i]->positions.size(), 1u);
+    EXPECT_EQ(markers[i]->positions[0], points[i].position);
+  }
+  std::vector<std::string> labels;
+  for (const LegendItem& item : legend_items(figure)) labels.push_back(item.label);
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "local minimum"), labels.end());
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "saddle"), labels.end());
+  EXPECT_EQ(std::find(labels.begin(), labels.end(), "local maximum"), labels.end());
+}
+
+TEST(BuildFigure, DrawsNoCriticalPointsUnlessShown) {
+  const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());
+  const SimulationResult result = simulate(scenario.simulation);
+  FigureSpec spec;
+  spec.show = {FigureElement::path, FigureElement::field};
+  EXPECT_TRUE(layers_of<Markers>(build_figure(spec, {{"", &scenario, &result}}).panels[0]).empty());
 }
 
 TEST(BuildFigure, OverlaysVariedRunsAndNamesWhatVaried) {

@@ -35,7 +35,7 @@ TEST(FigureSection, ReadsEveryKey) {
   size: [1000, 600]
   dpi: 150
   formats: [svg, pdf]
-  show: [potential, contours, obstacles, path, pose]
+  show: [potential, contours, obstacles, path, pose, critical_points]
   field: {spacing: 0.5}
   contours: 8
   legend: outside
@@ -50,6 +50,7 @@ TEST(FigureSection, ReadsEveryKey) {
   EXPECT_EQ(spec.dpi, 150.0);
   EXPECT_EQ(spec.formats, (std::vector{ImageFormat::svg, ImageFormat::pdf}));
   EXPECT_TRUE(spec.shows(FigureElement::pose));
+  EXPECT_TRUE(spec.shows(FigureElement::critical_points));
   EXPECT_FALSE(spec.shows(FigureElement::field));
   EXPECT_EQ(spec.field_spacing, 0.5);
   EXPECT_EQ(spec.contour_levels, 8);

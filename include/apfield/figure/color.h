@@ -39,6 +39,7 @@ inline constexpr Color kArrow{0.50, 0.58, 0.70};          ///< field arrows on w
 inline constexpr Color kArrowOnHeatmap{1.0, 1.0, 1.0, 0.75};  ///< field arrows over a heat map
 inline constexpr Color kPoseEdge{0.05, 0.05, 0.05};           ///< the outline of a unicycle's pose
 inline constexpr Color kPoseFill{1, 1, 1, 0.85};              ///< the inside of a unicycle's pose
+inline constexpr Color kMarkHalo{1, 1, 1, 0.85};  ///< under a cross mark's strokes, on any ground
 }  // namespace palette
 
 /// The colour written as "#rrggbb" (alpha left out), as HTML and SVG spell it.

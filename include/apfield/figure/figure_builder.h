@@ -22,6 +22,7 @@ enum class FigureElement {
   end,    ///< the final position
   path,   ///< the trajectory
   pose,   ///< the unicycle's pose glyph at the start and end
+  critical_points,  ///< the minima, saddles and maxima of U (core/critical_points.h)
 };
 
 /// How field arrows are coloured.

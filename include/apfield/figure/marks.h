@@ -3,6 +3,7 @@
 #include <array>
 #include <string_view>
 
+#include "apfield/core/critical_points.h"
 #include "apfield/figure/color.h"
 #include "apfield/figure/figure.h"
 
@@ -34,6 +35,19 @@ inline constexpr std::array kMarkStyles{
     MarkStyle{Mark::local_maximum, MarkerShape::diamond, okabe_ito::kSkyBlue, okabe_ito::kBlack,
               "local maximum"},
 };
+
+/// The mark of a critical point of U of this kind.
+constexpr Mark critical_point_mark(CriticalKind kind) {
+  switch (kind) {
+    case CriticalKind::minimum:
+      return Mark::local_minimum;
+    case CriticalKind::saddle:
+      return Mark::saddle;
+    case CriticalKind::maximum:
+      return Mark::local_maximum;
+  }
+  return Mark::local_minimum;
+}
 
 /// The style of one mark.
 constexpr const MarkStyle& mark_style(Mark mark) {
