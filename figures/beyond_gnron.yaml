@@ -16,10 +16,10 @@ figure:
   caption: >-
     The single integrator of the β = 20α case for 10 s with three repulsions of the same weight.
     The lab's 1/|d| and Khatib's FIRAS (influence 2 m, which reaches past the goal) both move the
-    minimum of U off the goal, and the robot stalls there: 1.3 m and 0.29 m away. Ge and Cui
-    multiply FIRAS by |p − g|², which vanishes at the goal, so the goal is the minimum again and the
-    robot reaches it.
-  show: [field, obstacles, goal, start, end, path]
+    minimum of U off the goal (the triangle), and the robot stalls there: 1.3 m and 0.29 m away.
+    Ge and Cui multiply FIRAS by |p − g|², which vanishes at the goal, so the goal is the minimum
+    again and the robot reaches it. Each field also has a saddle behind the obstacle (the cross).
+  show: [field, obstacles, goal, start, end, path, critical_points]
   vary:
     key: potential.repulsive
     values:

@@ -16,6 +16,7 @@ figure:
   caption: >-
     Figure 6: The robot's initial pose relative to the obstacle at (5, 5), the goal and the
     gradient field with β = 20α. Near the goal the arrows point away from it: the
-    repulsion dominates.
-  show: [field, obstacles, goal, start, pose]
+    repulsion dominates. They converge instead on the only minimum of U (the triangle), 1.3 m
+    beyond the goal; the cross is the saddle of U behind the obstacle.
+  show: [field, obstacles, goal, start, pose, critical_points]
   formats: [png, svg, pdf]

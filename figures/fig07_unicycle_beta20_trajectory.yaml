@@ -16,7 +16,10 @@ figure:
   caption: >-
     Figure 7: With β = 20α the robot avoids the obstacle from much farther away. Because the
     obstacle is close to the goal, the repulsion stays dominant there and the goal is unreachable:
-    the robot is carried past it toward the only minimum of U, about 1.3 m beyond the goal, and is
-    still circling it, 1.4 m from the goal, when the 299 steps end.
-  show: [field, obstacles, goal, start, end, path, pose]
+    the robot is carried past it toward the only minimum of U (the triangle), 1.3 m beyond the
+    goal, and is still circling it, 1.4 m from the goal, when the 299 steps end; the cross is the
+    saddle of U behind the obstacle. The lab's own Figure 7 swings wider and ends right of the
+    goal, near (8.1, 6.0): its unicycle script adds the single obstacle a second time as its
+    "obstacle 2", an effective β of 40. apfield counts the obstacle once.
+  show: [field, obstacles, goal, start, end, path, pose, critical_points]
   formats: [png, svg, pdf]

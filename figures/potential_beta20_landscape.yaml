@@ -15,8 +15,9 @@ simulation: {dt: 0.01, steps: 299}
 figure:
   caption: >-
     The potential U of Figures 6-7 (log scale, with contour lines): with β = 20α the
-    repulsion of the obstacle at (5, 5) lifts the goal out of the valley; the only minimum lies
-    about 1.3 m beyond it, where the robot ends up circling.
-  show: [potential, contours, field, obstacles, goal, start, end, path]
+    repulsion of the obstacle at (5, 5) lifts the goal out of the valley; the only minimum (the
+    triangle) lies 1.3 m beyond it, where the robot ends up circling, and behind the obstacle
+    the valley's rim dips to a saddle (the cross).
+  show: [potential, contours, field, obstacles, goal, start, end, path, critical_points]
   field: {spacing: 0.5}
   formats: [png, svg, pdf]

@@ -16,9 +16,10 @@ figure:
   kind: surface
   caption: >-
     The potential of Figures 6-7: with β = 20α the obstacle's repulsion raises the ground around
-    the goal, whose marker sits on the slope; the valley floor, the only minimum, lies beyond it,
-    and the robot's path ends circling in that hollow. This is why the goal is unreachable.
-  show: [contours, obstacles, goal, start, end, path]
+    the goal, whose marker sits on the slope; the valley floor, the only minimum of U, lies 1.3 m
+    beyond it, and the robot's path ends circling in that hollow. This is why the goal is
+    unreachable. Behind the tower of the obstacle the rim of the valley dips to a saddle.
+  show: [contours, obstacles, goal, start, end, path, critical_points]
   size: [1200, 900]
   view: {azimuth: 125, elevation: 38}
   formats: [png, svg, pdf]
