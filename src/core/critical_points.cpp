@@ -1,7 +1,6 @@
 #include "apfield/core/critical_points.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numbers>
 #include <tuple>
@@ -86,8 +85,9 @@ struct Converged {
   double gradient_norm = 0.0;
 };
 
-/// Damped Newton steps from `seed` until they stop reducing |grad U|; empty when they leave the
-/// domain of U or meet a flat region (a zero Hessian), which has no isolated critical point.
+/// Damped Newton steps from `position` until they stop reducing |grad U|; empty where U or its
+/// Hessian has no value, or in a flat region (a zero Hessian), which has no isolated critical
+/// point.
 std::optional<Converged> converge(const PotentialField& potential, Vec2 position, double scale) {
   std::optional<Vec2> gradient_there = gradient(potential, position);
   std::optional<Eigen::Matrix2d> hessian = potential_hessian(potential, position, scale);
