@@ -105,7 +105,8 @@ class AnimationBuilder {
   }
 
   /// What is drawn over the tracks, in the static figure's order: the start pose, the start
-  /// marker, the goal, the ends (on the last frame) and the goal's tolerance.
+  /// marker, the goal, the ends (on the last frame), the critical points of U and the goal's
+  /// tolerance.
   void add_overlays(Animation& animation, const std::vector<const FigureRun*>& runs) const {
     const Scenario& scenario = *runs.front()->scenario;
     std::vector<Overlay>& overlays = animation.overlays.back();
@@ -124,9 +125,10 @@ class AnimationBuilder {
           runs.size() == 1 ? mark_style(Mark::end).fill : detail::series_color(i, runs.size()));
     }
     append(ends, true);
-    Axes tolerance;
-    builder_.add_goal_tolerance(tolerance, scenario);
-    append(tolerance, false);
+    Axes on_top;
+    builder_.add_critical_points(on_top, scenario);
+    builder_.add_goal_tolerance(on_top, scenario);
+    append(on_top, false);
   }
 
  private:

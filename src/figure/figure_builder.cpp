@@ -97,6 +97,7 @@ Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   builder.add_start(axes, *run.scenario);
   builder.add_goal(axes, *run.scenario);
   builder.add_end(axes, run, mark_style(Mark::end).fill);
+  builder.add_critical_points(axes, *run.scenario);
   builder.add_goal_tolerance(axes, *run.scenario);
   return axes;
 }
@@ -120,6 +121,8 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
   for (std::size_t i = 0; i < runs.size(); ++i) {
     builder.add_end(axes, runs[i], colors[i]);
   }
+  // Those of the field the background shows, the first run's.
+  builder.add_critical_points(axes, first);
   builder.add_goal_tolerance(axes, first);
   return axes;
 }

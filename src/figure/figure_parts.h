@@ -9,6 +9,7 @@
 
 #include "map_layers.h"
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/field_grid.h"
 #include "apfield/core/number_format.h"
 #include "apfield/figure/contours.h"
@@ -20,6 +21,7 @@ namespace apfield::detail {
 // How build_figure draws each part of a workspace map, shared with the animations built from the
 // same parts (animation_builder.cpp), so that an animation's last frame is the static figure.
 constexpr int kHeatmapColumns = 240;
+constexpr double kCriticalPointSize = 10.0;  // pt
 
 /// The casing under a path drawn over a heat map: near-white reads on every colour of viridis.
 constexpr Color kPathCasing{1.0, 1.0, 1.0, 0.85};
@@ -150,6 +152,27 @@ class FigureBuilder {
     ring.polylines.push_back(
         circle_outline(scenario.simulation.field.environment.goal, tolerance, 96));
     axes.layers.emplace_back(std::move(ring));
+  }
+
+  /// The minima, saddles and maxima of U, one layer per kind present, each with its mark and
+  /// legend entry. Drawn over the end marker: a robot that stalls does so at a minimum, and the
+  /// minimum is what explains it.
+  void add_critical_points(Axes& axes, const Scenario& scenario) const {
+    if (!spec_.shows(FigureElement::critical_points)) return;
+    const std::vector<CriticalPoint> points =
+        find_critical_points(scenario.simulation.field, scenario.workspace);
+    for (CriticalKind kind : {CriticalKind::minimum, CriticalKind::saddle, CriticalKind::maximum}) {
+      const MarkStyle& style = mark_style(critical_point_mark(kind));
+      Markers markers{.shape = style.shape,
+                      .size = kCriticalPointSize,
+                      .fill = style.fill,
+                      .edge = {style.edge, 0.8},
+                      .label = std::string(style.label)};
+      for (const CriticalPoint& point : points) {
+        if (point.kind == kind) markers.positions.push_back(point.position);
+      }
+      if (!markers.positions.empty()) axes.layers.emplace_back(std::move(markers));
+    }
   }
 
   /// Where the run ended: the end mark, in `fill` (the end's own colour, or an overlaid run's).

@@ -128,6 +128,8 @@ void CairoCanvas::fill_preserve() { cairo_fill_preserve(cr_); }
 
 void CairoCanvas::stroke() { cairo_stroke(cr_); }
 
+void CairoCanvas::stroke_preserve() { cairo_stroke_preserve(cr_); }
+
 void CairoCanvas::clip() { cairo_clip(cr_); }
 
 void CairoCanvas::draw_image(const Image& image, double x, double y, double pixel_width,

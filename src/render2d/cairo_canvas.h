@@ -33,6 +33,7 @@ class CairoCanvas final : public Canvas {
   void fill() override;
   void fill_preserve() override;
   void stroke() override;
+  void stroke_preserve() override;
   void clip() override;
   void draw_image(const Image& image, double x, double y, double pixel_width, double pixel_height,
                   ImageFilter filter, ImageExtend extend) override;

@@ -114,6 +114,8 @@ class Canvas {
   virtual void fill_preserve() = 0;
   /// Strokes the current path with the line style and clears it.
   virtual void stroke() = 0;
+  /// Strokes the current path with the line style and keeps it.
+  virtual void stroke_preserve() = 0;
   /// Intersects the clip with the current path and clears it.
   virtual void clip() = 0;
 

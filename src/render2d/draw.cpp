@@ -336,9 +336,23 @@ void draw_marker(Canvas& canvas, MarkerShape shape, double x, double y, double s
   canvas.new_path();
   add_marker(canvas, shape, x, y, size);
   if (shape == MarkerShape::cross) {
+    // A cross has no inside to fill: its strokes are drawn in the fill colour over strokes of the
+    // edge colour, and those over a light halo, so that it reads on white and on a dark heat map.
+    const double core = std::max(1.5, edge.width);
+    const double outline = edge.width > 0 ? core + 2.0 * edge.width : core;
+    canvas.set_line_cap(LineCap::round);
+    canvas.set_color(palette::kMarkHalo);
+    canvas.set_line_width(outline + 2.0);
+    canvas.stroke_preserve();
+    if (edge.width > 0) {
+      canvas.set_color(edge.color);
+      canvas.set_line_width(outline);
+      canvas.stroke_preserve();
+    }
     canvas.set_color(fill);
-    canvas.set_line_width(std::max(1.5, edge.width));
+    canvas.set_line_width(core);
     canvas.stroke();
+    canvas.set_line_cap(LineCap::butt);
     return;
   }
   canvas.set_color(fill);

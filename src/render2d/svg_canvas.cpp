@@ -273,6 +273,11 @@ void SvgCanvas::fill_preserve() {
 }
 
 void SvgCanvas::stroke() {
+  stroke_preserve();
+  new_path();
+}
+
+void SvgCanvas::stroke_preserve() {
   if (!path_.empty() && state_.line_width > 0) {
     std::string element = "<path d=\"" + path_ + "\" fill=\"none\" stroke=\"" + state_.paint.value +
                           "\"" + opacity("stroke-opacity", state_.paint.opacity) +
@@ -289,7 +294,6 @@ void SvgCanvas::stroke() {
     }
     emit(element + "/>");
   }
-  new_path();
 }
 
 void SvgCanvas::clip() {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/field_grid.h"
 #include "apfield/figure/marks.h"
 #include "apfield/figure/ticks.h"
@@ -226,7 +227,8 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
       scene.lines.push_back(std::move(rim));
     }
   }
-  // In drawing order: the end over the goal it often lies on, as in the 2D figures.
+  // In drawing order: the end over the goal it often lies on, as in the 2D figures, and the
+  // critical points over the end, since a stalled robot ends at a minimum.
   if (spec.shows(FigureElement::start)) {
     scene.markers.push_back({on_surface(run.scenario->simulation.start.position), Mark::start});
   }
@@ -235,6 +237,11 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
   }
   if (spec.shows(FigureElement::end)) {
     scene.markers.push_back({on_surface(states.back().position), Mark::end});
+  }
+  if (spec.shows(FigureElement::critical_points)) {
+    for (const CriticalPoint& point : find_critical_points(field, w)) {
+      scene.markers.push_back({on_surface(point.position), critical_point_mark(point.kind)});
+    }
   }
   return scene;
 }
