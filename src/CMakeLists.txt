@@ -66,6 +66,7 @@ endif()
 # The data-only figure description, its layout, and building it from scenarios and results.
 add_library(apfield_figure
   figure/animation_builder.cpp
+  figure/annotation_layout.cpp
   figure/basin_figure.cpp
   figure/color.cpp
   figure/colormap_data.cpp
@@ -105,6 +106,7 @@ target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD
 # Scenario files in (YAML), trajectories and metrics out (CSV, JSON).
 add_library(apfield_io
   io/atomic_file.cpp
+  io/annotation_section.cpp
   io/figure_section.cpp
   io/key_path.cpp
   io/study_output.cpp

@@ -81,6 +81,14 @@ std::string common_item_text(const std::vector<std::vector<ParameterItem>>& item
   return text + "}";
 }
 
+/// The spec's annotations over the data, its inset, and whether the axes are drawn.
+Axes with_overlays(const FigureSpec& spec, Axes axes) {
+  if (!spec.annotations.empty()) axes.layers.emplace_back(Annotations{.items = spec.annotations});
+  axes.inset = spec.inset;
+  axes.decorations = spec.axes;
+  return axes;
+}
+
 Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   Axes axes = builder.base_axes(*run.scenario);
   builder.add_background(axes, *run.scenario);
@@ -194,14 +202,15 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   if (spec.parameters) figure.subtitle = common_parameter_line(runs);
   figure.legend = spec.legend;
   if (!panels) {
-    figure.panels.push_back(runs.size() == 1 ? single_run_axes(builder, runs.front())
-                                             : overlay_axes(builder, runs));
+    figure.panels.push_back(with_overlays(spec, runs.size() == 1
+                                                    ? single_run_axes(builder, runs.front())
+                                                    : overlay_axes(builder, runs)));
     return figure;
   }
   figure.columns = columns;
   figure.panel_letters = true;
   for (const FigureRun& run : runs) {
-    Axes axes = single_run_axes(builder, run);
+    Axes axes = with_overlays(spec, single_run_axes(builder, run));
     axes.title = run.label + ": " + std::string(outcome_label(run.result->outcome));
     figure.panels.push_back(std::move(axes));
   }

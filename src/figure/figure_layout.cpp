@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "apfield/core/overloaded.h"
+#include "apfield/figure/annotation_layout.h"
 
 namespace apfield {
 namespace {
@@ -45,6 +46,73 @@ Ticks spaced_ticks(double min, double max, double length, double label_size,
                              : (ticks.values[1] - ticks.values[0]) * length / (max - min);
     if (budget <= 2 || pitch >= widest_label + 6.0) return ticks;
   }
+}
+
+/// An inset's box takes this fraction of the frame's shorter side along its longer side.
+constexpr double kInsetFraction = 0.4;
+/// Space between an inset's box and the frame's edges, pt.
+constexpr double kInsetMargin = 8.0;
+
+bool on_left(Corner corner) {
+  switch (corner) {
+    case Corner::upper_left:
+    case Corner::lower_left:
+      return true;
+    case Corner::upper_right:
+    case Corner::lower_right:
+      return false;
+  }
+  return false;
+}
+
+bool on_top(Corner corner) {
+  switch (corner) {
+    case Corner::upper_left:
+    case Corner::upper_right:
+      return true;
+    case Corner::lower_left:
+    case Corner::lower_right:
+      return false;
+  }
+  return false;
+}
+
+/// Lines joining corresponding corners of two rectangles, leaving out those that would cross
+/// either one's inside: two for boxes apart diagonally, as matplotlib's indicate_inset_zoom draws.
+std::vector<std::pair<Vec2, Vec2>> corner_connectors(const Rect& from, const Rect& to) {
+  std::vector<std::pair<Vec2, Vec2>> lines;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      const Vec2 a{sx < 0 ? from.x : from.right(), sy < 0 ? from.y : from.bottom()};
+      const Vec2 b{sx < 0 ? to.x : to.right(), sy < 0 ? to.y : to.bottom()};
+      const double outward_x = (b.x() - a.x()) * sx;
+      const double outward_y = (b.y() - a.y()) * sy;
+      // Both inward: into `from`'s inside; both outward: into `to`'s inside at the far end.
+      if ((outward_x < 0 && outward_y < 0) || (outward_x > 0 && outward_y > 0)) continue;
+      lines.emplace_back(a, b);
+    }
+  }
+  return lines;
+}
+
+InsetLayout place_inset(const Inset& inset, const AxesLayout& layout) {
+  InsetLayout placed;
+  std::tie(placed.x_min, placed.x_max) = drawable_range(inset.x_min, inset.x_max);
+  std::tie(placed.y_min, placed.y_max) = drawable_range(inset.y_min, inset.y_max);
+  const Vec2 top_left = layout.to_page({placed.x_min, placed.y_max});
+  const Vec2 bottom_right = layout.to_page({placed.x_max, placed.y_min});
+  placed.outline = {top_left.x(), top_left.y(), bottom_right.x() - top_left.x(),
+                    bottom_right.y() - top_left.y()};
+  const Rect& f = layout.frame;
+  const double longest = kInsetFraction * std::min(f.width, f.height);
+  const double aspect = placed.outline.width / placed.outline.height;
+  const double width = aspect >= 1 ? longest : longest * aspect;
+  const double height = aspect >= 1 ? longest / aspect : longest;
+  placed.box = {on_left(inset.corner) ? f.x + kInsetMargin : f.right() - kInsetMargin - width,
+                on_top(inset.corner) ? f.y + kInsetMargin : f.bottom() - kInsetMargin - height,
+                width, height};
+  placed.connectors = corner_connectors(placed.outline, placed.box);
+  return placed;
 }
 
 /// Margins around a frame, pt.
@@ -80,6 +148,7 @@ class PanelLayouter {
     if (axes_.colorbar) {
       layout.colorbar = Rect{frame.right() + kColorbarGap, frame.y, kColorbarWidth, frame.height};
     }
+    if (axes_.inset) layout.inset = place_inset(*axes_.inset, layout);
     return layout;
   }
 
@@ -235,8 +304,8 @@ std::size_t overlaps(const Rect& box, const std::vector<Rect>& occupied) {
 /// The inside corner covering the least data (the first such in the preferred order), with the
 /// number of occupied areas it covers.
 std::pair<Rect, std::size_t> emptiest_corner(const Axes& axes, const AxesLayout& layout,
-                                             const Rect& size) {
-  const std::vector<Rect> occupied = occupied_areas(axes, layout);
+                                             const Rect& size, const MeasureText& measure) {
+  const std::vector<Rect> occupied = occupied_areas(axes, layout, measure);
   std::pair<Rect, std::size_t> best{{}, std::numeric_limits<std::size_t>::max()};
   for (const Rect& corner : inside_corners(layout.frame, size)) {
     const std::size_t covered = overlaps(corner, occupied);
@@ -256,6 +325,34 @@ Rect segment_box(const Vec2& a, const Vec2& b, double width) {
 }
 
 bool is_point(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+/// A long slanted line as short pieces: one box around all of it would claim the empty space
+/// beside it.
+void add_line_areas(const Vec2& a, const Vec2& b, double width, std::vector<Rect>& areas) {
+  constexpr double kPiece = 12.0;  // pt
+  const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kPiece)));
+  for (int k = 0; k < pieces; ++k) {
+    areas.push_back(segment_box(a + (b - a) * (static_cast<double>(k) / pieces),
+                                a + (b - a) * (static_cast<double>(k + 1) / pieces), width));
+  }
+}
+
+void add_annotation_areas(const Annotations& annotations, const AxesLayout& layout,
+                          const MeasureText& measure, std::vector<Rect>& areas) {
+  const AnnotationShapes shapes = place_annotations(annotations, layout, measure);
+  for (const PlacedSegment& segment : shapes.segments)
+    add_line_areas(segment.from, segment.to, annotations.line_width, areas);
+  for (const PlacedHead& head : shapes.heads) {
+    const auto [left, right] =
+        std::minmax({head.corners[0].x(), head.corners[1].x(), head.corners[2].x()});
+    const auto [top, bottom] =
+        std::minmax({head.corners[0].y(), head.corners[1].y(), head.corners[2].y()});
+    areas.push_back({left, top, right - left, bottom - top});
+  }
+  for (const PlacedPoint& point : shapes.points)
+    areas.push_back(marker_box(point.center, point.size));
+  for (const PlacedLabel& label : shapes.labels) areas.push_back(label.box);
+}
 
 /// The page rectangle a category map's cells cover, within the frame.
 std::optional<Rect> grid_box(const CategoryMap& map, const AxesLayout& layout) {
@@ -365,8 +462,13 @@ Vec2 AxesLayout::to_page(const Vec2& p) const {
           frame.bottom() - (p.y() - y_min) / (y_max - y_min) * frame.height};
 }
 
-std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
+std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout,
+                                 const MeasureText& measure) {
   std::vector<Rect> areas;
+  if (layout.inset) {
+    areas.push_back(layout.inset->box);
+    for (const auto& [from, to] : layout.inset->connectors) add_line_areas(from, to, 1.0, areas);
+  }
   for (const Layer& layer : axes.layers) {
     std::visit(
         overloaded{
@@ -405,6 +507,9 @@ std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout) {
               if (const auto box = grid_box(map, layout)) areas.push_back(*box);
             },
             [&](const Series& series) { add_series_areas(series, layout, areas); },
+            [&](const Annotations& annotations) {
+              add_annotation_areas(annotations, layout, measure, areas);
+            },
             // Texts label a Picture, whose frame is already taken.
             [](const Texts&) {},
         },
@@ -461,10 +566,12 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
               [&](const CategoryMap& map) {
                 for (const LegendItem& item : category_items(map)) add(item.label, item);
               },
-              // A heat map is explained by its colour bar, a picture and texts by themselves.
+              // A heat map is explained by its colour bar; pictures, texts and annotations by
+              // themselves.
               [](const Heatmap&) {},
               [](const Picture&) {},
               [](const Texts&) {},
+              [](const Annotations&) {},
           },
           layer);
     }
@@ -491,6 +598,58 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
   std::stable_sort(items.begin(), items.end(),
                    [&rank](const LegendItem& a, const LegendItem& b) { return rank(a) < rank(b); });
   return items;
+}
+
+AxesLayout inset_view(const AxesLayout& layout) {
+  assert(layout.inset);
+  const InsetLayout& inset = *layout.inset;
+  AxesLayout view;
+  view.cell = view.frame = view.extent = inset.box;
+  view.x_min = inset.x_min;
+  view.x_max = inset.x_max;
+  view.y_min = inset.y_min;
+  view.y_max = inset.y_max;
+  return view;
+}
+
+double inset_magnification(const AxesLayout& layout) {
+  assert(layout.inset);
+  return layout.inset->box.width / layout.inset->outline.width;
+}
+
+std::vector<Layer> inset_layers(const std::vector<Layer>& layers, double magnification) {
+  std::vector<Layer> magnified;
+  for (const Layer& layer : layers) {
+    magnified.push_back(
+        std::visit(overloaded{
+                       [&](const Quiver& quiver) -> Layer {
+                         Quiver kept = quiver;
+                         kept.length /= magnification;
+                         return kept;
+                       },
+                       [&](const Lines& lines) -> Layer {
+                         if (lines.pivots.size() != lines.polylines.size()) return lines;
+                         Lines kept = lines;
+                         for (std::size_t k = 0; k < kept.polylines.size(); ++k) {
+                           for (Vec2& point : kept.polylines[k]) {
+                             point = kept.pivots[k] + (point - kept.pivots[k]) / magnification;
+                           }
+                         }
+                         return kept;
+                       },
+                       [](const Heatmap& map) -> Layer { return map; },
+                       [](const Discs& discs) -> Layer { return discs; },
+                       [](const Path& path) -> Layer { return path; },
+                       [](const Markers& markers) -> Layer { return markers; },
+                       [](const Picture& picture) -> Layer { return picture; },
+                       [](const Texts& texts) -> Layer { return texts; },
+                       [](const CategoryMap& map) -> Layer { return map; },
+                       [](const Series& series) -> Layer { return series; },
+                       [](const Annotations& annotations) -> Layer { return annotations; },
+                   },
+                   layer));
+  }
+  return magnified;
 }
 
 FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
@@ -541,7 +700,7 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   if (figure.legend != LegendPlacement::outside && figure.panels.size() == 1) {
     layout.panels = place_panels(content);
     const auto [corner, covered] =
-        emptiest_corner(figure.panels[0], layout.panels[0], column.size());
+        emptiest_corner(figure.panels[0], layout.panels[0], column.size(), measure);
     if (layout.panels[0].frame.contains(corner) &&
         (covered == 0 || figure.legend == LegendPlacement::inside)) {
       layout.legend = corner;

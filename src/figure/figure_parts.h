@@ -193,10 +193,14 @@ class FigureBuilder {
                  .label = "robot pose",
                  .legend_outline = OutlineKind::pose};
     const auto& states = run.result->trajectory.states;
-    if (spec_.shows(FigureElement::start))
+    if (spec_.shows(FigureElement::start)) {
       glyphs.polylines.push_back(pose_outline(states.front(), size));
-    if (end && spec_.shows(FigureElement::end))
+      glyphs.pivots.push_back(states.front().position);
+    }
+    if (end && spec_.shows(FigureElement::end)) {
       glyphs.polylines.push_back(pose_outline(states.back(), size));
+      glyphs.pivots.push_back(states.back().position);
+    }
     if (!glyphs.polylines.empty()) axes.layers.emplace_back(std::move(glyphs));
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "annotation_section.h"
 #include "key_path.h"
 
 #include "apfield/figure/parameters.h"
@@ -191,9 +192,10 @@ Scenario read_variant(const YamlReader& yaml, const YAML::Node& key_node, const 
 
 FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
                                const Scenario& scenario) {
-  yaml.expect_keys(figure, "figure",
-                   {"title", "caption", "kind", "size", "dpi", "formats", "show", "field",
-                    "contours", "path", "legend", "parameters", "vary", "view", "surface"});
+  yaml.expect_keys(
+      figure, "figure",
+      {"title", "caption", "kind", "size", "dpi", "formats", "show", "field", "contours", "path",
+       "legend", "parameters", "vary", "view", "surface", "axes", "annotations", "inset"});
   FigureSpec spec;
   if (figure["title"]) spec.title = yaml.text(figure["title"], "figure.title");
   if (figure["caption"]) spec.caption = yaml.text(figure["caption"], "figure.caption");
@@ -227,6 +229,14 @@ FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
     yaml.fail(figure, "figure",
               "a surface figure draws one run and no field arrows: remove vary and field");
   }
+  for (const char* key : {"annotations", "inset"}) {
+    if (spec.kind == FigureKind::surface && figure[key]) {
+      yaml.fail(figure[key], std::string("figure.") + key, "is drawn on maps, not on a surface");
+    }
+  }
+  if (figure["axes"]) spec.axes = yaml.boolean(figure["axes"], "figure.axes");
+  if (figure["annotations"]) spec.annotations = read_annotations(yaml, figure["annotations"]);
+  if (figure["inset"]) spec.inset = read_inset(yaml, figure["inset"], scenario.workspace);
   check_one_color_scale(yaml, figure, spec);
   check_figure_fits(yaml, figure["field"] ? figure["field"] : figure, spec, scenario);
   return spec;

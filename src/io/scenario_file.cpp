@@ -441,6 +441,12 @@ void check_one_study(const YamlReader& yaml, const YAML::Node& root, bool sweep)
   if ((sweep || basin) && figure && figure["kind"] && figure["kind"].Scalar() == "surface") {
     yaml.fail(figure["kind"], "figure.kind", "a sweep or basin map is drawn as a map");
   }
+  for (const char* key : {"annotations", "inset"}) {
+    if ((sweep || basin) && figure && figure[key]) {
+      yaml.fail(figure[key], std::string("figure.") + key,
+                "is drawn on one run's map, not on a sweep or basin map");
+    }
+  }
 }
 
 /// Where `text` stops being UTF-8, if it does (yaml-cpp would guess another encoding from a byte

@@ -12,6 +12,7 @@
 #include "font.h"
 
 #include "apfield/core/overloaded.h"
+#include "apfield/figure/annotation_layout.h"
 
 namespace apfield::detail {
 namespace {
@@ -95,6 +96,7 @@ ImageSmoothing image_smoothing(const Layer& layer) {
           [](const Markers&) { return ImageSmoothing::no_image; },
           [](const Texts&) { return ImageSmoothing::no_image; },
           [](const Series&) { return ImageSmoothing::no_image; },
+          [](const Annotations&) { return ImageSmoothing::no_image; },
       },
       layer);
 }
@@ -477,23 +479,66 @@ void draw_texts(cairo_t* cr, cairo_font_face_t* font, const Texts& texts,
   }
 }
 
+// --- annotations (plain Cairo) ---------------------------------------------------------
+
+/// A label's runs, each at its own size and baseline.
+void draw_rich_label(cairo_t* cr, cairo_font_face_t* font, const PlacedLabel& label) {
+  for (const PlacedRun& run : label.text.runs) {
+    draw_text(cr, font, run.text, run.size, label.origin.x() + run.x,
+              label.origin.y() + run.baseline, Align::left, label.color);
+  }
+}
+
+void draw_annotations(cairo_t* cr, cairo_font_face_t* font, const Annotations& annotations,
+                      const AxesLayout& layout) {
+  const AnnotationShapes shapes = place_annotations(annotations, layout, text_measurer(font));
+  FrameClip clip(cr, layout.frame);
+  cairo_set_line_width(cr, annotations.line_width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
+  for (const PlacedSegment& segment : shapes.segments) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, segment.from.x(), segment.from.y());
+    cairo_line_to(cr, segment.to.x(), segment.to.y());
+    set_color(cr, segment.color);
+    cairo_stroke(cr);
+  }
+  for (const PlacedHead& head : shapes.heads) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, head.corners[0].x(), head.corners[0].y());
+    cairo_line_to(cr, head.corners[1].x(), head.corners[1].y());
+    cairo_line_to(cr, head.corners[2].x(), head.corners[2].y());
+    cairo_close_path(cr);
+    set_color(cr, head.color);
+    cairo_fill(cr);
+  }
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  for (const PlacedPoint& point : shapes.points) {
+    draw_marker(cr, point.shape, point.center.x(), point.center.y(), point.size, point.fill,
+                point.edge);
+  }
+  for (const PlacedLabel& label : shapes.labels) draw_rich_label(cr, font, label);
+}
+
 }  // namespace
 
 void draw_layer(cairo_t* cr, cairo_font_face_t* font, const Layer& layer,
                 const AxesLayout& layout) {
-  std::visit(overloaded{
-                 [&](const Texts& texts) { draw_texts(cr, font, texts, layout); },
-                 [&](const Heatmap& map) { draw_heatmap(cr, map, layout); },
-                 [&](const Quiver& quiver) { draw_quiver(cr, quiver, layout); },
-                 [&](const Lines& lines) { draw_lines(cr, lines, layout); },
-                 [&](const Discs& discs) { draw_discs(cr, discs, layout); },
-                 [&](const Path& path) { draw_path(cr, path, layout); },
-                 [&](const Markers& markers) { draw_markers(cr, markers, layout); },
-                 [&](const Picture& picture) { draw_picture(cr, picture, layout); },
-                 [&](const CategoryMap& map) { draw_category_map(cr, map, layout); },
-                 [&](const Series& series) { draw_series(cr, series, layout); },
-             },
-             layer);
+  std::visit(
+      overloaded{
+          [&](const Texts& texts) { draw_texts(cr, font, texts, layout); },
+          [&](const Heatmap& map) { draw_heatmap(cr, map, layout); },
+          [&](const Quiver& quiver) { draw_quiver(cr, quiver, layout); },
+          [&](const Lines& lines) { draw_lines(cr, lines, layout); },
+          [&](const Discs& discs) { draw_discs(cr, discs, layout); },
+          [&](const Path& path) { draw_path(cr, path, layout); },
+          [&](const Markers& markers) { draw_markers(cr, markers, layout); },
+          [&](const Picture& picture) { draw_picture(cr, picture, layout); },
+          [&](const CategoryMap& map) { draw_category_map(cr, map, layout); },
+          [&](const Series& series) { draw_series(cr, series, layout); },
+          [&](const Annotations& annotations) { draw_annotations(cr, font, annotations, layout); },
+      },
+      layer);
 }
 
 namespace {
@@ -619,6 +664,40 @@ void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title
 
 namespace {
 
+// --- inset (plain Cairo) ---------------------------------------------------------------
+
+/// The magnified region's outline and its connectors on the axes, then the inset's box: white,
+/// the axes' layers over the region clipped to it, and a frame.
+void draw_inset(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const AxesLayout& layout) {
+  const InsetLayout& inset = *layout.inset;
+  cairo_save(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
+  set_color(cr, kFrame);
+  cairo_set_line_width(cr, 0.8);
+  cairo_rectangle(cr, inset.outline.x, inset.outline.y, inset.outline.width, inset.outline.height);
+  cairo_stroke(cr);
+  cairo_set_line_width(cr, 0.6);
+  for (const auto& [from, to] : inset.connectors) {
+    cairo_move_to(cr, from.x(), from.y());
+    cairo_line_to(cr, to.x(), to.y());
+  }
+  cairo_stroke(cr);
+  {
+    FrameClip clip(cr, inset.box);
+    cairo_rectangle(cr, inset.box.x, inset.box.y, inset.box.width, inset.box.height);
+    set_color(cr, {1, 1, 1});
+    cairo_fill(cr);
+    const AxesLayout view = inset_view(layout);
+    for (const Layer& layer : inset_layers(axes.layers, inset_magnification(layout)))
+      draw_layer(cr, font, layer, view);
+  }
+  set_color(cr, kFrame);
+  cairo_set_line_width(cr, 0.9);
+  cairo_rectangle(cr, inset.box.x, inset.box.y, inset.box.width, inset.box.height);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
 void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const AxesLayout& layout,
                const Typography& type, const std::string& letter) {
   const Rect& f = layout.frame;
@@ -626,6 +705,7 @@ void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const Axe
   set_color(cr, {1, 1, 1});
   cairo_fill(cr);
   for (const Layer& layer : axes.layers) draw_layer(cr, font, layer, layout);
+  if (layout.inset) draw_inset(cr, font, axes, layout);
   if (axes.decorations) {
     set_color(cr, kFrame);
     cairo_set_line_width(cr, 0.9);
@@ -738,10 +818,13 @@ std::string panel_letter(std::size_t index) {
 std::vector<bool> crisp_images(const Figure& figure) {
   std::vector<bool> crisp;
   for (const Axes& axes : figure.panels) {
-    for (const Layer& layer : axes.layers) {
-      const ImageSmoothing smoothing = image_smoothing(layer);
-      if (smoothing != ImageSmoothing::no_image)
-        crisp.push_back(smoothing == ImageSmoothing::crisp);
+    // An inset draws the axes' images a second time, after the axes' own.
+    for (int pass = 0; pass < (axes.inset ? 2 : 1); ++pass) {
+      for (const Layer& layer : axes.layers) {
+        const ImageSmoothing smoothing = image_smoothing(layer);
+        if (smoothing != ImageSmoothing::no_image)
+          crisp.push_back(smoothing == ImageSmoothing::crisp);
+      }
     }
   }
   return crisp;

@@ -1,5 +1,6 @@
 #include "apfield/figure/figure_layout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -87,11 +88,73 @@ TEST(LayoutFigure, PutsTheLegendInAnEmptyCorner) {
   const FigureLayout layout = layout_figure(figure, fake_measure);
   ASSERT_TRUE(layout.legend.has_value());
   EXPECT_TRUE(layout.panels[0].frame.contains(*layout.legend));
-  for (const Rect& area : occupied_areas(figure.panels[0], layout.panels[0])) {
+  for (const Rect& area : occupied_areas(figure.panels[0], layout.panels[0], fake_measure)) {
     EXPECT_FALSE(layout.legend->intersects(area));
   }
   EXPECT_EQ(layout.legend_items.size(), 2u);
   EXPECT_EQ(layout.legend_items[0].label, "path");
+}
+
+TEST(LayoutFigure, PutsAnInsetInItsCornerJoinedToTheRegionItMagnifies) {
+  Axes axes = workspace_axes();
+  axes.inset = Inset{5, 7, 5, 6, Corner::upper_left};
+  const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
+  ASSERT_TRUE(panel.inset.has_value());
+  const InsetLayout& inset = *panel.inset;
+  EXPECT_TRUE(panel.frame.contains(inset.box));
+  EXPECT_LT(inset.box.x - panel.frame.x, 10.0);
+  EXPECT_LT(inset.box.y - panel.frame.y, 10.0);
+  EXPECT_NEAR(inset.outline.x, panel.to_page({5, 6}).x(), 1e-9);
+  EXPECT_NEAR(inset.outline.y, panel.to_page({5, 6}).y(), 1e-9);
+  EXPECT_NEAR(inset.outline.right(), panel.to_page({7, 5}).x(), 1e-9);
+  EXPECT_NEAR(inset.outline.bottom(), panel.to_page({7, 5}).y(), 1e-9);
+  // The same aspect: one magnification along both axes.
+  EXPECT_NEAR(inset.box.width / inset.box.height, 2.0, 1e-9);
+  EXPECT_NEAR(inset_magnification(panel), inset.box.width / inset.outline.width, 1e-12);
+  EXPECT_GT(inset_magnification(panel), 1.5);
+  // Up and to the left: the outline's top right and bottom left corners join the box's.
+  ASSERT_EQ(inset.connectors.size(), 2u);
+  EXPECT_EQ(inset.connectors[0].first, Vec2(inset.outline.x, inset.outline.bottom()));
+  EXPECT_EQ(inset.connectors[0].second, Vec2(inset.box.x, inset.box.bottom()));
+  EXPECT_EQ(inset.connectors[1].first, Vec2(inset.outline.right(), inset.outline.y));
+  EXPECT_EQ(inset.connectors[1].second, Vec2(inset.box.right(), inset.box.y));
+  const AxesLayout view = inset_view(panel);
+  EXPECT_NEAR(view.to_page({5, 6}).x(), inset.box.x, 1e-9);
+  EXPECT_NEAR(view.to_page({7, 5}).y(), inset.box.bottom(), 1e-9);
+}
+
+TEST(LayoutFigure, KeepsTheLegendOffAnInsetAndAnnotations) {
+  Axes axes = workspace_axes();
+  axes.layers.emplace_back(Markers{.positions = {{5, 5}}, .label = "goal"});
+  axes.inset = Inset{4.5, 5.5, 4.5, 5.5, Corner::upper_right};
+  axes.layers.emplace_back(Annotations{
+      .items = {{.shape = AnnotationText{{1.5, 9.5}}, .label = {{"a note", Script::normal}}}}});
+  const Figure figure = single(axes);
+  const FigureLayout layout = layout_figure(figure, fake_measure);
+  ASSERT_TRUE(layout.legend.has_value());
+  ASSERT_TRUE(layout.panels[0].inset.has_value());
+  EXPECT_FALSE(layout.legend->intersects(layout.panels[0].inset->box));
+  const std::vector<Rect> areas = occupied_areas(figure.panels[0], layout.panels[0], fake_measure);
+  EXPECT_TRUE(std::any_of(areas.begin(), areas.end(), [&](const Rect& area) {
+    return area.contains(layout.panels[0].inset->box);
+  }));
+  for (const Rect& area : areas) EXPECT_FALSE(layout.legend->intersects(area));
+  // Top right and top left are taken: the legend goes to the bottom right.
+  EXPECT_GT(layout.legend->y, layout.panels[0].frame.y + layout.panels[0].frame.height / 2);
+  EXPECT_GT(layout.legend->x, layout.panels[0].frame.x + layout.panels[0].frame.width / 2);
+}
+
+TEST(InsetLayers, KeepArrowsAndPinnedGlyphsTheirPageSize) {
+  Lines glyph{.polylines = {{{1, 1}, {3, 1}, {1, 3}}}, .closed = true, .pivots = {{1, 1}}};
+  Lines contour{.polylines = {{{1, 1}, {3, 1}}}};
+  const std::vector<Layer> layers =
+      inset_layers({full_quiver(), glyph, contour, Markers{.size = 8}}, 4.0);
+  ASSERT_EQ(layers.size(), 4u);
+  EXPECT_DOUBLE_EQ(std::get<Quiver>(layers[0]).length, 0.05);
+  EXPECT_EQ(std::get<Lines>(layers[1]).polylines[0],
+            (std::vector<Vec2>{{1, 1}, {1.5, 1}, {1, 1.5}}));
+  EXPECT_EQ(std::get<Lines>(layers[2]).polylines, contour.polylines);
+  EXPECT_EQ(std::get<Markers>(layers[3]).size, 8.0);
 }
 
 TEST(LayoutFigure, MovesTheLegendOutsideWhenNoCornerIsFree) {
@@ -238,7 +301,7 @@ TEST(OccupiedAreas, ACategoryMapOccupiesItsGridWithinTheFrame) {
   overhanging.origin = {8.5, 8.5};  // [8, 12] x [8, 11]: partly outside the axes
   axes.layers.emplace_back(overhanging);
   const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
-  const std::vector<Rect> areas = occupied_areas(axes, panel);
+  const std::vector<Rect> areas = occupied_areas(axes, panel, fake_measure);
   ASSERT_EQ(areas.size(), 2u);
   const Vec2 top_left = panel.to_page({2, 5});
   const Vec2 bottom_right = panel.to_page({6, 2});
@@ -259,7 +322,7 @@ TEST(OccupiedAreas, ASeriesOccupiesItsSegmentsAndMarkersButNotItsGaps) {
                                   .stroke = {kBlue, 2},
                                   .marker_size = 8});
   const AxesLayout panel = layout_figure(single(axes), fake_measure).panels[0];
-  const std::vector<Rect> areas = occupied_areas(axes, panel);
+  const std::vector<Rect> areas = occupied_areas(axes, panel, fake_measure);
   ASSERT_EQ(areas.size(), 4u);  // three markers, one segment
   for (const Rect& area : areas) {
     EXPECT_TRUE(std::isfinite(area.x) && std::isfinite(area.y) && std::isfinite(area.width) &&

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "apfield/figure/marks.h"
 #include "apfield/io/scenario_file.h"
 
 namespace apfield {
@@ -179,6 +180,127 @@ INSTANTIATE_TEST_SUITE_P(
                   "'obstacles[0].center' leads to an invalid scenario: goal: (6, 6) is inside "
                   "obstacles[0]"}),
     [](const ::testing::TestParamInfo<BadFigure>& param_info) {
+      return std::string(param_info.param.name);
+    });
+
+TEST(FigureSection, ReadsAnnotations) {
+  const auto document = parse_with_figure(R"(  axes: false
+  annotations:
+    - {arrow: {from: [1, 1], to: [3, 2]}, label: "P - P_{obs}", label_at: head, side: above}
+    - {point: [5, 5], label: "P_{obs}", color: "#ff8000"}
+    - {point: [2, 1], mark: robot}
+    - {dimension: {from: [1, 1], to: [1, 3], offset: 0.5}, label: "d_{obs}"}
+    - {text: "x^2", at: [8, 8], side: left}
+)");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const FigureSpec& spec = document.value().figure;
+  EXPECT_FALSE(spec.axes);
+  ASSERT_EQ(spec.annotations.size(), 5u);
+  const Annotation& arrow = spec.annotations[0];
+  EXPECT_EQ(std::get<AnnotationArrow>(arrow.shape).to, Vec2(3, 2));
+  EXPECT_EQ(arrow.label, (RichText{{"P - P", Script::normal}, {"obs", Script::subscript}}));
+  EXPECT_EQ(arrow.label_at, Vec2(3, 2));
+  EXPECT_EQ(arrow.side, LabelSide::above);
+  EXPECT_EQ(spec.annotations[1].color, (Color{1.0, 128 / 255.0, 0.0}));
+  const auto& robot = std::get<AnnotationPoint>(spec.annotations[2].shape);
+  EXPECT_EQ(robot.shape, mark_style(Mark::robot).shape);
+  EXPECT_EQ(robot.fill, mark_style(Mark::robot).fill);
+  const auto& dimension = std::get<AnnotationDimension>(spec.annotations[3].shape);
+  EXPECT_EQ(dimension.offset, 0.5);
+  EXPECT_FALSE(spec.annotations[3].label_at.has_value());  // the dimension line's middle
+  EXPECT_EQ(std::get<AnnotationText>(spec.annotations[4].shape).at, Vec2(8, 8));
+  EXPECT_EQ(spec.annotations[4].label,
+            (RichText{{"x", Script::normal}, {"2", Script::superscript}}));
+}
+
+TEST(FigureSection, ReadsAnInset) {
+  const auto document =
+      parse_with_figure("  inset: {region: [5, 7, 5, 6.5], corner: lower_left}\n");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const std::optional<Inset>& inset = document.value().figure.inset;
+  ASSERT_TRUE(inset.has_value());
+  EXPECT_EQ(inset->x_min, 5);
+  EXPECT_EQ(inset->x_max, 7);
+  EXPECT_EQ(inset->y_min, 5);
+  EXPECT_EQ(inset->y_max, 6.5);
+  EXPECT_EQ(inset->corner, Corner::lower_left);
+  const auto default_corner = parse_with_figure("  inset: {region: [5, 7, 5, 7]}\n");
+  ASSERT_TRUE(default_corner.ok()) << to_string(default_corner.error());
+  EXPECT_EQ(default_corner.value().figure.inset->corner, Corner::upper_right);
+}
+
+struct BadPlace {
+  const char* name;
+  std::string figure;
+  int line;
+  int column;
+  const char* message;
+};
+
+void PrintTo(const BadPlace& bad, std::ostream* out) { *out << bad.name; }
+
+class AnnotationAndInsetError : public ::testing::TestWithParam<BadPlace> {};
+
+TEST_P(AnnotationAndInsetError, NamesTheFileLineColumnAndProblem) {
+  const auto document = parse_with_figure(GetParam().figure);
+  ASSERT_FALSE(document.ok());
+  EXPECT_EQ(document.error().kind, ErrorKind::bad_input);
+  ASSERT_TRUE(document.error().location) << document.error().message;
+  EXPECT_EQ(document.error().location->file, "f.yaml");
+  EXPECT_EQ(document.error().location->line, GetParam().line) << document.error().message;
+  EXPECT_EQ(document.error().location->column, GetParam().column) << document.error().message;
+  EXPECT_NE(document.error().message.find(GetParam().message), std::string::npos)
+      << document.error().message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Schema, AnnotationAndInsetError,
+    ::testing::Values(
+        BadPlace{"not_a_list", "  annotations: {text: a}\n", 9, 16, "expected a list"},
+        BadPlace{"no_kind", "  annotations:\n    - {label: a}\n", 10, 7,
+                 "give one of arrow, point, dimension or text"},
+        BadPlace{"two_kinds", "  annotations:\n    - {point: [1, 1], text: a, at: [1, 1]}\n", 10, 7,
+                 "not two"},
+        BadPlace{"key_of_another_kind", "  annotations:\n    - {point: [1, 1], label_at: head}\n",
+                 10, 23, "figure.annotations[0].label_at: unknown key"},
+        BadPlace{"unclosed_group", "  annotations:\n    - {point: [1, 1], label: \"P_{obs\"}\n", 10,
+                 30, "character 3: this '{' is never closed"},
+        BadPlace{"nested_group", "  annotations:\n    - {text: \"a_{b_{c}}\", at: [1, 1]}\n", 10,
+                 14, "groups do not nest"},
+        BadPlace{"dangling_script", "  annotations:\n    - {text: x_, at: [1, 1]}\n", 10, 14,
+                 "'_' needs a character or a {group}"},
+        BadPlace{"arrow_of_no_length",
+                 "  annotations:\n    - {arrow: {from: [1, 1], to: [1, 1]}}\n", 10, 15,
+                 "from and to are the same point"},
+        BadPlace{"arrow_without_to", "  annotations:\n    - {arrow: {from: [1, 1]}}\n", 10, 15,
+                 "missing required key 'to'"},
+        BadPlace{"bad_label_at",
+                 "  annotations:\n    - {arrow: {from: [1, 1], to: [2, 2]}, label_at: top}\n", 10,
+                 53, "'top' is not one of tail, middle, head"},
+        BadPlace{"bad_side", "  annotations:\n    - {point: [1, 1], side: north}\n", 10, 29,
+                 "figure.annotations[0].side: 'north' is not one of"},
+        BadPlace{"bad_mark", "  annotations:\n    - {point: [1, 1], mark: home}\n", 10, 29,
+                 "'home' is not one of start, goal"},
+        BadPlace{"bad_color", "  annotations:\n    - {point: [1, 1], color: red}\n", 10, 30,
+                 "expected a colour as \"#rrggbb\""},
+        BadPlace{"text_without_at", "  annotations:\n    - {text: a}\n", 10, 7,
+                 "missing required key 'at'"},
+        BadPlace{"dimension_offset_text",
+                 "  annotations:\n    - {dimension: {from: [0, 0], to: [1, 0], offset: far}}\n", 10,
+                 54, "figure.annotations[0].dimension.offset: expected a number"},
+        BadPlace{"inset_without_region", "  inset: {corner: upper_left}\n", 9, 10,
+                 "missing required key 'region'"},
+        BadPlace{"inset_region_reversed", "  inset: {region: [7, 5, 5, 7]}\n", 9, 19,
+                 "x_min < x_max"},
+        BadPlace{"inset_region_outside", "  inset: {region: [9, 11, 5, 7]}\n", 9, 19,
+                 "within the workspace"},
+        BadPlace{"inset_region_too_large", "  inset: {region: [1, 9, 1, 9]}\n", 9, 19,
+                 "at most a quarter"},
+        BadPlace{"inset_bad_corner", "  inset: {region: [5, 7, 5, 7], corner: top}\n", 9, 41,
+                 "'top' is not one of upper_left, upper_right"},
+        BadPlace{"inset_on_a_surface", "  kind: surface\n  inset: {region: [5, 7, 5, 7]}\n", 10, 10,
+                 "figure.inset: is drawn on maps"}),
+    [](const ::testing::TestParamInfo<BadPlace>& param_info) {
       return std::string(param_info.param.name);
     });
 

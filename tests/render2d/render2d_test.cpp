@@ -1,5 +1,6 @@
 #include "apfield/render2d/render2d.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -259,6 +260,51 @@ TEST(RenderCategoryMap, AsksSvgViewersForCrispCellsAndLeavesHeatMapsSmooth) {
 
 const Color kLine{0, 0, 1};
 const Color kMarker{1, 0, 0};
+
+/// The darkest pixel of the 3 x 3 around `p`, by its sum of channels: where a thin line passes.
+int darkest_near(const Pixels& pixels, const Vec2& p) {
+  int darkest = 3 * 255;
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const Rgb c = pixels.at(p + Vec2(dx, dy));
+      darkest = std::min(darkest, c[0] + c[1] + c[2]);
+    }
+  }
+  return darkest;
+}
+
+TEST(RenderInset, OutlinesTheRegionJoinsItToTheBoxAndClipsTheMagnifiedView) {
+  Figure figure{.width = 300, .height = 300, .legend = LegendPlacement::none};
+  Axes axes{.x = {0, 10, ""}, .y = {0, 10, ""}, .equal_aspect = false, .decorations = false};
+  axes.layers.emplace_back(Path{.points = {{0, 5}, {10, 5}}, .stroke = {kLine, 6}});
+  // Just outside the region: its inset glyph would overhang the box's right edge.
+  axes.layers.emplace_back(Markers{.positions = {{6.1, 5}}, .size = 10, .fill = kMarker});
+  axes.inset = Inset{4, 6, 4, 6, Corner::upper_right};
+  figure.panels.push_back(std::move(axes));
+  const AxesLayout layout =
+      layout_figure(figure, [](const std::string&, double) { return TextSize{}; }).panels[0];
+  ASSERT_TRUE(layout.inset.has_value());
+  const InsetLayout& inset = *layout.inset;
+  const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
+  const AxesLayout view = inset_view(layout);
+  // The line through the region, magnified in the box, and still as wide (6 pt, not 6 x 5.6).
+  const Vec2 middle = view.to_page({5, 5});
+  expect_color(pixels.at(middle), on_white(kLine), "the inset's line");
+  expect_color(pixels.at(middle + Vec2(0, 5)), {255, 255, 255}, "beside the inset's line");
+  // Clipped: the magnified line stops at the box, where the main plot is white.
+  expect_color(pixels.at({inset.box.right() + 3, middle.y()}), {255, 255, 255}, "right of the box");
+  expect_color(pixels.at({inset.box.right() + 2, middle.y() - 3}), {255, 255, 255},
+               "where the glyph would overhang the box");
+  expect_color(pixels.at({inset.box.x - 3, middle.y()}), {255, 255, 255}, "left of the box");
+  // The region's outline and the two connectors, grey on white.
+  EXPECT_LT(darkest_near(pixels, {inset.outline.x, inset.outline.y + 5}), 600) << "outline";
+  ASSERT_EQ(inset.connectors.size(), 2u);
+  for (const auto& [from, to] : inset.connectors) {
+    EXPECT_LT(darkest_near(pixels, (from + to) / 2), 700) << "connector";
+  }
+  expect_color(pixels.at({inset.outline.x + 5, inset.outline.y + 5}), {255, 255, 255},
+               "inside the outline, off the line");
+}
 
 TEST(RenderSeries, DrawsMarkersOnTheLineAndBreaksItAtMissingValues) {
   Series series{.points = {{1, 1}, {2, std::nan("")}, {3, 2}, {4, 2}},

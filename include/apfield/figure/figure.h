@@ -62,6 +62,9 @@ struct Lines {
   Color fill{0, 0, 0, 0};  ///< drawn under the stroke when closed and not transparent
   std::string label;
   OutlineKind legend_outline = OutlineKind::circle;  ///< the legend's symbol when closed
+  /// For glyphs drawn in data units (a pose): per polyline, the point it is pinned to. A magnified
+  /// view (an inset) keeps each glyph its page size about its pivot. Empty for plain lines.
+  std::vector<Vec2> pivots;
 };
 
 /// A trajectory: a polyline, in one colour or coloured point by point through a scale.
@@ -151,15 +154,108 @@ struct Series {
   std::string label;
 };
 
+/// How a piece of label text is set: on the baseline, or smaller and lowered or raised.
+enum class Script { normal, subscript, superscript };
+
+/// Label text in one script.
+struct TextRun {
+  std::string text;
+  Script script = Script::normal;
+  bool operator==(const TextRun&) const = default;
+};
+
+/// A label with subscripts and superscripts, as runs in reading order: "P_{obs}" is "P", then
+/// "obs" set smaller and lowered.
+using RichText = std::vector<TextRun>;
+
+/// The side of its point that a label sits on; `center` puts the label's middle on the point.
+enum class LabelSide {
+  center,
+  above,
+  below,
+  left,
+  right,
+  above_left,
+  above_right,
+  below_left,
+  below_right,
+};
+
+/// A straight arrow with its head at `to`.
+struct AnnotationArrow {
+  Vec2 from;  ///< data units
+  Vec2 to;    ///< data units
+};
+
+/// A point drawn as a marker glyph.
+struct AnnotationPoint {
+  Vec2 at;  ///< data units
+  MarkerShape shape = MarkerShape::circle;
+  double size = 4.5;          ///< pt, the glyph's diameter
+  std::optional<Color> fill;  ///< the annotation's colour when not set
+  Stroke edge{{0, 0, 0, 0}, 0.0};
+};
+
+/// A dimension line measuring from `from` to `to`: a line with a head at each end, parallel to
+/// the measured segment and `offset` to its left (seen from `from`), with extension lines from the
+/// two points when the offset is not zero.
+struct AnnotationDimension {
+  Vec2 from;            ///< data units
+  Vec2 to;              ///< data units
+  double offset = 0.0;  ///< data units; negative for the right side
+};
+
+/// A label alone.
+struct AnnotationText {
+  Vec2 at;  ///< data units
+};
+
+/// What an annotation draws besides its label.
+using AnnotationShape =
+    std::variant<AnnotationArrow, AnnotationPoint, AnnotationDimension, AnnotationText>;
+
+/// One labelled element of a diagram.
+struct Annotation {
+  AnnotationShape shape;
+  RichText label;                 ///< may be empty
+  std::optional<Vec2> label_at;   ///< data units; unset: the shape's own point (an arrow's or a
+                                  ///< dimension line's middle, a point, a text's position)
+  std::optional<LabelSide> side;  ///< unset: to the left of an arrow or dimension line (seen from
+                                  ///< its start), above right of a point, centred on a text
+  Color color{0.1, 0.1, 0.1};     ///< lines, heads and text
+};
+
+/// Labelled arrows, points, dimension lines and texts in data units, drawn over the data in the
+/// order given: the geometry of a diagram, or notes on a plot.
+struct Annotations {
+  std::vector<Annotation> items;
+  double line_width = 1.0;  ///< pt
+  double text_size = 11.0;  ///< pt, the size of normal script
+};
+
 /// One thing drawn on an axes; drawn in the order given.
-using Layer =
-    std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture, Texts, CategoryMap, Series>;
+using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture, Texts,
+                           CategoryMap, Series, Annotations>;
 
 /// An axis' range and label.
 struct Axis {
   double min = 0.0;
   double max = 1.0;
   std::string label;  ///< with units, e.g. "x [m]"
+};
+
+/// A corner of an axes' frame.
+enum class Corner { upper_left, upper_right, lower_left, lower_right };
+
+/// A magnified view of a region of an axes, drawn with the same layers in a box in one corner of
+/// its frame, the region outlined on the frame and joined to the box (matplotlib's
+/// indicate_inset_zoom). Markers, glyphs and lines keep their size on the page.
+struct Inset {
+  double x_min = 0.0;  ///< the region, data units
+  double x_max = 1.0;
+  double y_min = 0.0;
+  double y_max = 1.0;
+  Corner corner = Corner::upper_right;
 };
 
 /// One plot: axes with their layers.
@@ -171,6 +267,7 @@ struct Axes {
   std::string title;         ///< the panel's own title; may be empty
   std::vector<Layer> layers;
   std::optional<ColorScale> colorbar;  ///< drawn beside the axes
+  std::optional<Inset> inset;
 };
 
 /// Where the legend goes.

@@ -75,8 +75,11 @@ struct FigureSpec {
   bool parameters = true;  ///< the parameter line under the title
   VariationLayout layout = VariationLayout::overlay;
   FigureKind kind = FigureKind::map;
-  SurfaceView view;  ///< for kind surface
-  int columns = 0;   ///< panel grid columns; 0 picks a near-square grid
+  SurfaceView view;                     ///< for kind surface
+  int columns = 0;                      ///< panel grid columns; 0 picks a near-square grid
+  bool axes = true;                     ///< the frame, ticks and axis labels; off for a diagram
+  std::vector<Annotation> annotations;  ///< drawn over every panel's data
+  std::optional<Inset> inset;           ///< a magnified view in every panel
 
   bool shows(FigureElement element) const;
 };

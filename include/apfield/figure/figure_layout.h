@@ -66,6 +66,15 @@ struct LegendItem {
   double marker_size = 8.0;  ///< pt
 };
 
+/// Where an axes' inset landed on the page.
+struct InsetLayout {
+  Rect box;      ///< the inset's frame
+  Rect outline;  ///< the magnified region, outlined on the axes' frame
+  std::vector<std::pair<Vec2, Vec2>> connectors;  ///< from the outline's corners to the box's
+  /// The region, data units, made drawable (see drawable_range()).
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+};
+
 /// Where one axes landed on the page.
 struct AxesLayout {
   Rect cell;    ///< the grid cell the axes, its labels and colour bar live in
@@ -78,6 +87,7 @@ struct AxesLayout {
   /// Data range of the frame: the axes' range, made drawable (see drawable_range()).
   double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
   double colorbar_min = 0.0, colorbar_max = 1.0;  ///< the colour bar's range, made drawable
+  std::optional<InsetLayout> inset;               ///< when the axes has an inset
 
   /// A data point's position on the page.
   Vec2 to_page(const Vec2& p) const;
@@ -124,8 +134,21 @@ std::pair<double, double> drawable_range(double min, double max);
 FigureLayout layout_figure(const Figure& figure, const MeasureText& measure);
 
 /// The page rectangles that a panel's data occupies (arrows, path and series segments, markers,
-/// discs, the whole frame for a heat map, the grid's rectangle for a category map): what an
-/// inside legend must not cover.
-std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout);
+/// discs, the whole frame for a heat map, the grid's rectangle for a category map, annotations
+/// with their labels, an inset's box and connectors): what an inside legend must not cover.
+std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout,
+                                 const MeasureText& measure);
+
+/// The inset's box as an axes of its own, showing the region: what its layers are drawn over.
+/// Precondition: `layout.inset`.
+AxesLayout inset_view(const AxesLayout& layout);
+
+/// How many times larger the inset shows the data than the axes does. Precondition: `layout.inset`.
+double inset_magnification(const AxesLayout& layout);
+
+/// The axes' layers as the inset draws them: the same, with what is sized on the page kept at its
+/// page size at `magnification` (field arrows, and glyphs pinned to pivots, shrink by it in data
+/// units); markers and line widths are in points already.
+std::vector<Layer> inset_layers(const std::vector<Layer>& layers, double magnification);
 
 }  // namespace apfield
