@@ -22,9 +22,10 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
     }
   }
   std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) {
-    const int rank_a = detail::report_section(a.stem().string()).rank;
-    const int rank_b = detail::report_section(b.stem().string()).rank;
-    return rank_a != rank_b ? rank_a < rank_b : a < b;
+    const detail::ReportSection section_a = detail::report_section(a.stem().string());
+    const detail::ReportSection section_b = detail::report_section(b.stem().string());
+    if (section_a.rank != section_b.rank) return section_a.rank < section_b.rank;
+    return section_a.order != section_b.order ? section_a.order < section_b.order : a < b;
   });
   return files;
 }

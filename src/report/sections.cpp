@@ -10,7 +10,8 @@ ReportSection report_section(std::string_view stem) {
   constexpr std::string_view kViews = "The potential in 3D";
   constexpr std::string_view kScale = "Studies at scale: parameter sweeps and basin maps";
   constexpr std::string_view kBeyond = "Beyond the lab: APF's failures and their remedies";
-  constexpr std::array<std::pair<std::string_view, ReportSection>, 7> kPrefixes{{
+  constexpr std::array<std::pair<std::string_view, ReportSection>, 8> kPrefixes{{
+      {"sketch_", {0, kReport, 0}},
       {"fig", {0, kReport}},
       {"study_", {0, kReport}},
       {"potential_", {0, kReport}},

@@ -9,11 +9,13 @@ namespace apfield::detail {
 struct ReportSection {
   int rank = 0;
   std::string_view heading;
+  int order = 1;  ///< within the section, lower first; files of one order go by name
 };
 
 /// The section a scenario file belongs to, by the start of its name: the reference report's
-/// figures and studies first (fig, study, potential), then its 3D views (surface), the studies at
-/// scale (sweep, basin), and the remedies beyond the lab (beyond).
+/// sketches, figures and studies first (sketch, fig, study, potential), then its 3D views
+/// (surface), the studies at scale (sweep, basin), and the remedies beyond the lab (beyond). A
+/// sketch explains the geometry the figures use, so it opens its section.
 ReportSection report_section(std::string_view stem);
 
 }  // namespace apfield::detail

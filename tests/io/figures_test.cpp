@@ -1,9 +1,12 @@
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 
+#include "apfield/core/overloaded.h"
+#include "apfield/figure/annotation_layout.h"
 #include "apfield/io/scenario_file.h"
 
 namespace apfield {
@@ -38,6 +41,60 @@ TEST(Figures, EveryScenarioLoadsAndNeverEntersAnObstacle) {
           touches_any(loaded.value().simulation.field.environment.obstacles, state.position))
           << file;
     }
+  }
+}
+
+/// The labels of an Annotations layer, markup removed, by the kind of element they label.
+std::multimap<std::string, std::string> labelled_elements(const Annotations& layer) {
+  std::multimap<std::string, std::string> labels;
+  for (const Annotation& annotation : layer.items) {
+    const std::string kind = std::visit(overloaded{
+                                            [](const AnnotationArrow&) { return "arrow"; },
+                                            [](const AnnotationPoint&) { return "point"; },
+                                            [](const AnnotationDimension&) { return "dimension"; },
+                                            [](const AnnotationText&) { return "text"; },
+                                        },
+                                        annotation.shape);
+    labels.emplace(kind, plain_text(annotation.label));
+  }
+  return labels;
+}
+
+TEST(Figures, TheCircularObstacleSketchLabelsItsGeometry) {
+  const auto document =
+      load_scenario_document(testing::figures_dir() / "sketch_q1_5_circular_obstacle.yaml");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const Scenario& scenario = document.value().scenario;
+  const SimulationResult result = simulate(scenario.simulation);
+  const Figure figure = build_figure(document.value().figure, {{"", &scenario, &result}});
+  ASSERT_EQ(figure.panels.size(), 1u);
+  const Axes& axes = figure.panels[0];
+  EXPECT_FALSE(axes.decorations);     // a diagram: no frame, ticks or axis labels
+  ASSERT_EQ(axes.layers.size(), 2u);  // the disc, then the annotations
+  const auto& disc = std::get<Discs>(axes.layers[0]);
+  ASSERT_EQ(disc.centers.size(), 1u);
+  const auto& annotations = std::get<Annotations>(axes.layers[1]);
+  const auto labels = labelled_elements(annotations);
+  auto has = [&labels](const std::string& kind, const std::string& label) {
+    const auto [first, last] = labels.equal_range(kind);
+    return std::any_of(first, last, [&label](const auto& entry) { return entry.second == label; });
+  };
+  EXPECT_TRUE(has("point", "Pobs"));
+  EXPECT_TRUE(has("point", "P (robot)"));
+  EXPECT_TRUE(has("arrow", "P − Pobs"));
+  EXPECT_TRUE(has("dimension", "dobs"));
+  EXPECT_TRUE(has("dimension", "Robs"));
+  EXPECT_TRUE(has("arrow", "nearest point of the rim"));
+  // The geometry is the disc's: d_obs runs from the rim along P - P_obs to the robot at P.
+  const Vec2 center = disc.centers[0];
+  const Vec2 robot = scenario.simulation.start.position;
+  for (const Annotation& annotation : annotations.items) {
+    if (plain_text(annotation.label) != "dobs") continue;
+    const auto& dimension = std::get<AnnotationDimension>(annotation.shape);
+    EXPECT_NEAR((dimension.from - center).norm(), disc.radii[0], 1e-4);
+    EXPECT_NEAR((dimension.to - robot).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((dimension.from - center).normalized().dot((robot - center).normalized()), 1.0,
+                1e-8);
   }
 }
 

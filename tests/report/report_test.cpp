@@ -64,6 +64,11 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
     EXPECT_EQ(figure["scenario_sha256"].get<std::string>().size(), 64u);
   }
   EXPECT_EQ(gallery.find("<script"), std::string::npos);
+  // The sketch of Question 1.5 opens the reference report's figures, before Figure 1.
+  EXPECT_EQ(manifest["figures"][0]["name"], "sketch_q1_5_circular_obstacle");
+  EXPECT_LT(gallery.find("id=\"sketch_q1_5_circular_obstacle\""),
+            gallery.find("id=\"fig01_integrator_field_initial\""));
+  EXPECT_FALSE(fs::exists(out / "sketch_q1_5_circular_obstacle.gif"));
   // Every trajectory figure has its animation in the gallery; a basin map or a field has none.
   EXPECT_TRUE(fs::exists(out / "fig05_unicycle_trajectory.gif"));
   EXPECT_NE(gallery.find("<img src=\"fig05_unicycle_trajectory.gif\" loading=\"lazy\""),
