@@ -18,4 +18,5 @@ figure:
     It follows the integrator's route, then circles the goal as its heading chases the rapidly
     turning field; after the 299 steps it is still 0.19 m out.
   show: [field, obstacles, goal, start, end, path, pose]
+  inset: {region: [5.4, 6.6, 5.4, 6.6], corner: upper_left}   # the circling at the goal, magnified
   formats: [png, svg, pdf]

@@ -18,4 +18,5 @@ figure:
     distance to the rim, so the detour is larger than for a point obstacle, while start and end
     stay the same.
   show: [field, obstacles, goal, start, end, path, pose]
+  inset: {region: [5.3, 7.1, 5.2, 7.0], corner: upper_left}   # the circling at the goal, magnified
   formats: [png, svg, pdf]

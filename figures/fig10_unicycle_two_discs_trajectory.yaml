@@ -20,4 +20,5 @@ figure:
     steps (2.99 s) it is still turning, 0.14 m from the goal, having first come within 0.1 m at
     2.87 s.
   show: [field, obstacles, goal, start, end, path, pose]
+  inset: {region: [5.3, 7.1, 5.2, 7.0], corner: upper_left}   # the circling at the goal, magnified
   formats: [png, svg, pdf]
