@@ -1,6 +1,6 @@
 # Reference report, Question 1.5: the sketch "Figure 1 when the obstacle is considered as circular".
 # A diagram, not a run: the obstacle layer draws the disc and figure.annotations the geometry.
-title: "Question 1.5: the distance from the robot to a circular obstacle"
+title: "Question 1.5: the distance to a circular obstacle"
 workspace: [0.9, 6.5, 0.8, 3.9]
 goal: [5.6, 3.7]
 obstacles:
@@ -19,7 +19,7 @@ figure:
     so the vector from that point to the robot is d_obs = (P − P_obs) / ‖P − P_obs‖ ·
     (‖P − P_obs‖ − R_obs): it points away from the obstacle, towards the robot.
   show: [obstacles]
-  size: [800, 500]
+  size: [640, 400]
   axes: false
   legend: none
   parameters: false
