@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -84,14 +85,18 @@ void expect_entry_keys(const YamlReader& yaml, const YAML::Node& entry, const st
   }
 }
 
+/// The value `node` names in `table`: one table gives both the names a file may use and what
+/// they stand for.
 template <class Value, std::size_t N>
 Value named(const YamlReader& yaml, const YAML::Node& node, const std::string& path,
-            const std::array<std::pair<std::string_view, Value>, N>& table,
-            std::initializer_list<std::string_view> names) {
-  const std::string name = yaml.choice(node, path, names);
-  return std::find_if(table.begin(), table.end(),
-                      [&](const auto& row) { return row.first == name; })
-      ->second;
+            const std::array<std::pair<std::string_view, Value>, N>& table) {
+  const std::string name = yaml.text(node, path);
+  const auto row = std::find_if(table.begin(), table.end(),
+                                [&name](const auto& entry) { return entry.first == name; });
+  if (row != table.end()) return row->second;
+  std::string names;
+  for (const auto& entry : table) names += (names.empty() ? "" : ", ") + std::string(entry.first);
+  yaml.fail(node, path, "'" + name + "' is not one of " + names);
 }
 
 RichText read_label(const YamlReader& yaml, const YAML::Node& node, const std::string& path) {
@@ -145,9 +150,7 @@ Annotation read_entry(const YamlReader& yaml, const YAML::Node& entry, const std
   if (entry["label"]) annotation.label = read_label(yaml, entry["label"], path + ".label");
   if (entry["color"]) annotation.color = read_color(yaml, entry["color"], path + ".color");
   if (entry["side"]) {
-    annotation.side = named(yaml, entry["side"], path + ".side", kSides,
-                            {"center", "above", "below", "left", "right", "above_left",
-                             "above_right", "below_left", "below_right"});
+    annotation.side = named(yaml, entry["side"], path + ".side", kSides);
   }
   switch (kind) {
     case Kind::arrow: {
@@ -160,9 +163,7 @@ Annotation read_entry(const YamlReader& yaml, const YAML::Node& entry, const std
     case Kind::point: {
       AnnotationPoint point{.at = yaml.point(entry["point"], path + ".point")};
       if (entry["mark"]) {
-        const MarkStyle& style = mark_style(
-            named(yaml, entry["mark"], path + ".mark", kMarks,
-                  {"start", "goal", "end", "robot", "local_minimum", "saddle", "local_maximum"}));
+        const MarkStyle& style = mark_style(named(yaml, entry["mark"], path + ".mark", kMarks));
         point.shape = style.shape;
         point.size = kMarkSize;
         point.fill = style.fill;
