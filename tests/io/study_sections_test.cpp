@@ -305,6 +305,11 @@ TEST(BasinSection, RejectsWhatCannotBeMapped) {
       {"basin: {grid: 10, heading: 1, headings: 4}\n", "not both"},
       {"basin: {grid: 10, colour: time}\n", "did you mean 'color'"},
       {"basin: {grid: 10}\nsweep: {set: {simulation.dt: [0.01, 0.02]}}\n", "not both"},
+      {"basin: {grid: 10}\nfigure: {inset: {region: [5, 7, 5, 7]}}\n",
+       "figure.inset: is drawn on one run's map"},
+      {"sweep: {set: {simulation.dt: [0.01, 0.02]}}\nfigure:\n  annotations: [{text: a, at: [1, "
+       "1]}]\n",
+       "figure.annotations: is drawn on one run's map"},
   };
   for (const auto& [extra, says] : cases) {
     const auto document = parse(extra);
