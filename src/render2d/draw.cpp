@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "apfield/core/overloaded.h"
+#include "apfield/figure/annotation_layout.h"
 
 namespace apfield::detail {
 namespace {
@@ -449,22 +450,66 @@ void draw_texts(Canvas& canvas, const Texts& texts, const AxesLayout& layout) {
   }
 }
 
+// --- annotations -----------------------------------------------------------------------
+
+/// A label's runs, each at its own size and baseline.
+void draw_rich_label(Canvas& canvas, const PlacedLabel& label) {
+  for (const PlacedRun& run : label.text.runs) {
+    draw_text(canvas, run.text, run.size, label.origin.x() + run.x, label.origin.y() + run.baseline,
+              Align::left, label.color);
+  }
+}
+
+void draw_annotations(Canvas& canvas, const Annotations& annotations, const AxesLayout& layout) {
+  const AnnotationShapes shapes = place_annotations(
+      annotations, layout,
+      [&canvas](const std::string& text, double size) { return canvas.measure_text(text, size); });
+  FrameClip clip(canvas, layout.frame);
+  canvas.set_line_width(annotations.line_width);
+  canvas.set_line_cap(LineCap::butt);
+  canvas.set_dash({});
+  for (const PlacedSegment& segment : shapes.segments) {
+    canvas.new_path();
+    canvas.move_to(segment.from.x(), segment.from.y());
+    canvas.line_to(segment.to.x(), segment.to.y());
+    canvas.set_color(segment.color);
+    canvas.stroke();
+  }
+  for (const PlacedHead& head : shapes.heads) {
+    canvas.new_path();
+    canvas.move_to(head.corners[0].x(), head.corners[0].y());
+    canvas.line_to(head.corners[1].x(), head.corners[1].y());
+    canvas.line_to(head.corners[2].x(), head.corners[2].y());
+    canvas.close_path();
+    canvas.set_color(head.color);
+    canvas.fill();
+  }
+  canvas.set_line_join(LineJoin::miter);
+  for (const PlacedPoint& point : shapes.points) {
+    draw_marker(canvas, point.shape, point.center.x(), point.center.y(), point.size, point.fill,
+                point.edge);
+  }
+  for (const PlacedLabel& label : shapes.labels) draw_rich_label(canvas, label);
+}
+
 }  // namespace
 
 void draw_layer(Canvas& canvas, const Layer& layer, const AxesLayout& layout) {
-  std::visit(overloaded{
-                 [&](const Texts& texts) { draw_texts(canvas, texts, layout); },
-                 [&](const Heatmap& map) { draw_heatmap(canvas, map, layout); },
-                 [&](const Quiver& quiver) { draw_quiver(canvas, quiver, layout); },
-                 [&](const Lines& lines) { draw_lines(canvas, lines, layout); },
-                 [&](const Discs& discs) { draw_discs(canvas, discs, layout); },
-                 [&](const Path& path) { draw_path(canvas, path, layout); },
-                 [&](const Markers& markers) { draw_markers(canvas, markers, layout); },
-                 [&](const Picture& picture) { draw_picture(canvas, picture, layout); },
-                 [&](const CategoryMap& map) { draw_category_map(canvas, map, layout); },
-                 [&](const Series& series) { draw_series(canvas, series, layout); },
-             },
-             layer);
+  std::visit(
+      overloaded{
+          [&](const Texts& texts) { draw_texts(canvas, texts, layout); },
+          [&](const Heatmap& map) { draw_heatmap(canvas, map, layout); },
+          [&](const Quiver& quiver) { draw_quiver(canvas, quiver, layout); },
+          [&](const Lines& lines) { draw_lines(canvas, lines, layout); },
+          [&](const Discs& discs) { draw_discs(canvas, discs, layout); },
+          [&](const Path& path) { draw_path(canvas, path, layout); },
+          [&](const Markers& markers) { draw_markers(canvas, markers, layout); },
+          [&](const Picture& picture) { draw_picture(canvas, picture, layout); },
+          [&](const CategoryMap& map) { draw_category_map(canvas, map, layout); },
+          [&](const Series& series) { draw_series(canvas, series, layout); },
+          [&](const Annotations& annotations) { draw_annotations(canvas, annotations, layout); },
+      },
+      layer);
 }
 
 namespace {
@@ -598,6 +643,40 @@ void draw_heading(Canvas& canvas, const std::string& title, const std::string& l
 
 namespace {
 
+// --- inset -----------------------------------------------------------------------------
+
+/// The magnified region's outline and its connectors on the axes, then the inset's box: white,
+/// the axes' layers over the region clipped to it, and a frame.
+void draw_inset(Canvas& canvas, const Axes& axes, const AxesLayout& layout) {
+  const InsetLayout& inset = *layout.inset;
+  canvas.save();
+  canvas.set_dash({});
+  canvas.set_color(kFrame);
+  canvas.set_line_width(0.8);
+  canvas.rectangle(inset.outline.x, inset.outline.y, inset.outline.width, inset.outline.height);
+  canvas.stroke();
+  canvas.set_line_width(0.6);
+  for (const auto& [from, to] : inset.connectors) {
+    canvas.move_to(from.x(), from.y());
+    canvas.line_to(to.x(), to.y());
+  }
+  canvas.stroke();
+  {
+    FrameClip clip(canvas, inset.box);
+    canvas.rectangle(inset.box.x, inset.box.y, inset.box.width, inset.box.height);
+    canvas.set_color({1, 1, 1});
+    canvas.fill();
+    const AxesLayout view = inset_view(layout);
+    for (const Layer& layer : inset_layers(axes.layers, inset_magnification(layout)))
+      draw_layer(canvas, layer, view);
+  }
+  canvas.set_color(kFrame);
+  canvas.set_line_width(0.9);
+  canvas.rectangle(inset.box.x, inset.box.y, inset.box.width, inset.box.height);
+  canvas.stroke();
+  canvas.restore();
+}
+
 void draw_axes(Canvas& canvas, const Axes& axes, const AxesLayout& layout, const Typography& type,
                const std::string& letter) {
   const Rect& f = layout.frame;
@@ -605,6 +684,7 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxesLayout& layout, const
   canvas.set_color({1, 1, 1});
   canvas.fill();
   for (const Layer& layer : axes.layers) draw_layer(canvas, layer, layout);
+  if (layout.inset) draw_inset(canvas, axes, layout);
   if (axes.decorations) {
     canvas.set_color(kFrame);
     canvas.set_line_width(0.9);
