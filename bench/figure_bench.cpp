@@ -23,7 +23,7 @@ const std::filesystem::path kScenarioFile =
 /// The figure in memory, as `apfield render` makes it; on failure, reports it to `state`.
 std::optional<RenderedScenario> render_once(benchmark::State& state,
                                             const std::vector<ImageFormat>& formats) {
-  auto rendered = render_scenario(kScenarioFile, ".", formats);
+  auto rendered = render_scenario(kScenarioFile, ".", {.formats = formats});
   if (!rendered) {
     state.SkipWithError(rendered.error().message.c_str());
     return std::nullopt;

@@ -72,6 +72,7 @@ add_library(apfield_figure
   figure/contours.cpp
   figure/figure_builder.cpp
   figure/figure_layout.cpp
+  figure/figure_style.cpp
   figure/image_format.cpp
   figure/metric_label.cpp
   figure/parameters.cpp

@@ -97,6 +97,7 @@ apfield_add_test(figure_tests
   figure/contours_test.cpp
   figure/figure_builder_test.cpp
   figure/figure_layout_test.cpp
+  figure/figure_style_test.cpp
   figure/metric_label_test.cpp
   figure/parameters_test.cpp
   figure/study_figures_test.cpp
@@ -196,6 +197,13 @@ set_tests_properties(render_fig07_all_formats PROPERTIES FIXTURES_REQUIRED rende
                                                          FIXTURES_SETUP rendered_fig07)
 find_program(XMLLINT xmllint)
 find_program(PDFFONTS pdffonts)
+find_program(PDFINFO pdfinfo)
+find_program(PDFTOTEXT pdftotext)
+if(PDFINFO AND PDFTOTEXT)
+  # render2d_tests read report.pdf's page sizes and captions back with poppler.
+  target_compile_definitions(render2d_tests PRIVATE APFIELD_PDFINFO="${PDFINFO}"
+                                                    APFIELD_PDFTOTEXT="${PDFTOTEXT}")
+endif()
 if(XMLLINT)
   # render2d_tests parse the SVG of figures that no scenario file draws (yet) with it too.
   target_compile_definitions(render2d_tests PRIVATE APFIELD_XMLLINT="${XMLLINT}")

@@ -20,6 +20,22 @@ void on_run(CLI::App& command, std::function<int()> run) {
   });
 }
 
+void add_style_option(CLI::App& command, std::string& style) {
+  command
+      .add_option("--style", style,
+                  "draw every figure in this style: " + style_keys() +
+                      " (default: each file's figure.style)")
+      ->check([](const std::string& value) {
+        return style_named(value) ? std::string() : "'" + value + "' is not one of " + style_keys();
+      })
+      ->option_text("STYLE");
+}
+
+std::optional<StyleName> chosen_style(const std::string& style) {
+  if (style.empty()) return std::nullopt;
+  return style_named(style);
+}
+
 int parse_and_run(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "apfield/core/error.h"
+#include "apfield/figure/figure_style.h"
 
 namespace apfield::cli {
 
@@ -14,6 +17,12 @@ int fail(const Error& error);
 /// Makes `run` the subcommand's callback, run once the whole command line is parsed; the exit code
 /// it returns becomes parse_and_run's.
 void on_run(CLI::App& command, std::function<int()> run);
+
+/// Adds `--style STYLE` to `command`, checked against the styles' keys, stored in `style`.
+void add_style_option(CLI::App& command, std::string& style);
+
+/// The style `--style` named, or nothing when it was not given.
+std::optional<StyleName> chosen_style(const std::string& style);
 
 /// Parses the command line and runs the subcommand it names. Returns the exit code: the
 /// subcommand's, 0 for --help and --version, bad input's for a usage error.

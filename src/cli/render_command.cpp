@@ -23,7 +23,9 @@ int run_render(const RenderOptions& options) {
     return fail(
         {ErrorKind::runtime_failure, "--out: '" + options.out_dir + "' is not a directory"});
   }
-  const auto rendered = render_scenario_file(options.scenario, options.out_dir, formats);
+  const auto rendered =
+      render_scenario_file(options.scenario, options.out_dir,
+                           {.formats = formats, .style = chosen_style(options.style)});
   if (!rendered) return fail(rendered.error());
   for (const FileContent& file : rendered.value().outputs) {
     std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";
@@ -45,6 +47,7 @@ void add_render_command(CLI::App& app) {
                    "formats to write, e.g. png,svg,pdf (default: the figure section's)")
       ->delimiter(',')
       ->option_text("LIST");
+  add_style_option(*command, options->style);
   command->footer(kExitCodesHelp);
   on_run(*command, [options] { return run_render(*options); });
 }

@@ -14,6 +14,7 @@ struct RenderOptions {
   std::string scenario;
   std::string out_dir = ".";
   std::vector<std::string> formats;  ///< empty: the figure section's formats
+  std::string style;                 ///< empty: the figure section's style
 };
 
 /// Renders one scenario file; prints what it wrote. Returns the exit code.

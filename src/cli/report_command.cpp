@@ -15,8 +15,10 @@ namespace apfield::cli {
 
 int run_report(const ReportCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const auto report =
-      build_report({.figures_dir = options.figures_dir, .out_dir = options.out_dir});
+  const auto report = build_report({.figures_dir = options.figures_dir,
+                                    .out_dir = options.out_dir,
+                                    .style = chosen_style(options.style),
+                                    .paper = *paper_named(options.paper)});
   if (!report) return fail(report.error());
   for (const ReportEntry& entry : report.value().entries) {
     std::cout << entry.figure.stem << ":";
@@ -41,6 +43,10 @@ void add_report_command(CLI::App& app) {
   command
       ->add_option("--figures", options->figures_dir, "folder of scenario files (default: figures)")
       ->option_text("DIR");
+  add_style_option(*command, options->style);
+  command->add_option("--paper", options->paper, "report.pdf's page size (default: a4)")
+      ->check(CLI::IsMember({"a4", "letter"}))
+      ->option_text("a4|letter");
   command->footer(kExitCodesHelp);
   on_run(*command, [options] { return run_report(*options); });
 }

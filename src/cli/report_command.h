@@ -12,6 +12,8 @@ namespace apfield::cli {
 struct ReportCommandOptions {
   std::string figures_dir = "figures";
   std::string out_dir = "report";
+  std::string style;         ///< empty: each file's figure.style
+  std::string paper = "a4";  ///< report.pdf's page size
 };
 
 /// Renders the figure set with its gallery, manifest and PDF. Returns the exit code.

@@ -83,7 +83,7 @@ class AnimationBuilder {
     track.trail.points.resize(drawable);
     if (!track.trail.values.empty()) track.trail.values.resize(drawable);
     const bool heading = std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot);
-    track.robot = Lines{.stroke = {palette::kPoseEdge, 1.1},
+    track.robot = Lines{.stroke = {palette::kPoseEdge, builder_.marks().pose_edge},
                         .closed = true,
                         .fill = palette::kPoseFill,
                         .label = heading ? "robot pose" : "robot",
@@ -203,8 +203,10 @@ Result<Animation, Error> build_animation(const FigureSpec& spec, const std::vect
   const AnimationBuilder builder(spec, columns);
   Animation animation;
   Figure& scene = animation.scene;
-  scene.width = spec.width * 72.0 / spec.dpi;
-  scene.height = spec.height * 72.0 / spec.dpi;
+  const FigurePage page = figure_page(spec, PageShape::square);
+  scene.width = page.width;
+  scene.height = page.height;
+  scene.typography = spec.look().typography;
   scene.title = spec.title.empty() ? runs.front().scenario->title : spec.title;
   if (spec.parameters) scene.subtitle = common_parameter_line(runs);
   scene.legend = spec.legend;

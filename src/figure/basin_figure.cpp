@@ -94,8 +94,10 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
   detail::add_goal_layer(figure, axes, scenario);
 
   Figure result;
-  result.width = figure.width * 72.0 / figure.dpi;
-  result.height = figure.height * 72.0 / figure.dpi;
+  const FigurePage page = figure_page(figure, PageShape::square);
+  result.width = page.width;
+  result.height = page.height;
+  result.typography = figure.look().typography;
   result.title = figure.title.empty() ? scenario.title : figure.title;
   if (figure.parameters) {
     result.subtitle = parameter_line(scenario) + " · " + std::to_string(map.grid) + " × " +

@@ -154,6 +154,63 @@ Axes trajectories_axes(const FigureSpec& spec, const std::vector<FigureRun>& run
 
 }  // namespace detail
 
+double inches(const Length& length, double dpi) {
+  switch (length.unit) {
+    case LengthUnit::px:
+      return length.value / dpi;
+    case LengthUnit::in:
+      return length.value;
+    case LengthUnit::mm:
+      return length.value / 25.4;
+    case LengthUnit::pt:
+      return length.value / 72.0;
+  }
+  return length.value;  // not reached: the switch names every unit
+}
+
+/// A length in pt, computed as directly as its unit allows: pixels as `value * 72 / dpi`, the
+/// expression the screen figures have always been sized by, points as they are.
+double points(const Length& length, double dpi) {
+  switch (length.unit) {
+    case LengthUnit::px:
+      return length.value * 72.0 / dpi;
+    case LengthUnit::pt:
+      return length.value;
+    case LengthUnit::in:
+    case LengthUnit::mm:
+      return inches(length, dpi) * 72.0;
+  }
+  return length.value;  // not reached: the switch names every unit
+}
+
+FigurePage figure_page(const FigureSpec& spec, PageShape shape) {
+  const FigureStyle& style = spec.look();
+  const double dpi = spec.raster_dpi();
+  const PageSize& default_page = shape == PageShape::wide ? style.wide_page : style.page;
+  FigurePage page{default_page.width, default_page.height, dpi};
+  if (!spec.size) return page;
+  const auto [width, height] = *spec.size;
+  const bool pixels = width.unit == LengthUnit::px && height.unit == LengthUnit::px;
+  if (!pixels || style.pixel_size == PixelSize::literal) {
+    return {points(width, dpi), points(height, dpi), dpi};
+  }
+  switch (style.pixel_size) {
+    case PixelSize::literal:
+    case PixelSize::ignored:
+      return page;
+    case PixelSize::shape: {
+      const double aspect = width.value / height.value;
+      const double page_width =
+          aspect >= style.wide_aspect ? style.wide_page.width : style.page.width;
+      // A tall shape stands no higher than the wide page is wide, narrowed to keep its aspect.
+      const double tallest = style.wide_page.width;
+      if (page_width / aspect > tallest) return {tallest * aspect, tallest, dpi};
+      return {page_width, page_width / aspect, dpi};
+    }
+  }
+  return page;  // not reached: the switch names every reading
+}
+
 bool FigureSpec::shows(FigureElement element) const {
   return std::find(show.begin(), show.end(), element) != show.end();
 }
@@ -188,8 +245,10 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   const int columns = detail::panel_columns(spec, runs.size());
   const FigureBuilder builder(spec, columns);
   Figure figure;
-  figure.width = spec.width * 72.0 / spec.dpi;
-  figure.height = spec.height * 72.0 / spec.dpi;
+  const FigurePage page = figure_page(spec, PageShape::square);
+  figure.width = page.width;
+  figure.height = page.height;
+  figure.typography = spec.look().typography;
   figure.title = spec.title.empty() ? runs.front().scenario->title : spec.title;
   if (spec.parameters) figure.subtitle = common_parameter_line(runs);
   figure.legend = spec.legend;

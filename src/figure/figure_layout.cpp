@@ -55,10 +55,11 @@ struct Margins {
 class PanelLayouter {
  public:
   PanelLayouter(const Axes& axes, const Typography& typography, const MeasureText& measure)
-      : axes_(axes), type_(typography), measure_(measure) {}
+      : axes_(axes), type_(typography), space_(spacing_for(typography)), measure_(measure) {}
 
   AxesLayout place(const Rect& cell, bool lettered) const {
     AxesLayout layout;
+    layout.spacing = space_;
     layout.cell = cell;
     std::tie(layout.x_min, layout.x_max) = drawable_range(axes_.x.min, axes_.x.max);
     std::tie(layout.y_min, layout.y_max) = drawable_range(axes_.y.min, axes_.y.max);
@@ -78,7 +79,8 @@ class PanelLayouter {
     layout.extent = {frame.x - m.left, frame.y - m.top, frame.width + m.left + m.right,
                      frame.height + m.top + m.bottom};
     if (axes_.colorbar) {
-      layout.colorbar = Rect{frame.right() + kColorbarGap, frame.y, kColorbarWidth, frame.height};
+      layout.colorbar =
+          Rect{frame.right() + space_.colorbar_gap, frame.y, space_.colorbar_width, frame.height};
     }
     return layout;
   }
@@ -99,12 +101,12 @@ class PanelLayouter {
     const TextSize x_labels = widest(layout.x_ticks, type_.tick_label, measure_);
     const TextSize y_labels = widest(layout.y_ticks, type_.tick_label, measure_);
     Margins m;
-    m.left = kTickLength + kTickLabelGap + y_labels.width;
+    m.left = space_.tick_length + space_.tick_label_gap + y_labels.width;
     if (!axes_.y.label.empty())
-      m.left += kLabelGap + measure_(axes_.y.label, type_.axis_label).height();
-    m.bottom = kTickLength + kTickLabelGap + x_labels.height();
+      m.left += space_.label_gap + measure_(axes_.y.label, type_.axis_label).height();
+    m.bottom = space_.tick_length + space_.tick_label_gap + x_labels.height();
     if (!axes_.x.label.empty()) {
-      m.bottom += kLabelGap + measure_(axes_.x.label, type_.axis_label).height();
+      m.bottom += space_.label_gap + measure_(axes_.x.label, type_.axis_label).height();
     }
     // The outermost tick labels are centred on the frame's edges and must not leave the cell.
     const double first_x_label = measure_(layout.x_ticks.labels.front(), type_.tick_label).width;
@@ -114,13 +116,14 @@ class PanelLayouter {
     m.top = y_labels.height() / 2 + 2.0;
     if (!axes_.title.empty() || lettered) {
       const std::string heading = axes_.title.empty() ? "(a)" : axes_.title;
-      m.top = std::max(m.top, measure_(heading, type_.panel_title).height() + kLabelGap);
+      m.top = std::max(m.top, measure_(heading, type_.panel_title).height() + space_.label_gap);
     }
     if (axes_.colorbar) {
       const TextSize labels = widest(layout.colorbar_ticks, type_.tick_label, measure_);
-      double bar = kColorbarGap + kColorbarWidth + kTickLength + kTickLabelGap + labels.width;
+      double bar = space_.colorbar_gap + space_.colorbar_width + space_.tick_length +
+                   space_.tick_label_gap + labels.width;
       if (!axes_.colorbar->label.empty()) {
-        bar += kLabelGap + measure_(axes_.colorbar->label, type_.axis_label).height();
+        bar += space_.label_gap + measure_(axes_.colorbar->label, type_.axis_label).height();
       }
       m.right = std::max(m.right, bar);
     }
@@ -132,13 +135,14 @@ class PanelLayouter {
     Margins m{2.0, 2.0, 2.0, 2.0};
     if (!axes_.title.empty() || lettered) {
       const std::string heading = axes_.title.empty() ? "(a)" : axes_.title;
-      m.top = measure_(heading, type_.panel_title).height() + kLabelGap;
+      m.top = measure_(heading, type_.panel_title).height() + space_.label_gap;
     }
     if (axes_.colorbar) {
       const TextSize labels = widest(layout.colorbar_ticks, type_.tick_label, measure_);
-      m.right = kColorbarGap + kColorbarWidth + kTickLength + kTickLabelGap + labels.width;
+      m.right = space_.colorbar_gap + space_.colorbar_width + space_.tick_length +
+                space_.tick_label_gap + labels.width;
       if (!axes_.colorbar->label.empty()) {
-        m.right += kLabelGap + measure_(axes_.colorbar->label, type_.axis_label).height();
+        m.right += space_.label_gap + measure_(axes_.colorbar->label, type_.axis_label).height();
       }
     }
     return m;
@@ -166,11 +170,13 @@ class PanelLayouter {
 
   const Axes& axes_;
   const Typography& type_;
+  Spacing space_;
   const MeasureText& measure_;
 };
 
 /// The legend's items laid out in a grid of `columns`, filled row by row.
 struct LegendGrid {
+  Spacing spacing;
   int columns = 1;
   double column_width = 0.0;
   double row_height = 0.0;
@@ -179,16 +185,18 @@ struct LegendGrid {
   int rows() const { return (static_cast<int>(count) + columns - 1) / columns; }
   Rect size() const {
     return {0.0, 0.0,
-            2 * kLegendPadding + columns * column_width + (columns - 1) * kLegendColumnGap,
-            2 * kLegendPadding + rows() * row_height};
+            2 * spacing.legend_padding + columns * column_width +
+                (columns - 1) * spacing.legend_column_gap,
+            2 * spacing.legend_padding + rows() * row_height};
   }
   std::vector<Vec2> anchors(const Rect& box) const {
     std::vector<Vec2> points;
     for (std::size_t i = 0; i < count; ++i) {
       const int column = static_cast<int>(i) % columns;
       const int row = static_cast<int>(i) / columns;
-      points.push_back({box.x + kLegendPadding + column * (column_width + kLegendColumnGap),
-                        box.y + kLegendPadding + (row + 0.5) * row_height});
+      points.push_back(
+          {box.x + spacing.legend_padding + column * (column_width + spacing.legend_column_gap),
+           box.y + spacing.legend_padding + (row + 0.5) * row_height});
     }
     return points;
   }
@@ -203,14 +211,18 @@ LegendGrid legend_grid(const std::vector<LegendItem>& items, const Typography& t
     label_width = std::max(label_width, text.width);
     row = std::max(row, text.height());
   }
-  return {std::clamp(columns, 1, static_cast<int>(items.size())),
-          kLegendSymbolWidth + kLegendPadding + label_width, row * 1.45, items.size()};
+  const Spacing spacing = spacing_for(type);
+  return {spacing, std::clamp(columns, 1, static_cast<int>(items.size())),
+          spacing.legend_symbol_width + spacing.legend_padding + label_width, row * 1.45,
+          items.size()};
 }
 
 /// The most legend columns that fit across `width`.
 int columns_fitting(const LegendGrid& one_column, double width) {
-  const int fit = static_cast<int>((width - 2 * kLegendPadding + kLegendColumnGap) /
-                                   (one_column.column_width + kLegendColumnGap));
+  const Spacing& spacing = one_column.spacing;
+  const int fit =
+      static_cast<int>((width - 2 * spacing.legend_padding + spacing.legend_column_gap) /
+                       (one_column.column_width + spacing.legend_column_gap));
   return std::clamp(fit, 1, static_cast<int>(one_column.count));
 }
 
@@ -493,12 +505,30 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
   return items;
 }
 
+Spacing spacing_for(const Typography& type) {
+  const double scale = type.tick_label / Typography{}.tick_label;
+  const Spacing screen;
+  return {.page_padding = screen.page_padding * scale,
+          .tick_length = screen.tick_length * scale,
+          .tick_label_gap = screen.tick_label_gap * scale,
+          .label_gap = screen.label_gap * scale,
+          .colorbar_gap = screen.colorbar_gap * scale,
+          .colorbar_width = screen.colorbar_width * scale,
+          .legend_padding = screen.legend_padding * scale,
+          .legend_symbol_width = screen.legend_symbol_width * scale,
+          .legend_gap = screen.legend_gap * scale,
+          .legend_column_gap = screen.legend_column_gap * scale};
+}
+
 FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   assert(!figure.panels.empty() && figure.width > 0 && figure.height > 0);
   FigureLayout layout;
+  layout.typography = figure.typography;
+  layout.spacing = spacing_for(figure.typography);
+  const Spacing& space = layout.spacing;
   const Typography& type = layout.typography;
-  Rect content{kPagePadding, kPagePadding, figure.width - 2 * kPagePadding,
-               figure.height - 2 * kPagePadding};
+  Rect content{space.page_padding, space.page_padding, figure.width - 2 * space.page_padding,
+               figure.height - 2 * space.page_padding};
   auto take_line = [&](const std::string& text, double size) {
     const TextSize line = measure(text, size);
     const double baseline = content.y + line.ascent;
@@ -553,16 +583,16 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   // Outside: beside the panels or beneath them, whichever leaves the larger plotting area.
   const Rect beside = column.size();
   std::vector<AxesLayout> right = place_panels(
-      {content.x, content.y, content.width - beside.width - kLegendGap, content.height});
+      {content.x, content.y, content.width - beside.width - space.legend_gap, content.height});
   const LegendGrid row =
       legend_grid(layout.legend_items, type, measure, columns_fitting(column, content.width));
   const Rect beneath = row.size();
   std::vector<AxesLayout> below = place_panels(
-      {content.x, content.y, content.width, content.height - beneath.height - kLegendGap});
+      {content.x, content.y, content.width, content.height - beneath.height - space.legend_gap});
   if (frame_area(below) > frame_area(right) * 1.02) {
     layout.panels = std::move(below);
     const Rect group = extent_of(layout.panels);
-    Rect legend{group.x + (group.width - beneath.width) / 2, group.bottom() + kLegendGap,
+    Rect legend{group.x + (group.width - beneath.width) / 2, group.bottom() + space.legend_gap,
                 beneath.width, beneath.height};
     legend.x = std::clamp(legend.x, content.x, content.right() - legend.width);
     const double slack = std::max(0.0, content.bottom() - legend.bottom()) / 2;
@@ -573,7 +603,7 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   } else {
     layout.panels = std::move(right);
     const Rect group = extent_of(layout.panels);
-    Rect legend{group.right() + kLegendGap, layout.panels.front().frame.y, beside.width,
+    Rect legend{group.right() + space.legend_gap, layout.panels.front().frame.y, beside.width,
                 beside.height};
     const double slack = std::max(0.0, content.right() - legend.right()) / 2;
     for (AxesLayout& panel : layout.panels) shift(panel, slack, 0.0);

@@ -43,6 +43,9 @@ class FigureBuilder {
  public:
   FigureBuilder(const FigureSpec& spec, int columns) : spec_(spec), columns_(columns) {}
 
+  /// The style's stroke widths and marker sizes.
+  const MarkSizes& marks() const { return spec_.look().marks; }
+
   Axes base_axes(const Scenario& scenario) const {
     Axes axes;
     axes.x = {scenario.workspace.x_min, scenario.workspace.x_max, "x [m]"};
@@ -60,9 +63,9 @@ class FigureBuilder {
     if (!spec_.shows(FigureElement::obstacles)) return;
     Discs discs{.fill = palette::kObstacle, .edge = {palette::kObstacle, 0.0}, .label = "obstacle"};
     Markers points{.shape = MarkerShape::circle,
-                   .size = 8.0,
+                   .size = marks().point_obstacle,
                    .fill = palette::kObstacle,
-                   .edge = {{1, 1, 1}, 0.8},
+                   .edge = {{1, 1, 1}, marks().marker_edge},
                    .label = "point obstacle"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
       if (disc.radius > 0) {
@@ -80,8 +83,10 @@ class FigureBuilder {
   void add_obstacle_outlines(Axes& axes, const Scenario& scenario, const Color& color) const {
     if (!spec_.shows(FigureElement::obstacles)) return;
     // Dashed and unfilled: the runs' discs overlap, and every path must stay visible through them.
-    Lines outlines{
-        .stroke = {color, 1.4, {4.0, 2.5}}, .closed = true, .label = "obstacle (each run)"};
+    const auto [on, off] = marks().outline_dash;
+    Lines outlines{.stroke = {color, marks().outline, {on, off}},
+                   .closed = true,
+                   .label = "obstacle (each run)"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
       std::vector<Vec2> circle;
       const double radius = std::max(disc.radius, 0.03);
@@ -96,7 +101,7 @@ class FigureBuilder {
 
   /// The run's trajectory as build_figure draws it, with its scale when coloured by time or speed.
   Path path_layer(const FigureRun& run, const Color& color, const std::string& label) const {
-    Path path{.stroke = {color, 2.0}, .label = label};
+    Path path{.stroke = {color, marks().path}, .label = label};
     const auto& states = run.result->trajectory.states;
     for (const RobotState& state : states) path.points.push_back(state.position);
     if (spec_.path_coloring != PathColoring::uniform) {
@@ -124,9 +129,9 @@ class FigureBuilder {
     if (!spec_.shows(FigureElement::start)) return;
     axes.layers.emplace_back(Markers{.positions = {scenario.simulation.start.position},
                                      .shape = MarkerShape::circle,
-                                     .size = 9.0,
+                                     .size = marks().start,
                                      .fill = palette::kStart,
-                                     .edge = {{0.45, 0.05, 0.05}, 0.8},
+                                     .edge = {{0.45, 0.05, 0.05}, marks().marker_edge},
                                      .label = "start"});
   }
 
@@ -137,9 +142,9 @@ class FigureBuilder {
     axes.layers.emplace_back(
         Markers{.positions = {scenario.simulation.field.environment.goal},
                 .shape = MarkerShape::circle,
-                .size = 16.0,
+                .size = marks().goal,
                 .fill = {palette::kGoal.red, palette::kGoal.green, palette::kGoal.blue, 0.2},
-                .edge = {palette::kGoal, 2.4},
+                .edge = {palette::kGoal, marks().goal_edge},
                 .label = "goal"});
   }
 
@@ -147,9 +152,9 @@ class FigureBuilder {
     if (!spec_.shows(FigureElement::end)) return;
     axes.layers.emplace_back(Markers{.positions = {run.result->trajectory.states.back().position},
                                      .shape = MarkerShape::square,
-                                     .size = 7.0,
+                                     .size = marks().end,
                                      .fill = fill,
-                                     .edge = {{0.2, 0.1, 0.0}, 0.8},
+                                     .edge = {{0.2, 0.1, 0.0}, marks().marker_edge},
                                      .label = "end"});
   }
 
@@ -159,11 +164,14 @@ class FigureBuilder {
   void add_start_pose(Axes& axes, const FigureRun& run) const { add_pose_glyphs(axes, run, false); }
 
   /// The pose glyph's size, m: 5.5 % of the workspace in a panel 576 pt (8 in) wide, the lab's
-  /// figure, and the same size on the page in narrower or wider panels.
+  /// figure, and the same size on the page in narrower or wider panels, scaled as the style
+  /// scales its markers.
   double pose_size(const Scenario& scenario) const {
     const Workspace& w = scenario.workspace;
-    const double panel_width = spec_.width * 72.0 / spec_.dpi / columns_;
-    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width;
+    const double panel_width = figure_page(spec_, PageShape::square).width / columns_;
+    const double marker_scale = marks().start / figure_style(StyleName::screen).marks.start;
+    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width *
+           marker_scale;
   }
 
   /// The lab's draw_robot: an outline pointing along the heading, nose ahead of the axle.
@@ -187,7 +195,7 @@ class FigureBuilder {
       return;
     }
     const double size = pose_size(*run.scenario);
-    Lines glyphs{.stroke = {palette::kPoseEdge, 1.1},
+    Lines glyphs{.stroke = {palette::kPoseEdge, marks().pose_edge},
                  .closed = true,
                  .fill = palette::kPoseFill,
                  .label = "robot pose",
@@ -261,8 +269,8 @@ class FigureBuilder {
       axes.colorbar = scale;
     }
     if (spec_.shows(FigureElement::contours) && spec_.contour_levels > 0) {
-      Lines contours{
-          .stroke = {heatmap ? Color{1, 1, 1, 0.55} : Color{0.35, 0.35, 0.35, 0.8}, 0.6}};
+      Lines contours{.stroke = {heatmap ? Color{1, 1, 1, 0.55} : Color{0.35, 0.35, 0.35, 0.8},
+                                marks().contour}};
       for (int k = 1; k <= spec_.contour_levels; ++k) {
         const double level = scale.min + (scale.max - scale.min) * k / (spec_.contour_levels + 1.0);
         for (auto& segment : contour_segments(log_potential, level)) {

@@ -50,7 +50,7 @@ std::string series_label(const SweepPlan& plan, const SweepRun& run) {
 }
 
 Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& results,
-                 bool colour_points) {
+                 bool colour_points, const MarkSizes& marks) {
   const SweepAxis& axis = plan.axes.front();
   Axes axes;
   axes.equal_aspect = false;
@@ -64,7 +64,8 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
   for (std::size_t s = 0; s < all_series.size(); ++s) {
     const Color color =
         all_series.size() == 1 ? kSeries : detail::series_color(s, all_series.size());
-    Series series{.stroke = {color, 1.6}, .marker_size = colour_points ? 0.0 : 6.0};
+    Series series{.stroke = {color, marks.series},
+                  .marker_size = colour_points ? 0.0 : marks.series_marker};
     // With the trajectories beside it, each point takes its run's colour there.
     std::vector<Markers> points;
     for (std::size_t r : all_series[s]) {
@@ -79,9 +80,9 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
       if (colour_points) {
         points.push_back({.positions = {{x, *y}},
                           .shape = MarkerShape::circle,
-                          .size = 7.0,
+                          .size = marks.run_marker,
                           .fill = detail::series_color(r, plan.runs.size()),
-                          .edge = {{0.1, 0.1, 0.1}, 0.6}});
+                          .edge = {{0.1, 0.1, 0.1}, marks.run_marker_edge}});
       }
     }
     if (all_series.size() > 1) series.label = series_label(plan, plan.runs[all_series[s].front()]);
@@ -104,10 +105,10 @@ Figure build_sweep_figure(const FigureSpec& figure, const SweepPlan& plan,
   assert(!plan.runs.empty() && results.size() == plan.runs.size());
   const bool trajectories = sweep_draws_trajectories(plan);
   Figure result;
-  const double width = figure.size_given || !trajectories ? figure.width : 1500;
-  const double height = figure.size_given || !trajectories ? figure.height : 760;
-  result.width = width * 72.0 / figure.dpi;
-  result.height = height * 72.0 / figure.dpi;
+  const FigurePage page = figure_page(figure, trajectories ? PageShape::wide : PageShape::square);
+  result.width = page.width;
+  result.height = page.height;
+  result.typography = figure.look().typography;
   const Scenario& first = plan.runs.front().scenario;
   result.title = figure.title.empty() ? first.title : figure.title;
   result.legend = figure.legend;
@@ -123,7 +124,7 @@ Figure build_sweep_figure(const FigureSpec& figure, const SweepPlan& plan,
     map.title = "trajectories";
     result.panels.push_back(std::move(map));
   }
-  result.panels.push_back(metric_axes(plan, results, trajectories));
+  result.panels.push_back(metric_axes(plan, results, trajectories, figure.look().marks));
   return result;
 }
 

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "key_path.h"
 
+#include "apfield/core/number_format.h"
 #include "apfield/figure/parameters.h"
 
 namespace apfield::detail {
@@ -71,18 +73,83 @@ std::vector<FigureElement> read_show(const YamlReader& yaml, const YAML::Node& n
   return show;
 }
 
-void read_size(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
-  const std::vector<double> size = yaml.numbers(node, "figure.size", 2, "[width, height] in px");
-  for (double side : size) {
-    if (side < 200 || side > 10'000 || side != std::floor(side)) {
-      yaml.fail(
-          node, "figure.size",
-          "each side must be a whole number of pixels from 200 to 10000, got " + flow_text(node));
+struct UnitName {
+  std::string_view suffix;
+  LengthUnit unit;
+};
+
+constexpr std::array<UnitName, 4> kUnits{{
+    {"px", LengthUnit::px},
+    {"in", LengthUnit::in},
+    {"mm", LengthUnit::mm},
+    {"pt", LengthUnit::pt},
+}};
+
+/// A side of figure.size: a plain number of pixels, or a number with a unit ("3.5in", "89mm").
+Length read_length(const YamlReader& yaml, const YAML::Node& node, const std::string& path) {
+  const std::string text = node.IsScalar() ? node.Scalar() : std::string();
+  for (const UnitName& unit : kUnits) {
+    if (text.size() <= unit.suffix.size() || !text.ends_with(unit.suffix)) continue;
+    const std::string number = text.substr(0, text.size() - unit.suffix.size());
+    char* end = nullptr;
+    const double value = std::strtod(number.c_str(), &end);
+    if (end == number.c_str() + number.size() && std::isfinite(value) && value > 0) {
+      return {value, unit.unit};
     }
   }
-  spec.width = static_cast<int>(size[0]);
-  spec.height = static_cast<int>(size[1]);
-  spec.size_given = true;
+  if (node.IsScalar()) {
+    try {
+      return {node.as<double>(), LengthUnit::px};
+    } catch (const YAML::BadConversion&) {
+    }
+  }
+  yaml.fail(node, path,
+            "expected a number of pixels or a positive length in in, mm or pt (3.5in, 89mm, "
+            "252pt), got " +
+                describe(node));
+}
+
+void check_pixels(const YamlReader& yaml, const YAML::Node& node, const Length& side) {
+  if (side.value < 200 || side.value > 10'000 || side.value != std::floor(side.value)) {
+    yaml.fail(
+        node, "figure.size",
+        "each side in pixels must be a whole number from 200 to 10000, got " + flow_text(node));
+  }
+}
+
+/// A physical side: from 1 in to 40 in, and at most 10000 px at the figure's dpi.
+void check_physical(const YamlReader& yaml, const YAML::Node& node, const Length& side,
+                    double dpi) {
+  const double length = inches(side, dpi);
+  if (length < 1.0 - 1e-9 || length > 40.0 + 1e-9) {
+    yaml.fail(node, "figure.size",
+              "each side must be from 1 in to 40 in (25.4 to 1016 mm, 72 to 2880 pt), got " +
+                  flow_text(node));
+  }
+  if (length * dpi > 10'000) {
+    yaml.fail(node, "figure.size",
+              flow_text(node) + " is " + std::to_string(std::lround(length * dpi)) + " px at " +
+                  shortest(dpi) + " dpi, more than 10000: lower figure.dpi or the size");
+  }
+}
+
+void read_size(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
+  if (!node.IsSequence() || node.size() != 2) {
+    yaml.fail(
+        node, "figure.size",
+        "expected [width, height] in pixels or with units ([3.5in, 3in]), got " + describe(node));
+  }
+  const std::array<Length, 2> size{read_length(yaml, node[0], "figure.size[0]"),
+                                   read_length(yaml, node[1], "figure.size[1]")};
+  const double dpi = spec.raster_dpi();
+  for (std::size_t i = 0; i < size.size(); ++i) {
+    if (size[i].unit == LengthUnit::px) {
+      check_pixels(yaml, node[i], size[i]);
+    } else {
+      check_physical(yaml, node[i], size[i], dpi);
+    }
+  }
+  spec.size = size;
 }
 
 void read_field(const YamlReader& yaml, const YAML::Node& node, FigureSpec& spec) {
@@ -192,18 +259,23 @@ Scenario read_variant(const YamlReader& yaml, const YAML::Node& key_node, const 
 FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
                                const Scenario& scenario) {
   yaml.expect_keys(figure, "figure",
-                   {"title", "caption", "kind", "size", "dpi", "formats", "show", "field",
+                   {"title", "caption", "kind", "style", "size", "dpi", "formats", "show", "field",
                     "contours", "path", "legend", "parameters", "vary", "view", "surface"});
   FigureSpec spec;
   if (figure["title"]) spec.title = yaml.text(figure["title"], "figure.title");
   if (figure["caption"]) spec.caption = yaml.text(figure["caption"], "figure.caption");
-  if (figure["size"]) read_size(yaml, figure["size"], spec);
+  if (figure["style"]) {
+    spec.style = *style_named(
+        yaml.choice(figure["style"], "figure.style",
+                    {kFigureStyles[0].key, kFigureStyles[1].key, kFigureStyles[2].key}));
+  }
   if (figure["dpi"]) {
     spec.dpi = yaml.positive(figure["dpi"], "figure.dpi");
-    if (spec.dpi < 36 || spec.dpi > 1200) {
+    if (*spec.dpi < 36 || *spec.dpi > 1200) {
       yaml.fail(figure["dpi"], "figure.dpi", "must be from 36 to 1200");
     }
   }
+  if (figure["size"]) read_size(yaml, figure["size"], spec);
   if (figure["formats"]) spec.formats = read_formats(yaml, figure["formats"]);
   if (figure["show"]) spec.show = read_show(yaml, figure["show"]);
   if (figure["field"]) read_field(yaml, figure["field"], spec);

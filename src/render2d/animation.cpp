@@ -71,7 +71,7 @@ Figure layout_figure_of(const Animation& animation, const MeasureText& measure) 
     double widest = -1;
     for (const AnimationFrame& frame : animation.frames) {
       if (p >= frame.headings.size()) continue;
-      const double width = measure(frame.headings[p], Typography{}.panel_title).width;
+      const double width = measure(frame.headings[p], figure.typography.panel_title).width;
       if (width > widest) {
         widest = width;
         figure.panels[p].title = frame.headings[p];

@@ -516,19 +516,22 @@ void draw_ticks(cairo_t* cr, cairo_font_face_t* font, const AxesLayout& layout, 
   for (std::size_t i = 0; i < layout.x_ticks.values.size(); ++i) {
     const double x = layout.to_page({layout.x_ticks.values[i], layout.y_min}).x();
     cairo_move_to(cr, x, f.bottom());
-    cairo_line_to(cr, x, f.bottom() + kTickLength);
+    cairo_line_to(cr, x, f.bottom() + layout.spacing.tick_length);
     cairo_stroke(cr);
-    draw_text(cr, font, layout.x_ticks.labels[i], size, x,
-              f.bottom() + kTickLength + kTickLabelGap + extents.ascent, Align::center, kInk);
+    draw_text(
+        cr, font, layout.x_ticks.labels[i], size, x,
+        f.bottom() + layout.spacing.tick_length + layout.spacing.tick_label_gap + extents.ascent,
+        Align::center, kInk);
   }
   for (std::size_t i = 0; i < layout.y_ticks.values.size(); ++i) {
     const double y = layout.to_page({layout.x_min, layout.y_ticks.values[i]}).y();
     set_color(cr, kFrame);
     cairo_move_to(cr, f.x, y);
-    cairo_line_to(cr, f.x - kTickLength, y);
+    cairo_line_to(cr, f.x - layout.spacing.tick_length, y);
     cairo_stroke(cr);
     use_figure_font(cr, font, size);
-    draw_text(cr, font, layout.y_ticks.labels[i], size, f.x - kTickLength - kTickLabelGap,
+    draw_text(cr, font, layout.y_ticks.labels[i], size,
+              f.x - layout.spacing.tick_length - layout.spacing.tick_label_gap,
               centred_baseline(cr, y), Align::right, kInk);
   }
 }
@@ -578,21 +581,22 @@ void draw_colorbar(cairo_t* cr, cairo_font_face_t* font, const ColorScale& scale
     const double y = bar.bottom() - t * bar.height;
     set_color(cr, kFrame);
     cairo_move_to(cr, bar.right(), y);
-    cairo_line_to(cr, bar.right() + kTickLength, y);
+    cairo_line_to(cr, bar.right() + layout.spacing.tick_length, y);
     cairo_stroke(cr);
     use_figure_font(cr, font, type.tick_label);
     cairo_text_extents_t extents;
     cairo_text_extents(cr, layout.colorbar_ticks.labels[i].c_str(), &extents);
     widest = std::max(widest, extents.x_advance);
     draw_text(cr, font, layout.colorbar_ticks.labels[i], type.tick_label,
-              bar.right() + kTickLength + kTickLabelGap, centred_baseline(cr, y), Align::left,
-              kInk);
+              bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap,
+              centred_baseline(cr, y), Align::left, kInk);
   }
   if (!scale.label.empty()) {
     use_figure_font(cr, font, type.axis_label);
     cairo_font_extents_t label;
     cairo_font_extents(cr, &label);
-    const double x = bar.right() + kTickLength + kTickLabelGap + widest + kLabelGap + label.descent;
+    const double x = bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap +
+                     widest + layout.spacing.label_gap + label.descent;
     draw_text(cr, font, scale.label, type.axis_label, x, bar.y + bar.height / 2, Align::center,
               kInk, std::numbers::pi / 2);
   }
@@ -613,7 +617,7 @@ void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title
   const double available = std::max(f.width, layout.extent.width * 0.98);
   const double fitted = extents.x_advance > available ? size * available / extents.x_advance : size;
   const double x = letter.empty() ? f.x + f.width / 2 : std::max(layout.extent.x, f.x - 2.0);
-  draw_text(cr, font, heading, fitted, x, f.y - kLabelGap,
+  draw_text(cr, font, heading, fitted, x, f.y - layout.spacing.label_gap,
             letter.empty() ? Align::center : Align::left, kInk);
 }
 
@@ -640,14 +644,15 @@ void draw_axes(cairo_t* cr, cairo_font_face_t* font, const Axes& axes, const Axe
 
 // --- legend -------------------------------------------------------------------------------
 
-void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y) {
-  const double w = kLegendSymbolWidth;
+/// Draws an item's symbol `w` pt wide; the screen's, 24 pt wide, is the unit of its sizes.
+void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y, double w) {
+  const double u = w / Spacing{}.legend_symbol_width;
   switch (item.symbol) {
     case LegendSymbol::line:
       set_stroke(cr, item.stroke);
       cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-      cairo_move_to(cr, x + 2, y);
-      cairo_line_to(cr, x + w - 2, y);
+      cairo_move_to(cr, x + 2 * u, y);
+      cairo_line_to(cr, x + w - 2 * u, y);
       cairo_stroke(cr);
       break;
     case LegendSymbol::arrow: {
@@ -658,16 +663,16 @@ void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y)
       draw_marker(cr, item.shape, x + w / 2, y, item.marker_size, item.fill, item.stroke);
       break;
     case LegendSymbol::disc:
-      draw_marker(cr, MarkerShape::circle, x + w / 2, y, 10.0, item.fill, item.stroke);
+      draw_marker(cr, MarkerShape::circle, x + w / 2, y, 10.0 * u, item.fill, item.stroke);
       break;
     case LegendSymbol::pose:
       // The pose glyph of figure_builder.cpp, pointing right.
       cairo_new_path(cr);
-      cairo_move_to(cr, x + w / 2 + 7.0, y);
-      cairo_line_to(cr, x + w / 2 + 1.6, y - 4.1);
-      cairo_line_to(cr, x + w / 2 - 4.9, y - 4.1);
-      cairo_line_to(cr, x + w / 2 - 4.9, y + 4.1);
-      cairo_line_to(cr, x + w / 2 + 1.6, y + 4.1);
+      cairo_move_to(cr, x + w / 2 + 7.0 * u, y);
+      cairo_line_to(cr, x + w / 2 + 1.6 * u, y - 4.1 * u);
+      cairo_line_to(cr, x + w / 2 - 4.9 * u, y - 4.1 * u);
+      cairo_line_to(cr, x + w / 2 - 4.9 * u, y + 4.1 * u);
+      cairo_line_to(cr, x + w / 2 + 1.6 * u, y + 4.1 * u);
       cairo_close_path(cr);
       set_color(cr, item.fill);
       cairo_fill_preserve(cr);
@@ -676,7 +681,7 @@ void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y)
       break;
     case LegendSymbol::outline:
       cairo_new_path(cr);
-      cairo_arc(cr, x + w / 2, y, 5.0, 0, 2 * std::numbers::pi);
+      cairo_arc(cr, x + w / 2, y, 5.0 * u, 0, 2 * std::numbers::pi);
       if (visible(item.fill)) {
         set_color(cr, item.fill);
         cairo_fill_preserve(cr);
@@ -686,7 +691,7 @@ void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y)
       break;
     case LegendSymbol::patch:
       cairo_new_path(cr);
-      cairo_rectangle(cr, x + w / 2 - 8.0, y - 5.0, 16.0, 10.0);
+      cairo_rectangle(cr, x + w / 2 - 8.0 * u, y - 5.0 * u, 16.0 * u, 10.0 * u);
       set_color(cr, item.fill);
       cairo_fill_preserve(cr);
       set_stroke(cr, item.stroke);
@@ -696,8 +701,8 @@ void draw_legend_symbol(cairo_t* cr, const LegendItem& item, double x, double y)
     case LegendSymbol::series: {
       set_stroke(cr, item.stroke);
       cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-      cairo_move_to(cr, x + 2, y);
-      cairo_line_to(cr, x + w - 2, y);
+      cairo_move_to(cr, x + 2 * u, y);
+      cairo_line_to(cr, x + w - 2 * u, y);
       if (item.stroke.width > 0) cairo_stroke(cr);
       cairo_new_path(cr);
       const Series marker{
@@ -721,11 +726,12 @@ void draw_legend(cairo_t* cr, cairo_font_face_t* font, const FigureLayout& layou
   use_figure_font(cr, font, layout.typography.legend);
   for (std::size_t i = 0; i < layout.legend_items.size(); ++i) {
     const Vec2& anchor = layout.legend_anchors[i];
-    draw_legend_symbol(cr, layout.legend_items[i], anchor.x(), anchor.y());
+    draw_legend_symbol(cr, layout.legend_items[i], anchor.x(), anchor.y(),
+                       layout.spacing.legend_symbol_width);
     use_figure_font(cr, font, layout.typography.legend);
     draw_text(cr, font, layout.legend_items[i].label, layout.typography.legend,
-              anchor.x() + kLegendSymbolWidth + kLegendPadding, centred_baseline(cr, anchor.y()),
-              Align::left, kInk);
+              anchor.x() + layout.spacing.legend_symbol_width + layout.spacing.legend_padding,
+              centred_baseline(cr, anchor.y()), Align::left, kInk);
   }
 }
 

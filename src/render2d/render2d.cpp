@@ -1,5 +1,6 @@
 #include "apfield/render2d/render2d.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -198,34 +199,51 @@ Result<std::string, Error> render_figure(const Figure& figure, ImageFormat forma
   std::abort();  // not reached: the switch names every format
 }
 
+std::optional<PaperSize> paper_named(std::string_view key) {
+  const auto found = std::find_if(kPapers.begin(), kPapers.end(),
+                                  [key](const Paper& paper) { return paper.key == key; });
+  if (found == kPapers.end()) return std::nullopt;
+  return found->size;
+}
+
 Result<std::string, Error> render_document(const std::vector<DocumentPage>& pages,
-                                           const std::string& title) {
+                                           const std::string& title, PaperSize paper_size) {
   const auto font = detail::figure_font_face();
   if (!font) return font.error();
   const MeasureText measure = detail::text_measurer(font.value());
-  constexpr double kCaptionSize = 10.0;
-  constexpr double kCaptionLine = 13.5;
+  const Paper& paper = kPapers[static_cast<std::size_t>(paper_size)];
+  constexpr double kMargin = 2.5 / 2.54 * 72.0;  // 2.5 cm
+  constexpr double kCaptionSize = 9.5;
+  constexpr double kCaptionLine = 13.0;
+  constexpr double kCaptionGap = 10.0;  // between the figure and its caption
+  const double text_width = paper.width - 2 * kMargin;
   std::string bytes;
-  SurfacePtr surface(cairo_pdf_surface_create_for_stream(append_to_string, &bytes, 595, 842),
-                     cairo_surface_destroy);
+  SurfacePtr surface(
+      cairo_pdf_surface_create_for_stream(append_to_string, &bytes, paper.width, paper.height),
+      cairo_surface_destroy);
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, title.c_str());
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "apfield");
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
   for (const DocumentPage& page : pages) {
-    const double margin = 24.0;
-    const std::vector<std::string> caption =
-        wrap(page.caption, page.figure.width - 2 * margin, kCaptionSize, measure);
-    const double caption_height = margin + kCaptionLine * static_cast<double>(caption.size());
-    cairo_pdf_surface_set_size(surface.get(), page.figure.width,
-                               page.figure.height + caption_height);
+    const std::vector<std::string> caption = wrap(page.caption, text_width, kCaptionSize, measure);
+    const double caption_height =
+        caption.empty() ? 0.0 : kCaptionGap + kCaptionLine * static_cast<double>(caption.size());
+    const double room = paper.height - 2 * kMargin - caption_height;
+    const double scale = std::min(text_width / page.figure.width, room / page.figure.height);
+    const double figure_x = kMargin + (text_width - scale * page.figure.width) / 2;
     ContextPtr cr(cairo_create(surface.get()), cairo_destroy);
-    cairo_rectangle(cr.get(), 0, 0, page.figure.width, page.figure.height + caption_height);
+    cairo_rectangle(cr.get(), 0, 0, paper.width, paper.height);
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_fill(cr.get());
+    cairo_save(cr.get());
+    cairo_translate(cr.get(), figure_x, kMargin);
+    cairo_scale(cr.get(), scale, scale);
     detail::draw_figure(cr.get(), page.figure, layout_figure(page.figure, measure), font.value());
+    cairo_restore(cr.get());
+    const double caption_top = kMargin + scale * page.figure.height + kCaptionGap;
     for (std::size_t i = 0; i < caption.size(); ++i) {
-      detail::draw_text(cr.get(), font.value(), caption[i], kCaptionSize, margin,
-                        page.figure.height + kCaptionLine * static_cast<double>(i + 1),
+      detail::draw_text(cr.get(), font.value(), caption[i], kCaptionSize, kMargin,
+                        caption_top + kCaptionSize + kCaptionLine * static_cast<double>(i),
                         detail::Align::left, {0.1, 0.1, 0.1});
     }
     cairo_show_page(cr.get());

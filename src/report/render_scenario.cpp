@@ -20,21 +20,22 @@ std::string sha256_hex(const std::string& bytes) {
   return hex.data();
 }
 
-Result<RenderedScenario, Error> render_scenario(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const std::optional<std::vector<ImageFormat>>& formats, bool animate) {
-  const auto loaded = load_scenario_document(scenario_file);
+Result<RenderedScenario, Error> render_scenario(const std::filesystem::path& scenario_file,
+                                                const std::filesystem::path& out_dir,
+                                                const RenderOverrides& overrides) {
+  auto loaded = load_scenario_document(scenario_file);
   if (!loaded) return loaded.error();
-  const ScenarioDocument& document = loaded.value();
+  ScenarioDocument document = std::move(loaded).value();
+  if (overrides.style) document.figure.style = *overrides.style;
   const std::string stem = scenario_file.stem().string();
   // The figure set keeps a sweep's CSV beside its figure; a basin map's would hold a row per cell.
   const bool sweep = std::holds_alternative<SweepPlan>(document.study);
   auto study =
       run_study(document, {.scenario_file = scenario_file,
                            .out_dir = out_dir,
-                           .formats = formats,
+                           .formats = overrides.formats,
                            .table = sweep ? std::optional(out_dir / (stem + ".csv")) : std::nullopt,
-                           .animate = animate});
+                           .animate = overrides.animate});
   if (!study) {
     Error error = study.error();
     if (!error.location) error.location = FileLocation{scenario_file.string()};
@@ -52,16 +53,16 @@ Result<RenderedScenario, Error> render_scenario(
                             .notes = std::move(output.notes),
                             .outputs = {},
                             .figure = std::move(output.figure),
-                            .dpi = document.figure.dpi};
+                            .dpi = document.figure.raster_dpi()};
   if (output.table) rendered.outputs.push_back(std::move(*output.table));
   for (FileContent& file : output.figures) rendered.outputs.push_back(std::move(file));
   return rendered;
 }
 
-Result<RenderedScenario, Error> render_scenario_file(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const std::optional<std::vector<ImageFormat>>& formats) {
-  auto rendered = render_scenario(scenario_file, out_dir, formats);
+Result<RenderedScenario, Error> render_scenario_file(const std::filesystem::path& scenario_file,
+                                                     const std::filesystem::path& out_dir,
+                                                     const RenderOverrides& overrides) {
+  auto rendered = render_scenario(scenario_file, out_dir, overrides);
   if (!rendered) return rendered;
   if (auto error = write_files_atomically(rendered.value().outputs)) return *error;
   return rendered;

@@ -32,12 +32,12 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
 /// Renders every file on `threads` workers; results keep the files' order whatever the timing.
 std::vector<Result<RenderedScenario, Error>> render_all(
     const std::vector<std::filesystem::path>& files, const std::filesystem::path& out_dir,
-    unsigned threads) {
+    unsigned threads, std::optional<StyleName> style) {
   std::vector<std::optional<Result<RenderedScenario, Error>>> slots(files.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i = next++; i < files.size(); i = next++) {
-      slots[i] = render_scenario(files[i], out_dir, std::nullopt, true);
+      slots[i] = render_scenario(files[i], out_dir, {.style = style, .animate = true});
     }
   };
   std::vector<std::thread> workers;
@@ -68,7 +68,7 @@ Result<Report, Error> build_report(const ReportOptions& options) {
 
   Report report;
   std::vector<FileContent> outputs;
-  for (auto& rendered : render_all(files, options.out_dir, threads)) {
+  for (auto& rendered : render_all(files, options.out_dir, threads, options.style)) {
     if (!rendered) return rendered.error();
     ReportEntry entry{std::move(rendered).value(), {}};
     for (FileContent& output : entry.figure.outputs) {
@@ -83,7 +83,7 @@ Result<Report, Error> build_report(const ReportOptions& options) {
   for (const ReportEntry& entry : report.entries) {
     pages.push_back({entry.figure.figure, entry.figure.caption});
   }
-  auto document = render_document(pages, "apfield figure set");
+  auto document = render_document(pages, "apfield figure set", options.paper);
   if (!document)
     return Error{ErrorKind::runtime_failure, "report.pdf: " + document.error().message};
   for (const ReportEntry& entry : report.entries) {

@@ -47,13 +47,15 @@ Result<std::vector<FileContent>, Error> animation_files(const FigureSpec& spec,
                                                         const AnimationOptions& options,
                                                         const FrameProgress& progress) {
   FigureSpec shaped = spec;
-  const int width = options.width.value_or(spec.width);
+  const FigurePage page = figure_page(spec, PageShape::square);
+  const double width = options.width ? *options.width : page.width_px();
   // The page keeps its width in pt, so text and lines keep their size relative to the figure;
   // only the resolution changes, and with a height, the page's shape.
-  const double dpi = spec.dpi * width / spec.width;
+  const double dpi = page.dpi * width / page.width_px();
   if (options.height) {
-    shaped.height =
-        static_cast<int>(std::lround(spec.width * *options.height / static_cast<double>(width)));
+    const double height_px = std::round(page.width_px() * *options.height / width);
+    shaped.size = {Length{page.width, LengthUnit::pt},
+                   Length{height_px * 72.0 / page.dpi, LengthUnit::pt}};
   }
   auto animation = build_animation(shaped, runs, options.timing);
   if (!animation) return animation.error();

@@ -73,7 +73,7 @@ StudyResult drawn(Figure figure, const ScenarioDocument& document, const StudyOp
   const std::string stem = options.scenario_file.stem().string();
   std::vector<FileContent> files;
   for (ImageFormat format : options.formats.value_or(document.figure.formats)) {
-    auto bytes = render_figure(figure, format, document.figure.dpi);
+    auto bytes = render_figure(figure, format, document.figure.raster_dpi());
     if (!bytes) return Error{ErrorKind::runtime_failure, stem + ": " + bytes.error().message};
     files.push_back({options.out_dir / (stem + "." + std::string(to_string(format))),
                      std::move(bytes).value()});

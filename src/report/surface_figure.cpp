@@ -20,8 +20,9 @@ double log_potential(const PotentialField& field, const Vec2& p, double cap) {
 /// Labels an edge of the surface's rim with ticks, on its outer side as seen in the image.
 class RimLabeller {
  public:
-  RimLabeller(const Scene3d& scene, const PotentialField& field, int width, int height)
-      : scene_(scene), field_(field), width_(width), height_(height) {
+  RimLabeller(const Scene3d& scene, const PotentialField& field, int width, int height,
+              double text_size)
+      : scene_(scene), field_(field), width_(width), height_(height), text_size_(text_size) {
     const SurfaceMesh& s = scene.surface;
     centre_ = screen({(s.x_min + s.x_max) / 2, (s.y_min + s.y_max) / 2, (s.z_min + s.z_max) / 2});
   }
@@ -29,7 +30,7 @@ class RimLabeller {
   /// Ticks along x at the y edge nearer the viewer, and along y at the nearer x edge.
   Texts labels() const {
     const SurfaceMesh& s = scene_.surface;
-    Texts texts{.size = 8.5};
+    Texts texts{.size = text_size_};
     const double y_edge = nearer(Vec2(s.x_min, s.y_min), Vec2(s.x_max, s.y_min),
                                  Vec2(s.x_min, s.y_max), Vec2(s.x_max, s.y_max))
                               ? s.y_min
@@ -92,8 +93,24 @@ class RimLabeller {
   const PotentialField& field_;
   int width_;
   int height_;
+  double text_size_;  ///< pt
   Eigen::Vector2d centre_;
 };
+
+}  // namespace
+
+namespace {
+
+/// The 3D view's width, px: about the size it is shown at, so that the figure scales it little.
+int raster_width(const FigureSpec& spec) {
+  const double page_width = figure_page(spec, PageShape::square).width_px();
+  return std::clamp(static_cast<int>(std::lround(page_width)), 200, kMaxImage3dSide);
+}
+
+/// How many times the screen's `size` the spec's style draws it.
+double style_ratio(const FigureSpec& spec, double MarkSizes::*size) {
+  return spec.look().marks.*size / figure_style(StyleName::screen).marks.*size;
+}
 
 }  // namespace
 
@@ -147,14 +164,20 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
     return Vec3(p.x(), p.y(), log_potential(field, p, cap) + lift);
   };
   const auto& states = run.result->trajectory.states;
+  // The screen's widths and sizes in px, scaled to the style and to the view's pixels per inch.
+  const FigurePage page = figure_page(spec, PageShape::square);
+  const double pixels =
+      page.dpi / figure_style(StyleName::screen).dpi * raster_width(spec) / page.width_px();
+  const double line = pixels * style_ratio(spec, &MarkSizes::path);
+  const double mark = pixels * style_ratio(spec, &MarkSizes::start);
   if (spec.shows(FigureElement::path)) {
-    Polyline3 path{.color = palette::kPathOnSurface, .width = 3.5};
+    Polyline3 path{.color = palette::kPathOnSurface, .width = 3.5 * line};
     for (const RobotState& state : states) path.points.push_back(on_surface(state.position));
     scene.lines.push_back(std::move(path));
   }
   if (spec.shows(FigureElement::obstacles)) {
     for (const Disc& disc : field.environment.obstacles) {
-      Polyline3 rim{.color = palette::kObstacleRim, .width = 2.0};
+      Polyline3 rim{.color = palette::kObstacleRim, .width = 2.0 * line};
       const double radius = std::max(disc.radius, 0.004 * (w.x_max - w.x_min));
       for (int k = 0; k <= 48; ++k) {
         const double angle = 2 * std::numbers::pi * k / 48;
@@ -166,13 +189,13 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
   }
   if (spec.shows(FigureElement::start)) {
     scene.markers.push_back(
-        {on_surface(run.scenario->simulation.start.position), palette::kStart, 13});
+        {on_surface(run.scenario->simulation.start.position), palette::kStart, 13 * mark});
   }
   if (spec.shows(FigureElement::end)) {
-    scene.markers.push_back({on_surface(states.back().position), palette::kEnd, 12});
+    scene.markers.push_back({on_surface(states.back().position), palette::kEnd, 12 * mark});
   }
   if (spec.shows(FigureElement::goal)) {
-    scene.markers.push_back({on_surface(field.environment.goal), palette::kGoal, 15});
+    scene.markers.push_back({on_surface(field.environment.goal), palette::kGoal, 15 * mark});
   }
   return scene;
 }
@@ -182,14 +205,18 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   const FigureRun& run = runs.front();
   const Scene3d scene = surface_scene(spec, run);
   // Rendered at about the size it is shown, 3:2, so that the figure scales it little.
-  const int width = std::clamp(spec.width, 200, kMaxImage3dSide);
+  const int width = raster_width(spec);
   const int height = std::clamp(width * 2 / 3, 16, kMaxImage3dSide);
   auto image = render_scene(scene, width, height);
   if (!image) return "the 3D view: " + image.error().message;
 
   Figure figure;
-  figure.width = spec.width * 72.0 / spec.dpi;
-  figure.height = spec.height * 72.0 / spec.dpi;
+  const FigurePage page = figure_page(spec, PageShape::square);
+  figure.width = page.width;
+  figure.height = page.height;
+  figure.typography = spec.look().typography;
+  const MarkSizes& marks = spec.look().marks;
+  const double line = style_ratio(spec, &MarkSizes::path);
   figure.title = spec.title.empty() ? run.scenario->title : spec.title;
   if (spec.parameters) {
     figure.subtitle = parameter_line(*run.scenario) + " · view " +
@@ -205,12 +232,13 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   axes.layers.emplace_back(
       Picture{image.value().width, image.value().height, std::move(image).value().pixels});
   axes.layers.emplace_back(
-      RimLabeller(scene, run.scenario->simulation.field, width, height).labels());
+      RimLabeller(scene, run.scenario->simulation.field, width, height, marks.text).labels());
   axes.colorbar = ColorScale{ColorMap::viridis, scene.surface.z_min, scene.surface.z_max,
                              "log₁₀ U, clamped at " + format_tick(scene.surface.z_max, 2)};
   // The markers and lines are drawn in the 3D image; these layers only name them in the legend.
   if (spec.shows(FigureElement::path)) {
-    axes.layers.emplace_back(Path{.stroke = {palette::kPathOnSurface, 2.5}, .label = "trajectory"});
+    axes.layers.emplace_back(
+        Path{.stroke = {palette::kPathOnSurface, 2.5 * line}, .label = "trajectory"});
   }
   for (const auto& [shown, color, label] :
        {std::tuple{spec.shows(FigureElement::start), palette::kStart, "start"},
@@ -218,13 +246,13 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
         std::tuple{spec.shows(FigureElement::goal), palette::kGoal, "goal"}}) {
     if (!shown) continue;
     axes.layers.emplace_back(Markers{.shape = MarkerShape::circle,
-                                     .size = 9.0,
+                                     .size = marks.start,
                                      .fill = color,
-                                     .edge = {{0.1, 0.1, 0.1}, 1.2},
+                                     .edge = {{0.1, 0.1, 0.1}, 1.5 * marks.marker_edge},
                                      .label = label});
   }
   if (spec.shows(FigureElement::obstacles)) {
-    axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5},
+    axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5 * line},
                                    .closed = true,
                                    .label = "obstacle rim (at the cap)"});
   }

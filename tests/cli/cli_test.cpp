@@ -173,6 +173,24 @@ TEST_F(Cli, RenderRejectsAnUnknownFormatAndAMissingFolder) {
   EXPECT_TRUE(dir_is_empty());
 }
 
+TEST_F(Cli, RenderDrawsInTheStyleAskedFor) {
+  const CommandRun run = apfield("render " + figure("fig03_integrator_trajectory") + " --out " +
+                                 path("") + " --style paper");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string png = testing::read_file(dir_ / "fig03_integrator_trajectory.png");
+  ASSERT_GT(png.size(), 24u);
+  // 3.5 in at 300 dpi: 1050 px, big-endian at byte 16 of the header.
+  EXPECT_EQ(static_cast<unsigned char>(png[18]) << 8 | static_cast<unsigned char>(png[19]), 1050);
+  const CommandRun unknown = apfield("render " + figure("fig03_integrator_trajectory") + " --out " +
+                                     path("") + " --style poster");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("'poster' is not one of screen, paper, slides"), std::string::npos)
+      << unknown.err;
+  const CommandRun paper = apfield("report --out " + path("r") + " --paper a5");
+  EXPECT_EQ(paper.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "r"));
+}
+
 TEST_F(Cli, AnimateWritesAGifAndAWebpTheSameEveryTime) {
   const std::string arguments = "animate " + figure("fig03_integrator_trajectory") +
                                 " --format gif,webp --size 300 --fps 10 --out ";

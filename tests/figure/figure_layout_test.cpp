@@ -281,8 +281,10 @@ std::vector<Rect> x_tick_label_boxes(const AxesLayout& panel) {
   for (std::size_t i = 0; i < panel.x_ticks.values.size(); ++i) {
     const TextSize text = fake_measure(panel.x_ticks.labels[i], Typography{}.tick_label);
     const double x = panel.to_page({panel.x_ticks.values[i], panel.y_min}).x();
-    boxes.push_back({x - text.width / 2, panel.frame.bottom() + kTickLength + kTickLabelGap,
-                     text.width, text.height()});
+    boxes.push_back(
+        {x - text.width / 2,
+         panel.frame.bottom() + panel.spacing.tick_length + panel.spacing.tick_label_gap,
+         text.width, text.height()});
   }
   return boxes;
 }

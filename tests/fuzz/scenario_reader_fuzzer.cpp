@@ -85,10 +85,12 @@ void simulate_briefly(const Scenario& scenario) {
 }
 
 void check_figure(const FigureSpec& figure, std::size_t runs) {
-  expect(figure.width >= 200 && figure.width <= 10'000 && figure.height >= 200 &&
-             figure.height <= 10'000,
-         "the figure size is outside 200 to 10,000 px");
-  expect(figure.dpi >= 36.0 && figure.dpi <= 1200.0, "dpi is outside 36 to 1,200");
+  const FigurePage page = figure_page(figure, PageShape::square);
+  expect(page.width_px() >= 36 && page.width_px() <= 10'000 && page.height_px() >= 36 &&
+             page.height_px() <= 10'000,
+         "the figure's raster is outside 36 to 10,000 px");
+  expect(figure.raster_dpi() >= 36.0 && figure.raster_dpi() <= 1200.0,
+         "dpi is outside 36 to 1,200");
   expect(figure.contour_levels >= 1 && figure.contour_levels <= 50, "contours is outside 1 to 50");
   expect(!figure.formats.empty(), "the figure has no formats");
   expect(runs >= 1 && runs <= detail::kMaxVariations, "figure.vary gives too many or no runs");

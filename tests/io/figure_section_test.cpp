@@ -45,9 +45,12 @@ TEST(FigureSection, ReadsEveryKey) {
   const FigureSpec& spec = document.value().figure;
   EXPECT_EQ(spec.title, "Custom");
   EXPECT_EQ(spec.caption, "A caption.");
-  EXPECT_EQ(spec.width, 1000);
-  EXPECT_EQ(spec.height, 600);
+  ASSERT_TRUE(spec.size.has_value());
+  EXPECT_EQ((*spec.size)[0].value, 1000.0);
+  EXPECT_EQ((*spec.size)[0].unit, LengthUnit::px);
+  EXPECT_EQ((*spec.size)[1].value, 600.0);
   EXPECT_EQ(spec.dpi, 150.0);
+  EXPECT_EQ(spec.style, StyleName::screen);
   EXPECT_EQ(spec.formats, (std::vector{ImageFormat::svg, ImageFormat::pdf}));
   EXPECT_TRUE(spec.shows(FigureElement::pose));
   EXPECT_FALSE(spec.shows(FigureElement::field));
@@ -55,6 +58,33 @@ TEST(FigureSection, ReadsEveryKey) {
   EXPECT_EQ(spec.contour_levels, 8);
   EXPECT_EQ(spec.legend, LegendPlacement::outside);
   EXPECT_FALSE(spec.parameters);
+}
+
+TEST(FigureSection, ReadsPhysicalSizesInEveryUnit) {
+  struct Case {
+    std::string size;
+    double width_px;
+    double height_px;
+  };
+  for (const Case& c :
+       {Case{"[3.5in, 3in]", 1050, 900}, Case{"[89mm, 80mm]", 89 / 25.4 * 300, 80 / 25.4 * 300},
+        Case{"[252pt, 216pt]", 1050, 900}, Case{"[1050, 900]", 1050, 900}}) {
+    const auto document = parse_with_figure("  dpi: 300\n  size: " + c.size + "\n");
+    ASSERT_TRUE(document.ok()) << c.size << ": " << to_string(document.error());
+    const FigurePage page = figure_page(document.value().figure, PageShape::square);
+    EXPECT_NEAR(page.width_px(), c.width_px, 1e-9) << c.size;
+    EXPECT_NEAR(page.height_px(), c.height_px, 1e-9) << c.size;
+    EXPECT_EQ(page.dpi, 300.0);
+  }
+}
+
+TEST(FigureSection, ReadsAStyle) {
+  for (const FigureStyle& style : kFigureStyles) {
+    const auto document = parse_with_figure("  style: " + std::string(style.key) + "\n");
+    ASSERT_TRUE(document.ok()) << to_string(document.error());
+    EXPECT_EQ(document.value().figure.style, style.name);
+    EXPECT_EQ(document.value().figure.raster_dpi(), style.dpi);
+  }
 }
 
 TEST(FigureSection, ReadsASurfaceView) {
@@ -144,6 +174,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadFigure{"bad_format", "  formats: [png, jpeg]\n", 9,
                   "figure.formats[1]: 'jpeg' is not one of png, svg, pdf"},
         BadFigure{"size_too_small", "  size: [100, 800]\n", 9, "from 200 to 10000"},
+        BadFigure{"size_one_side", "  size: [3in]\n", 9, "expected [width, height]"},
+        BadFigure{"size_unknown_unit", "  size: [3.5cm, 3in]\n", 9,
+                  "figure.size[0]: expected a number of pixels or a positive length in in, mm"},
+        BadFigure{"size_not_a_length", "  size: [3.5in, wide]\n", 9,
+                  "figure.size[1]: expected a number of pixels or a positive length"},
+        BadFigure{"size_physical_too_small", "  size: [0.5in, 3in]\n", 9, "from 1 in to 40 in"},
+        BadFigure{"size_too_many_pixels", "  dpi: 1200\n  size: [20in, 3in]\n", 10,
+                  "is 24000 px at 1200 dpi, more than 10000"},
+        BadFigure{"style_unknown", "  style: poster\n", 9,
+                  "figure.style: 'poster' is not one of screen, paper, slides"},
         BadFigure{"two_colour_bars", "  show: [potential, path]\n  path: {color: time}\n", 9,
                   "one colour bar"},
         BadFigure{"too_many_arrows", "  field: {spacing: 0.01}\n", 9,

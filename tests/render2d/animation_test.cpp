@@ -174,7 +174,7 @@ class AnimationRender : public ::testing::Test {
   }
 
   std::string render(const Animation& animation, AnimationFormat format) const {
-    auto bytes = render_animation(animation, format, spec_.dpi);
+    auto bytes = render_animation(animation, format, spec_.raster_dpi());
     EXPECT_TRUE(bytes) << bytes.error().message;
     return bytes ? std::move(bytes).value() : std::string();
   }
@@ -183,7 +183,7 @@ class AnimationRender : public ::testing::Test {
   Pixels static_figure(const SimulationResult& result, const std::string& heading) const {
     Figure figure = build_figure(spec_, {{"", &scenario_, &result}});
     figure.panels[0].title = heading;
-    const auto png = render_figure(figure, ImageFormat::png, spec_.dpi);
+    const auto png = render_figure(figure, ImageFormat::png, spec_.raster_dpi());
     EXPECT_TRUE(png);
     return decode_png(png.value());
   }

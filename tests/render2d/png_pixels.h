@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,15 @@ struct Pixels {
 
 /// The PNG's pixels, or no pixels (a failed expectation) when libpng cannot read it.
 Pixels decode_png(const std::string& bytes);
+
+/// A PNG's pHYs chunk as libpng reads it.
+struct PixelDensity {
+  unsigned long x = 0;  ///< pixels per unit along x
+  unsigned long y = 0;
+  bool per_metre = false;  ///< the unit is the metre (else unknown: an aspect ratio only)
+};
+
+/// The PNG's pHYs chunk, or nothing when it has none or libpng cannot read it.
+std::optional<PixelDensity> pixel_density(const std::string& bytes);
 
 }  // namespace apfield::testing

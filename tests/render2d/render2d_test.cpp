@@ -3,9 +3,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,6 +65,22 @@ TEST(RenderFigure, WritesAPngOfTheRequestedPixelSize) {
   EXPECT_EQ(big_endian(bytes, 20), 600u);
 }
 
+TEST(RenderFigure, WritesItsDpiIntoThePngAsPixelsPerMetre) {
+  for (const double dpi : {72.0, 100.0, 300.0, 600.0}) {
+    const auto png = render_figure(small_figure("dpi"), ImageFormat::png, dpi);
+    ASSERT_TRUE(png.ok()) << png.error().message;
+    const std::optional<testing::PixelDensity> density = testing::pixel_density(png.value());
+    ASSERT_TRUE(density.has_value()) << dpi << " dpi: no pHYs chunk";
+    EXPECT_TRUE(density->per_metre);
+    EXPECT_EQ(static_cast<long>(density->x), std::lround(dpi / 0.0254)) << dpi << " dpi";
+    EXPECT_EQ(density->y, density->x);
+    // Printed at its pHYs, the figure is as wide as its page: 288 pt, 4 in.
+    const double printed_inches =
+        decode_png(png.value()).width / (static_cast<double>(density->x) * 0.0254);
+    EXPECT_NEAR(printed_inches, 4.0, 0.005) << dpi << " dpi";
+  }
+}
+
 TEST(RenderFigure, WritesSvgAndPdfInPoints) {
   const auto svg = render_figure(small_figure("svg"), ImageFormat::svg);
   ASSERT_TRUE(svg.ok()) << svg.error().message;
@@ -108,6 +126,74 @@ TEST(RenderDocument, PutsOneFigureOnEachPage) {
                                    "Two figures");
   ASSERT_TRUE(pdf.ok()) << pdf.error().message;
   EXPECT_NE(pdf.value().find("/Count 2"), std::string::npos);
+}
+
+#if defined(APFIELD_PDFINFO) && defined(APFIELD_PDFTOTEXT)
+/// What `command` prints on standard output.
+std::string output_of(const std::string& command) {
+  std::string output;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return output;
+  std::array<char, 4096> buffer{};
+  while (const std::size_t read = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    output.append(buffer.data(), read);
+  pclose(pipe);
+  return output;
+}
+
+/// The size of every page pdfinfo lists ("595.276 x 841.89 pts (A4)"), from its "Page N size:"
+/// lines.
+std::vector<std::string> page_sizes(const std::filesystem::path& pdf) {
+  std::istringstream info(
+      output_of(std::string(APFIELD_PDFINFO) + " -f 1 -l 999 '" + pdf.string() + "'"));
+  std::vector<std::string> sizes;
+  for (std::string line; std::getline(info, line);) {
+    const std::size_t label = line.find(" size:");
+    if (!line.starts_with("Page ") || label == std::string::npos) continue;
+    const std::size_t value = line.find_first_not_of(' ', label + 6);
+    sizes.push_back(line.substr(value));
+  }
+  return sizes;
+}
+#endif
+
+using RenderDocumentFiles = testing::TemporaryDirectoryTest;
+
+TEST_F(RenderDocumentFiles, GivesEveryPageThePaperSizeAndCaptionsAsText) {
+#if defined(APFIELD_PDFINFO) && defined(APFIELD_PDFTOTEXT)
+  Figure wide = small_figure("wide");
+  wide.width = 1080;
+  wide.height = 446;
+  Figure tall = small_figure("tall");
+  tall.width = 252;
+  tall.height = 700;
+  const std::vector<DocumentPage> pages{
+      {small_figure("square"), "Figure 1: a small square figure, scaled to the text width."},
+      {wide, "Figure 2: a wide figure of three panels."},
+      {tall, "Figure 3: a figure taller than the page's text area once scaled to its width."}};
+  for (const auto& [paper, expected] : {std::pair{PaperSize::a4, "595.276 x 841.89 pts (A4)"},
+                                        std::pair{PaperSize::letter, "612 x 792 pts (letter)"}}) {
+    const auto pdf = render_document(pages, "Three figures", paper);
+    ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+    const std::filesystem::path path = dir_ / "document.pdf";
+    std::ofstream(path, std::ios::binary) << pdf.value();
+    const std::vector<std::string> sizes = page_sizes(path);
+    ASSERT_EQ(sizes.size(), pages.size());
+    for (const std::string& size : sizes) EXPECT_EQ(size, expected);
+    const std::string text =
+        output_of(std::string(APFIELD_PDFTOTEXT) + " '" + path.string() + "' -");
+    EXPECT_NE(text.find("Figure 1: a small square figure"), std::string::npos) << text;
+    EXPECT_NE(text.find("Figure 2: a wide figure of three panels."), std::string::npos) << text;
+    EXPECT_NE(text.find("Figure 3: a figure taller"), std::string::npos) << text;
+  }
+#else
+  GTEST_SKIP() << "pdfinfo or pdftotext not found (scripts/setup installs poppler-utils)";
+#endif
+}
+
+TEST(PaperNames, RoundTrip) {
+  for (const Paper& paper : kPapers) EXPECT_EQ(paper_named(paper.key), paper.size);
+  EXPECT_EQ(paper_named("a5"), std::nullopt);
 }
 
 // --- category maps and series --------------------------------------------------------------

@@ -1,5 +1,7 @@
 #include "apfield/report/report.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -20,7 +22,8 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
   for (const auto& entry : fs::directory_iterator(testing::figures_dir())) {
     if (entry.path().extension() != ".yaml") continue;
     const auto rendered = render_scenario_file(
-        entry.path(), dir_, std::vector{ImageFormat::png, ImageFormat::svg, ImageFormat::pdf});
+        entry.path(), dir_,
+        {.formats = std::vector{ImageFormat::png, ImageFormat::svg, ImageFormat::pdf}});
     ASSERT_TRUE(rendered.ok()) << to_string(rendered.error());
     // The three formats, and a sweep's table of runs.
     const bool sweep = entry.path().stem().string().starts_with("sweep_");
@@ -30,6 +33,52 @@ TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
       EXPECT_FALSE(file.content.empty());
     }
     EXPECT_FALSE(rendered.value().caption.empty()) << entry.path();
+  }
+}
+
+std::uint32_t big_endian(const std::string& bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
+  return value;
+}
+
+TEST_F(ReportTest, EveryStyleDrawsEveryFigureKind) {
+  // A map with its animation, a panel grid, a sweep beside its trajectories, a basin map coloured
+  // by time, and a surface.
+  const std::vector<std::string> kinds{"fig05_unicycle_trajectory", "beyond_circling",
+                                       "sweep_q3_4_beta_ratio", "basin_two_discs_unicycle_time",
+                                       "surface_two_discs"};
+  for (const FigureStyle& style : kFigureStyles) {
+    for (const std::string& stem : kinds) {
+      const fs::path file = testing::figures_dir() / (stem + ".yaml");
+      const auto rendered = render_scenario(
+          file, dir_,
+          {.formats = std::vector{ImageFormat::png}, .style = style.name, .animate = true});
+      ASSERT_TRUE(rendered.ok()) << style.key << " " << stem << ": " << to_string(rendered.error());
+      const RenderedScenario& figure = rendered.value();
+      EXPECT_EQ(figure.figure.typography.title, style.typography.title) << stem;
+      EXPECT_EQ(figure.dpi, style.dpi);
+      const auto png =
+          std::find_if(figure.outputs.begin(), figure.outputs.end(),
+                       [](const FileContent& f) { return f.path.extension() == ".png"; });
+      ASSERT_NE(png, figure.outputs.end()) << style.key << " " << stem;
+      // The raster is the page at the style's dpi, so that it prints at the page's size.
+      EXPECT_NEAR(big_endian(png->content, 16), figure.figure.width * style.dpi / 72.0, 0.5)
+          << style.key << " " << stem;
+      EXPECT_NEAR(big_endian(png->content, 20), figure.figure.height * style.dpi / 72.0, 0.5)
+          << style.key << " " << stem;
+      const double inches_wide = figure.figure.width / 72.0;
+      EXPECT_LE(inches_wide, style.wide_page.width / 72.0 + 1e-9) << style.key << " " << stem;
+      if (style.name == StyleName::paper) {
+        EXPECT_GE(inches_wide, 3.5 - 1e-9) << stem;
+      }
+      if (stem == "fig05_unicycle_trajectory") {
+        EXPECT_TRUE(std::any_of(figure.outputs.begin(), figure.outputs.end(),
+                                [](const FileContent& f) { return f.path.extension() == ".gif"; }))
+            << style.key << ": no animation";
+      }
+    }
   }
 }
 

@@ -58,8 +58,7 @@ TEST(SurfaceScene, ClampsTheSpikesAndKeepsThePathAboveTheSurface) {
 TEST(SurfaceFigure, PlacesTheViewInAFigureWithColourBarAndLegend) {
   const SimulatedRun run = lab_unicycle();
   FigureSpec spec = surface_spec();
-  spec.width = 600;
-  spec.height = 450;
+  spec.size = {Length{600}, Length{450}};
   const auto figure = detail::build_surface_figure(spec, {run.figure_run()});
   ASSERT_TRUE(figure.ok()) << figure.error();
   ASSERT_EQ(figure.value().panels.size(), 1u);

@@ -181,6 +181,16 @@ enum class LegendPlacement {
   none,
 };
 
+/// Font sizes, pt.
+struct Typography {
+  double title = 14.0;
+  double subtitle = 9.5;
+  double panel_title = 11.0;
+  double axis_label = 11.0;
+  double tick_label = 9.5;
+  double legend = 9.5;
+};
+
 /// A whole figure: one axes or a grid of them sharing one legend.
 struct Figure {
   double width = 576.0;   ///< pt
@@ -191,6 +201,7 @@ struct Figure {
   std::vector<Axes> panels;
   bool panel_letters = false;  ///< label panels (a), (b), ...
   LegendPlacement legend = LegendPlacement::automatic;
+  Typography typography;  ///< its style's (figure_style.h)
 };
 
 }  // namespace apfield

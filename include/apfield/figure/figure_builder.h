@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "apfield/core/scenario.h"
 #include "apfield/core/simulation.h"
 #include "apfield/figure/figure.h"
+#include "apfield/figure/figure_style.h"
 #include "apfield/figure/image_format.h"
 
 namespace apfield {
@@ -52,14 +54,42 @@ struct SurfaceView {
                               ///< twentieth of the workspace away from every obstacle
 };
 
+/// The unit of one side of `figure.size`.
+enum class LengthUnit { px, in, mm, pt };
+
+/// One side of `figure.size`: pixels at the figure's dpi, or a physical length.
+struct Length {
+  double value = 0.0;
+  LengthUnit unit = LengthUnit::px;
+};
+
+/// A length in inches; pixels count at `dpi` pixels per inch.
+double inches(const Length& length, double dpi);
+
+/// The shape a figure's page takes when its file gives no size.
+enum class PageShape {
+  square,  ///< a map, a panel grid, a basin map, a lone metric plot
+  wide,    ///< a sweep's metric plot beside its trajectories
+};
+
+/// The page a figure is drawn on: its size and raster resolution.
+struct FigurePage {
+  double width = 576.0;   ///< pt
+  double height = 576.0;  ///< pt
+  double dpi = 100.0;     ///< PNG pixels per inch; SVG and PDF are width by height pt
+  /// The raster's width, px.
+  double width_px() const { return width * dpi / 72.0; }
+  /// The raster's height, px.
+  double height_px() const { return height * dpi / 72.0; }
+};
+
 /// The `figure:` section of a scenario file, with its defaults.
 struct FigureSpec {
-  std::string title;        ///< empty: the scenario's title
-  std::string caption;      ///< shown under the figure in the gallery and the report
-  int width = 800;          ///< px (at `dpi`)
-  int height = 800;         ///< px
-  bool size_given = false;  ///< the file set the size; otherwise a figure may pick its own shape
-  double dpi = 100.0;       ///< pixels per inch; SVG and PDF are width/dpi by height/dpi inches
+  std::string title;                    ///< empty: the scenario's title
+  std::string caption;                  ///< shown under the figure in the gallery and the report
+  StyleName style = StyleName::screen;  ///< typography, marks, resolution, default page
+  std::optional<std::array<Length, 2>> size;  ///< width, height; unset: the style's page
+  std::optional<double> dpi;                  ///< raster pixels per inch; unset: the style's
   std::vector<ImageFormat> formats{ImageFormat::png};
   std::vector<FigureElement> show{FigureElement::field, FigureElement::obstacles,
                                   FigureElement::goal,  FigureElement::start,
@@ -79,7 +109,15 @@ struct FigureSpec {
   int columns = 0;   ///< panel grid columns; 0 picks a near-square grid
 
   bool shows(FigureElement element) const;
+  /// The style's row of kFigureStyles.
+  const FigureStyle& look() const { return figure_style(style); }
+  /// Raster pixels per inch: the file's, else the style's.
+  double raster_dpi() const { return dpi.value_or(look().dpi); }
 };
+
+/// The page of a figure drawn from `spec`: its size, in physical units as they are, in pixels at
+/// its dpi as the style reads them (PixelSize); without a size, the style's page for `shape`.
+FigurePage figure_page(const FigureSpec& spec, PageShape shape);
 
 /// One simulated run to draw: its label (empty for a lone run), scenario and result.
 struct FigureRun {

@@ -34,15 +34,24 @@ struct TextSize {
 /// Measures one line of text at a font size in pt; the renderer supplies the real font's metrics.
 using MeasureText = std::function<TextSize(const std::string& text, double size)>;
 
-/// Font sizes, pt.
-struct Typography {
-  double title = 14.0;
-  double subtitle = 9.5;
-  double panel_title = 11.0;
-  double axis_label = 11.0;
-  double tick_label = 9.5;
-  double legend = 9.5;
+/// Layout lengths, pt: the screen's, set around its 9.5 pt tick labels, and scaled with a
+/// figure's text by spacing_for().
+struct Spacing {
+  double page_padding = 8.0;
+  double tick_length = 4.0;
+  double tick_label_gap = 3.0;
+  double label_gap = 5.0;
+  double colorbar_gap = 10.0;
+  double colorbar_width = 12.0;
+  double legend_padding = 6.0;
+  double legend_symbol_width = 24.0;
+  double legend_gap = 12.0;
+  double legend_column_gap = 14.0;
 };
+
+/// The screen's spacing scaled by the ratio of `type`'s tick labels to the screen's: exactly the
+/// screen's for the screen's typography.
+Spacing spacing_for(const Typography& type);
 
 /// What a legend entry shows beside its label.
 enum class LegendSymbol {
@@ -68,9 +77,10 @@ struct LegendItem {
 
 /// Where one axes landed on the page.
 struct AxesLayout {
-  Rect cell;    ///< the grid cell the axes, its labels and colour bar live in
-  Rect frame;   ///< the plotting area
-  Rect extent;  ///< the frame with its tick labels, axis labels, heading and colour bar
+  Spacing spacing;  ///< the figure's
+  Rect cell;        ///< the grid cell the axes, its labels and colour bar live in
+  Rect frame;       ///< the plotting area
+  Rect extent;      ///< the frame with its tick labels, axis labels, heading and colour bar
   Ticks x_ticks;
   Ticks y_ticks;
   std::optional<Rect> colorbar;
@@ -87,7 +97,8 @@ struct AxesLayout {
 
 /// Where everything of a figure goes.
 struct FigureLayout {
-  Typography typography;
+  Typography typography;                 ///< the figure's own
+  Spacing spacing;                       ///< spacing_for(typography)
   std::optional<double> title_baseline;  ///< pt from the top
   std::optional<double> subtitle_baseline;
   std::vector<AxesLayout> panels;
@@ -95,18 +106,6 @@ struct FigureLayout {
   std::optional<Rect> legend;        ///< the legend box, when there is a legend
   std::vector<Vec2> legend_anchors;  ///< per item: the symbol's left end, on the row's centre line
 };
-
-/// Layout constants, pt.
-inline constexpr double kPagePadding = 8.0;
-inline constexpr double kTickLength = 4.0;
-inline constexpr double kTickLabelGap = 3.0;
-inline constexpr double kLabelGap = 5.0;
-inline constexpr double kColorbarGap = 10.0;
-inline constexpr double kColorbarWidth = 12.0;
-inline constexpr double kLegendPadding = 6.0;
-inline constexpr double kLegendSymbolWidth = 24.0;
-inline constexpr double kLegendGap = 12.0;
-inline constexpr double kLegendColumnGap = 14.0;
 
 /// The legend's entries: one per distinct label over all panels' layers, in order of appearance
 /// (a CategoryMap gives one per labelled category that some cell uses), then sorted by kind.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,9 +28,32 @@ struct DocumentPage {
   std::string caption;
 };
 
-/// A multi-page PDF, one figure and caption a page, with the document title in its metadata.
+/// The page sizes of a PDF document.
+enum class PaperSize { a4, letter };
+
+/// One paper size: how the command line spells it and its size.
+struct Paper {
+  PaperSize size;
+  std::string_view key;
+  double width;   ///< pt
+  double height;  ///< pt
+};
+
+/// Every paper size, in the order of `PaperSize`.
+inline constexpr std::array kPapers{
+    Paper{PaperSize::a4, "a4", 595.2756, 841.8898},  // 210 x 297 mm
+    Paper{PaperSize::letter, "letter", 612.0, 792.0},
+};
+
+/// The paper spelled `key` ("a4"), or nothing when none is.
+std::optional<PaperSize> paper_named(std::string_view key);
+
+/// A multi-page PDF, every page of `paper`'s size with margins of 2.5 cm: one figure a page,
+/// scaled to the text width (or down to fit the page's height), its caption set beneath it as
+/// text, wrapped to the text width. The document title goes in its metadata.
 Result<std::string, Error> render_document(const std::vector<DocumentPage>& pages,
-                                           const std::string& title);
+                                           const std::string& title,
+                                           PaperSize paper = PaperSize::a4);
 
 /// The version of Cairo in use, e.g. "1.16.0".
 std::string cairo_version();

@@ -10,6 +10,7 @@
 #include "apfield/core/outcome.h"
 #include "apfield/core/result.h"
 #include "apfield/figure/figure.h"
+#include "apfield/figure/figure_style.h"
 #include "apfield/figure/image_format.h"
 #include "apfield/io/atomic_file.h"
 
@@ -37,20 +38,26 @@ struct RenderedScenario {
   std::vector<std::string> notes;    ///< sentences for the gallery (a basin map's outcome shares)
   std::vector<FileContent> outputs;  ///< the drawn files (out_dir/STEM.EXT), a sweep's CSV first
   Figure figure;                     ///< what was drawn (for the report document)
-  double dpi = 100.0;                ///< the figure section's: PNG pixels per inch
+  double dpi = 100.0;                ///< PNG pixels per inch: figure.dpi, else its style's
 };
 
-/// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format
-/// (the figure section's `formats` unless `formats` is given); with `animate`, a trajectory
-/// figure's animation too, as out_dir/STEM.gif after the figure's files.
-Result<RenderedScenario, Error> render_scenario(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt, bool animate = false);
+/// What the command line changes in how a scenario file is drawn.
+struct RenderOverrides {
+  std::optional<std::vector<ImageFormat>> formats;  ///< unset: the figure section's `formats`
+  std::optional<StyleName> style;                   ///< unset: the figure section's `style`
+  bool animate = false;  ///< a trajectory figure's animation too, as out_dir/STEM.gif
+};
+
+/// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format,
+/// with `overrides` applied; the animation, when asked for, comes after the figure's files.
+Result<RenderedScenario, Error> render_scenario(const std::filesystem::path& scenario_file,
+                                                const std::filesystem::path& out_dir,
+                                                const RenderOverrides& overrides = {});
 
 /// render_scenario, then writes all of its files or none.
-Result<RenderedScenario, Error> render_scenario_file(
-    const std::filesystem::path& scenario_file, const std::filesystem::path& out_dir,
-    const std::optional<std::vector<ImageFormat>>& formats = std::nullopt);
+Result<RenderedScenario, Error> render_scenario_file(const std::filesystem::path& scenario_file,
+                                                     const std::filesystem::path& out_dir,
+                                                     const RenderOverrides& overrides = {});
 
 /// The SHA-256 of `bytes`, as 64 hex digits.
 std::string sha256_hex(const std::string& bytes);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "apfield/core/result.h"
+#include "apfield/render2d/render2d.h"
 #include "apfield/report/render_scenario.h"
 
 namespace apfield {
@@ -20,7 +21,9 @@ struct WrittenFile {
 struct ReportOptions {
   std::filesystem::path figures_dir = "figures";
   std::filesystem::path out_dir = "report";
-  unsigned threads = 0;  ///< 0: one per core
+  unsigned threads = 0;             ///< 0: one per core
+  std::optional<StyleName> style;   ///< every figure's style; unset: each file's own
+  PaperSize paper = PaperSize::a4;  ///< report.pdf's page size
 };
 
 /// One figure of a report and the files it wrote.
