@@ -225,8 +225,8 @@ std::string parameter_line(const Scenario& scenario) {
 
 double field_spacing(const FigureSpec& spec, const Workspace& workspace, int columns) {
   if (spec.field_spacing) return *spec.field_spacing;
-  return std::max(workspace.x_max - workspace.x_min, workspace.y_max - workspace.y_min) / 40.0 *
-         std::max(columns, 1);
+  return std::max(workspace.x_max - workspace.x_min, workspace.y_max - workspace.y_min) /
+         spec.look().marks.arrows_across * std::max(columns, 1);
 }
 
 std::string common_parameter_line(const std::vector<FigureRun>& runs) {

@@ -608,6 +608,8 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
     const double slack = std::max(0.0, content.right() - legend.right()) / 2;
     for (AxesLayout& panel : layout.panels) shift(panel, slack, 0.0);
     legend.x += slack;
+    // Level with the panels' top, unless that would run it off the page's foot.
+    legend.y = std::max(content.y, std::min(legend.y, content.bottom() - legend.height));
     layout.legend = legend;
     layout.legend_anchors = column.anchors(legend);
   }

@@ -614,9 +614,11 @@ void draw_heading(cairo_t* cr, cairo_font_face_t* font, const std::string& title
   cairo_text_extents_t extents;
   cairo_text_extents(cr, heading.c_str(), &extents);
   const Rect& f = layout.frame;
-  const double available = std::max(f.width, layout.extent.width * 0.98);
-  const double fitted = extents.x_advance > available ? size * available / extents.x_advance : size;
   const double x = letter.empty() ? f.x + f.width / 2 : std::max(layout.extent.x, f.x - 2.0);
+  // A lettered heading starts at the frame's left and must end within the panel's extent.
+  const double available =
+      letter.empty() ? std::max(f.width, layout.extent.width * 0.98) : layout.extent.right() - x;
+  const double fitted = extents.x_advance > available ? size * available / extents.x_advance : size;
   draw_text(cr, font, heading, fitted, x, f.y - layout.spacing.label_gap,
             letter.empty() ? Align::center : Align::left, kInk);
 }

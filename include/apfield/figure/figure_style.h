@@ -46,7 +46,8 @@ struct MarkSizes {
   double series_marker = 6.0;  ///< its markers
   double run_marker = 7.0;     ///< a sweep's point in its run's colour, beside the trajectories
   double run_marker_edge = 0.6;
-  double text = 8.5;  ///< labels drawn over a picture (a 3D view's rim labels)
+  double text = 8.5;            ///< labels drawn over a picture (a 3D view's rim labels)
+  double arrows_across = 40.0;  ///< field arrows across a panel unless figure.field.spacing is set
 };
 
 /// One style: its name, typography, marks, resolution and default pages.
@@ -96,7 +97,8 @@ inline constexpr std::array kFigureStyles{
                           .series_marker = 4.0,
                           .run_marker = 4.5,
                           .run_marker_edge = 0.4,
-                          .text = 6.5},
+                          .text = 6.5,
+                          .arrows_across = 20.0},
                 .dpi = 300.0,
                 .page = {252.0, 252.0},       // 3.5 x 3.5 in: one column
                 .wide_page = {504.0, 255.6},  // 7 x 3.55 in: two columns
