@@ -100,7 +100,7 @@ inline constexpr std::array kFigureStyles{
                           .text = 6.5,
                           .arrows_across = 20.0},
                 .dpi = 300.0,
-                .page = {252.0, 252.0},       // 3.5 x 3.5 in: one column
+                .page = {252.0, 288.0},       // 3.5 x 4 in: a column, the legend beneath
                 .wide_page = {504.0, 255.6},  // 7 x 3.55 in: two columns
                 .pixel_size = PixelSize::shape},
     FigureStyle{.name = StyleName::slides,
