@@ -536,9 +536,19 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
     content.height -= line.height() + 3.0;
     return baseline;
   };
-  if (!figure.title.empty()) layout.title_baseline = take_line(figure.title, type.title);
-  if (!figure.subtitle.empty())
+  // A title or parameter line wider than the page is set smaller, so that it is never clipped.
+  const auto fitted = [&](const std::string& text, double size) {
+    const double width = measure(text, size).width;
+    return width > content.width ? size * content.width / width : size;
+  };
+  if (!figure.title.empty()) {
+    layout.typography.title = fitted(figure.title, type.title);
+    layout.title_baseline = take_line(figure.title, type.title);
+  }
+  if (!figure.subtitle.empty()) {
+    layout.typography.subtitle = fitted(figure.subtitle, type.subtitle);
     layout.subtitle_baseline = take_line(figure.subtitle, type.subtitle);
+  }
   if (layout.title_baseline || layout.subtitle_baseline) {
     content.y += 4.0;
     content.height -= 4.0;
