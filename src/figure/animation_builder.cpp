@@ -85,11 +85,12 @@ class AnimationBuilder {
     // The unicycle is its pose glyph; a point robot is the robot mark, a triangle unlike the
     // start's circle.
     const MarkStyle& mark = mark_style(Mark::robot);
-    track.robot = Lines{.stroke = {heading ? palette::kPoseEdge : mark.edge, 1.1},
-                        .closed = true,
-                        .fill = heading ? palette::kPoseFill : mark.fill,
-                        .label = heading ? "robot pose" : std::string(mark.label),
-                        .legend_outline = heading ? OutlineKind::pose : OutlineKind::triangle};
+    track.robot =
+        Lines{.stroke = {heading ? palette::kPoseEdge : mark.edge, builder_.marks().pose_edge},
+              .closed = true,
+              .fill = heading ? palette::kPoseFill : mark.fill,
+              .label = heading ? "robot pose" : std::string(mark.label),
+              .legend_outline = heading ? OutlineKind::pose : OutlineKind::triangle};
     const double size = builder_.pose_size(*run.scenario);
     const auto& states = run.result->trajectory.states;
     for (std::size_t k = 0; k < drawable; ++k) {
@@ -207,8 +208,10 @@ Result<Animation, Error> build_animation(const FigureSpec& spec, const std::vect
   const AnimationBuilder builder(spec, columns);
   Animation animation;
   Figure& scene = animation.scene;
-  scene.width = spec.width * 72.0 / spec.dpi;
-  scene.height = spec.height * 72.0 / spec.dpi;
+  const FigurePage page = figure_page(spec, PageShape::square);
+  scene.width = page.width;
+  scene.height = page.height;
+  scene.typography = spec.look().typography;
   scene.title = spec.title.empty() ? runs.front().scenario->title : spec.title;
   if (spec.parameters) scene.subtitle = common_parameter_line(runs);
   scene.legend = spec.legend;

@@ -21,7 +21,6 @@ namespace apfield::detail {
 // How build_figure draws each part of a workspace map, shared with the animations built from the
 // same parts (animation_builder.cpp), so that an animation's last frame is the static figure.
 constexpr int kHeatmapColumns = 240;
-constexpr double kCriticalPointSize = 10.0;  // pt
 
 /// The casing under a path drawn over a heat map: near-white reads on every colour of viridis.
 constexpr Color kPathCasing{1.0, 1.0, 1.0, 0.85};
@@ -55,6 +54,9 @@ class FigureBuilder {
  public:
   FigureBuilder(const FigureSpec& spec, int columns) : spec_(spec), columns_(columns) {}
 
+  /// The style's stroke widths and marker sizes.
+  const MarkSizes& marks() const { return spec_.look().marks; }
+
   Axes base_axes(const Scenario& scenario) const {
     Axes axes;
     axes.x = {scenario.workspace.x_min, scenario.workspace.x_max, "x [m]"};
@@ -72,9 +74,9 @@ class FigureBuilder {
     if (!spec_.shows(FigureElement::obstacles)) return;
     Discs discs{.fill = palette::kObstacle, .edge = {palette::kObstacle, 0.0}, .label = "obstacle"};
     Markers points{.shape = MarkerShape::circle,
-                   .size = 8.0,
+                   .size = marks().point_obstacle,
                    .fill = palette::kObstacle,
-                   .edge = {{1, 1, 1}, 0.8},
+                   .edge = {{1, 1, 1}, marks().marker_edge},
                    .label = "point obstacle"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
       if (disc.radius > 0) {
@@ -92,8 +94,10 @@ class FigureBuilder {
   void add_obstacle_outlines(Axes& axes, const Scenario& scenario, const Color& color) const {
     if (!spec_.shows(FigureElement::obstacles)) return;
     // Dashed and unfilled: the runs' discs overlap, and every path must stay visible through them.
-    Lines outlines{
-        .stroke = {color, 1.4, {4.0, 2.5}}, .closed = true, .label = "obstacle (each run)"};
+    const auto [on, off] = marks().outline_dash;
+    Lines outlines{.stroke = {color, marks().outline, {on, off}},
+                   .closed = true,
+                   .label = "obstacle (each run)"};
     for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
       outlines.polylines.push_back(circle_outline(disc.center, std::max(disc.radius, 0.03), 72));
     }
@@ -102,8 +106,10 @@ class FigureBuilder {
 
   /// The run's trajectory as build_figure draws it, with its scale when coloured by time or speed.
   Path path_layer(const FigureRun& run, const Color& color, const std::string& label) const {
-    Path path{.stroke = {color, 2.0}, .label = label};
-    if (spec_.shows(FigureElement::potential)) path.casing = Stroke{kPathCasing, 4.4};
+    Path path{.stroke = {color, marks().path}, .label = label};
+    if (spec_.shows(FigureElement::potential)) {
+      path.casing = Stroke{kPathCasing, marks().path_casing};
+    }
     const auto& states = run.result->trajectory.states;
     for (const RobotState& state : states) path.points.push_back(state.position);
     if (spec_.path_coloring != PathColoring::uniform) {
@@ -129,7 +135,8 @@ class FigureBuilder {
 
   void add_start(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::start)) return;
-    axes.layers.emplace_back(mark_layer(Mark::start, scenario.simulation.start.position, 9.0));
+    axes.layers.emplace_back(
+        mark_layer(Mark::start, scenario.simulation.start.position, marks().start));
   }
 
   /// The goal's star, drawn over the paths and under the ends: an end on the goal covers its
@@ -137,7 +144,7 @@ class FigureBuilder {
   void add_goal(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::goal)) return;
     axes.layers.emplace_back(
-        mark_layer(Mark::goal, scenario.simulation.field.environment.goal, 10.0));
+        mark_layer(Mark::goal, scenario.simulation.field.environment.goal, marks().goal));
   }
 
   /// Drawn after everything else: the goal's tolerance to scale, a ring of radius goal_tolerance
@@ -146,7 +153,7 @@ class FigureBuilder {
   void add_goal_tolerance(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::goal)) return;
     const double tolerance = scenario.simulation.settings.goal_tolerance;
-    Lines ring{.stroke = {mark_style(Mark::goal).fill, 1.2},
+    Lines ring{.stroke = {mark_style(Mark::goal).fill, marks().goal_tolerance},
                .closed = true,
                .label = "goal tolerance (" + readable(tolerance) + " m)"};
     ring.polylines.push_back(
@@ -164,9 +171,9 @@ class FigureBuilder {
     for (CriticalKind kind : {CriticalKind::minimum, CriticalKind::saddle, CriticalKind::maximum}) {
       const MarkStyle& style = mark_style(critical_point_mark(kind));
       Markers markers{.shape = style.shape,
-                      .size = kCriticalPointSize,
+                      .size = marks().critical_point,
                       .fill = style.fill,
-                      .edge = {style.edge, 0.8},
+                      .edge = {style.edge, marks().marker_edge},
                       .label = std::string(style.label)};
       for (const CriticalPoint& point : points) {
         if (point.kind == kind) markers.positions.push_back(point.position);
@@ -178,7 +185,7 @@ class FigureBuilder {
   /// Where the run ended: the end mark, in `fill` (the end's own colour, or an overlaid run's).
   void add_end(Axes& axes, const FigureRun& run, const Color& fill) const {
     if (!spec_.shows(FigureElement::end)) return;
-    Markers end = mark_layer(Mark::end, run.result->trajectory.states.back().position, 7.5);
+    Markers end = mark_layer(Mark::end, run.result->trajectory.states.back().position, marks().end);
     end.fill = fill;
     axes.layers.emplace_back(std::move(end));
   }
@@ -199,11 +206,14 @@ class FigureBuilder {
   void add_start_pose(Axes& axes, const FigureRun& run) const { add_pose_glyphs(axes, run, false); }
 
   /// The pose glyph's size, m: 5.5 % of the workspace in a panel 576 pt (8 in) wide, the lab's
-  /// figure, and the same size on the page in narrower or wider panels.
+  /// figure, and the same size on the page in narrower or wider panels, scaled as the style
+  /// scales its markers.
   double pose_size(const Scenario& scenario) const {
     const Workspace& w = scenario.workspace;
-    const double panel_width = spec_.width * 72.0 / spec_.dpi / columns_;
-    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width;
+    const double panel_width = figure_page(spec_, PageShape::square).width / columns_;
+    const double marker_scale = marks().start / figure_style(StyleName::screen).marks.start;
+    return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width *
+           marker_scale;
   }
 
   /// The lab's draw_robot: an outline pointing along the heading, nose ahead of the axle.
@@ -222,13 +232,13 @@ class FigureBuilder {
 
  private:
   /// One mark at `position`, as the table of marks draws it, `size` pt across.
-  static Markers mark_layer(Mark mark, const Vec2& position, double size) {
+  Markers mark_layer(Mark mark, const Vec2& position, double size) const {
     const MarkStyle& style = mark_style(mark);
     return Markers{.positions = {position},
                    .shape = style.shape,
                    .size = size,
                    .fill = style.fill,
-                   .edge = {style.edge, 0.8},
+                   .edge = {style.edge, marks().marker_edge},
                    .label = std::string(style.label)};
   }
 
@@ -238,7 +248,7 @@ class FigureBuilder {
       return;
     }
     const double size = pose_size(*run.scenario);
-    Lines glyphs{.stroke = {palette::kPoseEdge, 1.1},
+    Lines glyphs{.stroke = {palette::kPoseEdge, marks().pose_edge},
                  .closed = true,
                  .fill = palette::kPoseFill,
                  .label = "robot pose",
@@ -316,8 +326,8 @@ class FigureBuilder {
       axes.colorbar = scale;
     }
     if (spec_.shows(FigureElement::contours) && spec_.contour_levels > 0) {
-      Lines contours{
-          .stroke = {heatmap ? Color{1, 1, 1, 0.55} : Color{0.35, 0.35, 0.35, 0.8}, 0.6}};
+      Lines contours{.stroke = {heatmap ? Color{1, 1, 1, 0.55} : Color{0.35, 0.35, 0.35, 0.8},
+                                marks().contour}};
       for (int k = 1; k <= spec_.contour_levels; ++k) {
         const double level = scale.min + (scale.max - scale.min) * k / (spec_.contour_levels + 1.0);
         for (auto& segment : contour_segments(log_potential, level)) {

@@ -103,7 +103,7 @@ Markers failed_point(const Vec2& point, const Color& color, Outcome outcome) {
 /// The metric against the first key, one series per combination of the other keys; with
 /// `point_colors` (the trajectories drawn beside it), each point in its run's colour there.
 Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& results,
-                 const std::optional<std::vector<Color>>& point_colors) {
+                 const std::optional<std::vector<Color>>& point_colors, const MarkSizes& marks) {
   const SweepAxis& axis = plan.axes.front();
   Axes axes;
   axes.equal_aspect = false;
@@ -118,7 +118,8 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
   for (std::size_t s = 0; s < all_series.size(); ++s) {
     const Color color =
         all_series.size() == 1 ? kSeries : detail::series_color(s, all_series.size());
-    Series series{.stroke = {color, 1.6}, .marker_size = point_colors ? 0.0 : 6.0};
+    Series series{.stroke = {color, marks.series},
+                  .marker_size = point_colors ? 0.0 : marks.series_marker};
     std::vector<Markers> points;
     for (std::size_t r : all_series[s]) {
       const SweepRun& run = plan.runs[r];
@@ -136,9 +137,9 @@ Axes metric_axes(const SweepPlan& plan, const std::vector<SimulationResult>& res
       } else if (point_colors) {
         points.push_back({.positions = {{x, *y}},
                           .shape = MarkerShape::circle,
-                          .size = 7.0,
+                          .size = marks.run_marker,
                           .fill = point_color,
-                          .edge = {{0.1, 0.1, 0.1}, 0.6}});
+                          .edge = {{0.1, 0.1, 0.1}, marks.run_marker_edge}});
       }
     }
     if (all_series.size() > 1) series.label = series_label(plan, plan.runs[all_series[s].front()]);
@@ -161,10 +162,10 @@ Figure build_sweep_figure(const FigureSpec& figure, const SweepPlan& plan,
   assert(!plan.runs.empty() && results.size() == plan.runs.size());
   const bool trajectories = sweep_draws_trajectories(plan);
   Figure result;
-  const double width = figure.size_given || !trajectories ? figure.width : 1500;
-  const double height = figure.size_given || !trajectories ? figure.height : 760;
-  result.width = width * 72.0 / figure.dpi;
-  result.height = height * 72.0 / figure.dpi;
+  const FigurePage page = figure_page(figure, trajectories ? PageShape::wide : PageShape::square);
+  result.width = page.width;
+  result.height = page.height;
+  result.typography = figure.look().typography;
   const Scenario& first = plan.runs.front().scenario;
   result.title = figure.title.empty() ? first.title : figure.title;
   result.legend = figure.legend;
@@ -184,8 +185,9 @@ Figure build_sweep_figure(const FigureSpec& figure, const SweepPlan& plan,
     if (colors.scale) map.colorbar = colors.scale;
     result.panels.push_back(std::move(map));
   }
-  result.panels.push_back(
-      metric_axes(plan, results, trajectories ? std::optional(colors.colors) : std::nullopt));
+  result.panels.push_back(metric_axes(plan, results,
+                                      trajectories ? std::optional(colors.colors) : std::nullopt,
+                                      figure.look().marks));
   return result;
 }
 

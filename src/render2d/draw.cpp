@@ -530,18 +530,21 @@ void draw_ticks(Canvas& canvas, const AxesLayout& layout, double size) {
   for (std::size_t i = 0; i < layout.x_ticks.values.size(); ++i) {
     const double x = layout.to_page({layout.x_ticks.values[i], layout.y_min}).x();
     canvas.move_to(x, f.bottom());
-    canvas.line_to(x, f.bottom() + kTickLength);
+    canvas.line_to(x, f.bottom() + layout.spacing.tick_length);
     canvas.stroke();
-    draw_text(canvas, layout.x_ticks.labels[i], size, x,
-              f.bottom() + kTickLength + kTickLabelGap + extents.ascent, Align::center, kInk);
+    draw_text(
+        canvas, layout.x_ticks.labels[i], size, x,
+        f.bottom() + layout.spacing.tick_length + layout.spacing.tick_label_gap + extents.ascent,
+        Align::center, kInk);
   }
   for (std::size_t i = 0; i < layout.y_ticks.values.size(); ++i) {
     const double y = layout.to_page({layout.x_min, layout.y_ticks.values[i]}).y();
     canvas.set_color(kFrame);
     canvas.move_to(f.x, y);
-    canvas.line_to(f.x - kTickLength, y);
+    canvas.line_to(f.x - layout.spacing.tick_length, y);
     canvas.stroke();
-    draw_text(canvas, layout.y_ticks.labels[i], size, f.x - kTickLength - kTickLabelGap,
+    draw_text(canvas, layout.y_ticks.labels[i], size,
+              f.x - layout.spacing.tick_length - layout.spacing.tick_label_gap,
               centred_baseline(canvas, size, y), Align::right, kInk);
   }
 }
@@ -564,7 +567,8 @@ void draw_axis_labels(Canvas& canvas, const Axes& axes, const AxesLayout& layout
 }
 
 /// A triangle beyond each clipped end of the bar, in the colour of that end: values lie beyond it.
-void draw_colorbar_extensions(Canvas& canvas, const ColorScale& scale, const Rect& bar) {
+void draw_colorbar_extensions(Canvas& canvas, const ColorScale& scale, const Rect& bar,
+                              double triangle_height) {
   canvas.set_line_join(LineJoin::miter);
   auto triangle = [&](double base, double tip, const Color& color) {
     canvas.new_path();
@@ -578,16 +582,16 @@ void draw_colorbar_extensions(Canvas& canvas, const ColorScale& scale, const Rec
     canvas.set_line_width(0.8);
     canvas.stroke();
   };
-  if (scale.clipped_high) triangle(bar.y, bar.y - kColorbarTriangle, color_at(scale.map, 1.0));
+  if (scale.clipped_high) triangle(bar.y, bar.y - triangle_height, color_at(scale.map, 1.0));
   if (scale.clipped_low) {
-    triangle(bar.bottom(), bar.bottom() + kColorbarTriangle, color_at(scale.map, 0.0));
+    triangle(bar.bottom(), bar.bottom() + triangle_height, color_at(scale.map, 0.0));
   }
 }
 
 void draw_colorbar(Canvas& canvas, const ColorScale& scale, const AxesLayout& layout,
                    const Typography& type) {
   const Rect& bar = *layout.colorbar;
-  draw_colorbar_extensions(canvas, scale, bar);
+  draw_colorbar_extensions(canvas, scale, bar, layout.spacing.colorbar_triangle);
   std::array<ColorStop, 33> stops;
   for (std::size_t k = 0; k < stops.size(); ++k) {
     const double offset = static_cast<double>(k) / 32.0;
@@ -608,17 +612,18 @@ void draw_colorbar(Canvas& canvas, const ColorScale& scale, const AxesLayout& la
     const double y = bar.bottom() - t * bar.height;
     canvas.set_color(kFrame);
     canvas.move_to(bar.right(), y);
-    canvas.line_to(bar.right() + kTickLength, y);
+    canvas.line_to(bar.right() + layout.spacing.tick_length, y);
     canvas.stroke();
     widest = std::max(widest,
                       canvas.measure_text(layout.colorbar_ticks.labels[i], type.tick_label).width);
     draw_text(canvas, layout.colorbar_ticks.labels[i], type.tick_label,
-              bar.right() + kTickLength + kTickLabelGap,
+              bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap,
               centred_baseline(canvas, type.tick_label, y), Align::left, kInk);
   }
   if (!scale.label.empty()) {
     const TextSize label = font_metrics(canvas, type.axis_label);
-    const double x = bar.right() + kTickLength + kTickLabelGap + widest + kLabelGap + label.descent;
+    const double x = bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap +
+                     widest + layout.spacing.label_gap + label.descent;
     draw_text(canvas, scale.label, type.axis_label, x, bar.y + bar.height / 2, Align::center, kInk,
               std::numbers::pi / 2);
   }
@@ -634,10 +639,12 @@ void draw_heading(Canvas& canvas, const std::string& title, const std::string& l
   if (heading.empty()) return;
   const double advance = canvas.measure_text(heading, size).width;
   const Rect& f = layout.frame;
-  const double available = std::max(f.width, layout.extent.width * 0.98);
-  const double fitted = advance > available ? size * available / advance : size;
   const double x = letter.empty() ? f.x + f.width / 2 : std::max(layout.extent.x, f.x - 2.0);
-  draw_text(canvas, heading, fitted, x, f.y - kLabelGap,
+  // A lettered heading starts at the frame's left and must end within the panel's extent.
+  const double available =
+      letter.empty() ? std::max(f.width, layout.extent.width * 0.98) : layout.extent.right() - x;
+  const double fitted = advance > available ? size * available / advance : size;
+  draw_text(canvas, heading, fitted, x, f.y - layout.spacing.label_gap,
             letter.empty() ? Align::center : Align::left, kInk);
 }
 
@@ -699,14 +706,15 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxesLayout& layout, const
 
 // --- legend -------------------------------------------------------------------------------
 
-void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double y) {
-  const double w = kLegendSymbolWidth;
+/// Draws an item's symbol `w` pt wide; the screen's, 24 pt wide, is the unit of its sizes.
+void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double y, double w) {
+  const double u = w / Spacing{}.legend_symbol_width;
   switch (item.symbol) {
     case LegendSymbol::line:
       set_stroke(canvas, item.stroke);
       canvas.set_line_cap(LineCap::round);
-      canvas.move_to(x + 2, y);
-      canvas.line_to(x + w - 2, y);
+      canvas.move_to(x + 2 * u, y);
+      canvas.line_to(x + w - 2 * u, y);
       canvas.stroke();
       break;
     case LegendSymbol::arrow: {
@@ -717,16 +725,16 @@ void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double
       draw_marker(canvas, item.shape, x + w / 2, y, item.marker_size, item.fill, item.stroke);
       break;
     case LegendSymbol::disc:
-      draw_marker(canvas, MarkerShape::circle, x + w / 2, y, 10.0, item.fill, item.stroke);
+      draw_marker(canvas, MarkerShape::circle, x + w / 2, y, 10.0 * u, item.fill, item.stroke);
       break;
     case LegendSymbol::pose:
       // The pose glyph of figure_builder.cpp, pointing right.
       canvas.new_path();
-      canvas.move_to(x + w / 2 + 7.0, y);
-      canvas.line_to(x + w / 2 + 1.6, y - 4.1);
-      canvas.line_to(x + w / 2 - 4.9, y - 4.1);
-      canvas.line_to(x + w / 2 - 4.9, y + 4.1);
-      canvas.line_to(x + w / 2 + 1.6, y + 4.1);
+      canvas.move_to(x + w / 2 + 7.0 * u, y);
+      canvas.line_to(x + w / 2 + 1.6 * u, y - 4.1 * u);
+      canvas.line_to(x + w / 2 - 4.9 * u, y - 4.1 * u);
+      canvas.line_to(x + w / 2 - 4.9 * u, y + 4.1 * u);
+      canvas.line_to(x + w / 2 + 1.6 * u, y + 4.1 * u);
       canvas.close_path();
       canvas.set_color(item.fill);
       canvas.fill_preserve();
@@ -735,7 +743,7 @@ void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double
       break;
     case LegendSymbol::outline:
       canvas.new_path();
-      canvas.arc(x + w / 2, y, 5.0, 0, 2 * std::numbers::pi);
+      canvas.arc(x + w / 2, y, 5.0 * u, 0, 2 * std::numbers::pi);
       if (visible(item.fill)) {
         canvas.set_color(item.fill);
         canvas.fill_preserve();
@@ -745,7 +753,7 @@ void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double
       break;
     case LegendSymbol::patch:
       canvas.new_path();
-      canvas.rectangle(x + w / 2 - 8.0, y - 5.0, 16.0, 10.0);
+      canvas.rectangle(x + w / 2 - 8.0 * u, y - 5.0 * u, 16.0 * u, 10.0 * u);
       canvas.set_color(item.fill);
       canvas.fill_preserve();
       set_stroke(canvas, item.stroke);
@@ -755,8 +763,8 @@ void draw_legend_symbol(Canvas& canvas, const LegendItem& item, double x, double
     case LegendSymbol::series: {
       set_stroke(canvas, item.stroke);
       canvas.set_line_cap(LineCap::round);
-      canvas.move_to(x + 2, y);
-      canvas.line_to(x + w - 2, y);
+      canvas.move_to(x + 2 * u, y);
+      canvas.line_to(x + w - 2 * u, y);
       if (item.stroke.width > 0) canvas.stroke();
       canvas.new_path();
       const Series marker{
@@ -779,9 +787,10 @@ void draw_legend(Canvas& canvas, const FigureLayout& layout) {
   canvas.stroke();
   for (std::size_t i = 0; i < layout.legend_items.size(); ++i) {
     const Vec2& anchor = layout.legend_anchors[i];
-    draw_legend_symbol(canvas, layout.legend_items[i], anchor.x(), anchor.y());
+    draw_legend_symbol(canvas, layout.legend_items[i], anchor.x(), anchor.y(),
+                       layout.spacing.legend_symbol_width);
     draw_text(canvas, layout.legend_items[i].label, layout.typography.legend,
-              anchor.x() + kLegendSymbolWidth + kLegendPadding,
+              anchor.x() + layout.spacing.legend_symbol_width + layout.spacing.legend_padding,
               centred_baseline(canvas, layout.typography.legend, anchor.y()), Align::left, kInk);
   }
 }

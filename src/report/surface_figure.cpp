@@ -22,8 +22,9 @@ double log_potential(const PotentialField& field, const Vec2& p, double cap) {
 /// Labels an edge of the surface's rim with ticks, on its outer side as seen in the image.
 class RimLabeller {
  public:
-  RimLabeller(const Scene3d& scene, const PotentialField& field, int width, int height)
-      : scene_(scene), field_(field), width_(width), height_(height) {
+  RimLabeller(const Scene3d& scene, const PotentialField& field, int width, int height,
+              double text_size)
+      : scene_(scene), field_(field), width_(width), height_(height), text_size_(text_size) {
     const SurfaceMesh& s = scene.surface;
     centre_ = screen({(s.x_min + s.x_max) / 2, (s.y_min + s.y_max) / 2, (s.z_min + s.z_max) / 2});
   }
@@ -31,7 +32,7 @@ class RimLabeller {
   /// Ticks along x at the y edge nearer the viewer, and along y at the nearer x edge.
   Texts labels() const {
     const SurfaceMesh& s = scene_.surface;
-    Texts texts{.size = 8.5};
+    Texts texts{.size = text_size_};
     const double y_edge = nearer(Vec2(s.x_min, s.y_min), Vec2(s.x_max, s.y_min),
                                  Vec2(s.x_min, s.y_max), Vec2(s.x_max, s.y_max))
                               ? s.y_min
@@ -94,6 +95,7 @@ class RimLabeller {
   const PotentialField& field_;
   int width_;
   int height_;
+  double text_size_;  ///< pt
   Eigen::Vector2d centre_;
 };
 
@@ -118,8 +120,9 @@ double mark_size(Mark mark) {
   return 10.0;
 }
 
-/// A mark's glyphs at picture pixels, faded to kHiddenOpacity when the surface hides them.
-Markers mark_layer(Mark mark, bool hidden) {
+/// A mark's glyphs at picture pixels, faded to kHiddenOpacity when the surface hides them, `scale`
+/// times the screen's size.
+Markers mark_layer(Mark mark, bool hidden, double scale) {
   const MarkStyle& style = mark_style(mark);
   const double opacity = hidden ? kHiddenOpacity : 1.0;
   auto faded = [opacity](Color c) {
@@ -128,15 +131,17 @@ Markers mark_layer(Mark mark, bool hidden) {
   };
   // The legend names each mark once, by its layer in front.
   return Markers{.shape = style.shape,
-                 .size = mark_size(mark),
+                 .size = mark_size(mark) * scale,
                  .fill = faded(style.fill),
-                 .edge = {faded(style.edge), 1.0},
+                 .edge = {faded(style.edge), scale},
                  .label = hidden ? "" : std::string(style.label)};
 }
 
 /// The scene's markers as 2D marks over the picture, in the scene's order: every hidden one,
-/// faded, under every one in front; one legend entry per kind of mark.
-void add_marks(Axes& axes, const Scene3d& scene, const std::vector<MarkerView>& views, int height) {
+/// faded, under every one in front; one legend entry per kind of mark. Glyphs are `scale` times
+/// the screen's size.
+void add_marks(Axes& axes, const Scene3d& scene, const std::vector<MarkerView>& views, int height,
+               double scale) {
   std::vector<Markers> hidden, in_front;
   std::vector<Mark> kinds;
   for (std::size_t k = 0; k < scene.markers.size(); ++k) {
@@ -145,8 +150,8 @@ void add_marks(Axes& axes, const Scene3d& scene, const std::vector<MarkerView>& 
         static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), mark) - kinds.begin());
     if (at == kinds.size()) {
       kinds.push_back(mark);
-      hidden.push_back(mark_layer(mark, true));
-      in_front.push_back(mark_layer(mark, false));
+      hidden.push_back(mark_layer(mark, true, scale));
+      in_front.push_back(mark_layer(mark, false, scale));
     }
     // Picture pixels run down from the top; the axes' y runs up.
     const Vec2 position(views[k].pixel.x(), height - views[k].pixel.y());
@@ -156,6 +161,21 @@ void add_marks(Axes& axes, const Scene3d& scene, const std::vector<MarkerView>& 
     if (!layer.positions.empty()) axes.layers.emplace_back(std::move(layer));
   }
   for (Markers& layer : in_front) axes.layers.emplace_back(std::move(layer));
+}
+
+}  // namespace
+
+namespace {
+
+/// The 3D view's width, px: about the size it is shown at, so that the figure scales it little.
+int raster_width(const FigureSpec& spec) {
+  const double page_width = figure_page(spec, PageShape::square).width_px();
+  return std::clamp(static_cast<int>(std::lround(page_width)), 200, kMaxImage3dSide);
+}
+
+/// How many times the screen's `size` the spec's style draws it.
+double style_ratio(const FigureSpec& spec, double MarkSizes::*size) {
+  return spec.look().marks.*size / figure_style(StyleName::screen).marks.*size;
 }
 
 }  // namespace
@@ -210,14 +230,19 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
     return Vec3(p.x(), p.y(), log_potential(field, p, cap) + lift);
   };
   const auto& states = run.result->trajectory.states;
+  // The screen's widths and sizes in px, scaled to the style and to the view's pixels per inch.
+  const FigurePage page = figure_page(spec, PageShape::square);
+  const double pixels =
+      page.dpi / figure_style(StyleName::screen).dpi * raster_width(spec) / page.width_px();
+  const double line = pixels * style_ratio(spec, &MarkSizes::path);
   if (spec.shows(FigureElement::path)) {
-    Polyline3 path{.color = palette::kPathOnSurface, .width = 3.5};
+    Polyline3 path{.color = palette::kPathOnSurface, .width = 3.5 * line};
     for (const RobotState& state : states) path.points.push_back(on_surface(state.position));
     scene.lines.push_back(std::move(path));
   }
   if (spec.shows(FigureElement::obstacles)) {
     for (const Disc& disc : field.environment.obstacles) {
-      Polyline3 rim{.color = palette::kObstacleRim, .width = 2.0};
+      Polyline3 rim{.color = palette::kObstacleRim, .width = 2.0 * line};
       const double radius = std::max(disc.radius, 0.004 * (w.x_max - w.x_min));
       for (int k = 0; k <= 48; ++k) {
         const double angle = 2 * std::numbers::pi * k / 48;
@@ -252,15 +277,19 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   const Scene3d scene = surface_scene(spec, run);
   // Rendered at about the size it is shown, in the projected scene's own aspect, so that the
   // figure scales it little and the surface fills it.
-  const int width = std::clamp(spec.width, 200, kMaxImage3dSide);
+  const int width = raster_width(spec);
   const int height = fitted_height(scene, width);
   auto view = render_scene(scene, width, height);
   if (!view) return "the 3D view: " + view.error().message;
   SceneImage image = std::move(view).value();
 
   Figure figure;
-  figure.width = spec.width * 72.0 / spec.dpi;
-  figure.height = spec.height * 72.0 / spec.dpi;
+  const FigurePage page = figure_page(spec, PageShape::square);
+  figure.width = page.width;
+  figure.height = page.height;
+  figure.typography = spec.look().typography;
+  const MarkSizes& marks = spec.look().marks;
+  const double line = style_ratio(spec, &MarkSizes::path);
   figure.title = spec.title.empty() ? run.scenario->title : spec.title;
   if (spec.parameters) {
     figure.subtitle = parameter_line(*run.scenario) + " · view " +
@@ -276,16 +305,17 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   axes.layers.emplace_back(
       Picture{image.image.width, image.image.height, std::move(image.image.pixels)});
   axes.layers.emplace_back(
-      RimLabeller(scene, run.scenario->simulation.field, width, height).labels());
+      RimLabeller(scene, run.scenario->simulation.field, width, height, marks.text).labels());
   axes.colorbar = ColorScale{ColorMap::viridis, scene.surface.z_min, scene.surface.z_max,
                              "log₁₀ U, clamped at " + format_tick(scene.surface.z_max, 2)};
   // The lines are drawn in the 3D image; this layer only names the path in the legend.
   if (spec.shows(FigureElement::path)) {
-    axes.layers.emplace_back(Path{.stroke = {palette::kPathOnSurface, 2.5}, .label = "trajectory"});
+    axes.layers.emplace_back(
+        Path{.stroke = {palette::kPathOnSurface, 2.5 * line}, .label = "trajectory"});
   }
-  add_marks(axes, scene, image.markers, height);
+  add_marks(axes, scene, image.markers, height, style_ratio(spec, &MarkSizes::start));
   if (spec.shows(FigureElement::obstacles)) {
-    axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5},
+    axes.layers.emplace_back(Lines{.stroke = {palette::kObstacleRim, 1.5 * line},
                                    .closed = true,
                                    .label = "obstacle rim (at the cap)"});
   }

@@ -198,7 +198,7 @@ TEST(BuildFigure, LeavesRoomForTheTriangleAtAClippedEndOfTheColourBar) {
   const FigureLayout layout = layout_figure(figure, fake_measure);
   const AxesLayout& panel = layout.panels[0];
   ASSERT_TRUE(panel.colorbar.has_value());
-  EXPECT_NEAR(panel.colorbar->y, panel.frame.y + kColorbarTriangle, 1e-9);
+  EXPECT_NEAR(panel.colorbar->y, panel.frame.y + panel.spacing.colorbar_triangle, 1e-9);
   EXPECT_NEAR(panel.colorbar->bottom(), panel.frame.bottom(), 1e-9);
 }
 

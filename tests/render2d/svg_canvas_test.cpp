@@ -217,7 +217,8 @@ TEST(SvgText, AnchorsTextWhereTheLayoutPutsIt) {
               5e-4);
   const SvgText* tick = svg.find(panel.y_ticks.labels.back(), "end");
   ASSERT_NE(tick, nullptr);
-  EXPECT_NEAR(tick->x, panel.frame.x - kTickLength - kTickLabelGap, 5e-4);
+  EXPECT_NEAR(tick->x, panel.frame.x - panel.spacing.tick_length - panel.spacing.tick_label_gap,
+              5e-4);
 }
 
 TEST(SvgText, GivesTheSameBytesEveryTime) {

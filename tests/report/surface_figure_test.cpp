@@ -63,8 +63,7 @@ TEST(SurfaceScene, ClampsTheSpikesAndKeepsThePathAboveTheSurface) {
 TEST(SurfaceFigure, PlacesTheViewInAFigureWithColourBarAndLegend) {
   const SimulatedRun run = lab_unicycle();
   FigureSpec spec = surface_spec();
-  spec.width = 600;
-  spec.height = 450;
+  spec.size = {Length{600}, Length{450}};
   const auto figure = detail::build_surface_figure(spec, {run.figure_run()});
   ASSERT_TRUE(figure.ok()) << figure.error();
   ASSERT_EQ(figure.value().panels.size(), 1u);
@@ -144,8 +143,7 @@ Eigen::Vector2d drawn_fraction(const Picture& picture) {
 TEST(SurfaceFigure, FillsThePictureWithTheSurface) {
   const SimulatedRun run = lab_unicycle();
   FigureSpec spec = surface_spec();  // at the size of the figures of figures/
-  spec.width = 1200;
-  spec.height = 900;
+  spec.size = {Length{1200}, Length{900}};
   for (const auto& [azimuth, elevation] : {std::pair{-20.0, 38.0}, std::pair{125.0, 38.0}}) {
     spec.view.azimuth = azimuth;
     spec.view.elevation = elevation;
