@@ -476,6 +476,38 @@ Rect extent_of(const std::vector<AxesLayout>& panels) {
   return {left, top, right - left, bottom - top};
 }
 
+/// The smallest rectangle holding every panel's frame.
+Rect frames_of(const std::vector<AxesLayout>& panels) {
+  double left = panels.front().frame.x, top = panels.front().frame.y;
+  double right = panels.front().frame.right(), bottom = panels.front().frame.bottom();
+  for (const AxesLayout& panel : panels) {
+    left = std::min(left, panel.frame.x);
+    top = std::min(top, panel.frame.y);
+    right = std::max(right, panel.frame.right());
+    bottom = std::max(bottom, panel.frame.bottom());
+  }
+  return {left, top, right - left, bottom - top};
+}
+
+/// Legend rows that the band beneath the panels holds, whatever the legend: the most that a
+/// figure of the set needs on a screen page (ten entries in three columns).
+constexpr int kReservedLegendRows = 4;
+/// Label width, in em of the legend's text, that the column beside the panels holds: the set's
+/// longest labels ("not reached in time · 50.7 %") with a little to spare.
+constexpr double kReservedLabelEms = 16.0;
+
+/// The height of the band beneath the panels, pt: kReservedLegendRows rows of `grid`, whose row
+/// height comes from the font's line, not from its labels.
+double reserved_band_height(const LegendGrid& grid) {
+  return 2 * grid.spacing.legend_padding + kReservedLegendRows * grid.row_height;
+}
+
+/// The width of the column beside the panels, pt: one legend column of kReservedLabelEms.
+double reserved_band_width(const Typography& type) {
+  const Spacing spacing = spacing_for(type);
+  return 3 * spacing.legend_padding + spacing.legend_symbol_width + kReservedLabelEms * type.legend;
+}
+
 }  // namespace
 
 std::pair<double, double> drawable_range(double min, double max) {
@@ -771,35 +803,58 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
     }
   }
 
-  // Outside: beside the panels or beneath them, whichever leaves the larger plotting area.
-  const Rect beside = column.size();
-  std::vector<AxesLayout> right = place_panels(
-      {content.x, content.y, content.width - beside.width - space.legend_gap, content.height});
+  // Outside, in a band reserved by page and style alone, so that every figure of a set gets the
+  // same frames whatever its legend holds: beneath the panels or beside them, whichever leaves
+  // the larger plotting area.
   const LegendGrid row =
       legend_grid(layout.legend_items, type, measure, columns_fitting(column, content.width));
-  const Rect beneath = row.size();
-  std::vector<AxesLayout> below = place_panels(
-      {content.x, content.y, content.width, content.height - beneath.height - space.legend_gap});
-  if (frame_area(below) > frame_area(right) * 1.02) {
-    layout.panels = std::move(below);
+  const double reserved_height = reserved_band_height(row);
+  const double reserved_width = reserved_band_width(type);
+  const auto beneath_area = [&](double band) {
+    return Rect{content.x, content.y, content.width, content.height - band - space.legend_gap};
+  };
+  const auto beside_area = [&](double band) {
+    return Rect{content.x, content.y, content.width - band - space.legend_gap, content.height};
+  };
+  const auto beneath_is_larger = [&](double beneath, double beside) {
+    return frame_area(place_panels(beneath_area(beneath))) >
+           frame_area(place_panels(beside_area(beside))) * 1.02;
+  };
+  bool beneath = beneath_is_larger(reserved_height, reserved_width);
+  double beneath_band = reserved_height;
+  double beside_band = reserved_width;
+  // A legend larger than its band never runs over the panels: it gets the room it needs, on the
+  // side that then leaves the larger plotting area, beside only while it fits the page's height.
+  if (beneath ? row.size().height > reserved_height : column.size().width > reserved_width) {
+    beneath_band = std::max(reserved_height, row.size().height);
+    beside_band = column.size().width;
+    beneath = column.size().height > content.height || beneath_is_larger(beneath_band, beside_band);
+  }
+  if (beneath) {
+    const double band = beneath_band;
+    layout.panels = place_panels(beneath_area(band));
     const Rect group = extent_of(layout.panels);
-    Rect legend{group.x + (group.width - beneath.width) / 2, group.bottom() + space.legend_gap,
-                beneath.width, beneath.height};
+    const double slack = std::max(0.0, content.bottom() - group.bottom() - space.legend_gap - band);
+    for (AxesLayout& panel : layout.panels) shift(panel, 0.0, slack / 2);
+    // Centred under the frames, top-aligned in the band: the same anchor for every legend.
+    const Rect frames = frames_of(layout.panels);
+    const Rect size = row.size();
+    Rect legend{frames.x + (frames.width - size.width) / 2,
+                group.bottom() + slack / 2 + space.legend_gap, size.width, size.height};
     legend.x = std::clamp(legend.x, content.x, content.right() - legend.width);
-    const double slack = std::max(0.0, content.bottom() - legend.bottom()) / 2;
-    for (AxesLayout& panel : layout.panels) shift(panel, 0.0, slack);
-    legend.y += slack;
     layout.legend = legend;
     layout.legend_anchors = row.anchors(legend);
   } else {
-    layout.panels = std::move(right);
+    const double band = beside_band;
+    layout.panels = place_panels(beside_area(band));
     const Rect group = extent_of(layout.panels);
-    Rect legend{group.right() + space.legend_gap, layout.panels.front().frame.y, beside.width,
-                beside.height};
-    const double slack = std::max(0.0, content.right() - legend.right()) / 2;
-    for (AxesLayout& panel : layout.panels) shift(panel, slack, 0.0);
-    legend.x += slack;
-    // Level with the panels' top, unless that would run it off the page's foot.
+    const double slack = std::max(0.0, content.right() - group.right() - space.legend_gap - band);
+    for (AxesLayout& panel : layout.panels) shift(panel, slack / 2, 0.0);
+    // Left-aligned in the band, level with the panels' top unless that would run it off the
+    // page's foot.
+    const Rect size = column.size();
+    Rect legend{group.right() + slack / 2 + space.legend_gap, layout.panels.front().frame.y,
+                size.width, size.height};
     legend.y = std::max(content.y, std::min(legend.y, content.bottom() - legend.height));
     layout.legend = legend;
     layout.legend_anchors = column.anchors(legend);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -164,6 +166,98 @@ TEST(LayoutFigure, MovesTheLegendOutsideWhenNoCornerIsFree) {
   ASSERT_TRUE(layout.legend.has_value());
   EXPECT_FALSE(layout.legend->intersects(layout.panels[0].frame));
   expect_inside_page(layout, kPage);
+}
+
+/// A workspace full of field arrows, so that its legend goes outside, with `entries` more
+/// labelled markers: the legend's rows grow with them.
+Figure figure_with_legend_entries(int entries) {
+  Axes axes = workspace_axes();
+  axes.layers.emplace_back(full_quiver());
+  for (int i = 0; i < entries; ++i) {
+    axes.layers.emplace_back(
+        Markers{.positions = {{0.1 * i, 1}}, .label = "entry " + std::to_string(i)});
+  }
+  return single(axes);
+}
+
+TEST(LayoutFigure, GivesTheSameFrameAndLegendAnchorWhateverTheLegendHolds) {
+  const FigureLayout one_row = layout_figure(figure_with_legend_entries(0), fake_measure);
+  ASSERT_TRUE(one_row.legend.has_value());
+  const Rect frame = one_row.panels[0].frame;
+  const Vec2 anchor{one_row.legend->x + one_row.legend->width / 2, one_row.legend->y};
+  double previous_height = one_row.legend->height;
+  // 1, 2, 3 and 4 rows of six columns (with the field's entry).
+  for (const int entries : {6, 12, 18}) {
+    const FigureLayout layout = layout_figure(figure_with_legend_entries(entries), fake_measure);
+    ASSERT_TRUE(layout.legend.has_value());
+    EXPECT_GT(layout.legend->height, previous_height + 1) << entries << ": one row more";
+    previous_height = layout.legend->height;
+    const Rect& f = layout.panels[0].frame;
+    EXPECT_DOUBLE_EQ(f.x, frame.x) << entries;
+    EXPECT_DOUBLE_EQ(f.y, frame.y) << entries;
+    EXPECT_DOUBLE_EQ(f.width, frame.width) << entries;
+    EXPECT_DOUBLE_EQ(f.height, frame.height) << entries;
+    EXPECT_DOUBLE_EQ(layout.legend->x + layout.legend->width / 2, anchor.x()) << entries;
+    EXPECT_DOUBLE_EQ(layout.legend->y, anchor.y()) << entries;
+    EXPECT_FALSE(layout.legend->intersects(layout.panels[0].extent));
+    expect_inside_page(layout, kPage);
+  }
+}
+
+TEST(LayoutFigure, GivesTheSameFrameHeightWithAndWithoutAColorbar) {
+  Figure with_bar = figure_with_legend_entries(3);
+  with_bar.panels[0].colorbar = ColorScale{ColorMap::viridis, -2.0, 3.0, "log₁₀ U"};
+  const AxesLayout bar = layout_figure(with_bar, fake_measure).panels[0];
+  const AxesLayout plain = layout_figure(figure_with_legend_entries(3), fake_measure).panels[0];
+  EXPECT_DOUBLE_EQ(bar.frame.height, plain.frame.height);
+  EXPECT_DOUBLE_EQ(bar.frame.y, plain.frame.y);
+}
+
+TEST(LayoutFigure, GivesALegendTooTallForItsBandTheRoomItNeeds) {
+  const FigureLayout reserved = layout_figure(figure_with_legend_entries(18), fake_measure);
+  for (const double page : {576.0, 320.0}) {
+    Figure figure = figure_with_legend_entries(40);  // seven rows
+    figure.width = figure.height = page;
+    const FigureLayout layout = layout_figure(figure, fake_measure);
+    ASSERT_TRUE(layout.legend.has_value());
+    EXPECT_FALSE(layout.legend->intersects(layout.panels[0].extent)) << page;
+    expect_inside_page(layout, {0, 0, page, page});
+  }
+  const FigureLayout grown = layout_figure(figure_with_legend_entries(40), fake_measure);
+  EXPECT_LT(grown.panels[0].frame.height, reserved.panels[0].frame.height);
+}
+
+TEST(LayoutFigure, GivesEveryStyleTheSameFramesWhateverTheLegendHolds) {
+  for (const Typography type : {Typography{},
+                                Typography{.title = 9,
+                                .subtitle = 7,
+                                .panel_title = 8,
+                                .axis_label = 8,
+                                .tick_label = 8,
+                                .legend = 8},
+                                Typography{.title = 20,
+                                .subtitle = 12,
+                                .panel_title = 15,
+                                .axis_label = 15,
+                                .tick_label = 13,
+                                .legend = 13}}) {
+    for (const auto& [width, height] : {std::pair{576.0, 576.0}, std::pair{720.0, 405.0}}) {
+      std::optional<Rect> frame;
+      for (const int entries : {0, 2, 4}) {
+        Figure figure = figure_with_legend_entries(entries);
+        figure.width = width;
+        figure.height = height;
+        figure.typography = type;
+        const FigureLayout layout = layout_figure(figure, fake_measure);
+        if (!frame) frame = layout.panels[0].frame;
+        EXPECT_DOUBLE_EQ(layout.panels[0].frame.width, frame->width) << type.legend << width;
+        EXPECT_DOUBLE_EQ(layout.panels[0].frame.x, frame->x) << type.legend << width;
+        EXPECT_DOUBLE_EQ(layout.panels[0].frame.y, frame->y) << type.legend << width;
+        EXPECT_FALSE(layout.legend->intersects(layout.panels[0].extent));
+        expect_inside_page(layout, {0, 0, width, height});
+      }
+    }
+  }
 }
 
 TEST(LayoutFigure, InsideMeansInsideEvenOverData) {
