@@ -489,17 +489,32 @@ Rect frames_of(const std::vector<AxesLayout>& panels) {
   return {left, top, right - left, bottom - top};
 }
 
-/// Legend rows that the band beneath the panels holds, whatever the legend: the most that a
-/// figure of the set needs on a screen page (ten entries in three columns).
-constexpr int kReservedLegendRows = 4;
+/// Legend entries that the band beneath the panels holds, whatever the legend: more than the
+/// set's largest legend (ten entries).
+constexpr int kReservedLegendEntries = 12;
+/// At most this many rows: on a page too narrow for three columns a larger legend makes its own
+/// room rather than every figure giving up its plotting area.
+constexpr int kMostReservedLegendRows = 4;
+/// Label width, in em of the legend's text, of the columns the band beneath is counted in: about
+/// the set's typical longest label ("goal tolerance (0.1 m)").
+constexpr double kReferenceLabelEms = 14.0;
 /// Label width, in em of the legend's text, that the column beside the panels holds: the set's
 /// longest labels ("not reached in time · 50.7 %") with a little to spare.
 constexpr double kReservedLabelEms = 16.0;
 
-/// The height of the band beneath the panels, pt: kReservedLegendRows rows of `grid`, whose row
-/// height comes from the font's line, not from its labels.
-double reserved_band_height(const LegendGrid& grid) {
-  return 2 * grid.spacing.legend_padding + kReservedLegendRows * grid.row_height;
+/// The height of the band beneath the panels `width` pt wide, pt: kReservedLegendEntries in
+/// columns of kReferenceLabelEms, rows of `grid`'s height, which comes from the font's line, not
+/// from its labels.
+double reserved_band_height(const LegendGrid& grid, const Typography& type, double width) {
+  const Spacing& spacing = grid.spacing;
+  const double column = spacing.legend_symbol_width + spacing.legend_padding +
+                        kReferenceLabelEms * type.legend + spacing.legend_column_gap;
+  const int columns = std::max(
+      1,
+      static_cast<int>((width - 2 * spacing.legend_padding + spacing.legend_column_gap) / column));
+  const int rows =
+      std::min(kMostReservedLegendRows, (kReservedLegendEntries + columns - 1) / columns);
+  return 2 * spacing.legend_padding + rows * grid.row_height;
 }
 
 /// The width of the column beside the panels, pt: one legend column of kReservedLabelEms.
@@ -749,18 +764,19 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
     content.height -= line.height() + 3.0;
     return baseline;
   };
-  // A title or parameter line wider than the page is set smaller, so that it is never clipped.
+  // A title or parameter line wider than the page is set smaller, so that it is never clipped,
+  // on a line as tall as the style's: the panels stay where they are in every figure of a set.
   const auto fitted = [&](const std::string& text, double size) {
     const double width = measure(text, size).width;
     return width > content.width ? size * content.width / width : size;
   };
   if (!figure.title.empty()) {
     layout.typography.title = fitted(figure.title, type.title);
-    layout.title_baseline = take_line(figure.title, type.title);
+    layout.title_baseline = take_line(figure.title, figure.typography.title);
   }
   if (!figure.subtitle.empty()) {
     layout.typography.subtitle = fitted(figure.subtitle, type.subtitle);
-    layout.subtitle_baseline = take_line(figure.subtitle, type.subtitle);
+    layout.subtitle_baseline = take_line(figure.subtitle, figure.typography.subtitle);
   }
   if (layout.title_baseline || layout.subtitle_baseline) {
     content.y += 4.0;
@@ -808,7 +824,7 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   // the larger plotting area.
   const LegendGrid row =
       legend_grid(layout.legend_items, type, measure, columns_fitting(column, content.width));
-  const double reserved_height = reserved_band_height(row);
+  const double reserved_height = reserved_band_height(row, type, content.width);
   const double reserved_width = reserved_band_width(type);
   const auto beneath_area = [&](double band) {
     return Rect{content.x, content.y, content.width, content.height - band - space.legend_gap};

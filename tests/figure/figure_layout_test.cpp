@@ -260,6 +260,16 @@ TEST(LayoutFigure, GivesEveryStyleTheSameFramesWhateverTheLegendHolds) {
   }
 }
 
+TEST(LayoutFigure, KeepsTheFrameWhereItIsUnderATitleSetSmallerToFit) {
+  Figure long_title = figure_with_legend_entries(2);
+  long_title.title = std::string(200, 'x');
+  const FigureLayout shrunk = layout_figure(long_title, fake_measure);
+  EXPECT_LT(shrunk.typography.title, long_title.typography.title);
+  const FigureLayout plain = layout_figure(figure_with_legend_entries(2), fake_measure);
+  EXPECT_DOUBLE_EQ(shrunk.panels[0].frame.y, plain.panels[0].frame.y);
+  EXPECT_DOUBLE_EQ(*shrunk.subtitle_baseline, *plain.subtitle_baseline);
+}
+
 TEST(LayoutFigure, InsideMeansInsideEvenOverData) {
   Axes axes = workspace_axes();
   axes.layers.emplace_back(full_quiver());
