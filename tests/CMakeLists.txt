@@ -94,6 +94,7 @@ target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 apfield_add_test(figure_tests
   figure/animation_builder_test.cpp
   figure/annotation_layout_test.cpp
+  figure/basin_figure_test.cpp
   figure/color_test.cpp
   figure/marks_test.cpp
   figure/contours_test.cpp

@@ -32,21 +32,24 @@ std::string heading_words(const BasinSpec& spec, const Scenario& scenario) {
 }  // namespace
 
 Color outcome_color(Outcome outcome) {
-  // Okabe–Ito colours, which stay apart for colour-blind readers; max_steps is a neutral grey
-  // because it is no verdict on the method.
+  // Chosen to stay apart from one another and from the viridis of a time map under deuteranopia
+  // and protanopia, and apart in lightness in a greyscale print (tests/figure/basin_figure_test):
+  // Okabe and Ito's sky blue for the goal reached, black for a collision, a dark red, a deep blue
+  // and a violet for the other failures; max_steps is a neutral light grey because it is no
+  // verdict on the method.
   switch (outcome) {
     case Outcome::reached:
-      return {0.34, 0.71, 0.91};
+      return okabe_ito::kSkyBlue;
     case Outcome::stalled:
-      return {0.84, 0.37, 0.0};
+      return {0.65, 0.15, 0.0};
     case Outcome::oscillating:
-      return {0.90, 0.62, 0.0};
+      return {0.0, 0.0, 0.65};
     case Outcome::max_steps:
-      return {0.83, 0.83, 0.83};
+      return {0.9, 0.9, 0.9};
     case Outcome::collided:
-      return {0.80, 0.47, 0.65};
+      return okabe_ito::kBlack;
     case Outcome::diverged:
-      return {0.35, 0.2, 0.45};
+      return {0.75, 0.3, 0.95};
   }
   return {};
 }
