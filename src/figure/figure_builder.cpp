@@ -90,7 +90,12 @@ std::string scale_end(double value) {
 
 /// The spec's annotations over the data, its inset, and whether the axes are drawn.
 Axes with_overlays(const FigureSpec& spec, Axes axes) {
-  if (!spec.annotations.empty()) axes.layers.emplace_back(Annotations{.items = spec.annotations});
+  if (!spec.annotations.empty()) {
+    const MarkSizes& marks = spec.look().marks;
+    axes.layers.emplace_back(Annotations{.items = spec.annotations,
+                                         .line_width = marks.annotation_line,
+                                         .text_size = marks.annotation_text});
+  }
   axes.inset = spec.inset;
   axes.decorations = spec.axes;
   return axes;
@@ -132,6 +137,28 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
   // Those of the field the background shows, the first run's.
   builder.add_critical_points(axes, first);
   builder.add_goal_tolerance(axes, first);
+  return axes;
+}
+
+/// The runs overlaid, coloured by series_color and named in the legend, or, for more numbers of a
+/// `figure.vary` than a legend should list, by value through viridis, explained by a colour bar.
+Axes varied_overlay_axes(const FigureSpec& spec, const FigureBuilder& builder,
+                         std::vector<FigureRun> runs) {
+  const std::optional<VariedNumbers>& numbers = spec.varied_numbers;
+  if (runs.size() <= kMaxLegendRuns || !numbers || numbers->values.size() != runs.size()) {
+    return overlay_axes(builder, runs, detail::series_colors(runs.size()));
+  }
+  const auto [low, high] = std::minmax_element(numbers->values.begin(), numbers->values.end());
+  const ColorScale scale{ColorMap::viridis, *low, *high > *low ? *high : *low + 1.0,
+                         numbers->label};
+  std::vector<Color> colors;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    colors.push_back(
+        color_at(ColorMap::viridis, (numbers->values[r] - scale.min) / (scale.max - scale.min)));
+    runs[r].label.clear();  // told apart by the colour bar, not by a legend entry each
+  }
+  Axes axes = overlay_axes(builder, runs, colors);
+  axes.colorbar = scale;
   return axes;
 }
 
@@ -236,7 +263,9 @@ double points(const Length& length, double dpi) {
 FigurePage figure_page(const FigureSpec& spec, PageShape shape) {
   const FigureStyle& style = spec.look();
   const double dpi = spec.raster_dpi();
-  const PageSize& default_page = shape == PageShape::wide ? style.wide_page : style.page;
+  const PageSize& default_page = shape == PageShape::wide     ? style.wide_page
+                                 : shape == PageShape::spread ? style.spread_page
+                                                              : style.page;
   FigurePage page{default_page.width, default_page.height, dpi};
   if (!spec.size) return page;
   const auto [width, height] = *spec.size;
@@ -250,8 +279,9 @@ FigurePage figure_page(const FigureSpec& spec, PageShape shape) {
       return page;
     case PixelSize::shape: {
       const double aspect = width.value / height.value;
-      const double page_width =
-          aspect >= style.wide_aspect ? style.wide_page.width : style.page.width;
+      const double page_width = aspect >= style.wide_aspect || shape == PageShape::spread
+                                    ? style.wide_page.width
+                                    : style.page.width;
       // A tall shape stands no higher than the wide page is wide, narrowed to keep its aspect.
       const double tallest = style.wide_page.width;
       if (page_width / aspect > tallest) return {tallest * aspect, tallest, dpi};
@@ -295,7 +325,7 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   const int columns = detail::panel_columns(spec, runs.size());
   const FigureBuilder builder(spec, columns);
   Figure figure;
-  const FigurePage page = figure_page(spec, PageShape::square);
+  const FigurePage page = figure_page(spec, panels ? PageShape::spread : PageShape::square);
   figure.width = page.width;
   figure.height = page.height;
   figure.typography = spec.look().typography;
@@ -303,9 +333,9 @@ Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) 
   if (spec.parameters) figure.subtitle = common_parameter_line(runs);
   figure.legend = spec.legend;
   if (!panels) {
-    figure.panels.push_back(with_overlays(
-        spec, runs.size() == 1 ? single_run_axes(builder, runs.front())
-                               : overlay_axes(builder, runs, detail::series_colors(runs.size()))));
+    figure.panels.push_back(with_overlays(spec, runs.size() == 1
+                                                    ? single_run_axes(builder, runs.front())
+                                                    : varied_overlay_axes(spec, builder, runs)));
     return figure;
   }
   figure.columns = columns;

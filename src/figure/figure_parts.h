@@ -210,7 +210,8 @@ class FigureBuilder {
   /// scales its markers.
   double pose_size(const Scenario& scenario) const {
     const Workspace& w = scenario.workspace;
-    const double panel_width = figure_page(spec_, PageShape::square).width / columns_;
+    const double panel_width =
+        figure_page(spec_, columns_ > 1 ? PageShape::spread : PageShape::square).width / columns_;
     const double marker_scale = marks().start / figure_style(StyleName::screen).marks.start;
     return 0.055 * std::min(w.x_max - w.x_min, w.y_max - w.y_min) * 576.0 / panel_width *
            marker_scale;

@@ -348,6 +348,36 @@ std::string varied_key(const YamlReader& yaml, const YAML::Node& vary) {
   return path;
 }
 
+/// How labels name the varied parameter: `figure.vary.name`, else as figures name the parameter
+/// the key sets, else the key's last step.
+std::string varied_name(const YamlReader& yaml, const YAML::Node& vary,
+                        const std::optional<Parameter>& parameter) {
+  const std::string key = vary["key"].Scalar();
+  const std::vector<PathStep> steps = parse_key_path(key);
+  return vary["name"]         ? yaml.text(vary["name"], "figure.vary.name")
+         : parameter          ? parameter_label(*parameter)
+         : steps.back().index ? key
+                              : steps.back().key;
+}
+
+std::optional<VariedNumbers> varied_numbers(const YamlReader& yaml, const YAML::Node& vary,
+                                            const Scenario& scenario) {
+  VariedNumbers numbers;
+  for (const YAML::Node& value : vary["values"]) {
+    double number = 0.0;
+    if (!value.IsScalar() || !YAML::convert<double>::decode(value, number) ||
+        !std::isfinite(number)) {
+      return std::nullopt;
+    }
+    numbers.values.push_back(number);
+  }
+  const std::optional<Parameter> parameter = parameter_at(scenario, vary["key"].Scalar());
+  const std::string unit =
+      parameter && !parameter->unit.empty() ? " [" + parameter->unit + "]" : "";
+  numbers.label = varied_name(yaml, vary, parameter) + unit;
+  return numbers;
+}
+
 std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& yaml,
                                                             const YAML::Node& root,
                                                             const Scenario& scenario,
@@ -368,11 +398,7 @@ std::vector<std::pair<std::string, Scenario>> read_variants(const YamlReader& ya
               "expected one label per value (" + std::to_string(values.size()) + "), got " +
                   describe(labels));
   }
-  const std::optional<Parameter> parameter = parameter_at(scenario, key);
-  const std::string name = vary["name"]         ? yaml.text(vary["name"], "figure.vary.name")
-                           : parameter          ? parameter_label(*parameter)
-                           : steps.back().index ? key
-                                                : steps.back().key;
+  const std::string name = varied_name(yaml, vary, parameter_at(scenario, key));
   std::vector<std::pair<std::string, Scenario>> scenarios;
   for (std::size_t v = 0; v < values.size(); ++v) {
     YAML::Node copy = YAML::Clone(root);

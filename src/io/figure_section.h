@@ -31,6 +31,11 @@ void check_figure_fits(const YamlReader& yaml, const YAML::Node& where, const Fi
 /// The key path that `figure.vary` changes, checked for form ("obstacles[0].center").
 std::string varied_key(const YamlReader& yaml, const YAML::Node& vary);
 
+/// The values of `figure.vary` when every one is a number, with what a colour bar calls them;
+/// nothing when any is not (a point, a list, a word).
+std::optional<VariedNumbers> varied_numbers(const YamlReader& yaml, const YAML::Node& vary,
+                                            const Scenario& scenario);
+
 /// One scenario per value of `figure.vary`, each read with `read` from a copy of `root` (which
 /// reads as `scenario`) with the key set to the value, and labelled for the legend or panel title:
 /// by `labels`, or NAME = VALUE, NAME being `name` or else how figures name the parameter the key

@@ -522,6 +522,7 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
         detail::check_figure_fits(yaml_reader, vary, document.figure, scenario);
         varied.runs.push_back({label, std::move(scenario)});
       }
+      document.figure.varied_numbers = detail::varied_numbers(yaml_reader, vary, document.scenario);
       document.study = std::move(varied);
     } else if (sweeps) {
       document.study = detail::read_sweep(yaml_reader, root, document.scenario, sweep, read);

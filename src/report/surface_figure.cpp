@@ -169,7 +169,7 @@ namespace {
 
 /// The 3D view's width, px: about the size it is shown at, so that the figure scales it little.
 int raster_width(const FigureSpec& spec) {
-  const double page_width = figure_page(spec, PageShape::square).width_px();
+  const double page_width = figure_page(spec, PageShape::spread).width_px();
   return std::clamp(static_cast<int>(std::lround(page_width)), 200, kMaxImage3dSide);
 }
 
@@ -231,7 +231,7 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
   };
   const auto& states = run.result->trajectory.states;
   // The screen's widths and sizes in px, scaled to the style and to the view's pixels per inch.
-  const FigurePage page = figure_page(spec, PageShape::square);
+  const FigurePage page = figure_page(spec, PageShape::spread);
   const double pixels =
       page.dpi / figure_style(StyleName::screen).dpi * raster_width(spec) / page.width_px();
   const double line = pixels * style_ratio(spec, &MarkSizes::path);
@@ -284,7 +284,7 @@ Result<Figure, std::string> build_surface_figure(const FigureSpec& spec,
   SceneImage image = std::move(view).value();
 
   Figure figure;
-  const FigurePage page = figure_page(spec, PageShape::square);
+  const FigurePage page = figure_page(spec, PageShape::spread);
   figure.width = page.width;
   figure.height = page.height;
   figure.typography = spec.look().typography;

@@ -157,6 +157,56 @@ TEST(BuildFigure, OverlaysVariedRunsAndNamesWhatVaried) {
   }
 }
 
+/// An overlay of `count` runs of β = 1, 2, ..., labelled as figure.vary labels them.
+Figure varied_beta_overlay(int count) {
+  std::vector<Scenario> scenarios;
+  std::vector<double> betas;
+  for (int k = 1; k <= count; ++k) {
+    SimulationInput input = testing::lab_integrator_one_point_obstacle();
+    input.field.terms[1] = InverseRepulsion{static_cast<double>(k)};
+    input.settings.steps = 20;
+    scenarios.push_back(lab_scenario(input));
+    betas.push_back(k);
+  }
+  std::vector<SimulationResult> results;
+  for (const Scenario& s : scenarios) results.push_back(simulate(s.simulation));
+  std::vector<FigureRun> runs;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    runs.push_back({"β = " + std::to_string(i + 1), &scenarios[i], &results[i]});
+  }
+  FigureSpec spec;
+  spec.show = {FigureElement::path};
+  spec.varied_numbers = VariedNumbers{"β", betas};
+  return build_figure(spec, runs);
+}
+
+std::size_t labelled_paths(const Axes& axes) {
+  const auto paths = layers_of<Path>(axes);
+  return static_cast<std::size_t>(std::count_if(
+      paths.begin(), paths.end(), [](const Path* path) { return !path->label.empty(); }));
+}
+
+TEST(BuildFigure, ElevenVariedNumbersGetAColourBarNotElevenLegendEntries) {
+  const Figure figure = varied_beta_overlay(11);
+  const Axes& axes = figure.panels.front();
+  ASSERT_TRUE(axes.colorbar);
+  EXPECT_EQ(axes.colorbar->label, "β");
+  EXPECT_EQ(axes.colorbar->min, 1.0);
+  EXPECT_EQ(axes.colorbar->max, 11.0);
+  EXPECT_EQ(labelled_paths(axes), 0u);
+  const auto paths = layers_of<Path>(axes);
+  ASSERT_EQ(paths.size(), 11u);
+  EXPECT_EQ(paths.front()->stroke.color, color_at(ColorMap::viridis, 0.0));
+  EXPECT_EQ(paths.back()->stroke.color, color_at(ColorMap::viridis, 1.0));
+}
+
+TEST(BuildFigure, EightVariedNumbersAreNamedInTheLegend) {
+  const Figure figure = varied_beta_overlay(8);
+  const Axes& axes = figure.panels.front();
+  EXPECT_FALSE(axes.colorbar);
+  EXPECT_EQ(labelled_paths(axes), 8u);
+}
+
 TEST(BuildFigure, ColoursThePathByTimeWithAColourBar) {
   const Scenario scenario = lab_scenario(testing::lab_unicycle_two_disc_obstacles());
   const SimulationResult result = simulate(scenario.simulation);

@@ -52,6 +52,18 @@ TEST(FigureStyles, PaperIsAJournalColumnAt300Dpi) {
   EXPECT_LT(spacing_for(paper.typography).legend_symbol_width, Spacing{}.legend_symbol_width);
 }
 
+// A 2 x 2 grid on one 3.5 in column would set its panel headings at 4 pt: in print a panel grid
+// or a 3D view beside its colour bar and legend spans both columns; on screen it keeps 8 in.
+TEST(FigureStyles, PanelGridsSpanTwoColumnsInPrint) {
+  const FigureSpec paper{.style = StyleName::paper};
+  EXPECT_DOUBLE_EQ(figure_page(paper, PageShape::spread).width, 7.0 * 72);
+  const FigureSpec four_by_three{.style = StyleName::paper, .size = {{Length{1200}, Length{900}}}};
+  EXPECT_DOUBLE_EQ(figure_page(four_by_three, PageShape::spread).width, 7.0 * 72);
+  EXPECT_DOUBLE_EQ(figure_page(four_by_three, PageShape::spread).height, 7.0 * 72 * 0.75);
+  EXPECT_EQ(figure_page(FigureSpec{}, PageShape::spread).width,
+            figure_page(FigureSpec{}, PageShape::square).width);
+}
+
 TEST(FigureStyles, SlidesAreSixteenByNine) {
   const FigureSpec spec{.style = StyleName::slides, .size = {{Length{800}, Length{800}}}};
   const FigurePage page = figure_page(spec, PageShape::square);

@@ -71,6 +71,7 @@ double inches(const Length& length, double dpi);
 enum class PageShape {
   square,  ///< a map, a panel grid, a basin map, a lone metric plot
   wide,    ///< a sweep's metric plot beside its trajectories
+  spread,  ///< a panel grid, a 3D view beside its colour bar and legend: two columns in print
 };
 
 /// The page a figure is drawn on: its size and raster resolution.
@@ -83,6 +84,16 @@ struct FigurePage {
   /// The raster's height, px.
   double height_px() const { return height * dpi / 72.0; }
 };
+
+/// The numbers a `figure.vary` of plain numbers sets, one per run in the file's order.
+struct VariedNumbers {
+  std::string label;  ///< what a colour bar calls them: the parameter and its unit, "R [m]"
+  std::vector<double> values;
+};
+
+/// The most overlaid runs a figure names one by one in its legend; more runs of a varied number
+/// are coloured by their value, with a colour bar.
+inline constexpr std::size_t kMaxLegendRuns = 8;
 
 /// The `figure:` section of a scenario file, with its defaults.
 struct FigureSpec {
@@ -111,6 +122,7 @@ struct FigureSpec {
   bool axes = true;                     ///< the frame, ticks and axis labels; off for a diagram
   std::vector<Annotation> annotations;  ///< drawn over every panel's data
   std::optional<Inset> inset;           ///< a magnified view in every panel
+  std::optional<VariedNumbers> varied_numbers;  ///< set when every `figure.vary` value is a number
 
   bool shows(FigureElement element) const;
   /// The style's row of kFigureStyles.

@@ -48,7 +48,9 @@ struct MarkSizes {
   double series_marker = 6.0;  ///< its markers
   double run_marker = 7.0;     ///< a sweep's point in its run's colour, beside the trajectories
   double run_marker_edge = 0.6;
-  double text = 8.5;            ///< labels drawn over a picture (a 3D view's rim labels)
+  double text = 8.5;              ///< labels drawn over a picture (a 3D view's rim labels)
+  double annotation_line = 1.0;   ///< figure.annotations' lines and arrows
+  double annotation_text = 11.0;  ///< their labels' normal script
   double arrows_across = 40.0;  ///< field arrows across a panel unless figure.field.spacing is set
 };
 
@@ -61,6 +63,8 @@ struct FigureStyle {
   double dpi = 100.0;        ///< raster pixels per inch unless `figure.dpi` says otherwise
   PageSize page;             ///< a figure's page unless `figure.size` says otherwise
   PageSize wide_page;        ///< the page of a wide figure: a sweep beside its trajectories
+  PageSize spread_page;      ///< the page of a panel grid or a 3D view beside its colour bar
+                             ///< and legend: two columns in print
   double wide_aspect = 1.6;  ///< a pixel size at least this wide (width / height) takes
                              ///< wide_page's width under PixelSize::shape
   PixelSize pixel_size = PixelSize::literal;
@@ -75,6 +79,7 @@ inline constexpr std::array kFigureStyles{
                 .dpi = 100.0,
                 .page = {576.0, 576.0},        // 8 x 8 in: 800 x 800 px
                 .wide_page = {1080.0, 547.2},  // 15 x 7.6 in: 1500 x 760 px
+                .spread_page = {576.0, 576.0},
                 .pixel_size = PixelSize::literal},
     FigureStyle{.name = StyleName::paper,
                 .key = "paper",
@@ -102,10 +107,13 @@ inline constexpr std::array kFigureStyles{
                           .run_marker = 4.5,
                           .run_marker_edge = 0.4,
                           .text = 6.5,
+                          .annotation_line = 0.7,
+                          .annotation_text = 8.0,
                           .arrows_across = 20.0},
                 .dpi = 300.0,
-                .page = {252.0, 288.0},       // 3.5 x 4 in: a column, the legend beneath
-                .wide_page = {504.0, 255.6},  // 7 x 3.55 in: two columns
+                .page = {252.0, 288.0},         // 3.5 x 4 in: a column, the legend beneath
+                .wide_page = {504.0, 255.6},    // 7 x 3.55 in: two columns
+                .spread_page = {504.0, 504.0},  // 7 x 7 in: a 2 x 2 grid of 3 in maps
                 .pixel_size = PixelSize::shape},
     FigureStyle{.name = StyleName::slides,
                 .key = "slides",
@@ -132,10 +140,13 @@ inline constexpr std::array kFigureStyles{
                           .series_marker = 8.0,
                           .run_marker = 9.0,
                           .run_marker_edge = 0.8,
-                          .text = 12.0},
+                          .text = 12.0,
+                          .annotation_line = 1.6,
+                          .annotation_text = 15.0},
                 .dpi = 192.0,
                 .page = {720.0, 405.0},  // 10 x 5.625 in
                 .wide_page = {720.0, 405.0},
+                .spread_page = {720.0, 405.0},
                 .pixel_size = PixelSize::ignored},
 };
 

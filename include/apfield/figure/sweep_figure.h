@@ -39,10 +39,6 @@ struct SweepPlan {
 /// The most runs whose trajectories a sweep figure overlays; beyond it only the metric is drawn.
 inline constexpr std::size_t kMaxSweepTrajectories = 24;
 
-/// The most overlaid runs a sweep figure names one by one in its legend; a one-key sweep of more
-/// colours its runs by the swept value, with a colour bar.
-inline constexpr std::size_t kMaxLegendRuns = 8;
-
 /// A sweep as a figure: the trajectories overlaid (a one-key sweep of at most
 /// kMaxSweepTrajectories runs) beside a plot of the plan's metric against the first key, one line
 /// per combination of the other keys' values, with no line through a run that collided or
