@@ -171,6 +171,8 @@ class PanelLayouter {
     if (axes_.colorbar) {
       layout.colorbar_ticks =
           nice_ticks(layout.colorbar_min, layout.colorbar_max, tick_budget(frame.height, 40.0));
+      layout.colorbar_label =
+          colorbar_label_lines(axes_.colorbar->label, type_.axis_label, frame.height, measure_);
     }
   }
 
@@ -200,12 +202,17 @@ class PanelLayouter {
       const TextSize labels = widest(layout.colorbar_ticks, type_.tick_label, measure_);
       double bar = space_.colorbar_gap + space_.colorbar_width + space_.tick_length +
                    space_.tick_label_gap + labels.width;
-      if (!axes_.colorbar->label.empty()) {
-        bar += space_.label_gap + measure_(axes_.colorbar->label, type_.axis_label).height();
-      }
+      bar += colorbar_label_width(layout);
       m.right = std::max(m.right, bar);
     }
     return m;
+  }
+
+  /// The room the colour bar's label takes beside the bar's tick labels: its lines side by side.
+  double colorbar_label_width(const AxesLayout& layout) const {
+    if (layout.colorbar_label.empty()) return 0.0;
+    const double line = measure_(layout.colorbar_label.front(), type_.axis_label).height();
+    return space_.label_gap + line * static_cast<double>(layout.colorbar_label.size());
   }
 
   /// A picture has no ticks or axis labels: room for its heading and colour bar only.
@@ -219,9 +226,7 @@ class PanelLayouter {
       const TextSize labels = widest(layout.colorbar_ticks, type_.tick_label, measure_);
       m.right = space_.colorbar_gap + space_.colorbar_width + space_.tick_length +
                 space_.tick_label_gap + labels.width;
-      if (!axes_.colorbar->label.empty()) {
-        m.right += space_.label_gap + measure_(axes_.colorbar->label, type_.axis_label).height();
-      }
+      m.right += colorbar_label_width(layout);
     }
     return m;
   }
@@ -477,6 +482,24 @@ Rect extent_of(const std::vector<AxesLayout>& panels) {
 }
 
 }  // namespace
+
+std::vector<std::string> colorbar_label_lines(const std::string& label, double size, double length,
+                                              const MeasureText& measure) {
+  if (label.empty()) return {};
+  if (measure(label, size).width <= length) return {label};
+  std::size_t cut = label.rfind(" (");
+  if (cut == std::string::npos || cut == 0) {
+    cut = std::string::npos;
+    for (std::size_t k = label.find(' '); k != std::string::npos; k = label.find(' ', k + 1)) {
+      const auto from_middle = [&](std::size_t at) {
+        return std::abs(static_cast<double>(at) - 0.5 * static_cast<double>(label.size()));
+      };
+      if (cut == std::string::npos || from_middle(k) < from_middle(cut)) cut = k;
+    }
+  }
+  if (cut == std::string::npos || cut == 0) return {label};
+  return {label.substr(0, cut), label.substr(cut + 1)};
+}
 
 std::pair<double, double> drawable_range(double min, double max) {
   if (!std::isfinite(min) || !std::isfinite(max)) return {0.0, 1.0};

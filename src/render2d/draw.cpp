@@ -620,12 +620,15 @@ void draw_colorbar(Canvas& canvas, const ColorScale& scale, const AxesLayout& la
               bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap,
               centred_baseline(canvas, type.tick_label, y), Align::left, kInk);
   }
-  if (!scale.label.empty()) {
-    const TextSize label = font_metrics(canvas, type.axis_label);
-    const double x = bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap +
-                     widest + layout.spacing.label_gap + label.descent;
-    draw_text(canvas, scale.label, type.axis_label, x, bar.y + bar.height / 2, Align::center, kInk,
+  // Turned a quarter clockwise, a line's top faces away from the bar: the last line is drawn
+  // nearest the bar, so that a reader who turns the page reads the first line first.
+  const TextSize line = font_metrics(canvas, type.axis_label);
+  double x = bar.right() + layout.spacing.tick_length + layout.spacing.tick_label_gap + widest +
+             layout.spacing.label_gap + line.descent;
+  for (auto text = layout.colorbar_label.rbegin(); text != layout.colorbar_label.rend(); ++text) {
+    draw_text(canvas, *text, type.axis_label, x, bar.y + bar.height / 2, Align::center, kInk,
               std::numbers::pi / 2);
+    x += line.height();
   }
 }
 

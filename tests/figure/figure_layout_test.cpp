@@ -54,6 +54,35 @@ void expect_inside_page(const FigureLayout& layout, const Rect& page) {
   }
 }
 
+TEST(ColorbarLabelLines, BreakALabelLongerThanTheBarBeforeItsClippingNote) {
+  const std::string label = "time to reach the goal [s] (clipped above 2.78)";
+  const double length = fake_measure(label, 8.0).width;
+  EXPECT_EQ(colorbar_label_lines(label, 8.0, length, fake_measure),
+            std::vector<std::string>{label});
+  EXPECT_EQ(colorbar_label_lines(label, 8.0, length - 1.0, fake_measure),
+            (std::vector<std::string>{"time to reach the goal [s]", "(clipped above 2.78)"}));
+  EXPECT_EQ(colorbar_label_lines("one two three four", 8.0, 10.0, fake_measure),
+            (std::vector<std::string>{"one two", "three four"}));
+  EXPECT_TRUE(colorbar_label_lines("", 8.0, 10.0, fake_measure).empty());
+}
+
+// A label broken in two takes the room of two lines beside the bar, and stays on the page.
+TEST(LayoutFigure, GivesATwoLineColourBarLabelTheRoomOfTwoLines) {
+  Axes short_label = workspace_axes();
+  short_label.colorbar = ColorScale{ColorMap::viridis, 0.0, 1.0, "t [s]"};
+  Axes long_label = short_label;
+  long_label.colorbar->label =
+      "time to reach the goal [s], a label far longer than any bar is "
+      "tall on this page (clipped above 2.78)";
+  const AxesLayout a = layout_figure(single(short_label), fake_measure).panels[0];
+  const FigureLayout b = layout_figure(single(long_label), fake_measure);
+  EXPECT_EQ(a.colorbar_label.size(), 1u);
+  ASSERT_EQ(b.panels[0].colorbar_label.size(), 2u);
+  EXPECT_GT(b.panels[0].extent.right() - b.panels[0].colorbar->right(),
+            a.extent.right() - a.colorbar->right());
+  expect_inside_page(b, kPage);
+}
+
 TEST(LayoutFigure, KeepsEveryLabelOnThePage) {
   const FigureLayout layout = layout_figure(single(workspace_axes()), fake_measure);
   expect_inside_page(layout, kPage);

@@ -95,6 +95,9 @@ struct AxesLayout {
   Ticks y_ticks;
   std::optional<Rect> colorbar;  ///< the bar's gradient; a clipped end's triangle lies beyond it
   Ticks colorbar_ticks;
+  /// The colour bar's label in the lines it is set in, one beside the other: two when one line
+  /// would be longer than the bar (see colorbar_label_lines()).
+  std::vector<std::string> colorbar_label;
   /// Data range of the frame: the axes' range, made drawable (see drawable_range()).
   double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
   double colorbar_min = 0.0, colorbar_max = 1.0;  ///< the colour bar's range, made drawable
@@ -121,6 +124,12 @@ struct FigureLayout {
 /// The legend's entries: one per distinct label over all panels' layers, in order of appearance
 /// (a CategoryMap gives one per labelled category that some cell uses), then sorted by kind.
 std::vector<LegendItem> legend_items(const Figure& figure);
+
+/// A colour bar's label as the lines it is set in: the label itself if it is no longer than
+/// `length` pt at `size` pt, else two lines, broken before its last parenthesis (a clipping note,
+/// "(clipped above 2.78)") or, without one, at the space nearest its middle.
+std::vector<std::string> colorbar_label_lines(const std::string& label, double size, double length,
+                                              const MeasureText& measure);
 
 /// An axis range as layout and drawing use it, always with min < max so that ticks and the
 /// data-to-page mapping never divide by zero: an empty range (min == max, e.g. a Series whose
