@@ -253,14 +253,15 @@ endif()
 # and the fraction of pixels further apart than pixelmatch's threshold 0.1 (anti-aliasing not
 # counted). What differs is the edge of glyphs, which Pango (in librsvg) hints and Cairo does not:
 # RMS 6-8, under 0.5 % of the pixels. A basin map differs more: librsvg 2.54 ignores
-# image-rendering and smooths the cells' edges (browsers and Inkscape keep them crisp).
+# image-rendering and smooths the cells' edges (browsers and Inkscape keep them crisp), and its
+# outcome colours, dark and light side by side for colour-blind readers, make those edges RMS 10.8.
 # Each entry: figure|RMS|differing fraction|labels the SVG must hold as <text>...
 if(XMLLINT AND RSVG_CONVERT)
   set(svg_figures
     "fig06_unicycle_beta20_field|8|0.005|Unicycle, β = 20α: initial pose and gradient field|x [m]|y [m]|10|point obstacle|−∇U (direction)"
     "fig10_unicycle_two_discs_trajectory|8|0.005|K₁ = 1, K₂ = 10|trajectory|robot pose|obstacle"
     "sweep_q3_4_beta_ratio|8|0.005|(a)  trajectories|(b)  final distance to the goal against β|final distance to the goal [m]|goal tolerance (0.1 m)"
-    "basin_two_discs_unicycle|9|0.015|reached · 17.1 %|oscillating · 31.3 %|collided · 0.9 %")
+    "basin_two_discs_unicycle|12|0.015|reached · 17.1 %|oscillating · 31.3 %|collided · 0.9 %")
   foreach(entry IN LISTS svg_figures)
     string(REPLACE "|" ";" parts "${entry}")
     list(POP_FRONT parts name rms ratio)
