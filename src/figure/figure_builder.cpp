@@ -207,7 +207,13 @@ Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario) {
 }
 
 void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& scenario) {
+  const auto first = static_cast<std::ptrdiff_t>(axes.layers.size());
   FigureBuilder(spec, 1).add_obstacles(axes, scenario);
+  for (auto layer = axes.layers.begin() + first; layer != axes.layers.end(); ++layer) {
+    if (auto* discs = std::get_if<Discs>(&*layer)) {
+      discs->edge = {{1, 1, 1}, spec.look().marks.marker_edge};
+    }
+  }
 }
 
 void add_goal_layer(const FigureSpec& spec, Axes& axes, const Scenario& scenario) {

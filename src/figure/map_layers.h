@@ -21,7 +21,8 @@ std::string clipped_label(const ColorScale& scale);
 /// Axes over the scenario's workspace, labelled in metres.
 Axes workspace_axes(const FigureSpec& spec, const Scenario& scenario);
 
-/// The obstacles as discs and point markers, when the spec shows them.
+/// The obstacles as discs and point markers, when the spec shows them, the discs rimmed in white
+/// as the points are, so that they stand out from the black cells of a collision around them.
 void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& scenario);
 
 /// The goal's star and its tolerance ring to scale, when the spec shows the goal; drawn last.
