@@ -121,6 +121,20 @@ TEST(FigureSection, VaryReadsOneScenarioPerValue) {
             20.0);
   EXPECT_EQ(std::get<InverseRepulsion>(d.scenario.simulation.field.terms[1]).weight, 1.0);
   EXPECT_EQ(d.figure.layout, VariationLayout::panels);
+  ASSERT_TRUE(d.figure.varied_numbers);
+  EXPECT_EQ(d.figure.varied_numbers->label, "β");
+  EXPECT_EQ(d.figure.varied_numbers->values, (std::vector<double>{1, 5, 20}));
+}
+
+// What a colour bar of the runs needs: the numbers, and the parameter with its unit.
+TEST(FigureSection, VaryOfNumbersKeepsThemWithTheParameterAndItsUnit) {
+  const auto document = parse_with_figure(R"(  vary: {key: simulation.dt, values: [0.01, 0.02]}
+)");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  const std::optional<VariedNumbers>& numbers = document.value().figure.varied_numbers;
+  ASSERT_TRUE(numbers);
+  EXPECT_EQ(numbers->label, "dt [s]");
+  EXPECT_EQ(numbers->values, (std::vector<double>{0.01, 0.02}));
 }
 
 TEST(FigureSection, VaryNamesTheParameterAsTheParameterLineDoes) {
@@ -144,6 +158,7 @@ TEST(FigureSection, VaryReachesIntoLists) {
   const auto& runs = std::get<VariedRuns>(document.value().study).runs;
   EXPECT_EQ(runs[1].scenario.simulation.field.environment.obstacles[0].center, Vec2(3, 3));
   EXPECT_EQ(runs[1].label, "second");
+  EXPECT_FALSE(document.value().figure.varied_numbers);  // points keep their legend
 }
 
 struct BadFigure {
