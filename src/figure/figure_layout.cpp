@@ -261,52 +261,59 @@ class PanelLayouter {
 struct LegendGrid {
   Spacing spacing;
   int columns = 1;
-  double column_width = 0.0;
+  std::vector<double> column_widths;  ///< each column as wide as its own widest entry
   double row_height = 0.0;
   std::size_t count = 0;
 
   int rows() const { return (static_cast<int>(count) + columns - 1) / columns; }
   Rect size() const {
-    return {0.0, 0.0,
-            2 * spacing.legend_padding + columns * column_width +
-                (columns - 1) * spacing.legend_column_gap,
-            2 * spacing.legend_padding + rows() * row_height};
+    double width = 2 * spacing.legend_padding + (columns - 1) * spacing.legend_column_gap;
+    for (double column : column_widths) width += column;
+    return {0.0, 0.0, width, 2 * spacing.legend_padding + rows() * row_height};
   }
   std::vector<Vec2> anchors(const Rect& box) const {
+    std::vector<double> lefts{box.x + spacing.legend_padding};
+    for (std::size_t c = 1; c < column_widths.size(); ++c) {
+      lefts.push_back(lefts.back() + column_widths[c - 1] + spacing.legend_column_gap);
+    }
     std::vector<Vec2> points;
     for (std::size_t i = 0; i < count; ++i) {
-      const int column = static_cast<int>(i) % columns;
-      const int row = static_cast<int>(i) / columns;
-      points.push_back(
-          {box.x + spacing.legend_padding + column * (column_width + spacing.legend_column_gap),
-           box.y + spacing.legend_padding + (row + 0.5) * row_height});
+      const auto column = i % static_cast<std::size_t>(columns);
+      const auto row = static_cast<double>(i / static_cast<std::size_t>(columns));
+      points.push_back({lefts[column], box.y + spacing.legend_padding + (row + 0.5) * row_height});
     }
     return points;
   }
 };
 
+/// The legend's entries in `columns` columns, filled row by row; each column only as wide as the
+/// entries in it, so that a narrow page still fits two columns of short labels.
 LegendGrid legend_grid(const std::vector<LegendItem>& items, const Typography& type,
                        const MeasureText& measure, int columns) {
-  double label_width = 0.0;
+  const Spacing spacing = spacing_for(type);
+  LegendGrid grid{.spacing = spacing,
+                  .columns = std::clamp(columns, 1, static_cast<int>(items.size())),
+                  .count = items.size()};
+  grid.column_widths.assign(static_cast<std::size_t>(grid.columns), 0.0);
   double row = 0.0;
-  for (const LegendItem& item : items) {
-    const TextSize text = measure(item.label, type.legend);
-    label_width = std::max(label_width, text.width);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const TextSize text = measure(items[i].label, type.legend);
+    double& column = grid.column_widths[i % grid.column_widths.size()];
+    column = std::max(column, spacing.legend_symbol_width + spacing.legend_padding + text.width);
     row = std::max(row, text.height());
   }
-  const Spacing spacing = spacing_for(type);
-  return {spacing, std::clamp(columns, 1, static_cast<int>(items.size())),
-          spacing.legend_symbol_width + spacing.legend_padding + label_width, row * 1.45,
-          items.size()};
+  grid.row_height = row * 1.45;
+  return grid;
 }
 
-/// The most legend columns that fit across `width`.
-int columns_fitting(const LegendGrid& one_column, double width) {
-  const Spacing& spacing = one_column.spacing;
-  const int fit =
-      static_cast<int>((width - 2 * spacing.legend_padding + spacing.legend_column_gap) /
-                       (one_column.column_width + spacing.legend_column_gap));
-  return std::clamp(fit, 1, static_cast<int>(one_column.count));
+/// The legend in the most columns that fit across `width`.
+LegendGrid widest_fitting_grid(const std::vector<LegendItem>& items, const Typography& type,
+                               const MeasureText& measure, double width) {
+  for (int columns = static_cast<int>(items.size()); columns > 1; --columns) {
+    LegendGrid grid = legend_grid(items, type, measure, columns);
+    if (grid.size().width <= width) return grid;
+  }
+  return legend_grid(items, type, measure, 1);
 }
 
 std::array<Rect, 4> inside_corners(const Rect& frame, const Rect& size) {
@@ -845,8 +852,7 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   // Outside, in a band reserved by page and style alone, so that every figure of a set gets the
   // same frames whatever its legend holds: beneath the panels or beside them, whichever leaves
   // the larger plotting area.
-  const LegendGrid row =
-      legend_grid(layout.legend_items, type, measure, columns_fitting(column, content.width));
+  const LegendGrid row = widest_fitting_grid(layout.legend_items, type, measure, content.width);
   const double reserved_height = reserved_band_height(row, type, content.width);
   const double reserved_width = reserved_band_width(type);
   const auto beneath_area = [&](double band) {

@@ -215,8 +215,9 @@ TEST(LayoutFigure, GivesTheSameFrameAndLegendAnchorWhateverTheLegendHolds) {
   const Rect frame = one_row.panels[0].frame;
   const Vec2 anchor{one_row.legend->x + one_row.legend->width / 2, one_row.legend->y};
   double previous_height = one_row.legend->height;
-  // 1, 2, 3 and 4 rows of six columns (with the field's entry).
-  for (const int entries : {6, 12, 18}) {
+  // 1, 2, 3 and 4 rows of seven columns (with the field's entry): each column is as wide as its
+  // own labels.
+  for (const int entries : {7, 14, 21}) {
     const FigureLayout layout = layout_figure(figure_with_legend_entries(entries), fake_measure);
     ASSERT_TRUE(layout.legend.has_value());
     EXPECT_GT(layout.legend->height, previous_height + 1) << entries << ": one row more";
@@ -226,7 +227,12 @@ TEST(LayoutFigure, GivesTheSameFrameAndLegendAnchorWhateverTheLegendHolds) {
     EXPECT_DOUBLE_EQ(f.y, frame.y) << entries;
     EXPECT_DOUBLE_EQ(f.width, frame.width) << entries;
     EXPECT_DOUBLE_EQ(f.height, frame.height) << entries;
-    EXPECT_DOUBLE_EQ(layout.legend->x + layout.legend->width / 2, anchor.x()) << entries;
+    // Centred under the frame, unless it takes so many columns that centring would run it off
+    // the page: then it ends at the page's margin.
+    const double centre = layout.legend->x + layout.legend->width / 2;
+    if (centre != anchor.x()) {
+      EXPECT_DOUBLE_EQ(layout.legend->right(), kPage.right() - Spacing{}.page_padding) << entries;
+    }
     EXPECT_DOUBLE_EQ(layout.legend->y, anchor.y()) << entries;
     EXPECT_FALSE(layout.legend->intersects(layout.panels[0].extent));
     expect_inside_page(layout, kPage);
