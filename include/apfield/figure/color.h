@@ -28,14 +28,11 @@ inline constexpr Color kReddishPurple{0.800, 0.475, 0.655};  ///< #CC79A7
 
 /// The colours figures give the things they show, one definition each, for 2D and 3D figures alike.
 namespace palette {
-inline constexpr Color kStart{0.84, 0.15, 0.16};          ///< the start marker
-inline constexpr Color kGoal{0.17, 0.63, 0.17};           ///< the goal marker and tolerance disc
-inline constexpr Color kEnd{1.0, 0.50, 0.05};             ///< where a lone run ended
-inline constexpr Color kPath{0.04, 0.24, 0.55};           ///< a lone trajectory on a map
-inline constexpr Color kPathOnSurface{0.80, 0.08, 0.10};  ///< a trajectory over viridis in 3D
-inline constexpr Color kObstacle{0.16, 0.16, 0.16};       ///< obstacle discs on a map
-inline constexpr Color kObstacleRim{0.15, 0.15, 0.15};    ///< obstacle rims on a 3D surface
-inline constexpr Color kArrow{0.50, 0.58, 0.70};          ///< field arrows on white
+inline constexpr Color kPath{0.04, 0.24, 0.55};               ///< a lone trajectory on a map
+inline constexpr Color kPathOnSurface{0.80, 0.08, 0.10};      ///< a trajectory over viridis in 3D
+inline constexpr Color kObstacle{0.16, 0.16, 0.16};           ///< obstacle discs on a map
+inline constexpr Color kObstacleRim{0.15, 0.15, 0.15};        ///< obstacle rims on a 3D surface
+inline constexpr Color kArrow{0.50, 0.58, 0.70};              ///< field arrows on white
 inline constexpr Color kArrowOnHeatmap{1.0, 1.0, 1.0, 0.75};  ///< field arrows over a heat map
 inline constexpr Color kPoseEdge{0.05, 0.05, 0.05};           ///< the outline of a unicycle's pose
 inline constexpr Color kPoseFill{1, 1, 1, 0.85};              ///< the inside of a unicycle's pose
