@@ -1,5 +1,6 @@
 #include "apfield/io/run_output.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -184,13 +185,20 @@ std::string summary_csv_header() {
 }
 
 std::string summary_csv_cells(const RunSummary& run, double dt) {
-  std::string cells(to_string(run.outcome));
-  for (Metric metric : all_metrics()) {
-    const std::optional<double> value = metric_value(run, dt, metric);
-    cells += ',';
-    if (value) cells += shortest(tidy(*value));
-  }
+  std::string cells;
+  append_summary_csv_cells(cells, run, dt);
   return cells;
+}
+
+void append_summary_csv_cells(std::string& out, const RunSummary& run, double dt) {
+  out += to_string(run.outcome);
+  std::array<char, kMaxTidyChars> number{};
+  for (Metric metric : all_metrics()) {
+    out += ',';
+    if (const std::optional<double> value = metric_value(run, dt, metric)) {
+      out.append(number.data(), to_chars_tidy(number.data(), *value));
+    }
+  }
 }
 
 }  // namespace apfield

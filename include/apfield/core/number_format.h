@@ -16,4 +16,12 @@ std::string readable(double x);
 /// 1.9100000000000001 that 191 * 0.01 lands on.
 double tidy(double x);
 
+/// The most characters to_chars_tidy writes (a sign, 17 digits, a point, an exponent).
+inline constexpr int kMaxTidyChars = 32;
+
+/// Writes shortest(tidy(x)) at `first` without allocating, about three times as fast, for files of
+/// millions of numbers (basin CSVs); returns the end of what it wrote. Precondition: kMaxTidyChars
+/// characters of room.
+char* to_chars_tidy(char* first, double x);
+
 }  // namespace apfield

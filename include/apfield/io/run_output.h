@@ -27,4 +27,7 @@ std::string summary_csv_header();
 /// time of 191 steps of 0.01 s is 1.91), a metric the run does not have left empty.
 std::string summary_csv_cells(const RunSummary& run, double dt);
 
+/// Appends summary_csv_cells(run, dt) to `out`, formatting in place: for files of millions of rows.
+void append_summary_csv_cells(std::string& out, const RunSummary& run, double dt);
+
 }  // namespace apfield
