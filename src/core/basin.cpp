@@ -26,6 +26,14 @@ int severity(Outcome outcome) {
   return 0;
 }
 
+/// The middle of cell `i` of `size` cells over [low, high], (2 size low + (2i + 1)(high - low)) /
+/// (2 size): for whole-number bounds every term is exact and the quotient is rounded once, so the
+/// centre is the double nearest its decimal (0.0375, not 0.037500000000000006).
+double cell_middle(double low, double high, int size, std::size_t i) {
+  const double cells = 2.0 * size;
+  return (cells * low + (2.0 * static_cast<double>(i) + 1.0) * (high - low)) / cells;
+}
+
 }  // namespace
 
 IndexRange shard_range(std::size_t total, Shard shard) {
@@ -38,10 +46,8 @@ IndexRange shard_range(std::size_t total, Shard shard) {
 
 Vec2 cell_center(const Workspace& workspace, int size, std::size_t index) {
   const auto n = static_cast<std::size_t>(size);
-  const double width = (workspace.x_max - workspace.x_min) / size;
-  const double height = (workspace.y_max - workspace.y_min) / size;
-  return {workspace.x_min + (static_cast<double>(index % n) + 0.5) * width,
-          workspace.y_min + (static_cast<double>(index / n) + 0.5) * height};
+  return {cell_middle(workspace.x_min, workspace.x_max, size, index % n),
+          cell_middle(workspace.y_min, workspace.y_max, size, index / n)};
 }
 
 std::vector<double> basin_headings(const BasinSpec& spec, const Scenario& scenario) {

@@ -1,6 +1,8 @@
 #include "apfield/core/basin.h"
 
+#include <cstdlib>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "support/lab_fixtures.h"
@@ -30,6 +32,19 @@ TEST(CellCenter, NumbersCellsRowByRowFromTheBottomLeft) {
   EXPECT_EQ(cell_center(w, 4, 3), Vec2(8.75, -3.75));
   EXPECT_EQ(cell_center(w, 4, 4), Vec2(1.25, -1.25));
   EXPECT_EQ(cell_center(w, 4, 15), Vec2(8.75, 3.75));
+}
+
+TEST(CellCenter, IsTheDecimalOfTheExactCentre) {
+  // Cell i of 2000 over [0, 10] is centred on (2i + 1) / 400 m: 0.0025, 0.0075, ..., 9.9975.
+  const Workspace w{0, 10, 0, 10};
+  for (std::size_t i = 0; i < 2000; ++i) {
+    const std::string exact = std::to_string((2 * i + 1) / 400) + "." +
+                              std::to_string(10000 + (2 * i + 1) % 400 * 25).substr(1);
+    const Vec2 center = cell_center(w, 2000, i * 2001);
+    EXPECT_EQ(center.x(), std::strtod(exact.c_str(), nullptr)) << exact;
+    EXPECT_EQ(center.y(), center.x()) << exact;
+  }
+  EXPECT_EQ(cell_center(w, 400, 1).x(), 0.0375);  // 0.037500000000000006 the old way
 }
 
 TEST(IsWorse, RanksCollisionsFirstAndSlowArrivalsLast) {

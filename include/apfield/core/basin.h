@@ -42,7 +42,7 @@ struct IndexRange {
 IndexRange shard_range(std::size_t total, Shard shard);
 
 /// The centre of cell `index` of a size x size grid over the workspace, cells numbered row by row
-/// from the bottom-left.
+/// from the bottom-left: the double nearest the exact centre when the bounds are whole numbers.
 Vec2 cell_center(const Workspace& workspace, int size, std::size_t index);
 
 /// The headings a map runs from: the spec's, or evenly spaced ones for a worst case.
