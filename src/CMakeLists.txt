@@ -111,6 +111,7 @@ target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD
 add_library(apfield_io
   io/atomic_file.cpp
   io/annotation_section.cpp
+  io/basin_shards.cpp
   io/figure_section.cpp
   io/key_path.cpp
   io/study_output.cpp
@@ -122,8 +123,8 @@ add_library(apfield::io ALIAS apfield_io)
 apfield_layer_headers(apfield_io io)
 target_link_libraries(apfield_io
   PUBLIC apfield::core apfield::figure
-  PRIVATE apfield::yaml nlohmann_json::nlohmann_json apfield::warnings apfield::determinism
-          apfield::fuzz_coverage)
+  PRIVATE apfield::yaml nlohmann_json::nlohmann_json PkgConfig::Zlib Threads::Threads
+          apfield::warnings apfield::determinism apfield::fuzz_coverage)
 
 
 # The figure set: scenario files rendered to disk, the gallery, the manifest and the report.

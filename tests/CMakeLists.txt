@@ -82,6 +82,7 @@ set_tests_properties(portability.aarch64 PROPERTIES LABELS portability TIMEOUT 1
 
 apfield_add_test(io_tests
   io/atomic_file_test.cpp
+  io/basin_shards_test.cpp
   io/figure_section_test.cpp
   io/figures_test.cpp
   io/key_path_test.cpp

@@ -91,16 +91,24 @@ Result<std::optional<StudyOutput>, Error> run_with_progress(const ScenarioDocume
 }
 
 /// Writes the study's files, all or none; prints its summary and, with `list_files`, each file.
-int write_study(const StudyOutput& output, bool list_files) {
+int write_study(StudyOutput output, bool list_files) {
   std::vector<FileContent> outputs = output.figures;
   if (output.table) outputs.push_back(*output.table);
-  if (const auto error = write_files_atomically(outputs)) {
+  if (output.shard_identity) outputs.push_back(*output.shard_identity);
+  std::vector<std::filesystem::path> written;
+  for (const FileContent& file : outputs) written.push_back(file.path);
+  std::vector<StagedFile> staged;
+  if (output.basin_table) {
+    written.push_back(output.basin_table->target());
+    staged.push_back(std::move(*output.basin_table));
+  }
+  if (const auto error = write_files_atomically(outputs, std::move(staged))) {
     return fail(*error);
   }
   std::cout << output.summary << '\n';
   if (!list_files) return kExitOk;
-  for (const FileContent& file : outputs) {
-    std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";
+  for (const std::filesystem::path& file : written) {
+    std::cout << file.string() << " (" << std::filesystem::file_size(file) << " bytes)\n";
   }
   return kExitOk;
 }
@@ -133,18 +141,18 @@ int run_basin(const BasinOptions& options) {
     return fail(*failure);
   }
   const InterruptGuard guard;
-  const auto study = run_with_progress(job.document,
-                                       {.scenario_file = options.scenario,
-                                        .out_dir = options.out_dir,
-                                        .formats = job.formats,
-                                        .table = csv_file(options.csv),
-                                        .cells = SimulatedCells{shard}},
-                                       "basin", options.quiet);
+  auto study = run_with_progress(job.document,
+                                 {.scenario_file = options.scenario,
+                                  .out_dir = options.out_dir,
+                                  .formats = job.formats,
+                                  .table = csv_file(options.csv),
+                                  .cells = SimulatedCells{shard}},
+                                 "basin", options.quiet);
   if (!study) return fail(study.error());
   if (!study.value()) return fail({ErrorKind::interrupted, kInterruptedMessage});
-  const StudyOutput& output = *study.value();
+  StudyOutput output = *std::move(study).value();
   if (!options.quiet) print_throughput(*output.throughput);
-  return write_study(output, !shard);
+  return write_study(std::move(output), !shard);
 }
 
 int run_merge(const BasinOptions& options) {
@@ -152,19 +160,15 @@ int run_merge(const BasinOptions& options) {
   if (auto* failure = std::get_if<Error>(&prepared)) return fail(*failure);
   const BasinJob& job = std::get<BasinJob>(prepared);
   if (auto failure = check_out_dir(options.out_dir)) return fail(*failure);
-  MergedCells merged{.shards = {}, .grid = options.grid};
-  for (const std::string& file : options.shard_files) {
-    auto rows = load_basin_csv(file);
-    if (!rows) return fail(rows.error());
-    merged.shards.push_back(std::move(rows).value());
-  }
-  const auto study = run_study(job.document, {.scenario_file = options.scenario,
-                                              .out_dir = options.out_dir,
-                                              .formats = job.formats,
-                                              .table = csv_file(options.csv),
-                                              .cells = std::move(merged)});
+  MergedCells merged{.shard_files = {options.shard_files.begin(), options.shard_files.end()},
+                     .grid = options.grid};
+  auto study = run_study(job.document, {.scenario_file = options.scenario,
+                                        .out_dir = options.out_dir,
+                                        .formats = job.formats,
+                                        .table = csv_file(options.csv),
+                                        .cells = std::move(merged)});
   if (!study) return fail(study.error());
-  return write_study(*study.value(), true);
+  return write_study(*std::move(study).value(), true);
 }
 
 int run_sweep(const SweepOptions& options) {
@@ -177,7 +181,7 @@ int run_sweep(const SweepOptions& options) {
   if (auto* failure = std::get_if<Error>(&formats)) return fail(*failure);
   if (auto failure = check_out_dir(options.out_dir)) return fail(*failure);
   const InterruptGuard guard;
-  const auto study = run_with_progress(
+  auto study = run_with_progress(
       document.value(),
       {.scenario_file = options.scenario,
        .out_dir = options.out_dir,
@@ -186,7 +190,7 @@ int run_sweep(const SweepOptions& options) {
       "sweep", options.quiet);
   if (!study) return fail(study.error());
   if (!study.value()) return fail({ErrorKind::interrupted, kInterruptedMessage});
-  return write_study(*study.value(), true);
+  return write_study(*std::move(study).value(), true);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -18,70 +19,94 @@ mode_t default_file_mode() {
   return 0666 & ~mask;
 }
 
-/// A temporary file beside its target, removed unless it was renamed into place.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(const std::filesystem::path& target) : target_(target) {}
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-  TemporaryFile(TemporaryFile&& other) noexcept
-      : target_(std::move(other.target_)), path_(std::move(other.path_)) {
-    other.path_.clear();
-  }
-  ~TemporaryFile() {
-    if (!path_.empty()) ::unlink(path_.c_str());
-  }
-
-  /// Creates the file and writes `content` into it; returns the error, if any.
-  std::optional<Error> write(const std::string& content) {
-    std::string pattern = target_.string() + ".tmp-XXXXXX";
-    const int fd = ::mkstemp(pattern.data());
-    if (fd < 0) return failure("cannot create a file in its folder");
-    path_ = pattern;
-    ::fchmod(fd, default_file_mode());
-    std::size_t written = 0;
-    while (written < content.size()) {
-      const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        const auto error = failure("write failed");
-        ::close(fd);
-        return error;
-      }
-      written += static_cast<std::size_t>(n);
-    }
-    if (::close(fd) != 0) return failure("write failed");
-    return std::nullopt;
-  }
-
-  /// Moves the written file onto its target.
-  std::optional<Error> commit() {
-    if (std::rename(path_.c_str(), target_.c_str()) != 0)
-      return failure("cannot rename into place");
-    path_.clear();
-    return std::nullopt;
-  }
-
- private:
-  Error failure(const std::string& what) const {
-    return {ErrorKind::runtime_failure,
-            target_.string() + ": " + what + ": " + std::strerror(errno)};
-  }
-
-  std::filesystem::path target_;
-  std::string path_;
-};
-
 }  // namespace
 
-std::optional<Error> write_files_atomically(const std::vector<FileContent>& files) {
-  std::vector<TemporaryFile> temporaries;
-  temporaries.reserve(files.size());
-  for (const FileContent& file : files) {
-    temporaries.emplace_back(file.path);
-    if (auto error = temporaries.back().write(file.content)) return error;
+Result<StagedFile, Error> StagedFile::create(const std::filesystem::path& target) {
+  std::string pattern = target.string() + ".tmp-XXXXXX";
+  const int descriptor = ::mkstemp(pattern.data());
+  if (descriptor < 0) {
+    return Error{ErrorKind::runtime_failure,
+                 target.string() + ": cannot create a file in its folder: " + std::strerror(errno)};
   }
-  for (TemporaryFile& temporary : temporaries) {
+  ::fchmod(descriptor, default_file_mode());
+  return StagedFile(target, pattern, descriptor);
+}
+
+StagedFile::StagedFile(std::filesystem::path target, std::filesystem::path staged, int descriptor)
+    : target_(std::move(target)), staged_(std::move(staged)), descriptor_(descriptor) {}
+
+StagedFile::StagedFile(StagedFile&& other) noexcept
+    : target_(std::move(other.target_)),
+      staged_(std::move(other.staged_)),
+      descriptor_(std::exchange(other.descriptor_, -1)),
+      appended_(other.appended_) {
+  other.staged_.clear();
+}
+
+StagedFile& StagedFile::operator=(StagedFile&& other) noexcept {
+  if (this == &other) return *this;
+  discard();
+  target_ = std::move(other.target_);
+  staged_ = std::move(other.staged_);
+  other.staged_.clear();
+  descriptor_ = std::exchange(other.descriptor_, -1);
+  appended_ = other.appended_;
+  return *this;
+}
+
+StagedFile::~StagedFile() { discard(); }
+
+void StagedFile::discard() {
+  if (descriptor_ >= 0) ::close(descriptor_);
+  descriptor_ = -1;
+  if (!staged_.empty()) ::unlink(staged_.c_str());
+  staged_.clear();
+}
+
+std::optional<Error> StagedFile::append(std::string_view bytes) {
+  if (auto error = write_at(appended_, bytes)) return error;
+  appended_ += bytes.size();
+  return std::nullopt;
+}
+
+std::optional<Error> StagedFile::write_at(std::uint64_t offset, std::string_view bytes) const {
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::pwrite(descriptor_, bytes.data() + written, bytes.size() - written,
+                               static_cast<off_t>(offset + written));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return failure("write failed");
+    written += static_cast<std::size_t>(n);
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> StagedFile::commit() {
+  const int descriptor = std::exchange(descriptor_, -1);
+  if (::close(descriptor) != 0) return failure("write failed");
+  if (std::rename(staged_.c_str(), target_.c_str()) != 0) {
+    return failure("cannot rename into place");
+  }
+  staged_.clear();
+  return std::nullopt;
+}
+
+Error StagedFile::failure(const std::string& what) const {
+  return {ErrorKind::runtime_failure, target_.string() + ": " + what + ": " + std::strerror(errno)};
+}
+
+std::optional<Error> write_files_atomically(const std::vector<FileContent>& files,
+                                            std::vector<StagedFile> staged) {
+  std::vector<StagedFile> temporaries;
+  temporaries.reserve(files.size() + staged.size());
+  for (const FileContent& file : files) {
+    auto temporary = StagedFile::create(file.path);
+    if (!temporary) return temporary.error();
+    temporaries.push_back(std::move(temporary).value());
+    if (auto error = temporaries.back().append(file.content)) return error;
+  }
+  for (StagedFile& file : staged) temporaries.push_back(std::move(file));
+  for (StagedFile& temporary : temporaries) {
     if (auto error = temporary.commit()) return error;
   }
   return std::nullopt;

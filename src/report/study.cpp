@@ -13,6 +13,7 @@
 #include "apfield/figure/basin_figure.h"
 #include "apfield/figure/figure_builder.h"
 #include "apfield/figure/sweep_figure.h"
+#include "apfield/io/basin_shards.h"
 #include "apfield/io/run_output.h"
 #include "apfield/render2d/render2d.h"
 #include "apfield/report/scenario_animation.h"
@@ -135,14 +136,6 @@ StudyResult draw_sweep(const ScenarioDocument& document, const SweepPlan& plan,
                std::move(output));
 }
 
-/// What a basin map draws of each run, cells in the runs' order.
-BasinMap basin_map(int grid, const std::vector<RunSummary>& runs) {
-  BasinMap map{.grid = grid};
-  map.cells.reserve(runs.size());
-  for (const RunSummary& run : runs) map.cells.push_back({run.outcome, run.metrics.time_to_reach});
-  return map;
-}
-
 /// "Of 160000 starts: reached 27355, max_steps 131287, collided 1358."
 std::string outcome_shares(const BasinMap& map) {
   std::string text;
@@ -166,51 +159,141 @@ StudyResult draw_basin_map(const ScenarioDocument& document, const BasinSpec& sp
                std::move(output));
 }
 
-/// Simulates the cells of a whole map, or of one shard (then only its CSV rows are made).
+/// The most runs simulated at once: a map's cells go through the batch in slices of about this
+/// many, so that a 2000 x 2000 map holds 46 MB of run summaries at a time rather than 700 MB.
+constexpr std::size_t kRunsPerSlice = std::size_t{1} << 18;
+
+/// A basin CSV being written as its rows are made, and what a shard's sidecar says of it.
+class BasinCsv {
+ public:
+  static Result<BasinCsv, Error> create(const std::filesystem::path& target) {
+    auto file = StagedFile::create(target);
+    if (!file) return file.error();
+    BasinCsv csv(std::move(file).value());
+    if (auto error = csv.append(basin_csv_header() + '\n')) return *error;
+    return csv;
+  }
+
+  /// Formats the rows of `runs`, cells first_cell onwards, and appends them.
+  std::optional<Error> append_rows(const Scenario& scenario, int grid, std::size_t first_cell,
+                                   std::span<const RunSummary> runs) {
+    for (const std::string& block : basin_csv_blocks(scenario.workspace, grid, first_cell, runs,
+                                                     scenario.simulation.settings.dt)) {
+      if (auto error = append(block)) return error;
+    }
+    rows_ += runs.size();
+    return std::nullopt;
+  }
+
+  std::uint64_t rows() const { return rows_; }
+  std::uint64_t bytes() const { return bytes_; }
+  std::uint32_t crc32() const { return crc_.value(); }
+  StagedFile release() && { return std::move(file_); }
+
+ private:
+  explicit BasinCsv(StagedFile file) : file_(std::move(file)) {}
+  std::optional<Error> append(std::string_view bytes) {
+    crc_.update(bytes);
+    bytes_ += bytes.size();
+    return file_.append(bytes);
+  }
+
+  StagedFile file_;
+  Crc32 crc_;
+  std::uint64_t rows_ = 0;
+  std::uint64_t bytes_ = 0;
+};
+
+/// Simulates the cells of a whole map, or of one shard (then only its CSV rows are made, with
+/// the sidecar that says which shard they are), a slice of cells at a time, the CSV written as
+/// each slice is done.
 StudyResult simulate_basin_cells(const ScenarioDocument& document, const BasinSpec& spec,
                                  const SimulatedCells& simulated, const StudyOptions& options) {
   const auto total = static_cast<std::size_t>(spec.grid) * static_cast<std::size_t>(spec.grid);
-  const IndexRange cells = shard_range(total, simulated.shard.value_or(Shard{}));
+  const Shard shard = simulated.shard.value_or(Shard{});
+  const IndexRange cells = shard_range(total, shard);
   const Scenario& scenario = document.scenario;
+  std::optional<BasinCsv> csv;
+  if (options.table) {
+    auto created = BasinCsv::create(*options.table);
+    if (!created) return created.error();
+    csv.emplace(std::move(created).value());
+  }
+  const auto headings = static_cast<std::size_t>(std::max(spec.headings, 1));
+  const std::size_t slice = std::max<std::size_t>(kRunsPerSlice / headings, 64);
+  BasinMap map{.grid = spec.grid};
+  if (!simulated.shard) map.cells.reserve(total);
   const auto start = std::chrono::steady_clock::now();
-  const auto runs =
-      simulate_basin(scenario, spec, cells, {.stop = options.stop, .progress = options.progress});
-  if (!runs) return std::optional<StudyOutput>();
+  for (std::size_t begin = cells.begin; begin < cells.end; begin += slice) {
+    const IndexRange part{begin, std::min(begin + slice, cells.end)};
+    BatchOptions batch{.stop = options.stop};
+    if (options.progress) {
+      batch.progress = [&](std::size_t done, std::size_t) {
+        options.progress((part.begin - cells.begin) * headings + done, cells.size() * headings);
+      };
+    }
+    const auto runs = simulate_basin(scenario, spec, part, batch);
+    if (!runs) return std::optional<StudyOutput>();
+    if (csv) {
+      if (auto error = csv->append_rows(scenario, spec.grid, part.begin, *runs)) return *error;
+    }
+    if (simulated.shard) continue;
+    for (const RunSummary& run : *runs) {
+      map.cells.push_back({run.outcome, run.metrics.time_to_reach});
+    }
+  }
   StudyOutput output;
   output.throughput = Throughput{
-      .runs = runs->size(),
-      .robot_steps = static_cast<double>(runs->size()) * std::max(spec.headings, 1) *
-                     scenario.simulation.settings.steps,
+      .runs = cells.size(),
+      .robot_steps =
+          static_cast<double>(cells.size() * headings) * scenario.simulation.settings.steps,
       .seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
-  if (options.table) {
-    std::string csv = basin_csv_header() + '\n';
-    for (std::size_t i = 0; i < runs->size(); ++i) {
-      csv += basin_csv_row(cell_center(scenario.workspace, spec.grid, cells.begin + i), (*runs)[i],
-                           scenario.simulation.settings.dt);
-    }
-    output.table = FileContent{*options.table, std::move(csv)};
-  }
   if (!simulated.shard) {
-    return draw_basin_map(document, spec, basin_map(spec.grid, *runs), options, std::move(output));
+    if (csv) output.basin_table = std::move(*csv).release();
+    return draw_basin_map(document, spec, map, options, std::move(output));
   }
-  assert(options.table && "a shard makes only its CSV rows");
-  output.summary = "shard " + std::to_string(simulated.shard->index + 1) + "/" +
-                   std::to_string(simulated.shard->count) + ": cells " +
-                   std::to_string(cells.begin) + " to " + std::to_string(cells.end) + " of " +
-                   std::to_string(total) + " -> " + options.table->string();
+  assert(csv && "a shard makes only its CSV rows");
+  const ShardIdentity identity{.scenario_sha256 = sha256_hex(document.text),
+                               .grid = spec.grid,
+                               .heading = spec.heading,
+                               .headings = spec.headings,
+                               .shard = shard,
+                               .rows = csv->rows(),
+                               .bytes = csv->bytes(),
+                               .crc32 = csv->crc32()};
+  output.shard_identity =
+      FileContent{shard_sidecar_path(*options.table), shard_sidecar_json(identity)};
+  output.basin_table = std::move(*csv).release();
+  output.summary = "shard " + std::to_string(shard.index + 1) + "/" + std::to_string(shard.count) +
+                   ": cells " + std::to_string(cells.begin) + " to " + std::to_string(cells.end) +
+                   " of " + std::to_string(total) + " -> " + options.table->string();
   return std::optional<StudyOutput>(std::move(output));
 }
 
+/// Checks the shards against each other and the document without reading their rows, then reads
+/// them in cell order into the map (and the CSV, when asked for).
 StudyResult merge_basin_cells(const ScenarioDocument& document, const BasinSpec& spec,
                               const MergedCells& merged, const StudyOptions& options) {
-  auto whole = merge_basin_shards(document.scenario, spec, merged.shards, merged.grid);
-  if (!whole) return bad_input(whole.error());
-  MergedBasin map = std::move(whole).value();
+  const auto set =
+      check_shard_set(merged.shard_files, {.scenario_file = options.scenario_file.string(),
+                                           .scenario_sha256 = sha256_hex(document.text),
+                                           .heading = spec.heading,
+                                           .headings = spec.headings,
+                                           .grid = merged.grid});
+  if (!set) return set.error();
+  std::optional<StagedFile> csv;
+  if (options.table) {
+    auto created = StagedFile::create(*options.table);
+    if (!created) return created.error();
+    csv.emplace(std::move(created).value());
+  }
+  const auto map = merge_shards(set.value(), csv ? &*csv : nullptr);
+  if (!map) return map.error();
   StudyOutput output;
-  if (options.table) output.table = FileContent{*options.table, std::move(map.csv)};
+  output.basin_table = std::move(csv);
   BasinSpec merged_spec = spec;
-  merged_spec.grid = map.map.grid;
-  return draw_basin_map(document, merged_spec, map.map, options, std::move(output));
+  merged_spec.grid = set.value().grid;
+  return draw_basin_map(document, merged_spec, map.value(), options, std::move(output));
 }
 
 }  // namespace

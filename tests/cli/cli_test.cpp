@@ -322,6 +322,7 @@ TEST_F(Cli, MergedShardsAreTheUnshardedMapByteForByte) {
     const CommandRun run = apfield("basin " + scenario + " --grid 30 --quiet --shard " + shard +
                                    " --csv " + path(name));
     ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::exists(dir_ / (name + ".meta.json"))) << name;
   }
   const CommandRun merged =
       apfield("merge " + scenario + " " + path("shard3.csv") + " " + path("shard1.csv") + " " +
@@ -335,7 +336,7 @@ TEST_F(Cli, MergedShardsAreTheUnshardedMapByteForByte) {
   const CommandRun missing = apfield("merge " + scenario + " " + path("shard1.csv") + " " +
                                      path("shard2.csv") + " --out " + path("merged"));
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("a shard is missing or given twice"), std::string::npos);
+  EXPECT_NE(missing.err.find("shard 3 of 3 is missing"), std::string::npos) << missing.err;
   const CommandRun other =
       apfield("merge " + figure("fig03_integrator_trajectory") + " " + path("shard1.csv") + " " +
               path("shard2.csv") + " " + path("shard3.csv") + " --out " + path("merged"));

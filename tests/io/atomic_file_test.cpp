@@ -55,5 +55,35 @@ TEST_F(WriteFilesAtomically, LeavesNoTemporaryWhenTheTargetIsADirectory) {
   EXPECT_EQ(entries(), (std::vector<std::string>{"taken"}));
 }
 
+TEST_F(WriteFilesAtomically, RenamesStagedFilesIntoPlaceWithTheOthers) {
+  auto staged = StagedFile::create(dir_ / "big.csv");
+  ASSERT_TRUE(staged.ok()) << staged.error().message;
+  StagedFile file = std::move(staged).value();
+  ASSERT_FALSE(file.append("x,y\n"));
+  ASSERT_FALSE(file.write_at(8, "5,6\n"));
+  ASSERT_FALSE(file.write_at(4, "3,4\n"));
+  EXPECT_EQ(read(file.staged_path()), "x,y\n3,4\n5,6\n");
+  EXPECT_FALSE(fs::exists(dir_ / "big.csv"));
+  std::vector<StagedFile> staged_files;
+  staged_files.push_back(std::move(file));
+  ASSERT_FALSE(write_files_atomically({{dir_ / "a.json", "{}"}}, std::move(staged_files)));
+  EXPECT_EQ(entries(), (std::vector<std::string>{"a.json", "big.csv"}));
+  EXPECT_EQ(read(dir_ / "big.csv"), "x,y\n3,4\n5,6\n");
+}
+
+TEST_F(WriteFilesAtomically, RemovesAStagedFileThatIsNotCommitted) {
+  {
+    auto staged = StagedFile::create(dir_ / "big.csv");
+    ASSERT_TRUE(staged.ok());
+    StagedFile file = std::move(staged).value();
+    ASSERT_FALSE(file.append("x,y\n"));
+    EXPECT_EQ(entries().size(), 1u);
+  }
+  EXPECT_TRUE(entries().empty());
+  const auto missing = StagedFile::create(dir_ / "missing" / "big.csv");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("missing/big.csv"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace apfield

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "apfield/figure/sweep_figure.h"
+#include "apfield/io/run_output.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/io/study_output.h"
 
@@ -331,37 +332,30 @@ TEST(BasinSection, RejectsWhatCannotBeMapped) {
   EXPECT_NE(to_string(oblong.error()).find("square workspace"), std::string::npos);
 }
 
-TEST(BasinCsv, WritesRowsThatReadBack) {
+TEST(BasinCsv, WritesTheStartThenTheSummary) {
   RunSummary run{.outcome = Outcome::reached, .outcome_step = 120};
   run.metrics.steps = 299;
   run.metrics.time_to_reach = 1.1;
   run.metrics.least_clearance = 0.25;
   const std::string row = basin_csv_row({0.125, 9.875}, run, 0.01);
+  EXPECT_EQ(row, "0.125,9.875," + summary_csv_cells(run, 0.01) + "\n");
   EXPECT_EQ(row.rfind("0.125,9.875,reached,1.2,299,", 0), 0u) << row;
-  const std::string csv = basin_csv_header() + "\n" + row;
-  const auto rows = parse_basin_csv(csv, "b.csv");
-  ASSERT_TRUE(rows.ok()) << to_string(rows.error());
-  ASSERT_EQ(rows.value().size(), 1u);
-  EXPECT_EQ(rows.value()[0].start, Vec2(0.125, 9.875));
-  EXPECT_EQ(rows.value()[0].cell.outcome, Outcome::reached);
-  EXPECT_EQ(rows.value()[0].cell.time_to_reach, 1.1);
-  EXPECT_EQ(rows.value()[0].text, row);
 }
 
-TEST(BasinCsv, RefusesWhatIsNoBasinCsv) {
-  const std::string header = basin_csv_header() + "\n";
-  const std::pair<std::string, std::string> cases[] = {
-      {"", "empty"},
-      {"step,t,x,y\n0,0,1,1\n", "b.csv:1:1: not a basin CSV"},
-      {header + "1,2,reached", "b.csv:2: the last line has no newline"},
-      {header + "1,2,reached,3\n", "b.csv:2: expected 16 fields"},
-      {header + "1,2,arrived,1,1,1,1,1,1,1,1,1,1,1,1,1\n", "an outcome name"},
-  };
-  for (const auto& [text, says] : cases) {
-    const auto rows = parse_basin_csv(text, "b.csv");
-    ASSERT_FALSE(rows.ok()) << text;
-    EXPECT_NE(to_string(rows.error()).find(says), std::string::npos) << to_string(rows.error());
+TEST(BasinCsv, BlocksHoldTheRowsInOrder) {
+  const Workspace workspace{0, 10, 0, 10};
+  std::vector<RunSummary> runs(20'000);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].outcome_step = static_cast<int>(i % 300);
+    runs[i].metrics.path_length = 1.0 / static_cast<double>(i + 1);
   }
+  std::string expected;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    expected += basin_csv_row(cell_center(workspace, 400, 7 + i), runs[i], 0.01);
+  }
+  std::string joined;
+  for (const std::string& block : basin_csv_blocks(workspace, 400, 7, runs, 0.01)) joined += block;
+  EXPECT_EQ(joined, expected);
 }
 
 }  // namespace

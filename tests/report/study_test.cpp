@@ -7,6 +7,8 @@
 #include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 
+#include "apfield/io/basin_shards.h"
+
 namespace apfield {
 namespace {
 
@@ -47,10 +49,10 @@ StudyOutput run(const ScenarioDocument& document, const StudyOptions& options) {
   return *std::move(output).value();
 }
 
-std::vector<BasinRow> rows_of(const FileContent& table) {
-  auto rows = parse_basin_csv(table.content, table.path.string());
-  EXPECT_TRUE(rows.ok()) << to_string(rows.error());
-  return std::move(rows).value();
+/// The CSV a basin study wrote, still in its temporary file.
+std::string basin_csv(const StudyOutput& output) {
+  EXPECT_TRUE(output.basin_table);
+  return output.basin_table ? read_file(output.basin_table->staged_path()) : "";
 }
 
 TEST_F(StudyTest, ABasinDocumentGivesTheFilesTheCliWrites) {
@@ -69,8 +71,7 @@ TEST_F(StudyTest, ABasinDocumentGivesTheFilesTheCliWrites) {
     EXPECT_EQ(written.path.parent_path(), dir_);
     EXPECT_EQ(written.content, read_file(dir_ / "cli" / written.path.filename())) << written.path;
   }
-  ASSERT_TRUE(output.table);
-  EXPECT_EQ(output.table->content, read_file(dir_ / "cli/map.csv"));
+  EXPECT_EQ(basin_csv(output), read_file(dir_ / "cli/map.csv"));
   EXPECT_EQ(output.summary.rfind("Of 144 starts: reached ", 0), 0u) << output.summary;
   EXPECT_EQ(output.notes, std::vector{output.summary});
   ASSERT_TRUE(output.throughput);
@@ -99,48 +100,40 @@ TEST_F(StudyTest, ASweepDocumentGivesTheFilesTheCliWrites) {
   EXPECT_EQ(output.summary.rfind("3 runs: ", 0), 0u) << output.summary;
 }
 
-TEST_F(StudyTest, MergingRefusesAMissingShardAndAcceptsAFullSetInAnyOrder) {
+TEST_F(StudyTest, MergedShardFilesAreTheWholeMap) {
   const fs::path file = figure("fig10_unicycle_two_discs_trajectory");
   const ScenarioDocument document = basin(file, {.grid = 9});
   const StudyOutput whole = run(document, {.scenario_file = file, .table = dir_ / "map.csv"});
-  std::vector<std::vector<BasinRow>> shards;
+  std::vector<fs::path> shards;
   for (int k : {2, 0, 1}) {
-    const StudyOutput shard = run(
-        document,
-        {.scenario_file = file, .table = dir_ / "shard.csv", .cells = SimulatedCells{Shard{k, 3}}});
+    const fs::path csv = dir_ / ("shard" + std::to_string(k + 1) + ".csv");
+    StudyOutput shard =
+        run(document, {.scenario_file = file, .table = csv, .cells = SimulatedCells{Shard{k, 3}}});
     EXPECT_TRUE(shard.figures.empty());
-    ASSERT_TRUE(shard.table);
-    shards.push_back(rows_of(*shard.table));
+    ASSERT_TRUE(shard.shard_identity);
+    EXPECT_EQ(shard.shard_identity->path,
+              dir_ / ("shard" + std::to_string(k + 1) + ".csv.meta.json"));
+    std::vector<StagedFile> staged;
+    staged.push_back(std::move(*shard.basin_table));
+    ASSERT_FALSE(write_files_atomically({*shard.shard_identity}, std::move(staged)));
+    const auto identity = load_shard_identity(csv);
+    ASSERT_TRUE(identity.ok()) << to_string(identity.error());
+    EXPECT_EQ(identity.value().scenario_sha256, sha256_hex(document.text));
+    EXPECT_EQ(identity.value().bytes, fs::file_size(csv));
+    shards.push_back(csv);
   }
-  const BasinSpec& spec = std::get<BasinSpec>(document.study);
-
-  const auto merged = merge_basin_shards(document.scenario, spec, shards, std::nullopt);
-  ASSERT_TRUE(merged.ok()) << merged.error();
-  EXPECT_EQ(merged.value().csv, whole.table->content);
-  EXPECT_EQ(merged.value().map.grid, 9);
-
-  const auto missing = merge_basin_shards(document.scenario, spec, {shards[0], shards[1]}, {});
-  ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().find("a shard is missing or given twice"), std::string::npos);
-  const auto twice =
-      merge_basin_shards(document.scenario, spec, {shards[0], shards[1], shards[1]}, {});
-  ASSERT_FALSE(twice.ok());
-  EXPECT_NE(twice.error().find("given twice"), std::string::npos) << twice.error();
-  const auto other_grid = merge_basin_shards(document.scenario, spec, shards, 10);
-  ASSERT_FALSE(other_grid.ok());
-  EXPECT_NE(other_grid.error().find("not --grid 10"), std::string::npos) << other_grid.error();
-  const ScenarioDocument other = basin(figure("fig09_unicycle_disc_trajectory"), {.grid = 9});
-  const auto foreign = merge_basin_shards(other.scenario, spec, shards, {});
-  ASSERT_FALSE(foreign.ok());
-  EXPECT_NE(foreign.error().find("another scenario"), std::string::npos) << foreign.error();
-
   const StudyOutput drawn = run(document, {.scenario_file = file,
                                            .out_dir = dir_,
                                            .formats = std::vector{ImageFormat::png},
                                            .table = dir_ / "merged.csv",
                                            .cells = MergedCells{shards, 9}});
-  EXPECT_EQ(drawn.table->content, whole.table->content);
+  EXPECT_EQ(basin_csv(drawn), basin_csv(whole));
   EXPECT_EQ(drawn.summary, whole.summary);
+  const auto other = run_study(basin(figure("fig09_unicycle_disc_trajectory"), {.grid = 9}),
+                               {.scenario_file = file, .cells = MergedCells{shards, 9}});
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.error().message.find("another scenario"), std::string::npos)
+      << other.error().message;
 }
 
 TEST_F(StudyTest, AStopFlagEndsABasinMapWithNothing) {

@@ -47,9 +47,9 @@ struct SimulatedCells {
   std::optional<Shard> shard;
 };
 
-/// A basin map's cells read back from the CSV rows of all its shards, one list per shard file.
+/// A basin map's cells read back from the CSV files of all its shards (each with its sidecar).
 struct MergedCells {
-  std::vector<std::vector<BasinRow>> shards;
+  std::vector<std::filesystem::path> shard_files;  ///< in any order
   std::optional<int> grid;  ///< the side the shards must hold, when the command line names one
 };
 
@@ -79,14 +79,18 @@ struct Throughput {
 
 /// What running a scenario document gave, in memory, to be written.
 struct StudyOutput {
-  Figure figure;                     ///< what was drawn; empty for a shard
-  std::vector<FileContent> figures;  ///< the figure in each format, then its animation
-  std::optional<FileContent> table;  ///< the CSV, when StudyOptions::table is given
-  std::vector<RunRecord> runs;       ///< each simulated run (not a basin map's cells)
-  std::string parameters;            ///< the parameter line; empty when the figure has none
-  std::string varied_key;            ///< the key `figure.vary` changes, empty for none
-  std::vector<std::string> notes;    ///< sentences for the gallery (a basin map's outcome shares)
-  std::string summary;               ///< what `apfield sweep`, `basin` and `merge` print first
+  Figure figure;                              ///< what was drawn; empty for a shard
+  std::vector<FileContent> figures;           ///< the figure in each format, then its animation
+  std::optional<FileContent> table;           ///< a sweep's CSV, when StudyOptions::table is given
+  std::optional<StagedFile> basin_table;      ///< a basin map's CSV, when StudyOptions::table is
+                                              ///< given: written while the map was made, in place
+                                              ///< once committed
+  std::optional<FileContent> shard_identity;  ///< a shard's sidecar, beside its CSV
+  std::vector<RunRecord> runs;                ///< each simulated run (not a basin map's cells)
+  std::string parameters;          ///< the parameter line; empty when the figure has none
+  std::string varied_key;          ///< the key `figure.vary` changes, empty for none
+  std::vector<std::string> notes;  ///< sentences for the gallery (a basin map's outcome shares)
+  std::string summary;             ///< what `apfield sweep`, `basin` and `merge` print first
   std::optional<Throughput> throughput;  ///< for a basin map whose cells were simulated
 };
 
