@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <string>
 
 namespace apfield {
 namespace {
@@ -23,36 +25,49 @@ struct Decimal {
   bool negative = false;
 };
 
-/// The digits and exponent of to_chars's text for a finite double ("-0.00125", "1.5e-07").
-Decimal read_decimal(const char* first, const char* last) {
+/// 10^k for k in [0, 330), each the double nearest it.
+const std::array<double, 330>& powers_of_ten() {
+  static const std::array<double, 330> powers = [] {
+    std::array<double, 330> table{};
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      const std::string text = "1e" + std::to_string(k);
+      std::from_chars(text.data(), text.data() + text.size(), table[k]);
+    }
+    return table;
+  }();
+  return powers;
+}
+
+/// magnitude * 10^power, within two roundings of the exact product.
+double scaled(double magnitude, int power) {
+  const auto& powers = powers_of_ten();
+  return power >= 0 ? magnitude * powers[static_cast<std::size_t>(power)]
+                    : magnitude / powers[static_cast<std::size_t>(-power)];
+}
+
+/// `magnitude` (finite, normal, below 2^53) rounded to tidy()'s 12 significant digits, or nothing
+/// when its exact value is too near a half of the last digit to tell from a scaled double: the
+/// scaling is within 3e-4 of a unit of the 12th digit, so a fraction within 1e-3 of a half could
+/// round the other way from the exact value, which is what snprintf rounds.
+std::optional<Decimal> tidy_digits(double magnitude) {
+  // 10^exponent <= magnitude < 10^(exponent + 1), found from the binary exponent to within one.
+  int exponent = static_cast<int>(std::floor(std::ilogb(magnitude) * 0.30102999566398120));
+  double value = scaled(magnitude, kTidyDigits - 1 - exponent);
+  if (value >= 1e12) value = scaled(magnitude, kTidyDigits - 1 - ++exponent);
+  if (value < 1e11) value = scaled(magnitude, kTidyDigits - 1 - --exponent);
+  const double whole = std::floor(value);
+  const double fraction = value - whole;
+  if (std::abs(fraction - 0.5) < 1e-3) return std::nullopt;
+  auto digits = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
+  if (digits == 1'000'000'000'000) {
+    digits /= 10;
+    ++exponent;
+  }
   Decimal decimal;
-  decimal.negative = *first == '-';
-  if (decimal.negative) ++first;
-  const char* e = std::find(first, last, 'e');
-  int point = -1;  // digits before the point, counted from the first digit written
-  int written = 0;
-  bool leading = true;
-  int leading_zeros = 0;
-  for (const char* c = first; c != e; ++c) {
-    if (*c == '.') {
-      point = written;
-      continue;
-    }
-    ++written;
-    if (leading && *c == '0') {
-      ++leading_zeros;
-      continue;
-    }
-    leading = false;
-    decimal.digits[static_cast<std::size_t>(decimal.count++)] = *c;
-  }
-  if (point < 0) point = written;
-  while (decimal.count > 0 && decimal.digits[static_cast<std::size_t>(decimal.count - 1)] == '0') {
-    --decimal.count;
-  }
-  int power = 0;
-  if (e != last) std::from_chars(e + (e[1] == '+' ? 2 : 1), last, power);
-  decimal.exponent = point - leading_zeros - 1 + power;
+  decimal.exponent = exponent;
+  std::to_chars(decimal.digits.data(), decimal.digits.data() + decimal.digits.size(), digits);
+  decimal.count = kTidyDigits;
+  while (decimal.digits[static_cast<std::size_t>(decimal.count - 1)] == '0') --decimal.count;
   return decimal;
 }
 
@@ -95,35 +110,6 @@ char* write_decimal(char* out, const Decimal& decimal) {
   return std::to_chars(out, out + 4, magnitude).ptr;
 }
 
-/// Rounds the decimal to tidy()'s digits, or says it cannot tell: the shortest digits of a double
-/// are within 11 units of its 17th digit of its exact value, so a tail within 20 of a half may
-/// round the other way from the exact value.
-bool round_to_tidy_digits(Decimal& decimal) {
-  std::uint64_t tail = 0;
-  for (int i = kTidyDigits; i < kTidyDigits + 5; ++i) {
-    const char digit = i < decimal.count ? decimal.digits[static_cast<std::size_t>(i)] : '0';
-    tail = tail * 10 + static_cast<std::uint64_t>(digit - '0');
-  }
-  if (tail >= 50000 - 20 && tail <= 50000 + 20) return false;
-  decimal.count = kTidyDigits;
-  if (tail > 50000) {
-    int i = kTidyDigits - 1;
-    while (i >= 0 && decimal.digits[static_cast<std::size_t>(i)] == '9') {
-      decimal.digits[static_cast<std::size_t>(i--)] = '0';
-    }
-    if (i < 0) {
-      decimal.digits[0] = '1';
-      ++decimal.exponent;
-    } else {
-      ++decimal.digits[static_cast<std::size_t>(i)];
-    }
-  }
-  while (decimal.count > 0 && decimal.digits[static_cast<std::size_t>(decimal.count - 1)] == '0') {
-    --decimal.count;
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string shortest(double x) {
@@ -145,20 +131,19 @@ double tidy(double x) {
 }
 
 char* to_chars_tidy(char* first, double x) {
-  char* const end = std::to_chars(first, first + kMaxTidyChars, x).ptr;
   // Outside the normal range of magnitudes below 2^53 a 12-digit decimal can sit on a midpoint
   // between doubles, where the shortest digits of tidy(x) need not be those 12: take the long way.
+  if (x == 0) return std::to_chars(first, first + kMaxTidyChars, x).ptr;  // "0" or "-0"
   const double magnitude = std::abs(x);
-  if (!std::isfinite(x) || (magnitude != 0 && magnitude < 1e-290) || magnitude >= 0x1p53) {
+  if (!std::isfinite(x) || magnitude < 1e-290 || magnitude >= 0x1p53) {
     return std::to_chars(first, first + kMaxTidyChars, tidy(x)).ptr;
   }
-  Decimal decimal = read_decimal(first, end);
-  // A double whose shortest form has at most 12 digits is what tidy() makes of it.
-  if (decimal.count <= kTidyDigits) return end;
-  if (!round_to_tidy_digits(decimal)) {
-    return std::to_chars(first, first + kMaxTidyChars, tidy(x)).ptr;
-  }
-  return write_decimal(first, decimal);
+  // tidy(x) is the double nearest the 12 digits, and no shorter decimal reads back to it, so its
+  // shortest form has those digits.
+  std::optional<Decimal> decimal = tidy_digits(magnitude);
+  if (!decimal) return std::to_chars(first, first + kMaxTidyChars, tidy(x)).ptr;
+  decimal->negative = x < 0;
+  return write_decimal(first, *decimal);
 }
 
 }  // namespace apfield

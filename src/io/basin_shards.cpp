@@ -14,11 +14,9 @@
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include "apfield/core/number_format.h"
 #include "apfield/core/outcome.h"
-#include "apfield/io/study_output.h"
 
 namespace apfield {
 namespace {
@@ -328,11 +326,6 @@ std::optional<Error> merge_shard(const std::filesystem::path& file, const ShardI
 }
 
 }  // namespace
-
-void Crc32::update(std::string_view bytes) {
-  value_ = static_cast<std::uint32_t>(
-      crc32_z(value_, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
-}
 
 std::filesystem::path shard_sidecar_path(const std::filesystem::path& csv) {
   return csv.string() + ".meta.json";

@@ -1,6 +1,7 @@
 #include "apfield/io/run_output.h"
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -191,14 +192,19 @@ std::string summary_csv_cells(const RunSummary& run, double dt) {
 }
 
 void append_summary_csv_cells(std::string& out, const RunSummary& run, double dt) {
-  out += to_string(run.outcome);
-  std::array<char, kMaxTidyChars> number{};
+  // The numbers go into one buffer on the stack and then into `out` at once.
+  constexpr std::size_t kMostMetrics = 16;
+  std::array<char, kMostMetrics*(kMaxTidyChars + 1)> numbers{};
+  assert(all_metrics().size() <= kMostMetrics);
+  char* end = numbers.data();
   for (Metric metric : all_metrics()) {
-    out += ',';
+    *end++ = ',';
     if (const std::optional<double> value = metric_value(run, dt, metric)) {
-      out.append(number.data(), to_chars_tidy(number.data(), *value));
+      end = to_chars_tidy(end, *value);
     }
   }
+  out += to_string(run.outcome);
+  out.append(numbers.data(), end);
 }
 
 }  // namespace apfield

@@ -5,17 +5,16 @@
 #include <charconv>
 #include <thread>
 
+#include <zlib.h>
+
 #include "apfield/core/number_format.h"
 #include "apfield/io/run_output.h"
 
 namespace apfield {
 namespace {
 
-/// Fewer rows than this are formatted on one thread: starting another costs more.
-constexpr std::size_t kMinRowsPerBlock = 4096;
-
-/// About the length of a basin CSV row, to reserve each block once.
-constexpr std::size_t kRowBytesEstimate = 200;
+/// The rows a thread formats at a time into its buffer: about 640 kB.
+constexpr std::size_t kRowsPerBlock = 4096;
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -45,27 +44,55 @@ void append_basin_csv_row(std::string& out, const Vec2& start, const RunSummary&
   out += '\n';
 }
 
-std::vector<std::string> basin_csv_blocks(const Workspace& workspace, int grid,
-                                          std::size_t first_cell, std::span<const RunSummary> runs,
-                                          double dt) {
-  const std::size_t threads = std::clamp<std::size_t>(
-      runs.size() / kMinRowsPerBlock, 1, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::string> blocks(threads);
-  {
-    std::vector<std::jthread> workers;
+void Crc32::update(std::string_view bytes) {
+  value_ = static_cast<std::uint32_t>(
+      crc32_z(value_, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
+}
+
+Result<BasinCsvWriter, Error> BasinCsvWriter::create(const std::filesystem::path& target) {
+  auto file = StagedFile::create(target);
+  if (!file) return file.error();
+  BasinCsvWriter writer(std::move(file).value());
+  if (auto error = writer.append(basin_csv_header() + '\n')) return *error;
+  return writer;
+}
+
+std::optional<Error> BasinCsvWriter::append(std::string_view bytes) {
+  crc_.update(bytes);
+  bytes_ += bytes.size();
+  return file_.append(bytes);
+}
+
+std::optional<Error> BasinCsvWriter::append_rows(const Workspace& workspace, int grid,
+                                                 std::size_t first_cell,
+                                                 std::span<const RunSummary> runs, double dt) {
+  const std::size_t threads =
+      std::clamp<std::size_t>((runs.size() + kRowsPerBlock - 1) / kRowsPerBlock, 1,
+                              std::max(1u, std::thread::hardware_concurrency()));
+  if (blocks_.size() < threads) blocks_.resize(threads);
+  // Each round formats `threads` consecutive blocks of rows side by side, then writes them in
+  // order: the buffers stay small and warm instead of growing to the size of the file.
+  for (std::size_t round = 0; round < runs.size(); round += threads * kRowsPerBlock) {
+    const auto format = [&](std::size_t t) {
+      std::string& block = blocks_[t];
+      block.clear();
+      const std::size_t begin = std::min(runs.size(), round + t * kRowsPerBlock);
+      const std::size_t end = std::min(runs.size(), begin + kRowsPerBlock);
+      for (std::size_t r = begin; r < end; ++r) {
+        append_basin_csv_row(block, cell_center(workspace, grid, first_cell + r), runs[r], dt);
+      }
+    };
+    {
+      std::vector<std::jthread> helpers;
+      for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(format, t);
+      format(0);
+    }
     for (std::size_t t = 0; t < threads; ++t) {
-      workers.emplace_back([&, t] {
-        const IndexRange rows =
-            shard_range(runs.size(), {static_cast<int>(t), static_cast<int>(threads)});
-        std::string& block = blocks[t];
-        block.reserve(rows.size() * kRowBytesEstimate);
-        for (std::size_t r = rows.begin; r < rows.end; ++r) {
-          append_basin_csv_row(block, cell_center(workspace, grid, first_cell + r), runs[r], dt);
-        }
-      });
+      if (auto error = append(blocks_[t])) return error;
     }
   }
-  return blocks;
+  rows_ += runs.size();
+  return std::nullopt;
 }
 
 std::string sweep_csv(const SweepPlan& plan, const std::vector<SimulationResult>& results) {

@@ -163,47 +163,6 @@ StudyResult draw_basin_map(const ScenarioDocument& document, const BasinSpec& sp
 /// many, so that a 2000 x 2000 map holds 46 MB of run summaries at a time rather than 700 MB.
 constexpr std::size_t kRunsPerSlice = std::size_t{1} << 18;
 
-/// A basin CSV being written as its rows are made, and what a shard's sidecar says of it.
-class BasinCsv {
- public:
-  static Result<BasinCsv, Error> create(const std::filesystem::path& target) {
-    auto file = StagedFile::create(target);
-    if (!file) return file.error();
-    BasinCsv csv(std::move(file).value());
-    if (auto error = csv.append(basin_csv_header() + '\n')) return *error;
-    return csv;
-  }
-
-  /// Formats the rows of `runs`, cells first_cell onwards, and appends them.
-  std::optional<Error> append_rows(const Scenario& scenario, int grid, std::size_t first_cell,
-                                   std::span<const RunSummary> runs) {
-    for (const std::string& block : basin_csv_blocks(scenario.workspace, grid, first_cell, runs,
-                                                     scenario.simulation.settings.dt)) {
-      if (auto error = append(block)) return error;
-    }
-    rows_ += runs.size();
-    return std::nullopt;
-  }
-
-  std::uint64_t rows() const { return rows_; }
-  std::uint64_t bytes() const { return bytes_; }
-  std::uint32_t crc32() const { return crc_.value(); }
-  StagedFile release() && { return std::move(file_); }
-
- private:
-  explicit BasinCsv(StagedFile file) : file_(std::move(file)) {}
-  std::optional<Error> append(std::string_view bytes) {
-    crc_.update(bytes);
-    bytes_ += bytes.size();
-    return file_.append(bytes);
-  }
-
-  StagedFile file_;
-  Crc32 crc_;
-  std::uint64_t rows_ = 0;
-  std::uint64_t bytes_ = 0;
-};
-
 /// Simulates the cells of a whole map, or of one shard (then only its CSV rows are made, with
 /// the sidecar that says which shard they are), a slice of cells at a time, the CSV written as
 /// each slice is done.
@@ -213,9 +172,9 @@ StudyResult simulate_basin_cells(const ScenarioDocument& document, const BasinSp
   const Shard shard = simulated.shard.value_or(Shard{});
   const IndexRange cells = shard_range(total, shard);
   const Scenario& scenario = document.scenario;
-  std::optional<BasinCsv> csv;
+  std::optional<BasinCsvWriter> csv;
   if (options.table) {
-    auto created = BasinCsv::create(*options.table);
+    auto created = BasinCsvWriter::create(*options.table);
     if (!created) return created.error();
     csv.emplace(std::move(created).value());
   }
@@ -235,7 +194,10 @@ StudyResult simulate_basin_cells(const ScenarioDocument& document, const BasinSp
     const auto runs = simulate_basin(scenario, spec, part, batch);
     if (!runs) return std::optional<StudyOutput>();
     if (csv) {
-      if (auto error = csv->append_rows(scenario, spec.grid, part.begin, *runs)) return *error;
+      if (auto error = csv->append_rows(scenario.workspace, spec.grid, part.begin, *runs,
+                                        scenario.simulation.settings.dt)) {
+        return *error;
+      }
     }
     if (simulated.shard) continue;
     for (const RunSummary& run : *runs) {

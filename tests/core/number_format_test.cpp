@@ -63,7 +63,7 @@ TEST(ToCharsTidy, WritesWhatShortestOfTidyWrites) {
   }
   std::mt19937_64 random(16);
   std::uniform_real_distribution<double> mantissa(1.0, 10.0);
-  std::uniform_int_distribution<int> exponent(-12, 16);
+  std::uniform_int_distribution<int> exponent(-300, 17);
   for (int i = 0; i < 200'000; ++i) {
     const double x = (i % 2 ? 1 : -1) * mantissa(random) * std::pow(10.0, exponent(random));
     ASSERT_EQ(tidy_text(x), shortest(tidy(x))) << shortest(x);
@@ -78,6 +78,17 @@ TEST(ToCharsTidy, RoundsTailsNearAHalfTheExactWay) {
                            "9.999999999995", "0.0001234567890125", "2.000000000005e-7"}) {
     const double x = std::strtod(text, nullptr);
     EXPECT_EQ(tidy_text(x), shortest(tidy(x))) << text;
+  }
+  std::mt19937_64 random(5);
+  std::uniform_int_distribution<long long> digits(100'000'000'000, 999'999'999'999);
+  std::uniform_int_distribution<int> exponent(-20, 20);
+  for (int i = 0; i < 20'000; ++i) {
+    const std::string half =
+        std::to_string(digits(random)) + "5e" + std::to_string(exponent(random));
+    const double x = std::strtod(half.c_str(), nullptr);
+    for (double near : {std::nextafter(x, 0.0), x, std::nextafter(x, HUGE_VAL)}) {
+      ASSERT_EQ(tidy_text(near), shortest(tidy(near))) << half;
+    }
   }
 }
 

@@ -190,6 +190,31 @@ TEST_F(BasinShards, RefuseACsvWithoutItsSidecarOrWithAForeignOne) {
       << refusal(files);
 }
 
+TEST_F(BasinShards, TheWriterWritesRowsInOrderAndCountsThem) {
+  std::vector<RunSummary> runs(20'000);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].outcome_step = static_cast<int>(i % 300);
+    runs[i].metrics.path_length = 1.0 / static_cast<double>(i + 1);
+  }
+  std::string expected = basin_csv_header() + "\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    expected += basin_csv_row(cell_center(kWorkspace, 400, 7 + i), runs[i], 0.01);
+  }
+  auto created = BasinCsvWriter::create(dir_ / "map.csv");
+  ASSERT_TRUE(created.ok());
+  BasinCsvWriter writer = std::move(created).value();
+  const std::span<const RunSummary> all(runs);
+  ASSERT_FALSE(writer.append_rows(kWorkspace, 400, 7, all.first(9000), 0.01));
+  ASSERT_FALSE(writer.append_rows(kWorkspace, 400, 9007, all.subspan(9000), 0.01));
+  EXPECT_EQ(writer.rows(), runs.size());
+  EXPECT_EQ(writer.bytes(), expected.size());
+  Crc32 crc;
+  crc.update(expected);
+  EXPECT_EQ(writer.crc32(), crc.value());
+  const StagedFile file = std::move(writer).release();
+  EXPECT_EQ(testing::read_file(file.staged_path()), expected);
+}
+
 TEST_F(BasinShards, SidecarsReadBackWhatWasWritten) {
   const fs::path file = write_shard(1, 3, -0.25);
   const auto identity = load_shard_identity(file);

@@ -342,22 +342,6 @@ TEST(BasinCsv, WritesTheStartThenTheSummary) {
   EXPECT_EQ(row.rfind("0.125,9.875,reached,1.2,299,", 0), 0u) << row;
 }
 
-TEST(BasinCsv, BlocksHoldTheRowsInOrder) {
-  const Workspace workspace{0, 10, 0, 10};
-  std::vector<RunSummary> runs(20'000);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    runs[i].outcome_step = static_cast<int>(i % 300);
-    runs[i].metrics.path_length = 1.0 / static_cast<double>(i + 1);
-  }
-  std::string expected;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    expected += basin_csv_row(cell_center(workspace, 400, 7 + i), runs[i], 0.01);
-  }
-  std::string joined;
-  for (const std::string& block : basin_csv_blocks(workspace, 400, 7, runs, 0.01)) joined += block;
-  EXPECT_EQ(joined, expected);
-}
-
 }  // namespace
 }  // namespace apfield
 

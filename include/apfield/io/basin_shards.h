@@ -12,20 +12,9 @@
 #include "apfield/core/result.h"
 #include "apfield/figure/basin_figure.h"
 #include "apfield/io/atomic_file.h"
+#include "apfield/io/study_output.h"
 
 namespace apfield {
-
-/// A CRC-32 (zlib's, the one `crc32 FILE` prints) computed piece by piece.
-class Crc32 {
- public:
-  /// Adds `bytes` after those added so far.
-  void update(std::string_view bytes);
-  /// The CRC-32 of every byte added.
-  std::uint32_t value() const { return value_; }
-
- private:
-  std::uint32_t value_ = 0;
-};
 
 /// What a shard CSV of a basin map is, as its sidecar (CSV.meta.json) says.
 struct ShardIdentity {
