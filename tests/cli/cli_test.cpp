@@ -342,6 +342,21 @@ TEST_F(Cli, MergedShardsAreTheUnshardedMapByteForByte) {
               path("shard2.csv") + " " + path("shard3.csv") + " --out " + path("merged"));
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.err.find("another scenario"), std::string::npos) << other.err;
+
+  // An outcome edited in place, the file as long as before: only the CRC-32 tells.
+  std::string edited = read_file(dir_ / "shard2.csv");
+  const std::size_t at = edited.find(",reached,");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, 9, ",stalled,");
+  std::ofstream(dir_ / "shard2.csv", std::ios::binary) << edited;
+  fs::remove(dir_ / "merged" / "map.csv");
+  const CommandRun changed =
+      apfield("merge " + scenario + " " + path("shard1.csv") + " " + path("shard2.csv") + " " +
+              path("shard3.csv") + " --out " + path("merged") + " --csv " + path("merged/map.csv"));
+  EXPECT_EQ(changed.exit_code, 2);
+  EXPECT_NE(changed.err.find("shard2.csv was changed since apfield wrote it"), std::string::npos)
+      << changed.err;
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "map.csv"));
 }
 
 TEST_F(Cli, BasinRejectsBadOptionsWithoutWriting) {
