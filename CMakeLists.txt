@@ -35,12 +35,12 @@ if(NOT APFIELD_CORE_ONLY)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-pdf cairo-ft)
   pkg_check_modules(Freetype REQUIRED IMPORTED_TARGET freetype2)
-  include(ApfieldStaticDeps)
   pkg_check_modules(Md REQUIRED IMPORTED_TARGET libmd)
   # Animations: GIF (giflib) and animated WebP (libwebp's mux library; demux reads them in tests).
   pkg_check_modules(Gif REQUIRED IMPORTED_TARGET libgif)
   pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
   pkg_check_modules(WebPDemux REQUIRED IMPORTED_TARGET libwebpdemux)
+  include(ApfieldStaticDeps)
 
   # Every figure is drawn with this one font file, so that text looks and measures the same on
   # every machine (Debian: fonts-dejavu-core).

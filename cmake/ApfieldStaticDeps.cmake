@@ -1,31 +1,64 @@
-# apfield::cairo (Cairo for the 2D renderer) and apfield::yaml (yaml-cpp for scenario files).
+# apfield::cairo (Cairo for the 2D renderer), apfield::yaml (yaml-cpp for scenario files) and the
+# C libraries under them: apfield::freetype, apfield::fontconfig, apfield::png, apfield::zlib,
+# apfield::gif, apfield::webp and apfield::md.
 #
 # A figure is a short-lived process, so start-up counts: loading and relocating shared libraries
 # was a third of a cold `apfield render`. Debian's -dev packages also ship static archives
-# (libcairo.a, libpixman-1.a, libyaml-cpp.a). Linking them leaves out Cairo's X11 backend and the
-# dozen X libraries it pulls in, which a headless tool never uses, and with libstdc++ linked
-# statically into the executable no C++ shared library is left to relocate: together about 7 ms
-# of a 35 ms cold figure (hyperfine, bench/figure_vs_matplotlib). The shared libraries remain the
-# fallback, and APFIELD_STATIC_DEPS=OFF selects them.
-option(APFIELD_STATIC_DEPS "Link Debian's static Cairo, pixman and yaml-cpp archives" ON)
-find_library(APFIELD_CAIRO_ARCHIVE NAMES libcairo.a)
-find_library(APFIELD_PIXMAN_ARCHIVE NAMES libpixman-1.a)
+# (libcairo.a, libpixman-1.a, libyaml-cpp.a, libfreetype.a, libpng16.a, libz.a, libgif.a,
+# libwebp.a, ...). Linking them leaves out Cairo's X11 backend and the dozen X libraries it pulls
+# in, which a headless tool never uses, and with libstdc++ linked statically into the executable
+# no C++ shared library is left to relocate: together about 7 ms of a 35 ms cold figure
+# (hyperfine, bench/figure_vs_matplotlib). Linking the C libraries statically too leaves the
+# executable needing glibc alone: `apfield render` no longer maps giflib, libwebp, libmd or
+# libpng, which only `animate`, `report` and `compare` use, and nothing is looked up by symbol
+# at start-up but glibc's few dozen functions (about 10 % of the cold figure's CPU time, measured
+# with perf stat). The shared libraries remain the fallback, and APFIELD_STATIC_DEPS=OFF selects
+# them.
+option(APFIELD_STATIC_DEPS "Link Debian's static archives of Cairo, yaml-cpp and the C libraries"
+       ON)
 pkg_check_modules(Fontconfig REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(Png REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(Zlib REQUIRED IMPORTED_TARGET zlib)
 
-add_library(apfield_cairo INTERFACE)
-add_library(apfield::cairo ALIAS apfield_cairo)
-if(APFIELD_STATIC_DEPS AND APFIELD_CAIRO_ARCHIVE AND APFIELD_PIXMAN_ARCHIVE)
-  message(STATUS "Cairo: static (${APFIELD_CAIRO_ARCHIVE})")
-  target_include_directories(apfield_cairo SYSTEM INTERFACE ${Cairo_INCLUDE_DIRS})
-  target_link_libraries(apfield_cairo INTERFACE
-    ${APFIELD_CAIRO_ARCHIVE} ${APFIELD_PIXMAN_ARCHIVE}
-    PkgConfig::Freetype PkgConfig::Fontconfig PkgConfig::Png PkgConfig::Zlib Threads::Threads m)
-else()
-  message(STATUS "Cairo: shared")
-  target_link_libraries(apfield_cairo INTERFACE PkgConfig::Cairo)
-endif()
+# apfield_dependency(NAME SHARED TARGET ARCHIVES LIB... [DEPENDS TARGET...]): apfield::NAME, the
+# static archives libLIB.a followed by what they need (DEPENDS) when APFIELD_STATIC_DEPS is on and
+# every archive is installed, else the shared pkg-config TARGET.
+function(apfield_dependency name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SHARED" "ARCHIVES;DEPENDS")
+  add_library(apfield_${name} INTERFACE)
+  add_library(apfield::${name} ALIAS apfield_${name})
+  set(archives "")
+  foreach(lib IN LISTS arg_ARCHIVES)
+    find_library(APFIELD_${lib}_ARCHIVE NAMES lib${lib}.a)
+    if(NOT APFIELD_${lib}_ARCHIVE)
+      set(archives "")
+      break()
+    endif()
+    list(APPEND archives ${APFIELD_${lib}_ARCHIVE})
+  endforeach()
+  if(APFIELD_STATIC_DEPS AND archives)
+    message(STATUS "${name}: static (${archives})")
+    target_include_directories(apfield_${name} SYSTEM INTERFACE
+      $<TARGET_PROPERTY:${arg_SHARED},INTERFACE_INCLUDE_DIRECTORIES>)
+    target_link_libraries(apfield_${name} INTERFACE ${archives} ${arg_DEPENDS})
+  else()
+    message(STATUS "${name}: shared")
+    target_link_libraries(apfield_${name} INTERFACE ${arg_SHARED})
+  endif()
+endfunction()
+
+apfield_dependency(zlib SHARED PkgConfig::Zlib ARCHIVES z)
+apfield_dependency(png SHARED PkgConfig::Png ARCHIVES png16 DEPENDS apfield::zlib m)
+apfield_dependency(freetype SHARED PkgConfig::Freetype ARCHIVES freetype brotlidec brotlicommon
+                   DEPENDS apfield::png apfield::zlib m)
+apfield_dependency(fontconfig SHARED PkgConfig::Fontconfig ARCHIVES fontconfig expat
+                   DEPENDS apfield::freetype m)
+apfield_dependency(gif SHARED PkgConfig::Gif ARCHIVES gif)
+apfield_dependency(webp SHARED PkgConfig::WebP ARCHIVES webpmux webp DEPENDS Threads::Threads m)
+apfield_dependency(md SHARED PkgConfig::Md ARCHIVES md)
+apfield_dependency(cairo SHARED PkgConfig::Cairo ARCHIVES cairo pixman-1
+                   DEPENDS apfield::freetype apfield::fontconfig apfield::png apfield::zlib
+                           Threads::Threads m)
 
 find_library(APFIELD_YAML_ARCHIVE NAMES libyaml-cpp.a)
 add_library(apfield_yaml INTERFACE)

@@ -103,7 +103,7 @@ add_library(apfield::render2d ALIAS apfield_render2d)
 apfield_layer_headers(apfield_render2d render2d)
 target_link_libraries(apfield_render2d
   PUBLIC apfield::figure
-  PRIVATE apfield::cairo PkgConfig::Freetype PkgConfig::Zlib PkgConfig::Gif PkgConfig::WebP
+  PRIVATE apfield::cairo apfield::freetype apfield::zlib apfield::gif apfield::webp
           Threads::Threads apfield::warnings apfield::determinism)
 target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
 
@@ -140,7 +140,7 @@ add_library(apfield::report ALIAS apfield_report)
 apfield_layer_headers(apfield_report report)
 target_link_libraries(apfield_report
   PUBLIC apfield::io apfield::render2d apfield::render3d
-  PRIVATE PkgConfig::Md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
+  PRIVATE apfield::md nlohmann_json::nlohmann_json Threads::Threads apfield::warnings)
 
 # Offscreen 3D views through OpenGL 3.3 core: OSMesa or EGL surfaceless, chosen at run time.
 add_library(apfield_render3d
@@ -160,7 +160,7 @@ add_library(apfield::compare ALIAS apfield_compare)
 apfield_layer_headers(apfield_compare compare)
 target_link_libraries(apfield_compare
   PUBLIC apfield::core
-  PRIVATE PkgConfig::Png nlohmann_json::nlohmann_json apfield::warnings apfield::fuzz_coverage)
+  PRIVATE apfield::png nlohmann_json::nlohmann_json apfield::warnings apfield::fuzz_coverage)
 
 add_executable(apfield
   cli/animate_command.cpp
@@ -178,6 +178,8 @@ target_compile_options(apfield PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSize
 target_link_libraries(apfield PRIVATE apfield::report apfield::compare CLI11::CLI11
                                       nlohmann_json::nlohmann_json apfield::warnings)
 if(APFIELD_STATIC_DEPS)
-  # See cmake/ApfieldStaticDeps.cmake: no C++ shared library to load at start-up.
-  target_link_options(apfield PRIVATE -static-libstdc++ -static-libgcc)
+  # See cmake/ApfieldStaticDeps.cmake: no C++ shared library to load at start-up. Nor is the
+  # executable position-independent: a PIE applies 6,000 relative relocations at each start, and
+  # writing them faults in the pages that hold them (about 4 % of a cold figure's CPU time).
+  target_link_options(apfield PRIVATE -static-libstdc++ -static-libgcc -no-pie)
 endif()

@@ -118,7 +118,7 @@ apfield_add_test(render2d_tests
   render2d/png_pixels.cpp
   render2d/render2d_test.cpp
   render2d/svg_canvas_test.cpp
-  LIBRARIES apfield::render2d apfield::compare PkgConfig::Png PkgConfig::Gif PkgConfig::WebP
+  LIBRARIES apfield::render2d apfield::compare apfield::png apfield::gif apfield::webp
             PkgConfig::WebPDemux PkgConfig::Xml2 PkgConfig::Cairo)
 target_include_directories(render2d_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render2d)
 # librsvg rasterises the SVGs, which must then look like Cairo's PNGs of the same figures.
@@ -134,7 +134,7 @@ apfield_add_test(render3d_tests render3d/render3d_test.cpp LIBRARIES apfield::re
 # libpng decodes the surface figure so that a test can look at the marks drawn over the 3D view.
 apfield_add_test(report_tests report/report_test.cpp report/surface_figure_test.cpp
   render2d/png_pixels.cpp
-  LIBRARIES apfield::report nlohmann_json::nlohmann_json PkgConfig::Png)
+  LIBRARIES apfield::report nlohmann_json::nlohmann_json apfield::png)
 target_include_directories(report_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 
 # The study pipeline, checked against the files the command line writes.
@@ -149,7 +149,7 @@ target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:a
 add_dependencies(cli_tests apfield)
 
 apfield_add_test(compare_tests compare/image_compare_test.cpp
-  LIBRARIES apfield::compare PkgConfig::Png PkgConfig::Zlib)
+  LIBRARIES apfield::compare apfield::png apfield::zlib)
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compare)
 target_compile_definitions(compare_tests PRIVATE
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")

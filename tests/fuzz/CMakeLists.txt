@@ -58,7 +58,7 @@ set(png_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds/png_reader)
 apfield_add_fuzzer(png_reader
   SOURCES png_reader_fuzzer.cpp
   FUZZ_SOURCES png_crc_mutator.cpp
-  LIBRARIES apfield::compare PkgConfig::Png PkgConfig::Zlib
+  LIBRARIES apfield::compare apfield::png apfield::zlib
   SEEDS ${png_seeds} ${CMAKE_CURRENT_SOURCE_DIR}/../snapshots
   LIMITS -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=64
   OPTIONS -max_len=65536 -dict=${CMAKE_CURRENT_SOURCE_DIR}/png.dict)
@@ -68,7 +68,7 @@ if(APFIELD_BUILD_FUZZERS)
   # The hand-made PNG seeds are written at build time, beside the snapshot goldens' real figures.
   add_executable(png_seeds png_seeds.cpp)
   target_compile_features(png_seeds PRIVATE cxx_std_20)
-  target_link_libraries(png_seeds PRIVATE PkgConfig::Png apfield::warnings)
+  target_link_libraries(png_seeds PRIVATE apfield::png apfield::warnings)
   add_custom_command(OUTPUT ${png_seeds}.written
                      COMMAND png_seeds ${png_seeds}
                      COMMAND ${CMAKE_COMMAND} -E touch ${png_seeds}.written
