@@ -96,18 +96,23 @@ DeflatedBand deflate_band(const Rows& rows, std::size_t first, std::size_t last,
 /// compression failed.
 bool append_image_data(std::string& png, const Rows& rows, std::size_t height) {
   const std::size_t band = (height + kBands - 1) / kBands;
+  // Every band but the last on a thread of its own; the last on this one, which would otherwise
+  // only wait (a thread fewer to start in a process that draws one figure).
   std::vector<std::future<DeflatedBand>> parts;
-  for (std::size_t first = 0; first < height; first += band) {
-    const std::size_t last = std::min(first + band, height);
-    parts.push_back(
-        std::async(std::launch::async, deflate_band, rows, first, last, last == height));
+  std::size_t last_first = 0;
+  for (std::size_t first = 0; first + band < height; first += band) {
+    parts.push_back(std::async(std::launch::async, deflate_band, rows, first, first + band, false));
+    last_first = first + band;
   }
+  DeflatedBand last_band = deflate_band(rows, last_first, height, true);
   const std::size_t length_at = png.size();
   append_u32(png, 0);             // the chunk's length, known at the end
   png.append("IDAT\x78\x01", 6);  // zlib header: deflate, 32 KiB window, fastest level
   uLong adler = adler32(0, nullptr, 0);
-  for (auto& part : parts) {
-    const DeflatedBand compressed = part.get();
+  std::vector<DeflatedBand> bands;
+  for (auto& part : parts) bands.push_back(part.get());
+  bands.push_back(std::move(last_band));
+  for (const DeflatedBand& compressed : bands) {
     if (compressed.size == 0) return false;
     png.append(reinterpret_cast<const char*>(compressed.bytes.get()), compressed.size);
     adler = adler32_combine(adler, compressed.adler, static_cast<z_off_t>(compressed.input_size));
