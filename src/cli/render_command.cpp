@@ -23,9 +23,9 @@ int run_render(const RenderOptions& options) {
     return fail(
         {ErrorKind::runtime_failure, "--out: '" + options.out_dir + "' is not a directory"});
   }
-  const auto rendered =
-      render_scenario_file(options.scenario, options.out_dir,
-                           {.formats = formats, .style = chosen_style(options.style)});
+  const auto rendered = render_scenario_file(
+      options.scenario, options.out_dir,
+      {.formats = formats, .style = chosen_style(options.style), .run_json = false});
   if (!rendered) return fail(rendered.error());
   for (const FileContent& file : rendered.value().outputs) {
     std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";

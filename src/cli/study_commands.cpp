@@ -182,7 +182,8 @@ int run_sweep(const SweepOptions& options) {
       {.scenario_file = options.scenario,
        .out_dir = options.out_dir,
        .formats = std::get<std::optional<std::vector<ImageFormat>>>(std::move(formats)),
-       .table = csv_file(options.csv)},
+       .table = csv_file(options.csv),
+       .run_json = false},
       "sweep", options.quiet);
   if (!study) return fail(study.error());
   if (!study.value()) return fail({ErrorKind::interrupted, kInterruptedMessage});

@@ -35,7 +35,8 @@ Result<RenderedScenario, Error> render_scenario(const std::filesystem::path& sce
                            .out_dir = out_dir,
                            .formats = overrides.formats,
                            .table = sweep ? std::optional(out_dir / (stem + ".csv")) : std::nullopt,
-                           .animate = overrides.animate});
+                           .animate = overrides.animate,
+                           .run_json = overrides.run_json});
   if (!study) {
     Error error = study.error();
     if (!error.location) error.location = FileLocation{scenario_file.string()};

@@ -45,9 +45,14 @@ std::optional<Error> refused_overrides(const Scenario& scenario, const std::stri
 }
 
 RunRecord run_record(const std::string& label, const Scenario& scenario,
-                     const std::filesystem::path& scenario_file, const SimulationResult& result) {
-  return {label, result.outcome, result.outcome_step * scenario.simulation.settings.dt,
-          result.metrics, run_json(scenario, scenario_file.string(), result)};
+                     const StudyOptions& options, const SimulationResult& result) {
+  RunRecord record{label,
+                   result.outcome,
+                   result.outcome_step * scenario.simulation.settings.dt,
+                   result.metrics,
+                   {}};
+  if (options.run_json) record.json = run_json(scenario, options.scenario_file.string(), result);
+  return record;
 }
 
 /// The runs as a figure draws them, each recorded in `output`; `Run` is a ScenarioRun or a
@@ -55,12 +60,11 @@ RunRecord run_record(const std::string& label, const Scenario& scenario,
 template <typename Run>
 std::vector<FigureRun> record_runs(const std::vector<Run>& runs,
                                    const std::vector<SimulationResult>& results,
-                                   const std::filesystem::path& scenario_file,
-                                   StudyOutput& output) {
+                                   const StudyOptions& options, StudyOutput& output) {
   std::vector<FigureRun> figure_runs;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     figure_runs.push_back({runs[i].label, &runs[i].scenario, &results[i]});
-    output.runs.push_back(run_record(runs[i].label, runs[i].scenario, scenario_file, results[i]));
+    output.runs.push_back(run_record(runs[i].label, runs[i].scenario, options, results[i]));
   }
   output.parameters = common_parameter_line(figure_runs);
   return figure_runs;
@@ -93,8 +97,7 @@ StudyResult draw_runs(const ScenarioDocument& document, const std::vector<Scenar
   std::vector<SimulationResult> results;
   results.reserve(runs.size());
   for (const ScenarioRun& run : runs) results.push_back(simulate(run.scenario.simulation));
-  const std::vector<FigureRun> figure_runs =
-      record_runs(runs, results, options.scenario_file, output);
+  const std::vector<FigureRun> figure_runs = record_runs(runs, results, options, output);
   if (document.figure.kind == FigureKind::surface) {
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
     if (!surface) return Error{ErrorKind::runtime_failure, surface.error()};
@@ -128,7 +131,7 @@ StudyResult draw_sweep(const ScenarioDocument& document, const SweepPlan& plan,
       sweep_draws_trajectories(plan), {.stop = options.stop, .progress = options.progress});
   if (!results) return std::optional<StudyOutput>();
   StudyOutput output;
-  record_runs(plan.runs, *results, options.scenario_file, output);
+  record_runs(plan.runs, *results, options, output);
   if (options.table) output.table = FileContent{*options.table, sweep_csv(plan, *results)};
   output.summary = sweep_summary(*results);
   return drawn(build_sweep_figure(document.figure, plan, *results), document, options,

@@ -22,7 +22,8 @@ struct RunRecord {
   Outcome outcome = Outcome::max_steps;
   double outcome_time = 0.0;  ///< s
   RunMetrics metrics;
-  std::string json;  ///< the run's outcome and metrics as `apfield simulate --json` writes them
+  std::string json;  ///< the run's outcome and metrics as `apfield simulate --json` writes them;
+                     ///< empty when not asked for (RenderOverrides::run_json)
 };
 
 /// A scenario file drawn to disk.
@@ -46,6 +47,7 @@ struct RenderOverrides {
   std::optional<std::vector<ImageFormat>> formats;  ///< unset: the figure section's `formats`
   std::optional<StyleName> style;                   ///< unset: the figure section's `style`
   bool animate = false;  ///< a trajectory figure's animation too, as out_dir/STEM.gif
+  bool run_json = true;  ///< each run's RunRecord::json, for a manifest (StudyOptions::run_json)
 };
 
 /// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format,

@@ -65,6 +65,9 @@ struct StudyOptions {
                                                     ///< unset: no CSV
   BasinCells cells;                                 ///< a basin map's cells
   bool animate = false;  ///< a trajectory figure's animation too, as out_dir/STEM.gif
+  /// Each run's RunRecord::json; false leaves it empty for a caller that writes no manifest (U's
+  /// critical points in it were a tenth of a cold `apfield render`).
+  bool run_json = true;
   const std::atomic<bool>* stop = nullptr;  ///< when set, a sweep or basin map ends early (Ctrl-C)
   std::function<void(std::size_t done, std::size_t total)> progress;  ///< a sweep's or basin
                                                                       ///< map's runs done
