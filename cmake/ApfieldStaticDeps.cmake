@@ -21,30 +21,40 @@ pkg_check_modules(Png REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(Zlib REQUIRED IMPORTED_TARGET zlib)
 
 # apfield_dependency(NAME SHARED TARGET ARCHIVES LIB... [DEPENDS TARGET...]): apfield::NAME, the
-# static archives libLIB.a followed by what they need (DEPENDS) when APFIELD_STATIC_DEPS is on and
-# every archive is installed, else the shared pkg-config TARGET.
+# static archives libLIB.a, each needing the next and the last needing DEPENDS, when
+# APFIELD_STATIC_DEPS is on and every archive is installed; else the shared pkg-config TARGET. The
+# archives are imported targets, not paths, so that CMake orders them after the code that uses
+# them on every link line.
 function(apfield_dependency name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "SHARED" "ARCHIVES;DEPENDS")
   add_library(apfield_${name} INTERFACE)
   add_library(apfield::${name} ALIAS apfield_${name})
-  set(archives "")
+  set(found ON)
   foreach(lib IN LISTS arg_ARCHIVES)
     find_library(APFIELD_${lib}_ARCHIVE NAMES lib${lib}.a)
     if(NOT APFIELD_${lib}_ARCHIVE)
-      set(archives "")
-      break()
+      set(found OFF)
     endif()
-    list(APPEND archives ${APFIELD_${lib}_ARCHIVE})
   endforeach()
-  if(APFIELD_STATIC_DEPS AND archives)
-    message(STATUS "${name}: static (${archives})")
-    target_include_directories(apfield_${name} SYSTEM INTERFACE
-      $<TARGET_PROPERTY:${arg_SHARED},INTERFACE_INCLUDE_DIRECTORIES>)
-    target_link_libraries(apfield_${name} INTERFACE ${archives} ${arg_DEPENDS})
-  else()
+  if(NOT (APFIELD_STATIC_DEPS AND found))
     message(STATUS "${name}: shared")
     target_link_libraries(apfield_${name} INTERFACE ${arg_SHARED})
+    return()
   endif()
+  list(TRANSFORM arg_ARCHIVES REPLACE "(.+)" "lib\\1.a" OUTPUT_VARIABLE archive_names)
+  list(JOIN archive_names " " archive_names)
+  message(STATUS "${name}: static (${archive_names})")
+  set(needs ${arg_DEPENDS})
+  list(REVERSE arg_ARCHIVES)
+  foreach(lib IN LISTS arg_ARCHIVES)
+    add_library(apfield_${lib}_archive STATIC IMPORTED)
+    set_target_properties(apfield_${lib}_archive PROPERTIES
+      IMPORTED_LOCATION ${APFIELD_${lib}_ARCHIVE} INTERFACE_LINK_LIBRARIES "${needs}")
+    set(needs apfield_${lib}_archive)
+  endforeach()
+  target_include_directories(apfield_${name} SYSTEM INTERFACE
+    $<TARGET_PROPERTY:${arg_SHARED},INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(apfield_${name} INTERFACE ${needs})
 endfunction()
 
 apfield_dependency(zlib SHARED PkgConfig::Zlib ARCHIVES z)
