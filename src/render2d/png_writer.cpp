@@ -1,5 +1,6 @@
 #include "png_writer.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -7,7 +8,6 @@
 #include <memory>
 #include <vector>
 
-#include "pixel_buffer.h"
 #include <zlib.h>
 
 namespace apfield::detail {
@@ -37,20 +37,24 @@ std::string be32(std::uint32_t value) {
   return bytes;
 }
 
-/// Rows of a Cairo image and the buffer their PNG form goes into.
+/// The rows of a Cairo image.
 struct Rows {
   const unsigned char* pixels = nullptr;  ///< Cairo's native-endian 0xAARRGGBB words
   std::size_t width = 0;
-  std::size_t stride = 0;        ///< bytes from one pixel row to the next
-  unsigned char* out = nullptr;  ///< PNG rows: a filter byte, then R, G, B per pixel
+  std::size_t stride = 0;  ///< bytes from one pixel row to the next
   std::size_t out_stride() const { return 1 + 3 * width; }
 };
 
-/// Writes rows [first, last) in PNG form: filter type 0 (none), then R, G, B.
-void convert_rows(const Rows& rows, std::size_t first, std::size_t last) {
+/// Rows converted and compressed at a time: their PNG form stays in the cache, and a process
+/// that draws one figure never faults in a second image's worth of memory for it (fresh pages
+/// cost tens of microseconds each on a virtual machine, measured).
+constexpr std::size_t kStripRows = 16;
+
+/// Writes rows [first, last) in PNG form into `out`: filter type 0 (none), then R, G, B.
+void convert_rows(const Rows& rows, std::size_t first, std::size_t last, unsigned char* out) {
   for (std::size_t y = first; y < last; ++y) {
     const auto* source = reinterpret_cast<const std::uint32_t*>(rows.pixels + y * rows.stride);
-    unsigned char* row = rows.out + y * rows.out_stride();
+    unsigned char* row = out + (y - first) * rows.out_stride();
     row[0] = 0;
     for (std::size_t x = 0; x < rows.width; ++x) {
       row[1 + 3 * x] = static_cast<unsigned char>(source[x] >> 16);
@@ -69,9 +73,9 @@ struct DeflatedBand {
   std::size_t input_size = 0;  ///< their length
 };
 
+/// The band's rows, converted and fed to deflate a strip at a time: zlib's output does not
+/// depend on how its input is split, so the bytes are those of one call over the whole band.
 DeflatedBand deflate_band(const Rows& rows, std::size_t first, std::size_t last, bool final) {
-  convert_rows(rows, first, last);
-  const unsigned char* data = rows.out + first * rows.out_stride();
   const std::size_t size = (last - first) * rows.out_stride();
   z_stream stream{};
   // Level 1, raw deflate (negative window bits), default memory and strategy.
@@ -79,14 +83,26 @@ DeflatedBand deflate_band(const Rows& rows, std::size_t first, std::size_t last,
   // Uninitialised: zero-filling the worst-case size would touch ten times the pages it uses.
   const std::size_t capacity = deflateBound(&stream, size) + 16;
   DeflatedBand band{std::make_unique_for_overwrite<Bytef[]>(capacity), 0, 1, size};
-  stream.next_in = const_cast<Bytef*>(data);
-  stream.avail_in = static_cast<uInt>(size);
+  const auto strip =
+      std::make_unique_for_overwrite<unsigned char[]>(kStripRows * rows.out_stride());
   stream.next_out = band.bytes.get();
   stream.avail_out = static_cast<uInt>(capacity);
-  const int status = deflate(&stream, final ? Z_FINISH : Z_SYNC_FLUSH);
-  const bool complete = final ? status == Z_STREAM_END : status == Z_OK && stream.avail_in == 0;
+  uLong adler = adler32(0, nullptr, 0);
+  bool complete = true;
+  for (std::size_t y = first; y < last && complete; y += kStripRows) {
+    const std::size_t end = std::min(y + kStripRows, last);
+    convert_rows(rows, y, end, strip.get());
+    const auto strip_size = static_cast<uInt>((end - y) * rows.out_stride());
+    adler = adler32(adler, strip.get(), strip_size);
+    stream.next_in = strip.get();
+    stream.avail_in = strip_size;
+    const bool ends = end == last;
+    const int flush = !ends ? Z_NO_FLUSH : final ? Z_FINISH : Z_SYNC_FLUSH;
+    const int status = deflate(&stream, flush);
+    complete = ends && final ? status == Z_STREAM_END : status == Z_OK && stream.avail_in == 0;
+  }
   band.size = complete ? stream.total_out : 0;
-  band.adler = static_cast<std::uint32_t>(adler32(1, data, static_cast<uInt>(size)));
+  band.adler = static_cast<std::uint32_t>(adler);
   deflateEnd(&stream);
   return band;
 }
@@ -146,13 +162,9 @@ Result<std::string, Error> encode_png(cairo_surface_t* image, double dpi) {
   const auto stride = static_cast<std::size_t>(cairo_image_surface_get_stride(image));
   const unsigned char* pixels = cairo_image_surface_get_data(image);
 
-  Rows rows{pixels, width, stride, nullptr};
-  const std::size_t size = rows.out_stride() * height;
-  rows.out = scratch_memory(1, size);
-  if (rows.out == nullptr)
-    return Error{ErrorKind::runtime_failure, "out of memory encoding the PNG"};
+  const Rows rows{pixels, width, stride};
   std::string png("\x89PNG\r\n\x1a\n", 8);
-  png.reserve(size / 4);
+  png.reserve(rows.out_stride() * height / 4);
   append_chunk(png, "IHDR",
                header(static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)));
   append_chunk(png, "pHYs", physical_size(dpi));
