@@ -75,12 +75,20 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
     if (by_time && outcome == Outcome::reached) label.clear();
     categories.categories.push_back({outcome_color(outcome), label});
   }
+  // Only a map coloured by time has a heat map: a megabyte of times the others need not fill.
   std::vector<double> times;
   std::vector<double> reached_times;
+  categories.cells.reserve(map.cells.size());
+  if (by_time) {
+    times.reserve(map.cells.size());
+    reached_times.reserve(counts[static_cast<std::size_t>(Outcome::reached)]);
+  }
   for (const BasinCell& cell : map.cells) {
     const bool timed = by_time && cell.outcome == Outcome::reached && cell.time_to_reach;
     categories.cells.push_back(timed ? kNoCategory : static_cast<std::uint8_t>(cell.outcome));
-    times.push_back(timed ? *cell.time_to_reach : std::numeric_limits<double>::quiet_NaN());
+    if (by_time) {
+      times.push_back(timed ? *cell.time_to_reach : std::numeric_limits<double>::quiet_NaN());
+    }
     if (timed) reached_times.push_back(*cell.time_to_reach);
   }
   if (by_time) {
