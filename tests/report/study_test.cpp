@@ -99,6 +99,26 @@ TEST_F(StudyTest, ASweepDocumentGivesTheFilesTheCliWrites) {
   EXPECT_EQ(output.summary.rfind("3 runs: ", 0), 0u) << output.summary;
 }
 
+TEST_F(StudyTest, WithoutRunJsonTheRecordsHaveNoJsonAndTheFiguresAreTheSame) {
+  const fs::path file = figure("fig10_unicycle_two_discs_trajectory");
+  const ScenarioDocument document = load(file);
+  const StudyOptions with_json{
+      .scenario_file = file, .out_dir = dir_, .formats = std::vector{ImageFormat::png}};
+  StudyOptions without_json = with_json;
+  without_json.run_json = false;
+  const StudyOutput full = run(document, with_json);
+  const StudyOutput lean = run(document, without_json);
+  ASSERT_EQ(full.runs.size(), 1u);
+  ASSERT_EQ(lean.runs.size(), 1u);
+  EXPECT_NE(full.runs[0].json.find("\"critical_points\""), std::string::npos);
+  EXPECT_TRUE(lean.runs[0].json.empty());
+  EXPECT_EQ(lean.runs[0].outcome, full.runs[0].outcome);
+  EXPECT_EQ(lean.runs[0].outcome_time, full.runs[0].outcome_time);
+  ASSERT_EQ(lean.figures.size(), 1u);
+  ASSERT_EQ(full.figures.size(), 1u);
+  EXPECT_EQ(lean.figures[0].content, full.figures[0].content);
+}
+
 TEST_F(StudyTest, MergingRefusesAMissingShardAndAcceptsAFullSetInAnyOrder) {
   const fs::path file = figure("fig10_unicycle_two_discs_trajectory");
   const ScenarioDocument document = basin(file, {.grid = 9});
