@@ -161,6 +161,12 @@ std::optional<PaperSize> paper_named(std::string_view key) {
 
 Result<std::string, Error> render_document(const std::vector<DocumentPage>& pages,
                                            const std::string& title, PaperSize paper_size) {
+  return render_document(
+      pages.size(), [&pages](std::size_t index) { return &pages[index]; }, title, paper_size);
+}
+
+Result<std::string, Error> render_document(std::size_t count, const PageSource& pages,
+                                           const std::string& title, PaperSize paper_size) {
   const auto font = detail::figure_font_face();
   if (!font) return font.error();
   const MeasureText measure = detail::text_measurer(font.value());
@@ -177,7 +183,10 @@ Result<std::string, Error> render_document(const std::vector<DocumentPage>& page
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, title.c_str());
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "apfield");
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
-  for (const DocumentPage& page : pages) {
+  for (std::size_t index = 0; index < count; ++index) {
+    const DocumentPage* next = pages(index);
+    if (next == nullptr) return Error{ErrorKind::interrupted, "the document was given up"};
+    const DocumentPage& page = *next;
     const std::vector<std::string> caption = wrap(page.caption, text_width, kCaptionSize, measure);
     const double caption_height =
         caption.empty() ? 0.0 : kCaptionGap + kCaptionLine * static_cast<double>(caption.size());

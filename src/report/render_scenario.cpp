@@ -25,7 +25,13 @@ Result<RenderedScenario, Error> render_scenario(const std::filesystem::path& sce
                                                 const RenderOverrides& overrides) {
   auto loaded = load_scenario_document(scenario_file);
   if (!loaded) return loaded.error();
-  ScenarioDocument document = std::move(loaded).value();
+  return render_scenario(std::move(loaded).value(), scenario_file, out_dir, overrides);
+}
+
+Result<RenderedScenario, Error> render_scenario(ScenarioDocument document,
+                                                const std::filesystem::path& scenario_file,
+                                                const std::filesystem::path& out_dir,
+                                                const RenderOverrides& overrides) {
   if (overrides.style) document.figure.style = *overrides.style;
   const std::string stem = scenario_file.stem().string();
   // The figure set keeps a sweep's CSV beside its figure; a basin map's would hold a row per cell.

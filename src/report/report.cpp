@@ -2,12 +2,20 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <future>
+#include <mutex>
+#include <numeric>
 #include <thread>
+#include <utility>
 
 #include "gallery.h"
 #include "manifest.h"
 #include "sections.h"
 
+#include "apfield/core/overloaded.h"
+#include "apfield/figure/animation_builder.h"
+#include "apfield/io/scenario_file.h"
 #include "apfield/render2d/render2d.h"
 
 namespace apfield {
@@ -30,24 +38,107 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
   return files;
 }
 
-/// Renders every file on `threads` workers; results keep the files' order whatever the timing.
-std::vector<Result<RenderedScenario, Error>> render_all(
-    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out_dir,
-    unsigned threads, std::optional<StyleName> style) {
-  std::vector<std::optional<Result<RenderedScenario, Error>>> slots(files.size());
+/// How costly a document is to render, roughly, to start the costliest first: basin maps (by
+/// robot-steps), then animated figures (by steps), then surfaces, then the rest. Only the order
+/// of the work depends on it, never what is drawn.
+std::pair<int, double> cost(const ScenarioDocument& document) {
+  const double steps = document.scenario.simulation.settings.steps;
+  const auto drawn_runs = [&](std::size_t runs) {
+    const int rank = document.figure.kind == FigureKind::surface ? 1
+                     : animates(document.figure)                 ? 2
+                                                                 : 0;
+    return std::pair{rank, static_cast<double>(runs) * steps};
+  };
+  return std::visit(
+      overloaded{[&](const SingleRun&) { return drawn_runs(1); },
+                 [&](const VariedRuns& varied) { return drawn_runs(varied.runs.size()); },
+                 [&](const SweepPlan& plan) {
+                   return std::pair{0, static_cast<double>(plan.runs.size()) * steps};
+                 },
+                 [&](const BasinSpec& spec) {
+                   const double cells = static_cast<double>(spec.grid) * spec.grid;
+                   return std::pair{3, cells * std::max(spec.headings, 1) * steps};
+                 }},
+      document.study);
+}
+
+/// The rendered files, put in their slots by the workers in any order, and read in the files'
+/// order by whoever draws the document.
+class RenderedSlots {
+ public:
+  explicit RenderedSlots(std::size_t count) : slots_(count), pages_(count) {}
+
+  void put(std::size_t index, Result<RenderedScenario, Error> rendered) {
+    std::optional<DocumentPage> page;
+    if (rendered) page = DocumentPage{rendered.value().figure, rendered.value().caption};
+    {
+      const std::lock_guard lock(mutex_);
+      slots_[index] = std::move(rendered);
+      pages_[index] = std::move(page);
+    }
+    ready_.notify_all();
+  }
+
+  /// The page of file `index`, once it is rendered; null when it failed.
+  const DocumentPage* page(std::size_t index) {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return slots_[index].has_value(); });
+    return pages_[index] ? &*pages_[index] : nullptr;
+  }
+
+  /// Every file's result, in the files' order; call once every file is put.
+  std::vector<Result<RenderedScenario, Error>> take() {
+    std::vector<Result<RenderedScenario, Error>> results;
+    for (auto& slot : slots_) results.push_back(std::move(*slot));
+    return results;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::vector<std::optional<Result<RenderedScenario, Error>>> slots_;
+  std::vector<std::optional<DocumentPage>> pages_;
+};
+
+/// Every file rendered on `threads` workers, the costliest first, and report.pdf drawn a page at
+/// a time as the files come in; the results keep the files' order whatever the timing.
+struct RenderedSet {
+  std::vector<Result<RenderedScenario, Error>> figures;
+  Result<std::string, Error> document;
+};
+
+RenderedSet render_all(std::vector<ScenarioDocument> documents,
+                       const std::vector<std::filesystem::path>& files,
+                       const ReportOptions& options, unsigned threads) {
+  std::vector<std::size_t> order(files.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<std::pair<int, double>> costs;
+  for (const ScenarioDocument& document : documents) costs.push_back(cost(document));
+  std::stable_sort(order.begin(), order.end(),
+                   [&costs](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+  RenderedSlots slots(files.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t i = next++; i < files.size(); i = next++) {
-      slots[i] = render_scenario(files[i], out_dir, {.style = style, .animate = true});
+    for (std::size_t k = next++; k < order.size(); k = next++) {
+      const std::size_t i = order[k];
+      slots.put(i, render_scenario(std::move(documents[i]), files[i], options.out_dir,
+                                   {.style = options.style, .animate = true}));
     }
+  };
+  auto draw_document = [&] {
+    return render_document(
+        files.size(), [&slots](std::size_t index) { return slots.page(index); },
+        "apfield figure set", options.paper);
   };
   std::vector<std::thread> workers;
   for (unsigned t = 1; t < threads; ++t) workers.emplace_back(work);
+  // With one thread the document waits for every file; with more it is drawn alongside them.
+  std::future<Result<std::string, Error>> document =
+      std::async(threads > 1 ? std::launch::async : std::launch::deferred, draw_document);
   work();
   for (std::thread& worker : workers) worker.join();
-  std::vector<Result<RenderedScenario, Error>> results;
-  for (auto& slot : slots) results.push_back(std::move(*slot));
-  return results;
+  Result<std::string, Error> pdf = document.get();
+  return {slots.take(), std::move(pdf)};
 }
 
 WrittenFile describe(const FileContent& file) {
@@ -67,9 +158,17 @@ Result<Report, Error> build_report(const ReportOptions& options) {
   const unsigned threads =
       options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
 
+  std::vector<ScenarioDocument> documents;
+  for (const std::filesystem::path& file : files) {
+    auto loaded = load_scenario_document(file);
+    if (!loaded) return loaded.error();
+    documents.push_back(std::move(loaded).value());
+  }
+
   Report report;
   std::vector<FileContent> outputs;
-  for (auto& rendered : render_all(files, options.out_dir, threads, options.style)) {
+  RenderedSet rendered_set = render_all(std::move(documents), files, options, threads);
+  for (auto& rendered : rendered_set.figures) {
     if (!rendered) return rendered.error();
     ReportEntry entry{std::move(rendered).value(), {}};
     for (FileContent& output : entry.figure.outputs) {
@@ -80,11 +179,7 @@ Result<Report, Error> build_report(const ReportOptions& options) {
     report.entries.push_back(std::move(entry));
   }
 
-  std::vector<DocumentPage> pages;
-  for (const ReportEntry& entry : report.entries) {
-    pages.push_back({entry.figure.figure, entry.figure.caption});
-  }
-  auto document = render_document(pages, "apfield figure set", options.paper);
+  auto& document = rendered_set.document;
   if (!document)
     return Error{ErrorKind::runtime_failure, "report.pdf: " + document.error().message};
   for (const ReportEntry& entry : report.entries) {

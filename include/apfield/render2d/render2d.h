@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,16 @@ std::optional<PaperSize> paper_named(std::string_view key);
 /// scaled to the text width (or down to fit the page's height), its caption set beneath it as
 /// text, wrapped to the text width. The document title goes in its metadata.
 Result<std::string, Error> render_document(const std::vector<DocumentPage>& pages,
+                                           const std::string& title,
+                                           PaperSize paper = PaperSize::a4);
+
+/// Page `index` of a document, once it is ready (the call may wait for it); null to give up the
+/// document.
+using PageSource = std::function<const DocumentPage*(std::size_t index)>;
+
+/// render_document of `count` pages asked of `pages` in order, each drawn as soon as it comes:
+/// the same bytes as when all of them are given at once. Interrupted when `pages` gives up.
+Result<std::string, Error> render_document(std::size_t count, const PageSource& pages,
                                            const std::string& title,
                                            PaperSize paper = PaperSize::a4);
 

@@ -13,6 +13,7 @@
 #include "apfield/figure/figure_style.h"
 #include "apfield/figure/image_format.h"
 #include "apfield/io/atomic_file.h"
+#include "apfield/io/scenario_file.h"
 
 namespace apfield {
 
@@ -51,6 +52,12 @@ struct RenderOverrides {
 /// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format,
 /// with `overrides` applied; the animation, when asked for, comes after the figure's files.
 Result<RenderedScenario, Error> render_scenario(const std::filesystem::path& scenario_file,
+                                                const std::filesystem::path& out_dir,
+                                                const RenderOverrides& overrides = {});
+
+/// render_scenario of `document`, already loaded from `scenario_file`.
+Result<RenderedScenario, Error> render_scenario(ScenarioDocument document,
+                                                const std::filesystem::path& scenario_file,
                                                 const std::filesystem::path& out_dir,
                                                 const RenderOverrides& overrides = {});
 
