@@ -21,15 +21,18 @@ int run_simulate(const SimulateOptions& options) {
   const Result<Scenario, Error> scenario = load_scenario(options.scenario);
   if (!scenario) return fail(scenario.error());
   const SimulationResult result = simulate(scenario.value().simulation);
+  const std::vector<CriticalPoint> critical_points =
+      find_critical_points(scenario.value().simulation.field, scenario.value().workspace);
 
   std::vector<FileContent> outputs;
   if (!options.csv.empty())
     outputs.push_back({options.csv, trajectory_csv(scenario.value(), result)});
   if (!options.json.empty()) {
-    outputs.push_back({options.json, run_json(scenario.value(), options.scenario, result)});
+    outputs.push_back(
+        {options.json, run_json(scenario.value(), options.scenario, result, critical_points)});
   }
   if (const auto error = write_files_atomically(outputs)) return fail(*error);
-  std::cout << run_summary(scenario.value(), options.scenario, result);
+  std::cout << run_summary(scenario.value(), options.scenario, result, critical_points);
   return kExitOk;
 }
 

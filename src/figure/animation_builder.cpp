@@ -127,7 +127,7 @@ class AnimationBuilder {
     }
     append(ends, true);
     Axes on_top;
-    builder_.add_critical_points(on_top, scenario);
+    builder_.add_critical_points(on_top, *runs.front());
     builder_.add_goal_tolerance(on_top, scenario);
     append(on_top, false);
   }

@@ -110,7 +110,7 @@ Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   builder.add_start(axes, *run.scenario);
   builder.add_goal(axes, *run.scenario);
   builder.add_end(axes, run, mark_style(Mark::end).fill);
-  builder.add_critical_points(axes, *run.scenario);
+  builder.add_critical_points(axes, run);
   builder.add_goal_tolerance(axes, *run.scenario);
   return axes;
 }
@@ -135,7 +135,7 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
     builder.add_end(axes, runs[i], colors[i]);
   }
   // Those of the field the background shows, the first run's.
-  builder.add_critical_points(axes, first);
+  builder.add_critical_points(axes, runs.front());
   builder.add_goal_tolerance(axes, first);
   return axes;
 }
@@ -323,6 +323,11 @@ std::string common_parameter_line(const std::vector<FigureRun>& runs) {
     line += (line.empty() ? "" : " · ") + common_item_text(items, slot);
   }
   return line;
+}
+
+std::vector<CriticalPoint> critical_points_of(const FigureRun& run) {
+  if (run.critical_points != nullptr) return *run.critical_points;
+  return find_critical_points(run.scenario->simulation.field, run.scenario->workspace);
 }
 
 Figure build_figure(const FigureSpec& spec, const std::vector<FigureRun>& runs) {

@@ -164,10 +164,9 @@ class FigureBuilder {
   /// The minima, saddles and maxima of U, one layer per kind present, each with its mark and
   /// legend entry. Drawn over the end marker: a robot that stalls does so at a minimum, and the
   /// minimum is what explains it.
-  void add_critical_points(Axes& axes, const Scenario& scenario) const {
+  void add_critical_points(Axes& axes, const FigureRun& run) const {
     if (!spec_.shows(FigureElement::critical_points)) return;
-    const std::vector<CriticalPoint> points =
-        find_critical_points(scenario.simulation.field, scenario.workspace);
+    const std::vector<CriticalPoint> points = critical_points_of(run);
     for (CriticalKind kind : {CriticalKind::minimum, CriticalKind::saddle, CriticalKind::maximum}) {
       const MarkStyle& style = mark_style(critical_point_mark(kind));
       Markers markers{.shape = style.shape,

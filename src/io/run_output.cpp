@@ -51,10 +51,9 @@ std::string point_text(const Vec2& p) {
   return "(" + fixed(p.x(), 4) + ", " + fixed(p.y(), 4) + ")";
 }
 
-nlohmann::ordered_json critical_points_json(const Scenario& scenario) {
+nlohmann::ordered_json critical_points_json(const std::vector<CriticalPoint>& critical_points) {
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
-  for (const CriticalPoint& point :
-       find_critical_points(scenario.simulation.field, scenario.workspace)) {
+  for (const CriticalPoint& point : critical_points) {
     points.push_back({{"kind", to_string(point.kind)},
                       {"position", {point.position.x(), point.position.y()}},
                       {"potential", point.potential}});
@@ -64,9 +63,8 @@ nlohmann::ordered_json critical_points_json(const Scenario& scenario) {
 
 /// One line per critical point of U, with its distance to the goal: where the robot may really be
 /// going.
-std::string critical_points_text(const Scenario& scenario) {
-  const std::vector<CriticalPoint> points =
-      find_critical_points(scenario.simulation.field, scenario.workspace);
+std::string critical_points_text(const Scenario& scenario,
+                                 const std::vector<CriticalPoint>& points) {
   if (points.empty()) return "  no critical point of U in the free workspace\n";
   const Vec2 goal = scenario.simulation.field.environment.goal;
   std::string text = "  critical points of U:\n";
@@ -96,7 +94,8 @@ std::string trajectory_csv(const Scenario& scenario, const SimulationResult& res
 }
 
 std::string run_json(const Scenario& scenario, const std::string& scenario_file,
-                     const SimulationResult& result) {
+                     const SimulationResult& result,
+                     const std::vector<CriticalPoint>& critical_points) {
   const RunMetrics& m = result.metrics;
   nlohmann::ordered_json clearances = nlohmann::ordered_json::array();
   for (double c : m.min_clearance) clearances.push_back(finite_or_null(c));
@@ -124,7 +123,7 @@ std::string run_json(const Scenario& scenario, const std::string& scenario_file,
                        {"y", escape.position.y()}});
   }
   with_metrics["escapes"] = escapes;
-  with_metrics["critical_points"] = critical_points_json(scenario);
+  with_metrics["critical_points"] = critical_points_json(critical_points);
   for (Metric metric : all_metrics()) {
     if (metric == Metric::steps || metric == Metric::final_distance ||
         metric == Metric::final_gradient_norm) {
@@ -138,7 +137,8 @@ std::string run_json(const Scenario& scenario, const std::string& scenario_file,
 }
 
 std::string run_summary(const Scenario& scenario, const std::string& scenario_file,
-                        const SimulationResult& result) {
+                        const SimulationResult& result,
+                        const std::vector<CriticalPoint>& critical_points) {
   const RunMetrics& m = result.metrics;
   const SimulationSettings& settings = scenario.simulation.settings;
   std::string text = scenario_file + ": " + std::string(to_string(result.outcome)) + " after " +
@@ -174,7 +174,7 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
   text += "  control effort " + fixed(m.control_effort, 3);
   if (m.turn_effort) text += ", turning " + fixed(*m.turn_effort, 3) + " rad";
   text += ", " + fixed(m.revolutions, 2) + " revolutions around the goal\n";
-  return text + critical_points_text(scenario);
+  return text + critical_points_text(scenario, critical_points);
 }
 
 std::string summary_csv_header() {

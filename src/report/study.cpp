@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <map>
+#include <memory>
 
 #include "surface_figure.h"
 
@@ -44,26 +45,40 @@ std::optional<Error> refused_overrides(const Scenario& scenario, const std::stri
   return std::nullopt;
 }
 
-RunRecord run_record(const std::string& label, const Scenario& scenario,
-                     const std::filesystem::path& scenario_file, const SimulationResult& result) {
-  return {label, result.outcome, result.outcome_step * scenario.simulation.settings.dt,
-          result.metrics, run_json(scenario, scenario_file.string(), result)};
+RunRecord run_record(const std::string& label, const FigureRun& run,
+                     const std::filesystem::path& scenario_file) {
+  const SimulationResult& result = *run.result;
+  return {label, result.outcome, result.outcome_step * run.scenario->simulation.settings.dt,
+          result.metrics,
+          run_json(*run.scenario, scenario_file.string(), result, *run.critical_points)};
 }
 
-/// The runs as a figure draws them, each recorded in `output`; `Run` is a ScenarioRun or a
-/// SweepRun.
+/// The runs as a figure draws them, with the critical points of each run's scenario, found once
+/// for its record and its figures.
+struct RecordedRuns {
+  std::vector<std::vector<CriticalPoint>> critical_points;
+  std::vector<FigureRun> figure_runs;  ///< pointing into critical_points
+};
+
+/// The runs, each recorded in `output`; `Run` is a ScenarioRun or a SweepRun. The result is not
+/// to be copied (its runs point into it).
 template <typename Run>
-std::vector<FigureRun> record_runs(const std::vector<Run>& runs,
-                                   const std::vector<SimulationResult>& results,
-                                   const std::filesystem::path& scenario_file,
-                                   StudyOutput& output) {
-  std::vector<FigureRun> figure_runs;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    figure_runs.push_back({runs[i].label, &runs[i].scenario, &results[i]});
-    output.runs.push_back(run_record(runs[i].label, runs[i].scenario, scenario_file, results[i]));
+std::unique_ptr<RecordedRuns> record_runs(const std::vector<Run>& runs,
+                                          const std::vector<SimulationResult>& results,
+                                          const std::filesystem::path& scenario_file,
+                                          StudyOutput& output) {
+  auto recorded = std::make_unique<RecordedRuns>();
+  for (const Run& run : runs) {
+    recorded->critical_points.push_back(
+        find_critical_points(run.scenario.simulation.field, run.scenario.workspace));
   }
-  output.parameters = common_parameter_line(figure_runs);
-  return figure_runs;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    recorded->figure_runs.push_back(
+        {runs[i].label, &runs[i].scenario, &results[i], &recorded->critical_points[i]});
+    output.runs.push_back(run_record(runs[i].label, recorded->figure_runs.back(), scenario_file));
+  }
+  output.parameters = common_parameter_line(recorded->figure_runs);
+  return recorded;
 }
 
 /// The figure in each format as out_dir/STEM.EXT, put before the output's other figure files
@@ -93,8 +108,9 @@ StudyResult draw_runs(const ScenarioDocument& document, const std::vector<Scenar
   std::vector<SimulationResult> results;
   results.reserve(runs.size());
   for (const ScenarioRun& run : runs) results.push_back(simulate(run.scenario.simulation));
-  const std::vector<FigureRun> figure_runs =
+  const std::unique_ptr<RecordedRuns> recorded =
       record_runs(runs, results, options.scenario_file, output);
+  const std::vector<FigureRun>& figure_runs = recorded->figure_runs;
   if (document.figure.kind == FigureKind::surface) {
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
     if (!surface) return Error{ErrorKind::runtime_failure, surface.error()};

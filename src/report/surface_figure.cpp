@@ -264,7 +264,7 @@ Scene3d surface_scene(const FigureSpec& spec, const FigureRun& run) {
     scene.markers.push_back({on_surface(states.back().position), Mark::end});
   }
   if (spec.shows(FigureElement::critical_points)) {
-    for (const CriticalPoint& point : find_critical_points(field, w)) {
+    for (const CriticalPoint& point : critical_points_of(run)) {
       scene.markers.push_back({on_surface(point.position), critical_point_mark(point.kind)});
     }
   }

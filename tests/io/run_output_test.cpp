@@ -15,6 +15,11 @@ Scenario scenario_of(const SimulationInput& input) {
   return {.title = "Lab", .workspace = {}, .simulation = input};
 }
 
+/// What the callers pass: the scenario's critical points.
+std::vector<CriticalPoint> points_of(const Scenario& scenario) {
+  return find_critical_points(scenario.simulation.field, scenario.workspace);
+}
+
 TEST(TrajectoryCsv, IntegratorRowsRoundTripExactly) {
   const Scenario scenario = scenario_of(testing::lab_integrator_one_point_obstacle());
   const SimulationResult result = simulate(scenario.simulation);
@@ -45,7 +50,8 @@ TEST(TrajectoryCsv, UnicycleRowsCarrySpeedAndHeading) {
 TEST(RunJson, CarriesTheOutcomeAndMetrics) {
   const Scenario scenario = scenario_of(testing::lab_unicycle_two_disc_obstacles());
   const SimulationResult result = simulate(scenario.simulation);
-  const auto json = nlohmann::json::parse(run_json(scenario, "lab.yaml", result));
+  const auto json =
+      nlohmann::json::parse(run_json(scenario, "lab.yaml", result, points_of(scenario)));
   EXPECT_EQ(json["scenario"], "lab.yaml");
   EXPECT_EQ(json["robot"], "unicycle");
   EXPECT_EQ(json["outcome"], std::string(to_string(result.outcome)));
@@ -62,7 +68,8 @@ TEST(RunJson, WritesNullForAGoalNeverReached) {
   SimulationInput input = testing::lab_integrator_one_point_obstacle();
   input.settings.steps = 5;
   const Scenario scenario = scenario_of(input);
-  const auto json = nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input)));
+  const auto json =
+      nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input), points_of(scenario)));
   EXPECT_TRUE(json["time_to_reach"].is_null());
   EXPECT_EQ(json["outcome"], "max_steps");
 }
@@ -77,8 +84,8 @@ Scenario beta20_scenario() {
 
 TEST(RunJson, ListsTheCriticalPointsOfU) {
   const Scenario scenario = beta20_scenario();
-  const auto json =
-      nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(scenario.simulation)));
+  const auto json = nlohmann::json::parse(
+      run_json(scenario, "s.yaml", simulate(scenario.simulation), points_of(scenario)));
   const std::vector<CriticalPoint> expected =
       find_critical_points(scenario.simulation.field, scenario.workspace);
   ASSERT_EQ(expected.size(), 2u);
@@ -98,17 +105,19 @@ TEST(RunJson, AnEmptyListWhenUHasNoCriticalPoint) {
   SimulationInput input = testing::lab_integrator_one_point_obstacle();
   input.field.terms = {KhatibRepulsion{.weight = 1.0, .influence = 2.0}};
   const Scenario scenario = scenario_of(input);
-  const auto json = nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input)));
+  const auto json =
+      nlohmann::json::parse(run_json(scenario, "s.yaml", simulate(input), points_of(scenario)));
   EXPECT_TRUE(json.at("critical_points").is_array());
   EXPECT_TRUE(json.at("critical_points").empty());
-  EXPECT_NE(run_summary(scenario, "s.yaml", simulate(input))
+  EXPECT_NE(run_summary(scenario, "s.yaml", simulate(input), points_of(scenario))
                 .find("no critical point of U in the free workspace"),
             std::string::npos);
 }
 
 TEST(RunSummary, ListsTheCriticalPointsOfU) {
   const Scenario scenario = beta20_scenario();
-  const std::string summary = run_summary(scenario, "s.yaml", simulate(scenario.simulation));
+  const std::string summary =
+      run_summary(scenario, "s.yaml", simulate(scenario.simulation), points_of(scenario));
   // The closed form puts the minimum 1.3289 m beyond the goal and the saddle 1.7717 m behind the
   // obstacle, both on the diagonal (critical_points_test.cpp).
   EXPECT_NE(summary.find("  critical points of U:\n"
@@ -120,7 +129,8 @@ TEST(RunSummary, ListsTheCriticalPointsOfU) {
 
 TEST(RunSummary, SaysHowTheRunEndedAndWhere) {
   const Scenario scenario = scenario_of(testing::lab_integrator_one_point_obstacle());
-  const std::string summary = run_summary(scenario, "lab.yaml", simulate(scenario.simulation));
+  const std::string summary =
+      run_summary(scenario, "lab.yaml", simulate(scenario.simulation), points_of(scenario));
   EXPECT_EQ(summary.rfind("lab.yaml: reached after 299 steps (t = 2.99 s)\n", 0), 0u) << summary;
   EXPECT_NE(summary.find("final position (6.0380, 6.0291)"), std::string::npos) << summary;
   EXPECT_NE(summary.find("min clearance 0.5505 m to obstacles[0] at (4.0000, 4.0000)"),
@@ -136,7 +146,7 @@ TEST(RunSummary, WritesHugeAndInfiniteNumbersReadably) {
   const Scenario scenario = scenario_of(input);
   const SimulationResult result = simulate(input);
   ASSERT_EQ(result.outcome, Outcome::diverged);
-  const std::string summary = run_summary(scenario, "s.yaml", result);
+  const std::string summary = run_summary(scenario, "s.yaml", result, points_of(scenario));
   EXPECT_FALSE(std::regex_search(summary, std::regex(R"(\b(inf|nan)\b)"))) << summary;
   EXPECT_NE(summary.find("infinite m from the goal"), std::string::npos) << summary;
   EXPECT_LT(summary.size(), 1000u) << summary;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/scenario.h"
 #include "apfield/core/simulation.h"
 #include "apfield/figure/figure.h"
@@ -140,7 +141,13 @@ struct FigureRun {
   std::string label;
   const Scenario* scenario = nullptr;
   const SimulationResult* result = nullptr;
+  /// U's critical points in `scenario`, when already found (the run's record needs them too);
+  /// null: found where they are drawn.
+  const std::vector<CriticalPoint>* critical_points = nullptr;
 };
+
+/// The critical points of U in the run's scenario: the run's own, or found now.
+std::vector<CriticalPoint> critical_points_of(const FigureRun& run);
 
 /// Builds the figure: one axes for a lone run or an overlay, a panel grid otherwise. Samples the
 /// field itself. Precondition: at least one run.

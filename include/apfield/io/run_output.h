@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "apfield/core/critical_points.h"
 #include "apfield/core/scenario.h"
 #include "apfield/core/simulation.h"
 
@@ -12,13 +13,17 @@ namespace apfield {
 /// reads back to the same double.
 std::string trajectory_csv(const Scenario& scenario, const SimulationResult& result);
 
-/// The run's outcome and metrics as a JSON object (docs/commands.md lists the keys).
+/// The run's outcome and metrics as a JSON object (docs/commands.md lists the keys), with
+/// `critical_points`, those find_critical_points gives for the scenario's field and workspace.
 std::string run_json(const Scenario& scenario, const std::string& scenario_file,
-                     const SimulationResult& result);
+                     const SimulationResult& result,
+                     const std::vector<CriticalPoint>& critical_points);
 
-/// A few lines a person reads: outcome, final position, distance to the goal, clearance, steps.
+/// A few lines a person reads: outcome, final position, distance to the goal, clearance, steps,
+/// and `critical_points` (as for run_json).
 std::string run_summary(const Scenario& scenario, const std::string& scenario_file,
-                        const SimulationResult& result);
+                        const SimulationResult& result,
+                        const std::vector<CriticalPoint>& critical_points);
 
 /// The columns a CSV row of one run's summary has: `outcome`, then every metric by name.
 std::string summary_csv_header();
