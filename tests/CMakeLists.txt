@@ -18,6 +18,19 @@ target_compile_definitions(apfield_test_support PUBLIC
   APFIELD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   APFIELD_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")
 
+# The whole-set tests (report, gallery, manifest, determinism) render every figure, which takes
+# minutes under sanitizers: the sanitize preset runs them over one figure of each kind of output
+# (testing::kRepresentativeFigures), the release suite over the whole set.
+set(APFIELD_TEST_FIGURE_SET whole CACHE STRING
+    "Figures the whole-set tests run over: whole or representative")
+set_property(CACHE APFIELD_TEST_FIGURE_SET PROPERTY STRINGS whole representative)
+if(NOT APFIELD_TEST_FIGURE_SET MATCHES "^(whole|representative)$")
+  message(FATAL_ERROR "APFIELD_TEST_FIGURE_SET is '${APFIELD_TEST_FIGURE_SET}': "
+                      "give whole or representative")
+endif()
+target_compile_definitions(apfield_test_support PRIVATE
+  APFIELD_TEST_FIGURE_SET="${APFIELD_TEST_FIGURE_SET}")
+
 # Sanitizers make a test case several times slower, so the sanitize preset raises this.
 set(APFIELD_TEST_TIMEOUT 120 CACHE STRING "Seconds one GoogleTest case may take")
 

@@ -283,9 +283,10 @@ TEST_F(Cli, CompareExitsZeroOneOrTwo) {
 
 TEST_F(Cli, ReportRendersTheFigureSet) {
   const CommandRun run =
-      apfield("report --figures '" + testing::figures_dir().string() + "' --out " + path("report"));
+      apfield("report --figures '" + testing::figure_set_dir(dir_ / "figures").string() +
+              "' --out " + path("report"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.out.find("fig07_unicycle_beta20_trajectory: max_steps"), std::string::npos);
+  EXPECT_NE(run.out.find("fig05_unicycle_trajectory: max_steps"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::exists(dir_ / "report" / "index.html"));
   EXPECT_TRUE(fs::exists(dir_ / "report" / "manifest.json"));
   EXPECT_TRUE(fs::exists(dir_ / "report" / "report.pdf"));

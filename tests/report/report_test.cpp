@@ -3,12 +3,18 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 
 #include "support/lab_fixtures.h"
 #include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "apfield/core/overloaded.h"
+#include "apfield/figure/animation_builder.h"
+#include "apfield/io/scenario_file.h"
 
 namespace apfield {
 namespace {
@@ -19,7 +25,7 @@ using testing::read_file;
 using ReportTest = testing::TemporaryDirectoryTest;
 
 TEST_F(ReportTest, EveryFigureRendersInEveryFormat) {
-  for (const auto& entry : fs::directory_iterator(testing::figures_dir())) {
+  for (const auto& entry : fs::directory_iterator(testing::figure_set_dir(dir_ / "figures"))) {
     if (entry.path().extension() != ".yaml") continue;
     const auto rendered = render_scenario_file(
         entry.path(), dir_,
@@ -83,8 +89,8 @@ TEST_F(ReportTest, EveryStyleDrawsEveryFigureKind) {
 }
 
 TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
-  const auto report =
-      build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "out"});
+  const auto report = build_report(
+      {.figures_dir = testing::figure_set_dir(dir_ / "figures"), .out_dir = dir_ / "out"});
   ASSERT_TRUE(report.ok()) << to_string(report.error());
   const fs::path out = dir_ / "out";
   const auto manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
@@ -131,14 +137,55 @@ TEST_F(ReportTest, WritesTheSetWithGalleryDocumentAndManifest) {
 }
 
 TEST_F(ReportTest, IsByteIdenticalFromRunToRun) {
-  ASSERT_TRUE(build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "a"}).ok());
-  ASSERT_TRUE(
-      build_report({.figures_dir = testing::figures_dir(), .out_dir = dir_ / "b", .threads = 1})
-          .ok());
+  const fs::path figures = testing::figure_set_dir(dir_ / "figures");
+  ASSERT_TRUE(build_report({.figures_dir = figures, .out_dir = dir_ / "a"}).ok());
+  ASSERT_TRUE(build_report({.figures_dir = figures, .out_dir = dir_ / "b", .threads = 1}).ok());
+  std::size_t compared = 0;
   for (const auto& entry : fs::directory_iterator(dir_ / "a")) {
+    ++compared;
     EXPECT_EQ(read_file(entry.path()), read_file(dir_ / "b" / entry.path().filename()))
         << entry.path();
   }
+  EXPECT_EQ(compared, static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_ / "b"),
+                                                             fs::directory_iterator())));
+}
+
+/// What a figure file makes, for the representative set's check.
+std::string output_kind(const ScenarioDocument& document) {
+  return std::visit(overloaded{[&](const SingleRun&) -> std::string {
+                                 if (document.figure.kind == FigureKind::surface) return "surface";
+                                 return animates(document.figure) ? "animated map" : "field map";
+                               },
+                               [&](const VariedRuns&) -> std::string {
+                                 return animates(document.figure) ? "animated runs" : "runs";
+                               },
+                               [](const SweepPlan&) -> std::string { return "sweep"; },
+                               [&](const BasinSpec&) -> std::string {
+                                 return document.figure.basin_coloring == BasinColoring::time
+                                            ? "basin by time"
+                                            : "basin by outcome";
+                               }},
+                    document.study);
+}
+
+TEST(RepresentativeFigures, HoldEveryKindOfOutputOfTheWholeSet) {
+  // The sanitize build tests the report over these only: they must make every kind of output
+  // the whole set makes, so that no kind is left to the release suite alone.
+  std::set<std::string> whole;
+  for (const auto& entry : fs::directory_iterator(testing::figures_dir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto document = load_scenario_document(entry.path());
+    ASSERT_TRUE(document.ok()) << to_string(document.error());
+    whole.insert(output_kind(document.value()));
+  }
+  std::set<std::string> representative;
+  for (const std::string& stem : testing::kRepresentativeFigures) {
+    const auto document = load_scenario_document(testing::figures_dir() / (stem + ".yaml"));
+    ASSERT_TRUE(document.ok()) << stem << ": " << to_string(document.error());
+    representative.insert(output_kind(document.value()));
+  }
+  EXPECT_EQ(representative, whole);
+  EXPECT_GE(whole.size(), 7u);
 }
 
 TEST_F(ReportTest, ABadScenarioFailsTheWholeReportAndWritesNothing) {

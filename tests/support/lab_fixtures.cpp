@@ -4,12 +4,33 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+
+#include <gtest/gtest.h>
 
 namespace apfield::testing {
 
 std::filesystem::path test_data_dir() { return APFIELD_TEST_DATA_DIR; }
 
 std::filesystem::path figures_dir() { return APFIELD_FIGURES_DIR; }
+
+FigureSet test_figure_set() {
+  return std::string_view(APFIELD_TEST_FIGURE_SET) == "representative" ? FigureSet::representative
+                                                                       : FigureSet::whole;
+}
+
+std::filesystem::path figure_set_dir(const std::filesystem::path& scratch) {
+  if (test_figure_set() == FigureSet::whole) {
+    ::testing::Test::RecordProperty("figure_set", "whole");
+    return figures_dir();
+  }
+  ::testing::Test::RecordProperty("figure_set", "representative");
+  std::filesystem::create_directories(scratch);
+  for (const std::string& stem : kRepresentativeFigures) {
+    std::filesystem::copy_file(figures_dir() / (stem + ".yaml"), scratch / (stem + ".yaml"));
+  }
+  return scratch;
+}
 
 SimulationInput lab_integrator_one_point_obstacle() {
   SimulationInput input;

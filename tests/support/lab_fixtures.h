@@ -14,6 +14,30 @@ std::filesystem::path test_data_dir();
 /// figures/, the scenario files of the reference report.
 std::filesystem::path figures_dir();
 
+/// The figures the whole-set tests (report, gallery, manifest, determinism) run over.
+enum class FigureSet {
+  whole,           ///< every file of figures/
+  representative,  ///< kRepresentativeFigures: where the whole set takes minutes (sanitizers)
+};
+
+/// One figure of each kind of output, with the sketch that opens the set: a field map, a map
+/// with its animation, a panel grid with its animation, a sweep with its CSV, a basin map by
+/// outcome and one by time, a 3D surface; each in PNG, SVG and PDF, and all in report.pdf.
+inline const std::vector<std::string> kRepresentativeFigures{
+    "sketch_q1_5_circular_obstacle", "fig01_integrator_field_initial",
+    "fig05_unicycle_trajectory",     "beyond_circling",
+    "sweep_q3_4_beta_ratio",         "basin_two_discs_unicycle",
+    "basin_two_discs_unicycle_time", "surface_two_discs"};
+
+/// The set this build's tests run over: whole unless configured with
+/// -DAPFIELD_TEST_FIGURE_SET=representative, as the sanitize preset is.
+FigureSet test_figure_set();
+
+/// A folder holding the test figure set's scenario files: figures/ itself for the whole set,
+/// else `scratch`, created, with a copy of each representative file. Records the set's name as
+/// the running test's property `figure_set` (in the JUnit report).
+std::filesystem::path figure_set_dir(const std::filesystem::path& scratch);
+
 /// The lab's Question 2 run: integrator, start (2, 1), goal (6, 6), point obstacle at (4, 4),
 /// alpha = beta = 1, dt = 0.01, 299 steps.
 SimulationInput lab_integrator_one_point_obstacle();
