@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <map>
+#include <memory>
 
 #include "surface_figure.h"
 
@@ -45,30 +46,49 @@ std::optional<Error> refused_overrides(const Scenario& scenario, const std::stri
   return std::nullopt;
 }
 
-RunRecord run_record(const std::string& label, const Scenario& scenario,
-                     const StudyOptions& options, const SimulationResult& result) {
+RunRecord run_record(const std::string& label, const FigureRun& run, const StudyOptions& options) {
+  const SimulationResult& result = *run.result;
   RunRecord record{label,
                    result.outcome,
-                   result.outcome_step * scenario.simulation.settings.dt,
+                   result.outcome_step * run.scenario->simulation.settings.dt,
                    result.metrics,
                    {}};
-  if (options.run_json) record.json = run_json(scenario, options.scenario_file.string(), result);
+  if (options.run_json) {
+    record.json =
+        run_json(*run.scenario, options.scenario_file.string(), result, critical_points_of(run));
+  }
   return record;
 }
 
-/// The runs as a figure draws them, each recorded in `output`; `Run` is a ScenarioRun or a
-/// SweepRun.
+/// The runs as a figure draws them, with the critical points of each run's scenario, found once
+/// for its record and its figures when there is a record's JSON to write.
+struct RecordedRuns {
+  std::vector<std::vector<CriticalPoint>> critical_points;
+  std::vector<FigureRun> figure_runs;  ///< pointing into critical_points
+};
+
+/// The runs, each recorded in `output`; `Run` is a ScenarioRun or a SweepRun. The result is not
+/// to be copied (its runs point into it).
 template <typename Run>
-std::vector<FigureRun> record_runs(const std::vector<Run>& runs,
-                                   const std::vector<SimulationResult>& results,
-                                   const StudyOptions& options, StudyOutput& output) {
-  std::vector<FigureRun> figure_runs;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    figure_runs.push_back({runs[i].label, &runs[i].scenario, &results[i]});
-    output.runs.push_back(run_record(runs[i].label, runs[i].scenario, options, results[i]));
+std::unique_ptr<RecordedRuns> record_runs(const std::vector<Run>& runs,
+                                          const std::vector<SimulationResult>& results,
+                                          const StudyOptions& options, StudyOutput& output) {
+  auto recorded = std::make_unique<RecordedRuns>();
+  // Only a run record's JSON needs the points for certain; a figure that shows them finds them
+  // itself (critical_points_of) when they were not found here.
+  if (options.run_json) {
+    for (const Run& run : runs) {
+      recorded->critical_points.push_back(
+          find_critical_points(run.scenario.simulation.field, run.scenario.workspace));
+    }
   }
-  output.parameters = common_parameter_line(figure_runs);
-  return figure_runs;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    recorded->figure_runs.push_back({runs[i].label, &runs[i].scenario, &results[i],
+                                     options.run_json ? &recorded->critical_points[i] : nullptr});
+    output.runs.push_back(run_record(runs[i].label, recorded->figure_runs.back(), options));
+  }
+  output.parameters = common_parameter_line(recorded->figure_runs);
+  return recorded;
 }
 
 /// The figure in each format as out_dir/STEM.EXT, put before the output's other figure files
@@ -98,7 +118,8 @@ StudyResult draw_runs(const ScenarioDocument& document, const std::vector<Scenar
   std::vector<SimulationResult> results;
   results.reserve(runs.size());
   for (const ScenarioRun& run : runs) results.push_back(simulate(run.scenario.simulation));
-  const std::vector<FigureRun> figure_runs = record_runs(runs, results, options, output);
+  const std::unique_ptr<RecordedRuns> recorded = record_runs(runs, results, options, output);
+  const std::vector<FigureRun>& figure_runs = recorded->figure_runs;
   if (document.figure.kind == FigureKind::surface) {
     auto surface = detail::build_surface_figure(document.figure, figure_runs);
     if (!surface) return Error{ErrorKind::runtime_failure, surface.error()};
