@@ -1,5 +1,6 @@
 #include "apfield/core/simulation.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -365,6 +366,87 @@ TEST(Integrators, RungeKuttaConvergesAtFourthOrder) {
   EXPECT_NEAR(std::log2(fine / finer), 4.0, 0.15);
   EXPECT_GT(coarse, 1e-9);  // the ratios are of errors, not of rounding noise
 }
+
+/// The lab's two-disc unicycle for its first 0.9 s under `controller`, without limits or dead
+/// band: its heading stays within a right angle of -grad U, its offset point away from the discs
+/// and its path far from them, so the closed loop is smooth and each integrator shows its order.
+SimulationInput smooth_unicycle(UnicycleController controller, Integrator integrator, double dt) {
+  SimulationInput input = lab_unicycle_two_disc_obstacles();
+  std::get<UnicycleRobot>(input.robot).controller = controller;
+  input.settings.dt = dt;
+  input.settings.steps = static_cast<int>(std::lround(0.9 / dt));
+  input.settings.integrator = integrator;
+  return input;
+}
+
+/// The state's components (x, y, v, theta) at the end of the run.
+std::array<double, 4> final_components(const SimulationInput& input) {
+  const SimulationResult result = simulate(input);
+  EXPECT_EQ(result.metrics.steps, input.settings.steps) << "the run must not stop early";
+  const RobotState& last = result.trajectory.states.back();
+  return {last.position.x(), last.position.y(), last.speed, last.heading};
+}
+
+/// log2 of the ratio of successive errors at t = 0.9 s for dt = 0.005, 0.0025 and 0.00125, against
+/// an RK4 run at dt = 0.005 / 256, component by component: the integrator's observed orders. (The
+/// time and steps are chosen so that no component's leading error term nearly cancels.)
+std::array<std::array<double, 4>, 2> observed_orders(UnicycleController controller,
+                                                     Integrator integrator) {
+  const std::array<double, 4> reference =
+      final_components(smooth_unicycle(controller, Integrator::rk4, 0.005 / 256));
+  std::array<std::array<double, 4>, 3> errors{};
+  for (std::size_t level = 0; level < 3; ++level) {
+    const std::array<double, 4> coarse = final_components(
+        smooth_unicycle(controller, integrator, 0.005 / static_cast<double>(1 << level)));
+    for (std::size_t c = 0; c < 4; ++c) {
+      errors[level][c] = std::abs(coarse[c] - reference[c]);
+      EXPECT_GT(errors[level][c], 1e-11) << "component " << c << ": an error, not rounding";
+    }
+  }
+  std::array<std::array<double, 4>, 2> orders{};
+  for (std::size_t level = 0; level < 2; ++level) {
+    for (std::size_t c = 0; c < 4; ++c)
+      orders[level][c] = std::log2(errors[level][c] / errors[level + 1][c]);
+  }
+  return orders;
+}
+
+class UnicycleIntegratorOrder : public ::testing::TestWithParam<UnicycleController> {};
+
+/// RK4 re-evaluates the controller at each stage and averages every rate, the turn rate
+/// included, with the weights 1, 2, 2, 1: each of x, y, v and theta converges at fourth order.
+TEST_P(UnicycleIntegratorOrder, RungeKuttaIsFourthOrderInEveryComponent) {
+  const auto orders = observed_orders(GetParam(), Integrator::rk4);
+  constexpr std::array<const char*, 4> names{"x", "y", "v", "theta"};
+  for (std::size_t level = 0; level < 2; ++level) {
+    for (std::size_t c = 0; c < 4; ++c)
+      EXPECT_NEAR(orders[level][c], 4.0, 0.3) << names[c] << " " << level;
+  }
+}
+
+TEST_P(UnicycleIntegratorOrder, EulerIsFirstOrderInEveryComponent) {
+  const auto orders = observed_orders(GetParam(), Integrator::euler);
+  constexpr std::array<const char*, 4> names{"x", "y", "v", "theta"};
+  for (std::size_t level = 0; level < 2; ++level) {
+    for (std::size_t c = 0; c < 4; ++c)
+      EXPECT_NEAR(orders[level][c], 1.0, 0.2) << names[c] << " " << level;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryController, UnicycleIntegratorOrder,
+                         ::testing::Values(UnicycleController::lab, UnicycleController::saturated,
+                                           UnicycleController::offset_point),
+                         [](const ::testing::TestParamInfo<UnicycleController>& controller) {
+                           switch (controller.param) {
+                             case UnicycleController::lab:
+                               return std::string("lab");
+                             case UnicycleController::saturated:
+                               return std::string("saturated");
+                             case UnicycleController::offset_point:
+                               return std::string("offset_point");
+                           }
+                           return std::string();
+                         });
 
 /// With dt = 0.4 one Euler step takes the robot from (2, 2) to (5.2, 5.2), straight through the
 /// disc at (4, 4): the end-point check misses it, the swept check does not.
