@@ -11,7 +11,8 @@ endif()
 include(GoogleTest)
 
 # Fixtures shared by the tests of every layer: the lab's scenarios and trajectory files.
-add_library(apfield_test_support STATIC support/lab_fixtures.cpp support/temporary_directory.cpp)
+add_library(apfield_test_support STATIC support/batch_expectations.cpp support/lab_fixtures.cpp
+                                        support/temporary_directory.cpp)
 target_include_directories(apfield_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apfield_test_support PUBLIC apfield::core GTest::gtest PRIVATE apfield::warnings)
 target_compile_definitions(apfield_test_support PUBLIC
@@ -50,6 +51,7 @@ add_test(NAME readme_commands
 
 apfield_add_test(core_tests
   core/basin_test.cpp
+  core/batch_dynamics_test.cpp
   core/batch_simulation_test.cpp
   core/critical_points_test.cpp
   core/error_test.cpp

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "apfield/core/simulation.h"
@@ -26,9 +27,10 @@ struct KernelProblem {
   double goal_y = 0.0;
   std::vector<KernelTerm> terms;
   std::vector<double> disc_x, disc_y, disc_radius;
-  bool unicycle = false;
-  double speed_gain = 1.0;
-  double heading_gain = 10.0;
+  std::optional<UnicycleRobot> unicycle;  ///< the unicycle, its controller and limits; empty for
+                                          ///< the integrator
+  bool escapes = false;  ///< the settings may escape a stall: lanes that would are left to
+                         ///< simulate() (LaneBlock::needs_exact)
   SimulationSettings settings;
 };
 
@@ -48,6 +50,9 @@ struct LaneBlock {
   Lanes settled_from{}, still_from{};
   Lanes oscillating_from{};  ///< -1 when the trailing windows show progress
   Lanes final_distance{}, final_gradient_norm{};
+  Lanes still_steps{};  ///< still steps away from the goal in a row, as simulate() counts them
+  Lanes needs_exact{};  ///< 1 where the run would escape a stall: the lane stopped there, and
+                        ///< its start must be run by simulate()
 };
 
 /// Runs the block's robots through every step, each lane exactly as simulate() would (up to

@@ -108,70 +108,302 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
   }
 }
 
-/// The candidate next state of every lane and the control that leads there.
-struct StepAtLanes {
-  Lanes control_x, control_y, next_x, next_y, next_speed, next_heading, cos_heading, sin_heading,
-      finite, hits;
+/// Every lane's state: the block's, or a Runge-Kutta stage's.
+struct StateAtLanes {
+  Lanes x, y, speed, heading;
 };
 
-void integrator_step(const KernelProblem& problem, const LaneBlock& b, const FieldAtLanes& field,
-                     StepAtLanes& s) {
-  const double dt = problem.settings.dt;
+/// Every lane's command, as controller.cpp gives it: (ux, uy) for the integrator, (u1, u2) for
+/// the unicycle; `valid` is 0 where the robot is inside a disc and cannot command.
+struct ControlAtLanes {
+  Lanes first, second, valid;
+};
+
+/// How fast every lane's state changes, as robot.cpp's rate().
+struct RateAtLanes {
+  Lanes velocity_x, velocity_y, acceleration, turn_rate;
+};
+
+/// cos and sin of every lane's heading, each in a loop of its own: in one loop GCC fuses them
+/// into sincos, which has no vector form, and the whole loop falls back to scalar code.
+void heading_directions(const StateAtLanes& state, Lanes& cos_heading, Lanes& sin_heading) {
+  for (std::size_t i = 0; i < kLanes; ++i) cos_heading[i] = std::cos(state.heading[i]);
+  for (std::size_t i = 0; i < kLanes; ++i) sin_heading[i] = std::sin(state.heading[i]);
+}
+
+/// theta/2 - thetaref/2 wrapped into [-pi/2, pi/2], as robot.cpp's half_heading_error.
+inline double wrapped_half_heading_error(double heading, double reference_heading) {
+  constexpr double pi = std::numbers::pi;
+  const double half_error = heading / 2.0 - reference_heading / 2.0;
+  return half_error - pi * std::nearbyint(half_error / pi);
+}
+
+void integrator_control(const FieldAtLanes& field, ControlAtLanes& u) {
   for (std::size_t i = 0; i < kLanes; ++i) {
-    s.control_x[i] = -field.gradient_x[i];
-    s.control_y[i] = -field.gradient_y[i];
-    s.next_x[i] = b.x[i] + dt * s.control_x[i];
-    s.next_y[i] = b.y[i] + dt * s.control_y[i];
-    s.next_speed[i] = b.speed[i];
-    s.next_heading[i] = b.heading[i];
+    u.first[i] = -field.gradient_x[i];
+    u.second[i] = -field.gradient_y[i];
   }
 }
 
-void unicycle_step(const KernelProblem& problem, const LaneBlock& b, const FieldAtLanes& field,
-                   StepAtLanes& s) {
-  const double dt = problem.settings.dt;
-  const double k1 = problem.speed_gain;
-  const double k2 = problem.heading_gain;
-  constexpr double pi = std::numbers::pi;
+/// The lab's law (robot.cpp), the reference speed capped at the speed limit.
+void lab_control(const UnicycleRobot& robot, const StateAtLanes& state, const FieldAtLanes& field,
+                 ControlAtLanes& u) {
+  const double k1 = robot.speed_gain;
+  const double k2 = robot.heading_gain;
+  const double speed_limit = robot.limits.speed;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double rx = -field.gradient_x[i];
     const double ry = -field.gradient_y[i];
-    const double reference_speed = std::sqrt(rx * rx + ry * ry);
+    const double reference_speed = std::min(std::sqrt(rx * rx + ry * ry), speed_limit);
     const double reference_heading = std::atan2(ry, rx);
-    const double half_error = b.heading[i] / 2.0 - reference_heading / 2.0;
-    const double wrapped = half_error - pi * std::nearbyint(half_error / pi);
-    s.control_x[i] = -k1 * (b.speed[i] - reference_speed);
-    s.control_y[i] = -k2 * wrapped;
-  }
-  // cos and sin in loops of their own: in one loop GCC fuses them into sincos, which has no
-  // vector form, and the whole loop falls back to scalar code.
-  for (std::size_t i = 0; i < kLanes; ++i) s.cos_heading[i] = std::cos(b.heading[i]);
-  for (std::size_t i = 0; i < kLanes; ++i) s.sin_heading[i] = std::sin(b.heading[i]);
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    s.next_x[i] = b.x[i] + dt * (b.speed[i] * s.cos_heading[i]);
-    s.next_y[i] = b.y[i] + dt * (b.speed[i] * s.sin_heading[i]);
-    s.next_speed[i] = b.speed[i] + dt * s.control_x[i];
-    s.next_heading[i] = b.heading[i] + dt * s.control_y[i];
+    u.first[i] = -k1 * (state.speed[i] - reference_speed);
+    u.second[i] = -k2 * wrapped_half_heading_error(state.heading[i], reference_heading);
   }
 }
 
-void check_step(const KernelProblem& problem, StepAtLanes& s) {
+/// controller.cpp's saturated law: the reference speed falls with the heading error, and the
+/// robot parks inside the dead band.
+void saturated_control(const KernelProblem& problem, const UnicycleRobot& robot,
+                       const StateAtLanes& state, const FieldAtLanes& field, ControlAtLanes& u) {
+  const double k1 = robot.speed_gain;
+  const double k2 = robot.heading_gain;
+  const double speed_limit = robot.limits.speed;
+  const double dead_band = robot.dead_band;
+  Lanes reference_heading, alignment;
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool finite = all_finite_bits(s.control_x[i], s.control_y[i], s.next_x[i], s.next_y[i],
-                                        s.next_speed[i], s.next_heading[i]);
-    s.finite[i] = finite ? 1.0 : 0.0;
-    s.hits[i] = 0.0;
+    reference_heading[i] = std::atan2(-field.gradient_y[i], -field.gradient_x[i]);
   }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    alignment[i] = std::cos(state.heading[i] - reference_heading[i]);
+  }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double rx = -field.gradient_x[i];
+    const double ry = -field.gradient_y[i];
+    const bool parked =
+        distance_between(state.x[i], state.y[i], problem.goal_x, problem.goal_y) <= dead_band;
+    const double reference_speed =
+        std::min(std::sqrt(rx * rx + ry * ry), speed_limit) * std::max(0.0, alignment[i]);
+    const double turn = -k2 * wrapped_half_heading_error(state.heading[i], reference_heading[i]);
+    u.first[i] = -k1 * (state.speed[i] - (parked ? 0.0 : reference_speed));
+    u.second[i] = parked ? 0.0 : turn;
+  }
+}
+
+/// controller.cpp's feedback linearisation of the point `offset` ahead of the axle, steered by
+/// the field there, or by the field at the robot where that point is inside a disc.
+void offset_point_control(const KernelProblem& problem, const UnicycleRobot& robot,
+                          const StateAtLanes& state, const FieldAtLanes& field, ControlAtLanes& u) {
+  const double k1 = robot.speed_gain;
+  const double offset = robot.offset;
+  const double speed_limit = robot.limits.speed;
+  Lanes cos_heading, sin_heading, point_x, point_y;
+  heading_directions(state, cos_heading, sin_heading);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    point_x[i] = state.x[i] + offset * cos_heading[i];
+    point_y[i] = state.y[i] + offset * sin_heading[i];
+  }
+  FieldAtLanes ahead;
+  field_at_lanes(problem, point_x, point_y, ahead);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool blocked = ahead.touching[i] != 0.0;
+    double wx = -(blocked ? field.gradient_x[i] : ahead.gradient_x[i]);
+    double wy = -(blocked ? field.gradient_y[i] : ahead.gradient_y[i]);
+    const double norm = std::sqrt(wx * wx + wy * wy);
+    const double scale = norm > speed_limit ? speed_limit / norm : 1.0;
+    wx = norm > speed_limit ? wx * scale : wx;
+    wy = norm > speed_limit ? wy * scale : wy;
+    const double speed = wx * cos_heading[i] + wy * sin_heading[i];
+    const double turn = (wx * -sin_heading[i] + wy * cos_heading[i]) / offset;
+    u.first[i] = -k1 * (state.speed[i] - speed);
+    u.second[i] = turn;
+  }
+}
+
+/// What every lane's robot commands in `state`, where the field is `field` (controller.cpp's
+/// command()): its controller's law within its limits.
+void command_at_lanes(const KernelProblem& problem, const StateAtLanes& state,
+                      const FieldAtLanes& field, ControlAtLanes& u) {
+  for (std::size_t i = 0; i < kLanes; ++i) u.valid[i] = field.touching[i] != 0.0 ? 0.0 : 1.0;
+  if (!problem.unicycle) {
+    integrator_control(field, u);
+    return;
+  }
+  const UnicycleRobot& robot = *problem.unicycle;
+  switch (robot.controller) {
+    case UnicycleController::lab:
+      lab_control(robot, state, field, u);
+      break;
+    case UnicycleController::saturated:
+      saturated_control(problem, robot, state, field, u);
+      break;
+    case UnicycleController::offset_point:
+      offset_point_control(problem, robot, state, field, u);
+      break;
+  }
+  const double acceleration = robot.limits.acceleration;
+  const double turn_rate = robot.limits.turn_rate;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    u.first[i] = std::clamp(u.first[i], -acceleration, acceleration);
+    u.second[i] = std::clamp(u.second[i], -turn_rate, turn_rate);
+  }
+}
+
+/// The state's rate under `u`, as robot.cpp's rate().
+void rate_at_lanes(const KernelProblem& problem, const StateAtLanes& state, const ControlAtLanes& u,
+                   RateAtLanes& rate) {
+  if (!problem.unicycle) {
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      rate.velocity_x[i] = u.first[i];
+      rate.velocity_y[i] = u.second[i];
+      rate.acceleration[i] = 0.0;
+      rate.turn_rate[i] = 0.0;
+    }
+    return;
+  }
+  Lanes cos_heading, sin_heading;
+  heading_directions(state, cos_heading, sin_heading);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    rate.velocity_x[i] = state.speed[i] * cos_heading[i];
+    rate.velocity_y[i] = state.speed[i] * sin_heading[i];
+    rate.acceleration[i] = u.first[i];
+    rate.turn_rate[i] = u.second[i];
+  }
+}
+
+/// The state moved on by h seconds at a constant rate, as robot.cpp's advance().
+void advance_lanes(const StateAtLanes& state, const RateAtLanes& rate, double h,
+                   StateAtLanes& next) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    next.x[i] = state.x[i] + h * rate.velocity_x[i];
+    next.y[i] = state.y[i] + h * rate.velocity_y[i];
+    next.speed[i] = state.speed[i] + h * rate.acceleration[i];
+    next.heading[i] = state.heading[i] + h * rate.turn_rate[i];
+  }
+}
+
+/// The candidate next state of every lane, the control that leads there, and why the step may
+/// be refused.
+struct StepAtLanes {
+  ControlAtLanes control;  ///< at the state the step starts from: what the run records
+  StateAtLanes next;
+  Lanes stage_collided;  ///< 1 where a command failed, at the start or at a Runge-Kutta stage
+  Lanes finite, hits;
+};
+
+void euler_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+  RateAtLanes rate;
+  rate_at_lanes(problem, state, s.control, rate);
+  advance_lanes(state, rate, problem.settings.dt, s.next);
+  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+}
+
+/// simulation.cpp's rk4_step: the controller re-evaluated at each stage, a stage inside a disc a
+/// collision.
+void rk4_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+  const double dt = problem.settings.dt;
+  RateAtLanes k1, k2, k3, k4;
+  rate_at_lanes(problem, state, s.control, k1);
+  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+  auto stage = [&](const RateAtLanes& slope, double h, RateAtLanes& out) {
+    StateAtLanes at;
+    advance_lanes(state, slope, h, at);
+    FieldAtLanes field;
+    field_at_lanes(problem, at.x, at.y, field);
+    ControlAtLanes u;
+    command_at_lanes(problem, at, field, u);
+    rate_at_lanes(problem, at, u, out);
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      s.stage_collided[i] = u.valid[i] == 0.0 ? 1.0 : s.stage_collided[i];
+    }
+  };
+  stage(k1, dt / 2, k2);
+  stage(k2, dt / 2, k3);
+  stage(k3, dt, k4);
+  RateAtLanes mean;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    mean.velocity_x[i] =
+        (k1.velocity_x[i] + 2.0 * k2.velocity_x[i] + 2.0 * k3.velocity_x[i] + k4.velocity_x[i]) /
+        6.0;
+    mean.velocity_y[i] =
+        (k1.velocity_y[i] + 2.0 * k2.velocity_y[i] + 2.0 * k3.velocity_y[i] + k4.velocity_y[i]) /
+        6.0;
+    mean.acceleration[i] = (k1.acceleration[i] + 2.0 * k2.acceleration[i] +
+                            2.0 * k3.acceleration[i] + k4.acceleration[i]) /
+                           6.0;
+    mean.turn_rate[i] =
+        (k1.turn_rate[i] + 2.0 * k2.turn_rate[i] + 2.0 * k3.turn_rate[i] + k4.turn_rate[i]) / 6.0;
+  }
+  advance_lanes(state, mean, dt, s.next);
+}
+
+/// simulation.cpp's capped(): the step's displacement shortened to at most `fraction` of the
+/// clearance it starts from.
+void cap_step(double fraction, const StateAtLanes& state, const FieldAtLanes& field,
+              StepAtLanes& s) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = s.next.x[i] - state.x[i];
+    const double dy = s.next.y[i] - state.y[i];
+    const double length = std::sqrt(dx * dx + dy * dy);
+    const double allowed = fraction * field.least_clearance[i];
+    const bool long_step = length > allowed;
+    const double scale = allowed / length;
+    s.next.x[i] = long_step ? state.x[i] + dx * scale : s.next.x[i];
+    s.next.y[i] = long_step ? state.y[i] + dy * scale : s.next.y[i];
+  }
+}
+
+/// Whether the end of each lane's step touches a disc.
+void check_endpoints(const KernelProblem& problem, StepAtLanes& s) {
   const std::size_t discs = problem.disc_x.size();
   for (std::size_t d = 0; d < discs; ++d) {
     const double cx = problem.disc_x[d];
     const double cy = problem.disc_y[d];
     const double r2 = problem.disc_radius[d] * problem.disc_radius[d];
     for (std::size_t i = 0; i < kLanes; ++i) {
-      const double vx = s.next_x[i] - cx;
-      const double vy = s.next_y[i] - cy;
+      const double vx = s.next.x[i] - cx;
+      const double vy = s.next.y[i] - cy;
       s.hits[i] = vx * vx + vy * vy <= r2 ? 1.0 : s.hits[i];
     }
+  }
+}
+
+/// Whether the segment each lane's step moves along touches a disc (simulation.cpp's
+/// segment_touches_any): the disc's centre projected onto the segment, clamped to its ends.
+void check_segments(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+  const std::size_t discs = problem.disc_x.size();
+  for (std::size_t d = 0; d < discs; ++d) {
+    const double cx = problem.disc_x[d];
+    const double cy = problem.disc_y[d];
+    const double r2 = problem.disc_radius[d] * problem.disc_radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double ax = state.x[i];
+      const double ay = state.y[i];
+      const double along_x = s.next.x[i] - ax;
+      const double along_y = s.next.y[i] - ay;
+      const double length_squared = along_x * along_x + along_y * along_y;
+      const double projection = ((cx - ax) * along_x + (cy - ay) * along_y) / length_squared;
+      const double t = length_squared > 0.0 ? std::clamp(projection, 0.0, 1.0) : 0.0;
+      const double vx = (ax + t * along_x) - cx;
+      const double vy = (ay + t * along_y) - cy;
+      s.hits[i] = vx * vx + vy * vy <= r2 ? 1.0 : s.hits[i];
+    }
+  }
+}
+
+void check_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
+                                        s.next.y[i], s.next.speed[i], s.next.heading[i]);
+    s.finite[i] = finite ? 1.0 : 0.0;
+    s.hits[i] = 0.0;
+  }
+  switch (problem.settings.collision) {
+    case CollisionCheck::endpoint:
+      check_endpoints(problem, s);
+      break;
+    case CollisionCheck::swept:
+      check_segments(problem, state, s);
+      break;
   }
 }
 
@@ -200,9 +432,10 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool live = active[i] != 0.0;
     const bool stop = at_goal[i] != 0.0;
+    const bool stage_collided = s.stage_collided[i] != 0.0;
     const bool finite = s.finite[i] != 0.0;
-    const bool taken = live & !stop & finite & (s.hits[i] == 0.0);
-    const double status = stop ? 3.0 : finite ? 1.0 : 2.0;
+    const bool taken = live & !stop & !stage_collided & finite & (s.hits[i] == 0.0);
+    const double status = stop ? 3.0 : (stage_collided | finite) ? 1.0 : 2.0;
     take[i] = taken ? 1.0 : 0.0;
     b.status[i] = (live & !taken) ? status : b.status[i];
     b.least_clearance[i] =
@@ -211,29 +444,46 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
   }
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool taken = take[i] != 0.0;
+    const double u1 = s.control.first[i];
+    const double u2 = s.control.second[i];
     const double bx = b.x[i] - gx;
     const double by = b.y[i] - gy;
-    const double ax = s.next_x[i] - gx;
-    const double ay = s.next_y[i] - gy;
+    const double ax = s.next.x[i] - gx;
+    const double ay = s.next.y[i] - gy;
     b.crossings[i] += taken ? ray_crossing(bx, by, ax, ay) : 0.0;
-    const double dx = s.next_x[i] - b.x[i];
-    const double dy = s.next_y[i] - b.y[i];
+    const double dx = s.next.x[i] - b.x[i];
+    const double dy = s.next.y[i] - b.y[i];
     const double length = std::sqrt(dx * dx + dy * dy);
-    const double effort = (s.control_x[i] * s.control_x[i] + s.control_y[i] * s.control_y[i]) * dt;
-    const bool inside = distance_between(s.next_x[i], s.next_y[i], gx, gy) <= tolerance;
+    const double effort = (u1 * u1 + u2 * u2) * dt;
+    const bool inside = distance_between(s.next.x[i], s.next.y[i], gx, gy) <= tolerance;
+    const bool still = length <= still_length;
     b.time_near[i] += (taken & (field.least_clearance[i] < safety)) ? dt : 0.0;
     b.path_length[i] += taken ? length : 0.0;
-    b.still_from[i] = (taken & (length > still_length)) ? step + 1.0 : b.still_from[i];
+    b.still_from[i] = (taken & !still) ? step + 1.0 : b.still_from[i];
+    b.still_steps[i] =
+        taken ? ((still & !inside) ? b.still_steps[i] + 1.0 : 0.0) : b.still_steps[i];
     b.control_effort[i] += taken ? effort : 0.0;
-    b.turn_effort[i] += taken ? turning * std::abs(s.control_y[i]) * dt : 0.0;
+    b.turn_effort[i] += taken ? turning * std::abs(u2) * dt : 0.0;
     b.first_inside[i] =
         (taken & inside & (b.first_inside[i] < 0.0)) ? step + 1.0 : b.first_inside[i];
     b.settled_from[i] = (taken & !inside) ? step + 2.0 : b.settled_from[i];
     b.steps[i] = taken ? step + 1.0 : b.steps[i];
-    b.x[i] = taken ? s.next_x[i] : b.x[i];
-    b.y[i] = taken ? s.next_y[i] : b.y[i];
-    b.speed[i] = taken ? s.next_speed[i] : b.speed[i];
-    b.heading[i] = taken ? s.next_heading[i] : b.heading[i];
+    b.x[i] = taken ? s.next.x[i] : b.x[i];
+    b.y[i] = taken ? s.next.y[i] : b.y[i];
+    b.speed[i] = taken ? s.next.speed[i] : b.speed[i];
+    b.heading[i] = taken ? s.next.heading[i] : b.heading[i];
+  }
+}
+
+/// Ends the lanes whose run would escape a stall now, as simulation.cpp's watch_for_stall would
+/// after step k, unless that was the last step: simulate() runs those starts instead.
+void watch_for_stalls(const KernelProblem& problem, int k, Lanes& active, LaneBlock& b) {
+  if (!problem.escapes || k + 1 >= problem.settings.steps) return;
+  const auto window = static_cast<double>(window_steps(problem.settings));
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool escapes = (active[i] != 0.0) & (b.still_steps[i] >= window);
+    b.needs_exact[i] = escapes ? 1.0 : b.needs_exact[i];
+    active[i] = escapes ? 0.0 : active[i];
   }
 }
 
@@ -302,6 +552,8 @@ void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
     b.settled_from[i] = distance <= tolerance ? 0.0 : 1.0;
     b.still_from[i] = 0.0;
     b.oscillating_from[i] = -1.0;
+    b.still_steps[i] = 0.0;
+    b.needs_exact[i] = 0.0;
   }
 }
 
@@ -324,18 +576,28 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
   start_lanes(problem, block, active);
   WindowAnchor anchor;
   if (closes_window(0, problem.settings)) close_window(problem, 0, active, anchor, block);
+  StateAtLanes state;
   FieldAtLanes field;
   StepAtLanes step;
   for (int k = 0; k < problem.settings.steps; ++k) {
     if (std::none_of(active.begin(), active.end(), [](double a) { return a != 0.0; })) break;
-    field_at_lanes(problem, block.x, block.y, field);
-    if (problem.unicycle) {
-      unicycle_step(problem, block, field, step);
-    } else {
-      integrator_step(problem, block, field, step);
+    state = {block.x, block.y, block.speed, block.heading};
+    field_at_lanes(problem, state.x, state.y, field);
+    command_at_lanes(problem, state, field, step.control);
+    switch (problem.settings.integrator) {
+      case Integrator::euler:
+        euler_step(problem, state, step);
+        break;
+      case Integrator::rk4:
+        rk4_step(problem, state, step);
+        break;
     }
-    check_step(problem, step);
+    if (problem.settings.max_step_fraction) {
+      cap_step(*problem.settings.max_step_fraction, state, field, step);
+    }
+    check_step(problem, state, step);
     accept_step(problem, k, field, step, active, block);
+    watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);
     }

@@ -23,37 +23,22 @@ using detail::KernelTerm;
 using detail::kLanes;
 using detail::LaneBlock;
 
-/// Sets the robot's part of `problem`; false for a robot the kernel does not simulate: the
-/// kernel has the lab's unicycle law only, without limits.
-bool flatten_robot(const Robot& robot, KernelProblem& problem) {
-  return std::visit(overloaded{
-                        [](const IntegratorRobot&) { return true; },
-                        [&](const UnicycleRobot& unicycle) {
-                          const UnicycleLimits& limits = unicycle.limits;
-                          if (unicycle.controller != UnicycleController::lab ||
-                              std::isfinite(limits.speed) || std::isfinite(limits.turn_rate) ||
-                              std::isfinite(limits.acceleration)) {
-                            return false;
-                          }
-                          problem.unicycle = true;
-                          problem.speed_gain = unicycle.speed_gain;
-                          problem.heading_gain = unicycle.heading_gain;
-                          return true;
-                        },
-                    },
-                    robot);
+/// Sets the robot's part of `problem`: the kernel has every robot, controller and limit.
+void flatten_robot(const Robot& robot, KernelProblem& problem) {
+  std::visit(overloaded{
+                 [&](const IntegratorRobot&) { problem.unicycle.reset(); },
+                 [&](const UnicycleRobot& unicycle) { problem.unicycle = unicycle; },
+             },
+             robot);
 }
 
 /// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
 /// the batch runs simulate() for each start instead.
 std::optional<KernelProblem> flatten(const SimulationInput& input) {
-  const SimulationSettings& settings = input.settings;
-  if (settings.integrator != Integrator::euler || settings.collision != CollisionCheck::endpoint ||
-      settings.max_step_fraction || settings.escape.method != EscapeMethod::none) {
-    return std::nullopt;
-  }
   KernelProblem problem;
-  if (!flatten_robot(input.robot, problem)) return std::nullopt;
+  flatten_robot(input.robot, problem);
+  const EscapeSettings& escape = input.settings.escape;
+  problem.escapes = escape.method != EscapeMethod::none && escape.max_escapes > 0;
   const Environment& environment = input.field.environment;
   problem.goal_x = environment.goal.x();
   problem.goal_y = environment.goal.y();
@@ -150,24 +135,28 @@ RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start,
   return run;
 }
 
+/// The summary simulate() gives for `start`.
+RunSummary run_exactly(SimulationInput& input, const RobotState& start) {
+  input.start = start;
+  SimulationResult result = simulate(input);
+  result.metrics.min_clearance.clear();
+  return std::move(static_cast<RunSummary&>(result));
+}
+
 /// Runs block `index` of the starts into `results` with the exact simulator, one start at a time.
 void run_block_exactly(const SimulationInput& prototype, std::span<const RobotState> starts,
                        std::size_t index, std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
   SimulationInput input = prototype;
-  for (std::size_t i = first; i < first + count; ++i) {
-    input.start = starts[i];
-    SimulationResult result = simulate(input);
-    result.metrics.min_clearance.clear();
-    results[i] = std::move(static_cast<RunSummary&>(result));
-  }
+  for (std::size_t i = first; i < first + count; ++i) results[i] = run_exactly(input, starts[i]);
 }
 
-/// Runs block `index` of the starts into `results`.
-void run_block(const KernelProblem& problem, LaneFunction kernel,
-               std::span<const RobotState> starts, std::size_t index,
-               std::vector<RunSummary>& results) {
+/// Runs block `index` of the starts into `results` through the kernel, and through simulate()
+/// the starts the kernel left to it; returns how many it left.
+std::size_t run_block(const SimulationInput& prototype, const KernelProblem& problem,
+                      LaneFunction kernel, std::span<const RobotState> starts, std::size_t index,
+                      std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
   LaneBlock block;
@@ -180,9 +169,21 @@ void run_block(const KernelProblem& problem, LaneFunction kernel,
     block.heading[i] = start.heading;
   }
   kernel(problem, block);
+  std::size_t exact = 0;
+  std::optional<SimulationInput> input;
   for (std::size_t i = 0; i < count; ++i) {
-    results[first + i] = summarise_lane(problem, starts[first + i], block, i);
+    const RobotState& start = starts[first + i];
+    if (block.needs_exact[i] != 0.0) {
+      // Only an escape leaves the kernel's path, and only for the starts that stall: simulate()
+      // runs those with their escapes, and the kernel's result stands for every other start.
+      if (!input) input = prototype;
+      results[first + i] = run_exactly(*input, start);
+      ++exact;
+    } else {
+      results[first + i] = summarise_lane(problem, start, block, i);
+    }
   }
+  return exact;
 }
 
 }  // namespace
@@ -212,11 +213,14 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
+      std::size_t exact = 0;
       if (problem) {
-        run_block(*problem, kernel, starts, b, results);
+        exact = run_block(prototype, *problem, kernel, starts, b, results);
       } else {
         run_block_exactly(prototype, starts, b, results);
+        exact = std::min<std::size_t>(kLanes, starts.size() - b * kLanes);
       }
+      if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }
     const std::lock_guard lock(mutex);

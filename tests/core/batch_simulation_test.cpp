@@ -1,80 +1,18 @@
 #include "apfield/core/batch_simulation.h"
 
 #include <atomic>
-#include <cmath>
-#include <map>
-#include <numbers>
 
+#include "support/batch_expectations.h"
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
 namespace {
 
+using testing::expect_batch_matches_exact;
+using testing::grid_starts;
 using testing::lab_integrator_one_point_obstacle;
 using testing::lab_unicycle_two_disc_obstacles;
-
-/// Starts at the centres of an n x n grid over [0, 10]^2, with the prototype's speed and heading.
-std::vector<RobotState> grid_starts(const SimulationInput& prototype, int n) {
-  std::vector<RobotState> starts;
-  for (int row = 0; row < n; ++row) {
-    for (int column = 0; column < n; ++column) {
-      RobotState start = prototype.start;
-      start.position = {(column + 0.5) * 10.0 / n, (row + 0.5) * 10.0 / n};
-      starts.push_back(start);
-    }
-  }
-  return starts;
-}
-
-void expect_near_optional(const std::optional<double>& a, const std::optional<double>& b,
-                          double tolerance, const char* what, std::size_t i) {
-  ASSERT_EQ(a.has_value(), b.has_value()) << what << " at start " << i;
-  if (a) {
-    EXPECT_NEAR(*a, *b, tolerance) << what << " at start " << i;
-  }
-}
-
-/// The batch must give what simulate() gives for every start: the same outcome at the same step,
-/// and metrics equal up to the rounding that vectorised maths and reassociation bring. Starts
-/// whose outcome flips on such rounding would be a threshold tie; none occur on these grids.
-void expect_batch_matches_exact(const SimulationInput& prototype, int n, BatchKernel kernel,
-                                std::size_t least_outcomes = 3) {
-  const std::vector<RobotState> starts = grid_starts(prototype, n);
-  const std::optional<std::vector<RunSummary>> batch =
-      simulate_batch(prototype, starts, {.kernel = kernel});
-  ASSERT_TRUE(batch);
-  ASSERT_EQ(batch->size(), starts.size());
-  std::map<Outcome, int> seen;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    SimulationInput input = prototype;
-    input.start = starts[i];
-    const SimulationResult exact = simulate(input);
-    const RunSummary& fast = (*batch)[i];
-    ++seen[exact.outcome];
-    ASSERT_EQ(fast.outcome, exact.outcome) << "start " << i;
-    ASSERT_EQ(fast.outcome_step, exact.outcome_step) << "start " << i;
-    const RunMetrics& a = fast.metrics;
-    const RunMetrics& b = exact.metrics;
-    EXPECT_EQ(a.steps, b.steps) << i;
-    EXPECT_NEAR(a.final_distance, b.final_distance, 1e-9) << i;
-    EXPECT_NEAR(a.path_length, b.path_length, 1e-9) << i;
-    EXPECT_NEAR(a.control_effort, b.control_effort, 1e-6 * (1 + b.control_effort)) << i;
-    EXPECT_NEAR(a.time_near_obstacles, b.time_near_obstacles, 1e-12) << i;
-    EXPECT_NEAR(a.revolutions, b.revolutions, 1e-9) << i;
-    EXPECT_NEAR(a.least_clearance, b.least_clearance, 1e-9) << i;
-    if (std::isfinite(b.final_gradient_norm)) {
-      EXPECT_NEAR(a.final_gradient_norm, b.final_gradient_norm, 1e-9 * (1 + b.final_gradient_norm))
-          << i;
-    }
-    expect_near_optional(a.path_ratio, b.path_ratio, 1e-9, "path_ratio", i);
-    expect_near_optional(a.time_to_reach, b.time_to_reach, 1e-12, "time_to_reach", i);
-    expect_near_optional(a.time_to_settle, b.time_to_settle, 1e-12, "time_to_settle", i);
-    expect_near_optional(a.turn_effort, b.turn_effort, 1e-6, "turn_effort", i);
-    EXPECT_TRUE(a.min_clearance.empty());
-  }
-  EXPECT_GE(seen.size(), least_outcomes) << "the grid should exercise several outcomes";
-}
 
 TEST(SimulateBatch, MatchesTheExactUnicycleRunAtEveryStart) {
   expect_batch_matches_exact(lab_unicycle_two_disc_obstacles(), 24, BatchKernel::automatic);

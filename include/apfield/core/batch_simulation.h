@@ -27,12 +27,14 @@ struct BatchOptions {
                                                                       ///< thread, about 10 times
                                                                       ///< a second
   BatchKernel kernel = BatchKernel::automatic;
+  std::atomic<std::size_t>* exact_runs = nullptr;  ///< when set, counts the starts run by
+                                                   ///< simulate() instead of the kernel
 };
 
 /// Simulates one run from each start with the field, robot and settings of `prototype` (its own
 /// start is ignored), robots side by side in vectorised blocks on every core (a scenario with
-/// terms, controllers or an integrator the kernel does not have runs simulate() per start, on
-/// every core). Each summary is the
+/// terms the kernel does not have runs simulate() per start, on every core; with escapes, the
+/// starts whose runs would escape a stall are run again by simulate()). Each summary is the
 /// one simulate() gives for that start, up to rounding in the last bits, without per-obstacle
 /// clearances (`min_clearance` stays empty; `least_clearance` is filled). Empty when stopped.
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,

@@ -1,0 +1,227 @@
+// The batch kernel's dynamics: every robot and controller with and without limits, both
+// integrators, both collision checks and the step cap, checked start by start against
+// simulate() in every instruction-set build; and escapes, which only the starts that stall take
+// through simulate().
+#include <atomic>
+#include <string>
+#include <tuple>
+
+#include "support/batch_expectations.h"
+#include "support/lab_fixtures.h"
+#include <gtest/gtest.h>
+
+#include "apfield/core/batch_simulation.h"
+
+namespace apfield {
+namespace {
+
+using testing::expect_batch_matches_exact;
+using testing::grid_starts;
+using testing::lab_unicycle_two_disc_obstacles;
+
+/// The robots the kernel steers: the integrator, and the unicycle under each controller.
+enum class Steering { integrator, lab, saturated, offset_point };
+
+std::string name_of(Steering steering) {
+  switch (steering) {
+    case Steering::integrator:
+      return "integrator";
+    case Steering::lab:
+      return "lab";
+    case Steering::saturated:
+      return "saturated";
+    case Steering::offset_point:
+      return "offset_point";
+  }
+  return "";
+}
+
+/// One combination of robot, integrator, collision check, limits and step cap.
+struct Dynamics {
+  Steering steering;
+  Integrator integrator;
+  CollisionCheck collision;
+  bool limited;
+  bool capped;
+};
+
+/// The lab's two-disc workspace run with `dynamics` for the lab's 3 s, in steps of 0.03 s: long
+/// enough for a fast robot to graze a disc between two states, which only the swept check sees.
+/// The saturated controller parks within 0.3 m of the goal; the limits are those of the report's
+/// Figure 5 plus an acceleration limit.
+SimulationInput two_disc_scenario(const Dynamics& dynamics) {
+  SimulationInput input = lab_unicycle_two_disc_obstacles();
+  if (dynamics.steering == Steering::integrator) {
+    input.robot = IntegratorRobot{};
+  } else {
+    UnicycleRobot robot;
+    robot.controller = dynamics.steering == Steering::lab ? UnicycleController::lab
+                       : dynamics.steering == Steering::saturated
+                           ? UnicycleController::saturated
+                           : UnicycleController::offset_point;
+    robot.dead_band = 0.3;
+    robot.offset = 0.5;
+    if (dynamics.limited) robot.limits = {.speed = 1.0, .turn_rate = 6.0, .acceleration = 1.5};
+    input.robot = robot;
+  }
+  input.settings.dt = 0.05;
+  input.settings.steps = 60;
+  input.settings.integrator = dynamics.integrator;
+  input.settings.collision = dynamics.collision;
+  if (dynamics.capped) input.settings.max_step_fraction = 0.5;
+  return input;
+}
+
+class BatchDynamics : public ::testing::TestWithParam<Dynamics> {};
+
+TEST_P(BatchDynamics, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
+  const SimulationInput prototype = two_disc_scenario(GetParam());
+  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
+    SCOPED_TRACE(static_cast<int>(kernel));
+    expect_batch_matches_exact(prototype, 16, kernel, 2);
+  }
+}
+
+TEST_P(BatchDynamics, NeverFallsBackToTheExactSimulator) {
+  const SimulationInput prototype = two_disc_scenario(GetParam());
+  const std::vector<RobotState> starts = grid_starts(prototype, 8);
+  std::atomic<std::size_t> exact_runs{0};
+  ASSERT_TRUE(simulate_batch(prototype, starts, {.exact_runs = &exact_runs}));
+  EXPECT_EQ(exact_runs.load(), 0u);
+}
+
+std::vector<Dynamics> every_combination() {
+  std::vector<Dynamics> all;
+  for (Steering steering :
+       {Steering::integrator, Steering::lab, Steering::saturated, Steering::offset_point}) {
+    for (Integrator integrator : {Integrator::euler, Integrator::rk4}) {
+      for (CollisionCheck collision : {CollisionCheck::endpoint, CollisionCheck::swept}) {
+        for (bool limited : {false, true}) {
+          if (limited && steering == Steering::integrator) continue;  // it has no limits
+          for (bool capped : {false, true}) {
+            all.push_back({steering, integrator, collision, limited, capped});
+          }
+        }
+      }
+    }
+  }
+  return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryCombination, BatchDynamics, ::testing::ValuesIn(every_combination()),
+                         [](const ::testing::TestParamInfo<Dynamics>& combination) {
+                           const Dynamics& d = combination.param;
+                           return name_of(d.steering) +
+                                  (d.integrator == Integrator::rk4 ? "_rk4" : "_euler") +
+                                  (d.collision == CollisionCheck::swept ? "_swept" : "_endpoint") +
+                                  (d.limited ? "_limits" : "") + (d.capped ? "_capped" : "");
+                         });
+
+/// A lattice of 24 small discs every 2 m round the goal, barely repulsive, run for 5 s in steps of
+/// 0.1 s: robots fly past discs between two states, and the swept check ends runs the end-point
+/// check lets through.
+SimulationInput disc_lattice(Steering steering, Integrator integrator, CollisionCheck collision) {
+  SimulationInput input = two_disc_scenario({steering, integrator, collision, false, false});
+  std::vector<Disc>& discs = input.field.environment.obstacles;
+  discs.clear();
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      if (i != 3 || j != 3) discs.push_back({{1.0 + 2.0 * i, 1.0 + 2.0 * j}, 0.15});
+    }
+  }
+  input.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.001}};
+  if (auto* unicycle = std::get_if<UnicycleRobot>(&input.robot)) unicycle->heading_gain = 4.0;
+  // Not pi/4: a robot starting on the goal's diagonal would drive through the goal itself, where
+  // whether it crossed the ray the revolutions are counted from is a rounding tie.
+  input.start.heading = 1.0;
+  input.settings.dt = 0.1;
+  input.settings.steps = 50;
+  return input;
+}
+
+class BatchSweptCollisions : public ::testing::TestWithParam<std::tuple<Steering, Integrator>> {};
+
+TEST_P(BatchSweptCollisions, MatchTheExactRunWhereStepsFlyPastDiscs) {
+  const auto [steering, integrator] = GetParam();
+  const SimulationInput swept = disc_lattice(steering, integrator, CollisionCheck::swept);
+  const SimulationInput endpoint = disc_lattice(steering, integrator, CollisionCheck::endpoint);
+  int caught = 0;
+  for (const RobotState& start : grid_starts(swept, 16)) {
+    SimulationInput a = swept;
+    SimulationInput b = endpoint;
+    a.start = b.start = start;
+    if (simulate(a).metrics.steps != simulate(b).metrics.steps) ++caught;
+  }
+  EXPECT_GT(caught, 0) << "the swept check should end some runs the end-point check does not";
+  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
+    SCOPED_TRACE(static_cast<int>(kernel));
+    expect_batch_matches_exact(swept, 16, kernel, 2);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryRobot, BatchSweptCollisions,
+    ::testing::Combine(::testing::Values(Steering::integrator, Steering::lab, Steering::saturated,
+                                         Steering::offset_point),
+                       ::testing::Values(Integrator::euler, Integrator::rk4)),
+    [](const ::testing::TestParamInfo<std::tuple<Steering, Integrator>>& combination) {
+      return name_of(std::get<0>(combination.param)) +
+             (std::get<1>(combination.param) == Integrator::rk4 ? "_rk4" : "_euler");
+    });
+
+/// A pocket of discs between much of the grid and the goal, open towards the left: starts there
+/// stall in it, the others reach the goal or stop at a disc.
+SimulationInput disc_trap(EscapeMethod method) {
+  SimulationInput input;
+  std::vector<Disc> trap;
+  for (int i = 0; i <= 6; ++i) trap.push_back({{6.0, 3.8 + 0.4 * i}, 0.25});
+  for (int i = 1; i <= 3; ++i) {
+    trap.push_back({{6.0 - 0.4 * i, 3.8}, 0.25});
+    trap.push_back({{6.0 - 0.4 * i, 6.2}, 0.25});
+  }
+  input.field = {.environment = {.goal = {8.5, 5}, .obstacles = trap},
+                 .terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.05}}};
+  input.settings.steps = 1500;
+  input.settings.escape.method = method;
+  return input;
+}
+
+class BatchEscapes : public ::testing::TestWithParam<EscapeMethod> {};
+
+TEST_P(BatchEscapes, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
+  const SimulationInput prototype = disc_trap(GetParam());
+  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
+    SCOPED_TRACE(static_cast<int>(kernel));
+    expect_batch_matches_exact(prototype, 16, kernel, 2);
+  }
+}
+
+/// simulate() runs again exactly the starts whose runs escape a stall before their last step.
+TEST_P(BatchEscapes, RunsOnlyTheStallingStartsExactly) {
+  const SimulationInput prototype = disc_trap(GetParam());
+  const std::vector<RobotState> starts = grid_starts(prototype, 16);
+  std::size_t escaping = 0;
+  for (const RobotState& start : starts) {
+    SimulationInput input = prototype;
+    input.start = start;
+    const SimulationResult exact = simulate(input);
+    if (!exact.escapes.empty() && exact.escapes.front().step < prototype.settings.steps) ++escaping;
+  }
+  std::atomic<std::size_t> exact_runs{0};
+  ASSERT_TRUE(simulate_batch(prototype, starts, {.exact_runs = &exact_runs}));
+  EXPECT_EQ(exact_runs.load(), escaping);
+  EXPECT_GT(escaping, 0u) << "some starts should stall in the trap";
+  EXPECT_LT(escaping, starts.size() / 4) << "most starts should not stall";
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMethods, BatchEscapes,
+                         ::testing::Values(EscapeMethod::random_walk,
+                                           EscapeMethod::virtual_obstacle),
+                         [](const ::testing::TestParamInfo<EscapeMethod>& method) {
+                           return std::string(method.param == EscapeMethod::random_walk
+                                                  ? "random_walk"
+                                                  : "virtual_obstacle");
+                         });
+
+}  // namespace
+}  // namespace apfield
