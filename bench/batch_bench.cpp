@@ -1,6 +1,8 @@
 // Robot-steps per second of the batch kernel on the reference report's two-disc unicycle scenario
-// (the basin-map workload), per instruction-set build and thread count, and of the exact scalar
+// (the basin-map workload), per instruction-set build and thread count; a 400 x 400 map of every
+// robot, integrator and collision check beside the lab's combination; and of the exact scalar
 // simulator for comparison. Run: build/release/bench/batch_bench
+#include <atomic>
 #include <numbers>
 #include <vector>
 
@@ -50,6 +52,39 @@ BENCHMARK(BM_BasinBatch)
     ->Args({400, 1, 0})
     ->Args({400, 1, 1})
     ->Args({200, 1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// Arguments: steering (0 integrator, 1 lab, 2 saturated, 3 offset_point unicycle), integrator
+/// (0 Euler, 1 RK4), collision check (0 end point, 1 swept). The lab's combination is (1, 0, 0).
+void BM_EveryDynamics(benchmark::State& state) {
+  SimulationInput input = two_disc_unicycle();
+  const auto steering = state.range(0);
+  if (steering == 0) {
+    input.robot = IntegratorRobot{};
+  } else {
+    UnicycleRobot robot;
+    robot.controller = steering == 1   ? UnicycleController::lab
+                       : steering == 2 ? UnicycleController::saturated
+                                       : UnicycleController::offset_point;
+    robot.dead_band = 0.1;
+    input.robot = robot;
+  }
+  input.settings.integrator = state.range(1) == 0 ? Integrator::euler : Integrator::rk4;
+  input.settings.collision = state.range(2) == 0 ? CollisionCheck::endpoint : CollisionCheck::swept;
+  const std::vector<RobotState> starts = grid(400);
+  std::atomic<std::size_t> exact_runs{0};
+  const BatchOptions options{.threads = 1, .exact_runs = &exact_runs};
+  for (auto _ : state) benchmark::DoNotOptimize(simulate_batch(input, starts, options));
+  const double robot_steps = static_cast<double>(starts.size()) * input.settings.steps;
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["exact_runs"] = static_cast<double>(exact_runs.load());
+}
+BENCHMARK(BM_EveryDynamics)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {0, 1}})
+    ->ArgNames({"steering", "rk4", "swept"})
+    ->Iterations(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -108,9 +108,10 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
   }
 }
 
-/// Every lane's state: the block's, or a Runge-Kutta stage's.
+/// Every lane's state: the block's, or a Runge-Kutta stage's, with the direction it heads in.
 struct StateAtLanes {
   Lanes x, y, speed, heading;
+  Lanes cos_heading, sin_heading;  ///< unicycle only: filled by orient()
 };
 
 /// Every lane's command, as controller.cpp gives it: (ux, uy) for the integrator, (u1, u2) for
@@ -124,11 +125,13 @@ struct RateAtLanes {
   Lanes velocity_x, velocity_y, acceleration, turn_rate;
 };
 
-/// cos and sin of every lane's heading, each in a loop of its own: in one loop GCC fuses them
-/// into sincos, which has no vector form, and the whole loop falls back to scalar code.
-void heading_directions(const StateAtLanes& state, Lanes& cos_heading, Lanes& sin_heading) {
-  for (std::size_t i = 0; i < kLanes; ++i) cos_heading[i] = std::cos(state.heading[i]);
-  for (std::size_t i = 0; i < kLanes; ++i) sin_heading[i] = std::sin(state.heading[i]);
+/// Fills cos and sin of every lane's heading, once per state for its rate and the offset point's
+/// controller. Each in a loop of its own: in one loop GCC fuses them into sincos, which has no
+/// vector form, and the whole loop falls back to scalar code.
+void orient(const KernelProblem& problem, StateAtLanes& state) {
+  if (!problem.unicycle) return;
+  for (std::size_t i = 0; i < kLanes; ++i) state.cos_heading[i] = std::cos(state.heading[i]);
+  for (std::size_t i = 0; i < kLanes; ++i) state.sin_heading[i] = std::sin(state.heading[i]);
 }
 
 /// theta/2 - thetaref/2 wrapped into [-pi/2, pi/2], as robot.cpp's half_heading_error.
@@ -196,8 +199,9 @@ void offset_point_control(const KernelProblem& problem, const UnicycleRobot& rob
   const double k1 = robot.speed_gain;
   const double offset = robot.offset;
   const double speed_limit = robot.limits.speed;
-  Lanes cos_heading, sin_heading, point_x, point_y;
-  heading_directions(state, cos_heading, sin_heading);
+  const Lanes& cos_heading = state.cos_heading;
+  const Lanes& sin_heading = state.sin_heading;
+  Lanes point_x, point_y;
   for (std::size_t i = 0; i < kLanes; ++i) {
     point_x[i] = state.x[i] + offset * cos_heading[i];
     point_y[i] = state.y[i] + offset * sin_heading[i];
@@ -260,11 +264,9 @@ void rate_at_lanes(const KernelProblem& problem, const StateAtLanes& state, cons
     }
     return;
   }
-  Lanes cos_heading, sin_heading;
-  heading_directions(state, cos_heading, sin_heading);
   for (std::size_t i = 0; i < kLanes; ++i) {
-    rate.velocity_x[i] = state.speed[i] * cos_heading[i];
-    rate.velocity_y[i] = state.speed[i] * sin_heading[i];
+    rate.velocity_x[i] = state.speed[i] * state.cos_heading[i];
+    rate.velocity_y[i] = state.speed[i] * state.sin_heading[i];
     rate.acceleration[i] = u.first[i];
     rate.turn_rate[i] = u.second[i];
   }
@@ -307,6 +309,7 @@ void rk4_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLan
   auto stage = [&](const RateAtLanes& slope, double h, RateAtLanes& out) {
     StateAtLanes at;
     advance_lanes(state, slope, h, at);
+    orient(problem, at);
     FieldAtLanes field;
     field_at_lanes(problem, at.x, at.y, field);
     ControlAtLanes u;
@@ -581,7 +584,11 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
   StepAtLanes step;
   for (int k = 0; k < problem.settings.steps; ++k) {
     if (std::none_of(active.begin(), active.end(), [](double a) { return a != 0.0; })) break;
-    state = {block.x, block.y, block.speed, block.heading};
+    state.x = block.x;
+    state.y = block.y;
+    state.speed = block.speed;
+    state.heading = block.heading;
+    orient(problem, state);
     field_at_lanes(problem, state.x, state.y, field);
     command_at_lanes(problem, state, field, step.control);
     switch (problem.settings.integrator) {
