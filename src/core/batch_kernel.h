@@ -13,11 +13,19 @@ namespace apfield::detail {
 /// share the work (which keeps batch results independent of the thread count).
 inline constexpr std::size_t kLanes = 64;
 
-/// One potential term as the kernel sees it: attraction terms by kind, repulsion as a weight on the
-/// sum over all discs.
+/// One potential term as the kernel sees it: its kind and its parameters (potential.h), the ones
+/// its kind does not use left at 0.
 struct KernelTerm {
-  enum class Kind { quadratic, conic, inverse } kind = Kind::quadratic;
-  double weight = 1.0;
+  enum class Kind { quadratic, conic, hybrid, inverse, khatib, ge_cui, vortex, navigation };
+  Kind kind = Kind::quadratic;
+  double weight = 1.0;        ///< alpha, beta, zeta or eta
+  double threshold = 0.0;     ///< hybrid: d*, m
+  double influence = 0.0;     ///< khatib, ge_cui, vortex: rho0, m
+  double exponent = 0.0;      ///< ge_cui: n; navigation: k
+  double bound_x = 0.0;       ///< navigation: the bounding disc's centre, m
+  double bound_y = 0.0;       ///< navigation: the bounding disc's centre, m
+  double bound_radius = 0.0;  ///< navigation: the bounding disc's radius, m
+  std::size_t vortex = 0;     ///< vortex: which of the kernel's sense memories is this term's
 };
 
 /// The scenario the whole batch shares, flattened into plain arrays.
@@ -25,6 +33,7 @@ struct KernelProblem {
   double goal_x = 0.0;
   double goal_y = 0.0;
   std::vector<KernelTerm> terms;
+  std::size_t vortices = 0;  ///< how many of the terms are vortices
   std::vector<double> disc_x, disc_y, disc_radius;
   bool unicycle = false;
   double speed_gain = 1.0;

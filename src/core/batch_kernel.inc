@@ -5,11 +5,13 @@
 // the compiler's fast-math reassociation tells the two apart, in the last bits.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "batch_kernel.h"
 
@@ -42,19 +44,70 @@ inline bool all_finite_bits(Doubles... values) {
   return (... & finite_bit(values)) != 0u;
 }
 
-/// grad U, the least clearance and whether the point touches a disc, at every lane's position.
-struct FieldAtLanes {
-  Lanes gradient_x, gradient_y, repulsion_x, repulsion_y, least_clearance, touching;
+/// The discs that the clearances and the terms of finite range look at this step, in ascending
+/// order of their index in the problem, gathered into arrays of their own.
+struct NearDiscs {
+  std::vector<std::uint32_t> index;
+  std::vector<double> x, y, radius;
+
+  /// Every disc of `problem`.
+  void gather_all(const KernelProblem& problem) {
+    index.clear();
+    for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
+      index.push_back(static_cast<std::uint32_t>(d));
+    }
+    x = problem.disc_x;
+    y = problem.disc_y;
+    radius = problem.disc_radius;
+  }
 };
 
-void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                    FieldAtLanes& out) {
+/// Each lane's sense round each near disc on its current encounter, for one vortex term: +1
+/// clockwise, -1 counterclockwise, 0 none chosen (simulation.cpp's FieldMemory). `discs` lists
+/// the discs of the encounters in ascending order, `senses` holds their lanes: a disc that is not
+/// near any lane has no sense chosen on any.
+struct VortexMemory {
+  std::vector<std::uint32_t> discs;
+  std::vector<std::array<std::int8_t, kLanes>> senses;
+};
+
+/// grad U, the least clearance and whether the point touches a disc (or, with a navigation
+/// function, lies outside its bound: U is infinite there too), at every lane's position.
+struct FieldAtLanes {
+  Lanes gradient_x, gradient_y, least_clearance, touching;
+};
+
+/// The clearance of every lane to every near disc: the least of them, and whether one is touched.
+void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   for (std::size_t i = 0; i < kLanes; ++i) {
-    out.repulsion_x[i] = 0.0;
-    out.repulsion_y[i] = 0.0;
     out.least_clearance[i] = kInfinity;
     out.touching[i] = 0.0;
   }
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double squared = vx * vx + vy * vy;
+      out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
+      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+    }
+  }
+}
+
+/// The sense a vortex sends a robot at (x, y) round the disc at (cx, cy) when none is recorded,
+/// as vortex_sense() chooses it.
+inline double side_sense(const KernelProblem& problem, double cx, double cy, double x, double y) {
+  const double to_goal_x = problem.goal_x - cx;
+  const double to_goal_y = problem.goal_y - cy;
+  return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
+}
+
+void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
+                 const Lanes& y, FieldAtLanes& out) {
+  Lanes sum_x{}, sum_y{};
   const std::size_t discs = problem.disc_x.size();
   for (std::size_t d = 0; d < discs; ++d) {
     const double cx = problem.disc_x[d];
@@ -63,19 +116,155 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = x[i] - cx;
       const double vy = y[i] - cy;
-      const double squared = vx * vx + vy * vy;
-      const double n = std::sqrt(squared);
+      const double n = std::sqrt(vx * vx + vy * vy);
       // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
       // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
       // the lab's order of operations, takes two and four.
       const double clearance = n - r;
       const double scale = 1.0 / (n * clearance * clearance);
-      out.repulsion_x[i] += -vx * scale;
-      out.repulsion_y[i] += -vy * scale;
-      out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
-      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+      sum_x[i] += -vx * scale;
+      sum_y[i] += -vy * scale;
     }
   }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    out.gradient_x[i] += term.weight * sum_x[i];
+    out.gradient_y[i] += term.weight * sum_y[i];
+  }
+}
+
+/// Khatib's FIRAS round every near disc, each times the lane's `factor`, plus its value times
+/// `factor_x`, `factor_y` (the factor's gradient): Khatib's own with 1 and 0, Ge and Cui's with
+/// |p - g|^n.
+void add_firas(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
+               const Lanes& factor, const Lanes& factor_x, const Lanes& factor_y,
+               FieldAtLanes& out) {
+  const double eta = term.weight;
+  const double influence = term.influence;
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double n = std::sqrt(vx * vx + vy * vy);
+      const double rho = n - r;
+      const double excess = 1.0 / rho - 1.0 / influence;
+      const double firas = 0.5 * eta * excess * excess;
+      const double slope = -eta * excess / (rho * rho);
+      const bool within = rho <= influence;
+      out.gradient_x[i] += within ? slope * (vx / n) * factor[i] + firas * factor_x[i] : 0.0;
+      out.gradient_y[i] += within ? slope * (vy / n) * factor[i] + firas * factor_y[i] : 0.0;
+    }
+  }
+}
+
+void add_khatib(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
+                FieldAtLanes& out) {
+  Lanes one, zero;
+  one.fill(1.0);
+  zero.fill(0.0);
+  add_firas(near, term, x, y, one, zero, zero, out);
+}
+
+void add_ge_cui(const KernelProblem& problem, const NearDiscs& near, const KernelTerm& term,
+                const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double n = term.exponent;
+  Lanes factor, factor_x, factor_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - problem.goal_x;
+    const double dy = y[i] - problem.goal_y;
+    const double distance = std::sqrt(dx * dx + dy * dy);
+    factor[i] = std::pow(distance, n);
+    // d/dp |p - g|^n = n |p - g|^(n - 2) (p - g), taken as zero at the goal (potential.cpp).
+    const double slope = n * std::pow(distance, n - 2.0);
+    factor_x[i] = distance > 0.0 ? slope * dx : 0.0;
+    factor_y[i] = distance > 0.0 ? slope * dy : 0.0;
+  }
+  add_firas(near, term, x, y, factor, factor_x, factor_y, out);
+}
+
+/// FIRAS's gradient round every near disc turned by 90 degrees, in the lane's recorded sense or,
+/// with none (or without `memory`), the sense of the side of the line to the goal it is on.
+void add_vortex(const KernelProblem& problem, const NearDiscs& near, const VortexMemory* memory,
+                const KernelTerm& term, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double eta = term.weight;
+  const double influence = term.influence;
+  std::array<std::int8_t, kLanes> none{};
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    const std::array<std::int8_t, kLanes>& recorded = memory ? memory->senses[d] : none;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double n = std::sqrt(vx * vx + vy * vy);
+      const double rho = n - r;
+      const double excess = 1.0 / rho - 1.0 / influence;
+      const double slope = -eta * excess / (rho * rho);
+      const double firas_x = slope * (vx / n);
+      const double firas_y = slope * (vy / n);
+      const double sense = recorded[i] != 0 ? static_cast<double>(recorded[i])
+                                            : side_sense(problem, cx, cy, x[i], y[i]);
+      // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
+      const bool within = rho <= influence;
+      out.gradient_x[i] += within ? sense * firas_y : 0.0;
+      out.gradient_y[i] += within ? -sense * firas_x : 0.0;
+    }
+  }
+}
+
+/// Rimon and Koditschek's navigation function over every disc; a lane outside the bound touches.
+void add_navigation(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
+                    const Lanes& y, FieldAtLanes& out) {
+  Lanes beta, beta_x, beta_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double bx = x[i] - term.bound_x;
+    const double by = y[i] - term.bound_y;
+    beta[i] = term.bound_radius * term.bound_radius - (bx * bx + by * by);
+    beta_x[i] = -2.0 * bx;
+    beta_y[i] = -2.0 * by;
+    out.touching[i] = beta[i] <= 0.0 ? 1.0 : out.touching[i];
+  }
+  const std::size_t discs = problem.disc_x.size();
+  for (std::size_t d = 0; d < discs; ++d) {
+    const double cx = problem.disc_x[d];
+    const double cy = problem.disc_y[d];
+    const double r = problem.disc_radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      // beta and its gradient as a running product: (f g)' = f' g + f g'.
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double beta_i = (vx * vx + vy * vy) - r * r;
+      beta_x[i] = beta_x[i] * beta_i + beta[i] * (2.0 * vx);
+      beta_y[i] = beta_y[i] * beta_i + beta[i] * (2.0 * vy);
+      beta[i] *= beta_i;
+    }
+  }
+  const double k = term.exponent;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - problem.goal_x;
+    const double dy = y[i] - problem.goal_y;
+    const double gamma = dx * dx + dy * dy;
+    const double s = std::pow(gamma, k) + beta[i];
+    const double root = std::pow(s, 1.0 / k);
+    const double gamma_slope = k * std::pow(gamma, k - 1.0);
+    const double phi = gamma / root;
+    const double s_x = gamma_slope * (2.0 * dx) + beta_x[i];
+    const double s_y = gamma_slope * (2.0 * dy) + beta_y[i];
+    out.gradient_x[i] += (2.0 * dx) / root - phi / (k * s) * s_x;
+    out.gradient_y[i] += (2.0 * dy) / root - phi / (k * s) * s_y;
+  }
+}
+
+/// grad U at every lane's position (x, y), which may be any point (a Runge-Kutta stage, an offset
+/// point), as a robot feels it with the vortices' senses `memories` recorded for `near` (see
+/// record_vortex_senses), or as a field sampled without memory when `memories` is null.
+void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
+                    const std::vector<VortexMemory>* memories, const Lanes& x, const Lanes& y,
+                    FieldAtLanes& out) {
+  clearances_at_lanes(near, x, y, out);
   for (std::size_t i = 0; i < kLanes; ++i) {
     out.gradient_x[i] = 0.0;
     out.gradient_y[i] = 0.0;
@@ -98,13 +287,63 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
           out.gradient_y[i] += distance > 0.0 ? w * (dy / distance) : 0.0;
         }
         break;
-      case KernelTerm::Kind::inverse:
+      case KernelTerm::Kind::hybrid:
         for (std::size_t i = 0; i < kLanes; ++i) {
-          out.gradient_x[i] += w * out.repulsion_x[i];
-          out.gradient_y[i] += w * out.repulsion_y[i];
+          const double dx = x[i] - problem.goal_x;
+          const double dy = y[i] - problem.goal_y;
+          const double distance = std::sqrt(dx * dx + dy * dy);
+          const bool quadratic = distance <= term.threshold;
+          const double far = term.threshold * w;
+          out.gradient_x[i] += quadratic ? w * dx : far * (dx / distance);
+          out.gradient_y[i] += quadratic ? w * dy : far * (dy / distance);
         }
         break;
+      case KernelTerm::Kind::inverse:
+        add_inverse(problem, term, x, y, out);
+        break;
+      case KernelTerm::Kind::khatib:
+        add_khatib(near, term, x, y, out);
+        break;
+      case KernelTerm::Kind::ge_cui:
+        add_ge_cui(problem, near, term, x, y, out);
+        break;
+      case KernelTerm::Kind::vortex:
+        add_vortex(problem, near, memories ? &(*memories)[term.vortex] : nullptr, term, x, y, out);
+        break;
+      case KernelTerm::Kind::navigation:
+        add_navigation(problem, term, x, y, out);
+        break;
     }
+  }
+}
+
+/// Fixes each vortex's sense round each near disc on every lane that comes within its influence,
+/// and frees it on the lanes that leave (Integration::record_vortex_senses in simulation.cpp): a
+/// disc that is not near any more is left by every lane. Afterwards `memories` follows `near`.
+void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, const Lanes& x,
+                          const Lanes& y, std::vector<VortexMemory>& memories) {
+  for (const KernelTerm& term : problem.terms) {
+    if (term.kind != KernelTerm::Kind::vortex) continue;
+    VortexMemory& memory = memories[term.vortex];
+    std::vector<std::array<std::int8_t, kLanes>> senses(near.index.size());
+    std::size_t old = 0;
+    for (std::size_t d = 0; d < near.index.size(); ++d) {
+      while (old < memory.discs.size() && memory.discs[old] < near.index[d]) ++old;
+      const bool known = old < memory.discs.size() && memory.discs[old] == near.index[d];
+      std::array<std::int8_t, kLanes> lanes{};
+      if (known) lanes = memory.senses[old];
+      for (std::size_t i = 0; i < kLanes; ++i) {
+        const double vx = x[i] - near.x[d];
+        const double vy = y[i] - near.y[d];
+        const bool leaves = std::sqrt(vx * vx + vy * vy) - near.radius[d] > term.influence;
+        const auto side =
+            static_cast<std::int8_t>(side_sense(problem, near.x[d], near.y[d], x[i], y[i]));
+        lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
+      }
+      senses[d] = lanes;
+    }
+    memory.discs = near.index;
+    memory.senses = std::move(senses);
   }
 }
 
@@ -201,8 +440,10 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     const bool live = active[i] != 0.0;
     const bool stop = at_goal[i] != 0.0;
     const bool finite = s.finite[i] != 0.0;
-    const bool taken = live & !stop & finite & (s.hits[i] == 0.0);
-    const double status = stop ? 3.0 : finite ? 1.0 : 2.0;
+    // Where U is infinite (outside a navigation function's bound) there is no command.
+    const bool refused = field.touching[i] != 0.0;
+    const bool taken = live & !stop & !refused & finite & (s.hits[i] == 0.0);
+    const double status = stop ? 3.0 : (refused | finite) ? 1.0 : 2.0;
     take[i] = taken ? 1.0 : 0.0;
     b.status[i] = (live & !taken) ? status : b.status[i];
     b.least_clearance[i] =
@@ -280,9 +521,9 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
 }
 
 /// The lanes' state 0: a start inside a disc is a collision, a non-finite one a divergence.
-void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
+void start_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b, Lanes& active) {
   FieldAtLanes field;
-  field_at_lanes(problem, b.x, b.y, field);
+  clearances_at_lanes(near, b.x, b.y, field);
   const double tolerance = problem.settings.goal_tolerance;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(b.x[i], b.y[i], b.speed[i], b.heading[i]);
@@ -305,9 +546,9 @@ void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
   }
 }
 
-void finish_lanes(const KernelProblem& problem, LaneBlock& b) {
+void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b) {
   FieldAtLanes field;
-  field_at_lanes(problem, b.x, b.y, field);
+  field_at_lanes(problem, near, nullptr, b.x, b.y, field);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double gx = field.gradient_x[i];
     const double gy = field.gradient_y[i];
@@ -320,15 +561,19 @@ void finish_lanes(const KernelProblem& problem, LaneBlock& b) {
 }  // namespace
 
 void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+  NearDiscs near;
+  near.gather_all(problem);
+  std::vector<VortexMemory> memories(problem.vortices);
   Lanes active{};
-  start_lanes(problem, block, active);
+  start_lanes(problem, near, block, active);
   WindowAnchor anchor;
   if (closes_window(0, problem.settings)) close_window(problem, 0, active, anchor, block);
   FieldAtLanes field;
   StepAtLanes step;
   for (int k = 0; k < problem.settings.steps; ++k) {
     if (std::none_of(active.begin(), active.end(), [](double a) { return a != 0.0; })) break;
-    field_at_lanes(problem, block.x, block.y, field);
+    record_vortex_senses(problem, near, block.x, block.y, memories);
+    field_at_lanes(problem, near, &memories, block.x, block.y, field);
     if (problem.unicycle) {
       unicycle_step(problem, block, field, step);
     } else {
@@ -340,7 +585,7 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
       close_window(problem, k + 1, active, anchor, block);
     }
   }
-  finish_lanes(problem, block);
+  finish_lanes(problem, near, block);
 }
 
 }  // namespace apfield::detail

@@ -44,8 +44,8 @@ bool flatten_robot(const Robot& robot, KernelProblem& problem) {
                     robot);
 }
 
-/// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
-/// the batch runs simulate() for each start instead.
+/// The scenario as the kernel takes it; empty when a robot or a setting is one the kernel does not
+/// have, and the batch runs simulate() for each start instead.
 std::optional<KernelProblem> flatten(const SimulationInput& input) {
   const SimulationSettings& settings = input.settings;
   if (settings.integrator != Integrator::euler || settings.collision != CollisionCheck::endpoint ||
@@ -58,25 +58,46 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
   problem.goal_x = environment.goal.x();
   problem.goal_y = environment.goal.y();
   for (const PotentialTerm& term : input.field.terms) {
+    using Kind = KernelTerm::Kind;
     struct Visitor {
-      std::optional<KernelTerm> operator()(const QuadraticAttraction& t) const {
-        return KernelTerm{KernelTerm::Kind::quadratic, t.weight};
+      std::size_t& vortices;
+      KernelTerm operator()(const QuadraticAttraction& t) const {
+        return {.kind = Kind::quadratic, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const ConicAttraction& t) const {
-        return KernelTerm{KernelTerm::Kind::conic, t.weight};
+      KernelTerm operator()(const ConicAttraction& t) const {
+        return {.kind = Kind::conic, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const InverseRepulsion& t) const {
-        return KernelTerm{KernelTerm::Kind::inverse, t.weight};
+      KernelTerm operator()(const InverseRepulsion& t) const {
+        return {.kind = Kind::inverse, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const HybridAttraction&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const KhatibRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const GeCuiRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const VortexTerm&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const NavigationFunction&) const { return std::nullopt; }
+      KernelTerm operator()(const HybridAttraction& t) const {
+        return {.kind = Kind::hybrid, .weight = t.weight, .threshold = t.threshold};
+      }
+      KernelTerm operator()(const KhatibRepulsion& t) const {
+        return {.kind = Kind::khatib, .weight = t.weight, .influence = t.influence};
+      }
+      KernelTerm operator()(const GeCuiRepulsion& t) const {
+        return {.kind = Kind::ge_cui,
+                .weight = t.weight,
+                .influence = t.influence,
+                .exponent = t.exponent};
+      }
+      KernelTerm operator()(const VortexTerm& t) const {
+        return {.kind = Kind::vortex,
+                .weight = t.weight,
+                .influence = t.influence,
+                .vortex = vortices++};
+      }
+      KernelTerm operator()(const NavigationFunction& t) const {
+        return {.kind = Kind::navigation,
+                .weight = 1.0,
+                .exponent = t.k,
+                .bound_x = t.bound.center.x(),
+                .bound_y = t.bound.center.y(),
+                .bound_radius = t.bound.radius};
+      }
     };
-    const std::optional<KernelTerm> flat = std::visit(Visitor{}, term);
-    if (!flat) return std::nullopt;
-    problem.terms.push_back(*flat);
+    problem.terms.push_back(std::visit(Visitor{problem.vortices}, term));
   }
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());

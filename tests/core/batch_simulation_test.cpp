@@ -103,6 +103,65 @@ TEST(SimulateBatch, MatchesConicAttractionAndStopAtGoal) {
   expect_batch_matches_exact(prototype, 16, BatchKernel::automatic, 2);
 }
 
+/// The lab's two discs and a third with `terms`, for the integrator or the lab's unicycle. The goal
+/// is off the grid's diagonal: a unicycle started on the diagonal with the lab's heading of 45
+/// degrees would drive through the goal, where its winding is a rounding tie.
+SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
+  SimulationInput prototype =
+      unicycle ? lab_unicycle_two_disc_obstacles() : lab_integrator_one_point_obstacle();
+  prototype.field.environment.goal = {6.1, 5.9};
+  prototype.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
+                                           {.center = {6, 4}, .radius = 0.2},
+                                           {.center = {3, 7}, .radius = 0.5}};
+  prototype.field.terms = std::move(terms);
+  return prototype;
+}
+
+/// Every combination of terms, for both robots, in every build of the kernel.
+void expect_every_build_matches(const std::vector<PotentialTerm>& terms,
+                                std::size_t least_outcomes) {
+  for (const bool unicycle : {false, true}) {
+    for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
+      SCOPED_TRACE(::testing::Message() << (unicycle ? "unicycle" : "integrator") << ", kernel "
+                                        << static_cast<int>(kernel));
+      expect_batch_matches_exact(with_terms(terms, unicycle), 14, kernel, least_outcomes);
+    }
+  }
+}
+
+TEST(SimulateBatch, MatchesConicAttractionWithKhatibRepulsion) {
+  expect_every_build_matches(
+      {ConicAttraction{1.0}, KhatibRepulsion{.weight = 1.0, .influence = 1.0}}, 2);
+}
+
+TEST(SimulateBatch, MatchesGeCuiRepulsionOfASquareExponent) {
+  expect_every_build_matches(
+      {QuadraticAttraction{1.0}, GeCuiRepulsion{.weight = 0.5, .influence = 1.0, .exponent = 2.0}},
+      2);
+}
+
+TEST(SimulateBatch, MatchesGeCuiRepulsionOfAFractionalExponent) {
+  expect_every_build_matches(
+      {QuadraticAttraction{1.0}, GeCuiRepulsion{.weight = 0.05, .influence = 1.0, .exponent = 3.5}},
+      2);
+}
+
+TEST(SimulateBatch, MatchesHybridAttractionWithInverseRepulsion) {
+  expect_every_build_matches(
+      {HybridAttraction{.weight = 2.0, .threshold = 2.0}, InverseRepulsion{0.5}}, 2);
+}
+
+TEST(SimulateBatch, MatchesAVortexWithItsSensePerEncounter) {
+  expect_every_build_matches({QuadraticAttraction{1.0}, InverseRepulsion{0.2},
+                              VortexTerm{.weight = 1.0, .influence = 1.0}},
+                             2);
+}
+
+TEST(SimulateBatch, MatchesANavigationFunctionOutsideItsBoundToo) {
+  expect_every_build_matches(
+      {NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 6.0}}}, 2);
+}
+
 TEST(SimulateBatch, EndsDivergingRunsBeforeTheirStateIsNotFinite) {
   SimulationInput prototype = lab_integrator_one_point_obstacle();
   prototype.field.terms = {QuadraticAttraction{1e200}};
