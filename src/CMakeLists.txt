@@ -17,6 +17,7 @@ add_library(apfield_core
   core/metric.cpp
   core/number_format.cpp
   core/obstacle.cpp
+  core/obstacle_index.cpp
   core/controller.cpp
   core/critical_points.cpp
   core/error.cpp

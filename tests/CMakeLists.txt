@@ -54,6 +54,7 @@ apfield_add_test(core_tests
   core/critical_points_test.cpp
   core/error_test.cpp
   core/field_grid_test.cpp
+  core/obstacle_index_test.cpp
   core/obstacle_test.cpp
   core/metric_test.cpp
   core/number_format_test.cpp

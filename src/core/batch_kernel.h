@@ -35,6 +35,10 @@ struct KernelProblem {
   std::vector<KernelTerm> terms;
   std::size_t vortices = 0;  ///< how many of the terms are vortices
   std::vector<double> disc_x, disc_y, disc_radius;
+  /// The discs bucketed, when there are enough of them for it to pay: each step then looks at the
+  /// discs within reach of the block only, except for the terms of infinite range. Null: at all.
+  const ObstacleIndex* index = nullptr;
+  double finite_reach = 0.0;  ///< the largest influence distance of the terms of finite range, m
   bool unicycle = false;
   double speed_gain = 1.0;
   double heading_gain = 10.0;

@@ -50,15 +50,24 @@ struct NearDiscs {
   std::vector<std::uint32_t> index;
   std::vector<double> x, y, radius;
 
-  /// Every disc of `problem`.
-  void gather_all(const KernelProblem& problem) {
-    index.clear();
-    for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
-      index.push_back(static_cast<std::uint32_t>(d));
+  /// The discs of `problem` that `index` lists, or all of them without `index`.
+  void gather(const KernelProblem& problem, const std::vector<std::uint32_t>* listed) {
+    if (listed) {
+      index = *listed;
+    } else {
+      index.clear();
+      for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
+        index.push_back(static_cast<std::uint32_t>(d));
+      }
     }
-    x = problem.disc_x;
-    y = problem.disc_y;
-    radius = problem.disc_radius;
+    x.resize(index.size());
+    y.resize(index.size());
+    radius.resize(index.size());
+    for (std::size_t d = 0; d < index.size(); ++d) {
+      x[d] = problem.disc_x[index[d]];
+      y[d] = problem.disc_y[index[d]];
+      radius[d] = problem.disc_radius[index[d]];
+    }
   }
 };
 
@@ -94,6 +103,65 @@ void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, 
       out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
       out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
     }
+  }
+}
+
+/// The box round the lanes of `lanes` (nonzero), or an empty (NaN) box when there are none.
+Box lanes_box(const Lanes& x, const Lanes& y, const Lanes& lanes) {
+  double x_min = kInfinity, y_min = kInfinity, x_max = -kInfinity, y_max = -kInfinity;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool in = lanes[i] != 0.0;
+    x_min = in & (x[i] < x_min) ? x[i] : x_min;
+    y_min = in & (y[i] < y_min) ? y[i] : y_min;
+    x_max = in & (x[i] > x_max) ? x[i] : x_max;
+    y_max = in & (y[i] > y_max) ? y[i] : y_max;
+  }
+  if (!(x_min <= x_max && y_min <= y_max)) {
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    return {.x_min = none, .y_min = none, .x_max = none, .y_max = none};
+  }
+  return {.x_min = x_min, .y_min = y_min, .x_max = x_max, .y_max = y_max};
+}
+
+/// Gathers into `near` the discs that may be within `reach` of the lanes of `lanes`; every disc
+/// without an index.
+void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, const Lanes& lanes,
+                 double reach, std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  if (!problem.index) {
+    if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
+    return;
+  }
+  problem.index->near(lanes_box(x, y, lanes), reach, scratch);
+  near.gather(problem, &scratch);
+}
+
+/// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
+/// within the reach of the terms of finite range, and those that can be the least clearance where
+/// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
+/// left out is farther than all of that from every lane, so it changes no sum and no least
+/// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
+/// until each such lane has a disc within it.
+void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                        const Lanes& lanes, const Lanes& least, std::vector<std::uint32_t>& scratch,
+                        NearDiscs& near) {
+  double needed = 0.0;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    needed = (lanes[i] != 0.0) & (least[i] > needed) ? least[i] : needed;
+  }
+  double reach = std::max(problem.finite_reach, problem.settings.safety_distance);
+  if (needed < kInfinity) reach = std::max(reach, needed);
+  for (;;) {
+    gather_near(problem, x, y, lanes, reach, scratch, near);
+    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return;
+    FieldAtLanes field;
+    clearances_at_lanes(near, x, y, field);
+    bool resolved = true;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      resolved = resolved &
+                 !((lanes[i] != 0.0) & (least[i] > reach) & !(field.least_clearance[i] <= reach));
+    }
+    if (resolved) return;
+    reach = 2.0 * reach + 1.0;
   }
 }
 
@@ -394,18 +462,17 @@ void unicycle_step(const KernelProblem& problem, const LaneBlock& b, const Field
   }
 }
 
-void check_step(const KernelProblem& problem, StepAtLanes& s) {
+void check_step(const NearDiscs& reachable, StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(s.control_x[i], s.control_y[i], s.next_x[i], s.next_y[i],
                                         s.next_speed[i], s.next_heading[i]);
     s.finite[i] = finite ? 1.0 : 0.0;
     s.hits[i] = 0.0;
   }
-  const std::size_t discs = problem.disc_x.size();
-  for (std::size_t d = 0; d < discs; ++d) {
-    const double cx = problem.disc_x[d];
-    const double cy = problem.disc_y[d];
-    const double r2 = problem.disc_radius[d] * problem.disc_radius[d];
+  for (std::size_t d = 0; d < reachable.index.size(); ++d) {
+    const double cx = reachable.x[d];
+    const double cy = reachable.y[d];
+    const double r2 = reachable.radius[d] * reachable.radius[d];
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = s.next_x[i] - cx;
       const double vy = s.next_y[i] - cy;
@@ -561,9 +628,13 @@ void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock
 }  // namespace
 
 void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
-  NearDiscs near;
-  near.gather_all(problem);
+  NearDiscs near;       // the discs the field at the lanes needs
+  NearDiscs reachable;  // the discs the lanes' next states may touch
+  std::vector<std::uint32_t> scratch;
   std::vector<VortexMemory> memories(problem.vortices);
+  Lanes every;
+  every.fill(1.0);
+  gather_near(problem, block.x, block.y, every, 0.0, scratch, near);
   Lanes active{};
   start_lanes(problem, near, block, active);
   WindowAnchor anchor;
@@ -572,6 +643,7 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
   StepAtLanes step;
   for (int k = 0; k < problem.settings.steps; ++k) {
     if (std::none_of(active.begin(), active.end(), [](double a) { return a != 0.0; })) break;
+    gather_field_discs(problem, block.x, block.y, active, block.least_clearance, scratch, near);
     record_vortex_senses(problem, near, block.x, block.y, memories);
     field_at_lanes(problem, near, &memories, block.x, block.y, field);
     if (problem.unicycle) {
@@ -579,12 +651,14 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     } else {
       integrator_step(problem, block, field, step);
     }
-    check_step(problem, step);
+    gather_near(problem, step.next_x, step.next_y, active, 0.0, scratch, reachable);
+    check_step(reachable, step);
     accept_step(problem, k, field, step, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);
     }
   }
+  gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
   finish_lanes(problem, near, block);
 }
 

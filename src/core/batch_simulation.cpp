@@ -23,6 +23,10 @@ using detail::KernelTerm;
 using detail::kLanes;
 using detail::LaneBlock;
 
+/// Up to this many discs every step of the kernel looks at each of them: gathering the ones within
+/// reach would cost more than it saves.
+constexpr std::size_t kFewDiscs = 32;
+
 /// Sets the robot's part of `problem`; false for a robot the kernel does not simulate: the
 /// kernel has the lab's unicycle law only, without limits.
 bool flatten_robot(const Robot& robot, KernelProblem& problem) {
@@ -99,6 +103,9 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
     };
     problem.terms.push_back(std::visit(Visitor{problem.vortices}, term));
   }
+  for (const KernelTerm& term : problem.terms) {
+    problem.finite_reach = std::max(problem.finite_reach, term.influence);
+  }
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());
     problem.disc_y.push_back(disc.center.y());
@@ -172,14 +179,15 @@ RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start,
 }
 
 /// Runs block `index` of the starts into `results` with the exact simulator, one start at a time.
-void run_block_exactly(const SimulationInput& prototype, std::span<const RobotState> starts,
-                       std::size_t index, std::vector<RunSummary>& results) {
+void run_block_exactly(const SimulationInput& prototype, const ObstacleIndex& obstacles,
+                       std::span<const RobotState> starts, std::size_t index,
+                       std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
   SimulationInput input = prototype;
   for (std::size_t i = first; i < first + count; ++i) {
     input.start = starts[i];
-    SimulationResult result = simulate(input);
+    SimulationResult result = simulate(input, obstacles);
     result.metrics.min_clearance.clear();
     results[i] = std::move(static_cast<RunSummary&>(result));
   }
@@ -211,7 +219,10 @@ void run_block(const KernelProblem& problem, LaneFunction kernel,
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
                                                       std::span<const RobotState> starts,
                                                       const BatchOptions& options) {
-  const std::optional<KernelProblem> problem = flatten(prototype);
+  // Built once per batch, shared by every block and every exact run.
+  const ObstacleIndex obstacles(prototype.field.environment.obstacles);
+  std::optional<KernelProblem> problem = flatten(prototype);
+  if (problem && obstacles.size() > kFewDiscs) problem->index = &obstacles;
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
@@ -236,7 +247,7 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
       if (problem) {
         run_block(*problem, kernel, starts, b, results);
       } else {
-        run_block_exactly(prototype, starts, b, results);
+        run_block_exactly(prototype, obstacles, starts, b, results);
       }
       ++done_blocks;
     }

@@ -2,9 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include "apfield/core/obstacle_index.h"
 
 namespace apfield {
 namespace {
+
+/// Calls visit(i, disc) for the obstacles that may be within `reach` of p in ascending order of i:
+/// through `index` for the ones it holds and then every later one, or every obstacle without it.
+template <typename Visit>
+void for_each_obstacle_within(const Environment& environment, const ObstacleIndex* index,
+                              const Vec2& p, double reach, Visit visit) {
+  const std::vector<Disc>& obstacles = environment.obstacles;
+  std::size_t first_unindexed = 0;
+  if (index) {
+    std::vector<std::uint32_t> near;
+    index->near(p, reach, near);
+    for (const std::uint32_t i : near) visit(std::size_t{i}, obstacles[i]);
+    first_unindexed = index->size();
+  }
+  for (std::size_t i = first_unindexed; i < obstacles.size(); ++i) visit(i, obstacles[i]);
+}
 
 FieldSample sample_quadratic(const QuadraticAttraction& term, const Environment& environment,
                              const Vec2& p) {
@@ -59,41 +78,43 @@ RimDistance rim_distance(const Disc& disc, const Vec2& p) {
 /// FIRAS of every obstacle, each times `factor` with its gradient `factor_gradient`: Khatib's
 /// with factor 1, Ge and Cui's with |p - g|^n.
 FieldSample sample_firas(double eta, double influence, const Environment& environment,
-                         const Vec2& p, double factor, const Vec2& factor_gradient) {
+                         const ObstacleIndex* index, const Vec2& p, double factor,
+                         const Vec2& factor_gradient) {
   FieldSample sum;
-  for (const Disc& disc : environment.obstacles) {
+  for_each_obstacle_within(environment, index, p, influence, [&](std::size_t, const Disc& disc) {
     const RimDistance d = rim_distance(disc, p);
-    if (d.rho > influence) continue;
+    if (d.rho > influence) return;
     const double excess = 1.0 / d.rho - 1.0 / influence;
     const double firas = 0.5 * eta * excess * excess;
     const Vec2 firas_gradient = -eta * excess / (d.rho * d.rho) * d.direction;
     sum.value += firas * factor;
     sum.gradient += firas_gradient * factor + firas * factor_gradient;
-  }
+  });
   return sum;
 }
 
-FieldSample sample_vortex(const VortexTerm& term, const Environment& environment, const Vec2& p,
-                          std::span<const int> senses) {
+FieldSample sample_vortex(const VortexTerm& term, const Environment& environment,
+                          const ObstacleIndex* index, const Vec2& p, std::span<const int> senses) {
   FieldSample sum;
-  for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
-    const Disc& disc = environment.obstacles[i];
-    const RimDistance d = rim_distance(disc, p);
-    if (d.rho > term.influence) continue;
-    const double excess = 1.0 / d.rho - 1.0 / term.influence;
-    const Vec2 firas_gradient = -term.weight * excess / (d.rho * d.rho) * d.direction;
-    const int recorded = i < senses.size() ? senses[i] : 0;
-    const int sense = recorded != 0 ? recorded : vortex_sense(disc, environment.goal, p);
-    // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
-    const Vec2 turned = sense > 0 ? Vec2(firas_gradient.y(), -firas_gradient.x())
-                                  : Vec2(-firas_gradient.y(), firas_gradient.x());
-    sum.gradient += turned;
-  }
+  for_each_obstacle_within(
+      environment, index, p, term.influence, [&](std::size_t i, const Disc& disc) {
+        const RimDistance d = rim_distance(disc, p);
+        if (d.rho > term.influence) return;
+        const double excess = 1.0 / d.rho - 1.0 / term.influence;
+        const Vec2 firas_gradient = -term.weight * excess / (d.rho * d.rho) * d.direction;
+        const int recorded = i < senses.size() ? senses[i] : 0;
+        const int sense = recorded != 0 ? recorded : vortex_sense(disc, environment.goal, p);
+        // The gradient turned by -90 degrees sends the robot (along minus
+        // it) clockwise.
+        const Vec2 turned = sense > 0 ? Vec2(firas_gradient.y(), -firas_gradient.x())
+                                      : Vec2(-firas_gradient.y(), firas_gradient.x());
+        sum.gradient += turned;
+      });
   return sum;
 }
 
 FieldSample sample_ge_cui(const GeCuiRepulsion& term, const Environment& environment,
-                          const Vec2& p) {
+                          const ObstacleIndex* index, const Vec2& p) {
   const Vec2 to_goal = p - environment.goal;
   const double distance = to_goal.norm();
   const double n = term.exponent;
@@ -102,7 +123,7 @@ FieldSample sample_ge_cui(const GeCuiRepulsion& term, const Environment& environ
   // for any n (the robot has arrived).
   const Vec2 factor_gradient =
       distance > 0.0 ? Vec2(n * std::pow(distance, n - 2.0) * to_goal) : Vec2::Zero();
-  return sample_firas(term.weight, term.influence, environment, p, factor, factor_gradient);
+  return sample_firas(term.weight, term.influence, environment, index, p, factor, factor_gradient);
 }
 
 std::optional<FieldSample> sample_navigation(const NavigationFunction& term,
@@ -145,10 +166,16 @@ bool touches_any(std::span<const Disc> obstacles, const Vec2& p) {
                      [&p](const Disc& disc) { return touches(disc, p); });
 }
 
-std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environment& environment,
-                                       const Vec2& p, std::span<const int> vortex_senses) {
+namespace {
+
+/// sample_term() through `index` (null: every obstacle).
+std::optional<FieldSample> sample_indexed_term(const PotentialTerm& term,
+                                               const Environment& environment,
+                                               const ObstacleIndex* index, const Vec2& p,
+                                               std::span<const int> vortex_senses) {
   struct Visitor {
     const Environment& environment;
+    const ObstacleIndex* index;
     const Vec2& p;
     std::span<const int> vortex_senses;
     std::optional<FieldSample> operator()(const QuadraticAttraction& t) const {
@@ -164,31 +191,41 @@ std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environm
       return sample_hybrid(t, environment, p);
     }
     std::optional<FieldSample> operator()(const KhatibRepulsion& t) const {
-      return sample_firas(t.weight, t.influence, environment, p, 1.0, Vec2::Zero());
+      return sample_firas(t.weight, t.influence, environment, index, p, 1.0, Vec2::Zero());
     }
     std::optional<FieldSample> operator()(const GeCuiRepulsion& t) const {
-      return sample_ge_cui(t, environment, p);
+      return sample_ge_cui(t, environment, index, p);
     }
     std::optional<FieldSample> operator()(const VortexTerm& t) const {
-      return sample_vortex(t, environment, p, vortex_senses);
+      return sample_vortex(t, environment, index, p, vortex_senses);
     }
     std::optional<FieldSample> operator()(const NavigationFunction& t) const {
       return sample_navigation(t, environment, p);
     }
   };
-  return std::visit(Visitor{environment, p, vortex_senses}, term);
+  return std::visit(Visitor{environment, index, p, vortex_senses}, term);
+}
+
+}  // namespace
+
+std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environment& environment,
+                                       const Vec2& p, std::span<const int> vortex_senses) {
+  return sample_indexed_term(term, environment, nullptr, p, vortex_senses);
 }
 
 std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p,
                                   const FieldMemory& memory) {
-  if (touches_any(field.environment.obstacles, p)) return std::nullopt;
+  const std::vector<Disc>& obstacles = field.environment.obstacles;
+  if (memory.index ? touches_any(*memory.index, obstacles, p) : touches_any(obstacles, p)) {
+    return std::nullopt;
+  }
   FieldSample total;
   for (std::size_t i = 0; i < field.terms.size(); ++i) {
     const std::span<const int> senses = i < memory.vortex_senses.size()
                                             ? std::span<const int>(memory.vortex_senses[i])
                                             : std::span<const int>();
     const std::optional<FieldSample> part =
-        sample_term(field.terms[i], field.environment, p, senses);
+        sample_indexed_term(field.terms[i], field.environment, memory.index, p, senses);
     if (!part) return std::nullopt;
     total.value += part->value;
     total.gradient += part->gradient;

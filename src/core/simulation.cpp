@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -21,19 +22,28 @@ double distance_to_goal(const SimulationInput& input, const RobotState& state) {
 }
 
 /// Why a run stopped before its last step, if it did.
-std::optional<Outcome> check_start(const SimulationInput& input) {
+std::optional<Outcome> check_start(const SimulationInput& input, const ObstacleIndex& index) {
   if (!is_finite(input.start)) return Outcome::diverged;
-  if (touches_any(input.field.environment.obstacles, input.start.position)) {
+  if (touches_any(index, input.field.environment.obstacles, input.start.position)) {
     return Outcome::collided;
   }
   return std::nullopt;
 }
 
-/// True when the segment from a to b passes through or touches any obstacle.
-bool segment_touches_any(std::span<const Disc> obstacles, const Vec2& a, const Vec2& b) {
+/// True when the segment from a to b passes through or touches any of `obstacles`, which `index`
+/// holds: only the discs within reach of the segment's box can.
+bool segment_touches_any(const ObstacleIndex& index, std::span<const Disc> obstacles, const Vec2& a,
+                         const Vec2& b) {
   const Vec2 along = b - a;
   const double length_squared = along.squaredNorm();
-  return std::any_of(obstacles.begin(), obstacles.end(), [&](const Disc& disc) {
+  std::vector<std::uint32_t> near;
+  index.near(Box{.x_min = std::min(a.x(), b.x()),
+                 .y_min = std::min(a.y(), b.y()),
+                 .x_max = std::max(a.x(), b.x()),
+                 .y_max = std::max(a.y(), b.y())},
+             0.0, near);
+  return std::any_of(near.begin(), near.end(), [&](std::uint32_t i) {
+    const Disc& disc = obstacles[i];
     const double t = length_squared > 0.0
                          ? std::clamp((disc.center - a).dot(along) / length_squared, 0.0, 1.0)
                          : 0.0;
@@ -84,12 +94,15 @@ RobotState capped(std::span<const Disc> obstacles, const RobotState& from, Robot
 /// Runs the steps of one simulation, with its escapes from stalls.
 class Integration {
  public:
-  explicit Integration(const SimulationInput& input)
+  Integration(const SimulationInput& input, const ObstacleIndex& index)
       : input_(input),
         settings_(input.settings),
         obstacles_(input.field.environment.obstacles),
+        index_(index),
         field_(input.field),
-        random_(input.settings.escape.seed) {}
+        random_(input.settings.escape.seed) {
+    memory_.index = &index;
+  }
 
   /// Runs the steps into `trajectory`; returns the outcome when a step was refused.
   std::optional<Outcome> run(Trajectory& trajectory) {
@@ -111,9 +124,10 @@ class Integration {
         *next = capped(obstacles_, current, *next, *settings_.max_step_fraction);
       }
       if (!command_here->allFinite() || !is_finite(*next)) return Outcome::diverged;
-      const bool hits = settings_.collision == CollisionCheck::swept
-                            ? segment_touches_any(obstacles_, current.position, next->position)
-                            : touches_any(obstacles_, next->position);
+      const bool hits =
+          settings_.collision == CollisionCheck::swept
+              ? segment_touches_any(index_, obstacles_, current.position, next->position)
+              : touches_any(index_, obstacles_, next->position);
       if (hits && walking_ > 0) {
         // A random step into an obstacle is not taken (Barraquand and Latombe check every random
         // motion): the robot waits this step out and draws a new direction.
@@ -134,16 +148,28 @@ class Integration {
 
  private:
   /// Fixes each vortex's sense round an obstacle when the robot comes within its influence, and
-  /// frees it when the robot leaves: one sense per encounter.
+  /// frees it when the robot leaves: one sense per encounter. Only the obstacles near the robot
+  /// (and the virtual ones, which the index does not hold) are looked at: a sense is only ever
+  /// set on an obstacle that was near at the last step, and freed once it is not.
   void record_vortex_senses(const Vec2& p) {
     const Environment& environment = field_.environment;
     memory_.vortex_senses.resize(field_.terms.size());
+    near_vortex_.resize(field_.terms.size());
     for (std::size_t t = 0; t < field_.terms.size(); ++t) {
       const auto* vortex = std::get_if<VortexTerm>(&field_.terms[t]);
       if (!vortex) continue;
       std::vector<int>& senses = memory_.vortex_senses[t];
       senses.resize(environment.obstacles.size(), 0);
-      for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
+      std::vector<std::uint32_t>& near = near_vortex_[t];
+      const std::vector<std::uint32_t> before = std::move(near);
+      index_.near(p, vortex->influence, near);
+      for (std::size_t i = index_.size(); i < environment.obstacles.size(); ++i) {
+        near.push_back(static_cast<std::uint32_t>(i));
+      }
+      for (const std::uint32_t i : before) {
+        if (!std::binary_search(near.begin(), near.end(), i)) senses[i] = 0;
+      }
+      for (const std::uint32_t i : near) {
         const Disc& disc = environment.obstacles[i];
         if (clearance(disc, p) > vortex->influence) {
           senses[i] = 0;
@@ -213,8 +239,11 @@ class Integration {
   const SimulationInput& input_;
   const SimulationSettings& settings_;
   std::span<const Disc> obstacles_;  ///< the real ones, for collisions
+  const ObstacleIndex& index_;       ///< the real ones, bucketed
   PotentialField field_;             ///< the field followed, with any virtual obstacles
   FieldMemory memory_;               ///< the vortices' senses on this encounter
+  /// per term, for vortices: the obstacles near the robot at the last step, ascending
+  std::vector<std::vector<std::uint32_t>> near_vortex_;
   std::mt19937_64 random_;
   std::vector<Escape> escapes_;
   int still_steps_ = 0;
@@ -226,10 +255,11 @@ class Integration {
 /// Walks a finished trajectory once, gathering its metrics and the evidence for its outcome.
 class RunMeasurer {
  public:
-  explicit RunMeasurer(const SimulationInput& input)
+  RunMeasurer(const SimulationInput& input, const ObstacleIndex& index)
       : input_(input),
         settings_(input.settings),
         obstacles_(input.field.environment.obstacles),
+        index_(index),
         goal_(input.field.environment.goal) {}
 
   SimulationResult measure(Trajectory trajectory, std::optional<Outcome> stopped) {
@@ -238,14 +268,12 @@ class RunMeasurer {
     const std::vector<RobotState>& states = trajectory.states;
     m.steps = static_cast<int>(trajectory.controls.size());
     m.duration = m.steps * settings_.dt;
-    m.min_clearance.assign(obstacles_.size(), std::numeric_limits<double>::infinity());
-    m.least_clearance = std::numeric_limits<double>::infinity();
+    observe_clearances(states, m);
     OutcomeEvidence evidence{.stopped = stopped, .steps = m.steps};
     const Vec2 start_offset = states.front().position - goal_;
     start_angle_ = std::atan2(start_offset.y(), start_offset.x());
     for (int k = 0; k <= m.steps; ++k) {
       const Vec2& p = states[static_cast<std::size_t>(k)].position;
-      const double least = observe_clearance(p, m);
       const double distance = (p - goal_).norm();
       if (distance <= settings_.goal_tolerance) {
         if (!m.time_to_reach) m.time_to_reach = k * settings_.dt;
@@ -253,12 +281,13 @@ class RunMeasurer {
         evidence.settled_from = k + 1;
       }
       if (k > 0) observe_step(trajectory, k, m, evidence);
-      if (k < m.steps && least < settings_.safety_distance) m.time_near_obstacles += settings_.dt;
+      if (k < m.steps && near_obstacles(p)) m.time_near_obstacles += settings_.dt;
       if (closes_window(k, settings_)) close_window(k, p, distance, m.path_length, evidence);
     }
     const RobotState& last = states.back();
     m.final_distance = (last.position - goal_).norm();
-    const std::optional<Vec2> final_gradient = gradient(input_.field, last.position);
+    const std::optional<Vec2> final_gradient =
+        gradient(input_.field, last.position, {.index = &index_});
     m.final_gradient_norm =
         final_gradient ? final_gradient->norm() : std::numeric_limits<double>::infinity();
     const double straight = (states.front().position - goal_).norm();
@@ -278,15 +307,41 @@ class RunMeasurer {
   }
 
  private:
-  double observe_clearance(const Vec2& p, RunMetrics& m) const {
-    double least = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-      const double c = clearance(obstacles_[i], p);
-      m.min_clearance[i] = std::min(m.min_clearance[i], c);
-      least = std::min(least, c);
+  /// Each obstacle's least clearance from the states, and the least of all. Square roots and the
+  /// subtraction of the radius keep the order of what they round, so the least squared distance
+  /// gives the least clearance to the bit; the loop over the obstacles for each state vectorises.
+  void observe_clearances(const std::vector<RobotState>& states, RunMetrics& m) const {
+    const std::size_t count = obstacles_.size();
+    std::vector<double> x(count), y(count);
+    std::vector<double> least_squared(count, std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < count; ++i) {
+      x[i] = obstacles_[i].center.x();
+      y[i] = obstacles_[i].center.y();
     }
-    m.least_clearance = std::min(m.least_clearance, least);
-    return least;
+    for (const RobotState& state : states) {
+      const double px = state.position.x();
+      const double py = state.position.y();
+      for (std::size_t i = 0; i < count; ++i) {
+        const double dx = px - x[i];
+        const double dy = py - y[i];
+        const double squared = dx * dx + dy * dy;
+        least_squared[i] = squared < least_squared[i] ? squared : least_squared[i];
+      }
+    }
+    m.min_clearance.resize(count);
+    m.least_clearance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < count; ++i) {
+      m.min_clearance[i] = std::sqrt(least_squared[i]) - obstacles_[i].radius;
+      m.least_clearance = std::min(m.least_clearance, m.min_clearance[i]);
+    }
+  }
+
+  /// Whether p is closer than the safety distance to an obstacle: only those near p can be.
+  bool near_obstacles(const Vec2& p) {
+    index_.near(p, settings_.safety_distance, near_);
+    return std::any_of(near_.begin(), near_.end(), [&](std::uint32_t i) {
+      return clearance(obstacles_[i], p) < settings_.safety_distance;
+    });
   }
 
   /// The step that ended in state k.
@@ -332,6 +387,8 @@ class RunMeasurer {
   const SimulationInput& input_;
   const SimulationSettings& settings_;
   const std::vector<Disc>& obstacles_;
+  const ObstacleIndex& index_;
+  std::vector<std::uint32_t> near_;  ///< scratch for near_obstacles()
   Vec2 goal_;
   double start_angle_ = 0.0;
   double crossings_ = 0.0;
@@ -346,18 +403,23 @@ class RunMeasurer {
 }  // namespace
 
 SimulationResult simulate(const SimulationInput& input) {
+  return simulate(input, ObstacleIndex(input.field.environment.obstacles));
+}
+
+SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index) {
   assert(input.settings.dt > 0.0);
   assert(input.settings.steps >= 1 && input.settings.steps <= kMaxSteps);
+  assert(index.size() == input.field.environment.obstacles.size());
   Trajectory trajectory;
   const auto capacity = static_cast<std::size_t>(input.settings.steps);
   trajectory.states.reserve(capacity + 1);
   trajectory.controls.reserve(capacity);
   trajectory.states.push_back(input.start);
 
-  std::optional<Outcome> stopped = check_start(input);
-  Integration integration(input);
+  std::optional<Outcome> stopped = check_start(input, index);
+  Integration integration(input, index);
   if (!stopped) stopped = integration.run(trajectory);
-  SimulationResult result = RunMeasurer(input).measure(std::move(trajectory), stopped);
+  SimulationResult result = RunMeasurer(input, index).measure(std::move(trajectory), stopped);
   result.escapes = std::move(integration).escapes();
   return result;
 }

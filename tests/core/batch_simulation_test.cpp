@@ -162,6 +162,73 @@ TEST(SimulateBatch, MatchesANavigationFunctionOutsideItsBoundToo) {
       {NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 6.0}}}, 2);
 }
 
+/// Many small discs over the grid, enough for the kernel to look them up in its index, none within
+/// 0.3 m of a start: a start on a rim is flung away by a steep field, and its run then turns on
+/// rounding.
+std::vector<Disc> many_discs(const std::vector<RobotState>& starts) {
+  std::vector<Disc> discs;
+  for (int i = 0; i < 400 && discs.size() < 100; ++i) {
+    // A fixed scatter: the fractional parts of multiples of irrational numbers.
+    const Vec2 center{10.0 * std::fmod(0.5 + i * 0.6180339887498949, 1.0),
+                      10.0 * std::fmod(0.25 + i * 0.7548776662466927, 1.0)};
+    const bool clear = std::all_of(starts.begin(), starts.end(), [&](const RobotState& start) {
+      return (start.position - center).norm() > 0.3;
+    });
+    if (clear) discs.push_back({.center = center, .radius = i % 5 == 0 ? 0.0 : 0.05});
+  }
+  return discs;
+}
+
+/// Every build, with `terms` among 100 discs. The attraction is weak, so that the robots that it
+/// holds against a disc rest where the repulsion is gentle: nearer the rim, explicit Euler steps of
+/// 0.01 s overshoot, the robot rattles between discs, and its run turns on rounding. The lab's
+/// unicycle is left out for that reason: at its speed it comes close to rims among so many discs
+/// and is flung off (ResultsAmongManyDiscsDoNotDependOnTheOtherStarts runs it through the index).
+void expect_every_build_matches_among_many_discs(const std::vector<PotentialTerm>& terms) {
+  SimulationInput prototype = with_terms(terms, false);
+  prototype.field.environment.obstacles = many_discs(grid_starts(prototype, 12));
+  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
+    SCOPED_TRACE(::testing::Message() << "kernel " << static_cast<int>(kernel));
+    expect_batch_matches_exact(prototype, 12, kernel, 2);
+  }
+}
+
+TEST(SimulateBatch, MatchesKhatibRepulsionAmongManyDiscs) {
+  expect_every_build_matches_among_many_discs(
+      {QuadraticAttraction{0.1}, KhatibRepulsion{.weight = 0.1, .influence = 0.3}});
+}
+
+TEST(SimulateBatch, MatchesGeCuiRepulsionAndAVortexAmongManyDiscs) {
+  expect_every_build_matches_among_many_discs(
+      {ConicAttraction{0.5}, GeCuiRepulsion{.weight = 0.005, .influence = 0.3, .exponent = 2.0},
+       VortexTerm{.weight = 0.05, .influence = 0.4}});
+}
+
+TEST(SimulateBatch, MatchesInverseRepulsionAmongManyDiscs) {
+  expect_every_build_matches_among_many_discs({QuadraticAttraction{0.1}, InverseRepulsion{0.01},
+                                               KhatibRepulsion{.weight = 0.1, .influence = 0.3}});
+}
+
+/// The discs a block looks at depend on where its other lanes are; the results must not.
+TEST(SimulateBatch, ResultsAmongManyDiscsDoNotDependOnTheOtherStarts) {
+  SimulationInput prototype =
+      with_terms({QuadraticAttraction{1.0}, KhatibRepulsion{.weight = 0.2, .influence = 0.3},
+                  VortexTerm{.weight = 0.2, .influence = 0.4}},
+                 true);
+  const std::vector<RobotState> starts = grid_starts(prototype, 12);
+  prototype.field.environment.obstacles = many_discs(starts);
+  const auto all = simulate_batch(prototype, starts);
+  const std::span<const RobotState> tail(starts.begin() + 37, starts.end());
+  const auto shifted = simulate_batch(prototype, tail);
+  ASSERT_TRUE(all && shifted);
+  for (std::size_t i = 0; i < tail.size(); ++i) {
+    ASSERT_EQ((*all)[i + 37].metrics.path_length, (*shifted)[i].metrics.path_length) << i;
+    ASSERT_EQ((*all)[i + 37].metrics.least_clearance, (*shifted)[i].metrics.least_clearance) << i;
+    ASSERT_EQ((*all)[i + 37].metrics.final_gradient_norm, (*shifted)[i].metrics.final_gradient_norm)
+        << i;
+  }
+}
+
 TEST(SimulateBatch, EndsDivergingRunsBeforeTheirStateIsNotFinite) {
   SimulationInput prototype = lab_integrator_one_point_obstacle();
   prototype.field.terms = {QuadraticAttraction{1e200}};

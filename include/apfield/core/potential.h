@@ -10,6 +10,8 @@
 
 namespace apfield {
 
+class ObstacleIndex;
+
 /// Attraction alpha * |p - g|^2 (the lab's); gradient 2 alpha (p - g).
 struct QuadraticAttraction {
   double weight = 1.0;  ///< alpha, >= 0
@@ -100,6 +102,10 @@ struct FieldMemory {
   /// per term of the field, in its order (empty for all but vortices), per obstacle: +1 clockwise,
   /// -1 counterclockwise, 0 (or missing) none chosen yet
   std::vector<std::vector<int>> vortex_senses;
+  /// The first index->size() obstacles bucketed (obstacle_index.h), built once per scenario: the
+  /// terms of finite range and the touch test then visit only the obstacles within reach, the same
+  /// ones in the same order, so the sample is the same to the bit. Null: every obstacle is visited.
+  const ObstacleIndex* index = nullptr;
 };
 
 /// The value of U and its gradient at one point.

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "apfield/core/obstacle_index.h"
 #include "apfield/core/outcome.h"
 #include "apfield/core/potential.h"
 #include "apfield/core/robot.h"
@@ -123,5 +124,9 @@ struct SimulationResult : RunSummary {
 /// stop_at_goal, at the first state within the goal tolerance. A start inside an obstacle is a
 /// collision at step 0. Preconditions: dt > 0, 1 <= steps <= kMaxSteps.
 SimulationResult simulate(const SimulationInput& input);
+
+/// The same run, looking the obstacles up in `index`, which holds input.field.environment.obstacles
+/// (built once per scenario and shared by its runs): the same result to the bit.
+SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index);
 
 }  // namespace apfield

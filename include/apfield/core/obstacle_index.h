@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "apfield/core/obstacle.h"
+#include "apfield/core/vec2.h"
+
+namespace apfield {
+
+/// A box of the plane, m: the points (x, y) with x_min <= x <= x_max and y_min <= y <= y_max.
+struct Box {
+  double x_min = 0.0;
+  double y_min = 0.0;
+  double x_max = 0.0;
+  double y_max = 0.0;
+};
+
+/// Discs bucketed on a uniform grid of about one disc per cell, built once per scenario, so that
+/// the terms of finite range and the collision checks look only at the discs within reach instead
+/// of at every one. It answers with disc indices in ascending order, so that a sum over its answer
+/// adds the same terms in the same order as a sum over every disc that skips the others.
+class ObstacleIndex {
+ public:
+  /// An index of no discs.
+  ObstacleIndex() = default;
+  /// Buckets `discs`; the index keeps its own copy of them.
+  explicit ObstacleIndex(std::span<const Disc> discs);
+
+  /// How many discs the index holds: indices 0 to size() - 1 of the span it was built from.
+  std::size_t size() const { return discs_.size(); }
+
+  /// Replaces `out` with the indices, ascending, of the discs whose rim may be within `reach` of
+  /// some point of `box` (reach >= 0, m; infinite for every disc). It never leaves out a disc whose
+  /// clearance() from a point of the box is at most `reach`, rounding included; it may hold a few
+  /// more, a little farther.
+  void near(const Box& box, double reach, std::vector<std::uint32_t>& out) const;
+
+  /// The same for the box that is the point p.
+  void near(const Vec2& p, double reach, std::vector<std::uint32_t>& out) const;
+
+  /// True when p is inside or on the rim of one of the discs, as touches() says.
+  bool touches_any(const Vec2& p) const;
+
+ private:
+  /// Calls visit(d) for every disc d that may be within `reach` of `box`, in no particular order
+  /// and possibly more than once.
+  template <typename Visit>
+  void for_each_candidate(const Box& box, double reach, Visit visit) const;
+
+  std::vector<Disc> discs_;
+  double x0_ = 0.0, y0_ = 0.0;  ///< the grid's corner, m
+  double cell_ = 1.0;           ///< the side of a cell, m
+  int columns_ = 0, rows_ = 0;
+  double slack_ = 0.0;  ///< added to every reach, m: more than the rounding of a clearance
+  std::vector<std::uint32_t> cell_start_;  ///< per cell, where its discs begin in cell_discs_
+  std::vector<std::uint32_t> cell_discs_;  ///< the discs overlapping each cell, cell by cell
+};
+
+/// True when p is inside or on the rim of any of `obstacles`, the first index.size() of which
+/// `index` holds; the same answer as touches_any(obstacles, p).
+bool touches_any(const ObstacleIndex& index, std::span<const Disc> obstacles, const Vec2& p);
+
+}  // namespace apfield
