@@ -5,11 +5,13 @@
 // the compiler's fast-math reassociation tells the two apart, in the last bits.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "batch_kernel.h"
 
@@ -42,19 +44,155 @@ inline bool all_finite_bits(Doubles... values) {
   return (... & finite_bit(values)) != 0u;
 }
 
-/// grad U, the least clearance and whether the point touches a disc, at every lane's position.
-struct FieldAtLanes {
-  Lanes gradient_x, gradient_y, repulsion_x, repulsion_y, least_clearance, touching;
+/// The discs that the clearances and the terms of finite range look at this step, in ascending
+/// order of their index in the problem, gathered into arrays of their own.
+struct NearDiscs {
+  std::vector<std::uint32_t> index;
+  std::vector<double> x, y, radius;
+
+  /// The discs of `problem` that `index` lists, or all of them without `index`.
+  void gather(const KernelProblem& problem, const std::vector<std::uint32_t>* listed) {
+    if (listed) {
+      index = *listed;
+    } else {
+      index.clear();
+      for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
+        index.push_back(static_cast<std::uint32_t>(d));
+      }
+    }
+    x.resize(index.size());
+    y.resize(index.size());
+    radius.resize(index.size());
+    for (std::size_t d = 0; d < index.size(); ++d) {
+      x[d] = problem.disc_x[index[d]];
+      y[d] = problem.disc_y[index[d]];
+      radius[d] = problem.disc_radius[index[d]];
+    }
+  }
 };
 
-void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                    FieldAtLanes& out) {
+/// Each lane's sense round each near disc on its current encounter, for one vortex term: +1
+/// clockwise, -1 counterclockwise, 0 none chosen (simulation.cpp's FieldMemory). `discs` lists
+/// the discs near the lanes' states when the senses were recorded, in ascending order, `senses`
+/// holds their lanes: a disc that is not listed has no sense chosen on any lane.
+struct VortexMemory {
+  std::vector<std::uint32_t> discs;
+  std::vector<std::array<std::int8_t, kLanes>> senses;
+};
+
+/// grad U, the least clearance and whether the point touches a disc, at every lane's position;
+/// `infinite` where U is: the point touches a disc, or lies outside a navigation function's bound.
+struct FieldAtLanes {
+  Lanes gradient_x, gradient_y, least_clearance, touching, infinite;
+};
+
+/// The clearance of every lane to every near disc: the least of them, and whether one is touched.
+void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   for (std::size_t i = 0; i < kLanes; ++i) {
-    out.repulsion_x[i] = 0.0;
-    out.repulsion_y[i] = 0.0;
     out.least_clearance[i] = kInfinity;
     out.touching[i] = 0.0;
   }
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double squared = vx * vx + vy * vy;
+      out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
+      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+    }
+  }
+}
+
+/// The box round the lanes of `lanes` (nonzero), or an empty (NaN) box when there are none.
+Box lanes_box(const Lanes& x, const Lanes& y, const Lanes& lanes) {
+  double x_min = kInfinity, y_min = kInfinity, x_max = -kInfinity, y_max = -kInfinity;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool in = lanes[i] != 0.0;
+    x_min = in & (x[i] < x_min) ? x[i] : x_min;
+    y_min = in & (y[i] < y_min) ? y[i] : y_min;
+    x_max = in & (x[i] > x_max) ? x[i] : x_max;
+    y_max = in & (y[i] > y_max) ? y[i] : y_max;
+  }
+  if (!(x_min <= x_max && y_min <= y_max)) {
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    return {.x_min = none, .y_min = none, .x_max = none, .y_max = none};
+  }
+  return {.x_min = x_min, .y_min = y_min, .x_max = x_max, .y_max = y_max};
+}
+
+/// The box round both boxes, either of which may be empty (NaN).
+Box joined(const Box& a, const Box& b) {
+  if (!(a.x_min <= a.x_max)) return b;
+  if (!(b.x_min <= b.x_max)) return a;
+  return {.x_min = std::min(a.x_min, b.x_min),
+          .y_min = std::min(a.y_min, b.y_min),
+          .x_max = std::max(a.x_max, b.x_max),
+          .y_max = std::max(a.y_max, b.y_max)};
+}
+
+/// Gathers into `near` the discs that may be within `reach` of some point of `box`; every disc
+/// without an index.
+void gather_near(const KernelProblem& problem, const Box& box, double reach,
+                 std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  if (!problem.index) {
+    if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
+    return;
+  }
+  problem.index->near(box, reach, scratch);
+  near.gather(problem, &scratch);
+}
+
+/// Gathers into `near` the discs that may be within `reach` of the points (x, y) of the lanes of
+/// `lanes` (nonzero); every disc without an index.
+void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, const Lanes& lanes,
+                 double reach, std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  gather_near(problem, problem.index ? lanes_box(x, y, lanes) : Box{}, reach, scratch, near);
+}
+
+/// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
+/// within the reach of the terms of finite range, and those that can be the least clearance where
+/// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
+/// left out is farther than all of that from every lane, so it changes no sum and no least
+/// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
+/// until each such lane has a disc within it.
+void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                        const Lanes& lanes, const Lanes& least, std::vector<std::uint32_t>& scratch,
+                        NearDiscs& near) {
+  double needed = 0.0;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    needed = (lanes[i] != 0.0) & (least[i] > needed) ? least[i] : needed;
+  }
+  double reach = std::max(problem.finite_reach, problem.settings.safety_distance);
+  if (needed < kInfinity) reach = std::max(reach, needed);
+  for (;;) {
+    gather_near(problem, x, y, lanes, reach, scratch, near);
+    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return;
+    FieldAtLanes field;
+    clearances_at_lanes(near, x, y, field);
+    bool resolved = true;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      resolved = resolved &
+                 !((lanes[i] != 0.0) & (least[i] > reach) & !(field.least_clearance[i] <= reach));
+    }
+    if (resolved) return;
+    reach = 2.0 * reach + 1.0;
+  }
+}
+
+/// The sense a vortex sends a robot at (x, y) round the disc at (cx, cy) when none is recorded,
+/// as vortex_sense() chooses it.
+inline double side_sense(const KernelProblem& problem, double cx, double cy, double x, double y) {
+  const double to_goal_x = problem.goal_x - cx;
+  const double to_goal_y = problem.goal_y - cy;
+  return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
+}
+
+void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
+                 const Lanes& y, FieldAtLanes& out) {
+  Lanes sum_x{}, sum_y{};
   const std::size_t discs = problem.disc_x.size();
   for (std::size_t d = 0; d < discs; ++d) {
     const double cx = problem.disc_x[d];
@@ -63,20 +201,163 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = x[i] - cx;
       const double vy = y[i] - cy;
-      const double squared = vx * vx + vy * vy;
-      const double n = std::sqrt(squared);
+      const double n = std::sqrt(vx * vx + vy * vy);
       // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
       // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
       // the lab's order of operations, takes two and four.
       const double clearance = n - r;
       const double scale = 1.0 / (n * clearance * clearance);
-      out.repulsion_x[i] += -vx * scale;
-      out.repulsion_y[i] += -vy * scale;
-      out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
-      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+      sum_x[i] += -vx * scale;
+      sum_y[i] += -vy * scale;
     }
   }
   for (std::size_t i = 0; i < kLanes; ++i) {
+    out.gradient_x[i] += term.weight * sum_x[i];
+    out.gradient_y[i] += term.weight * sum_y[i];
+  }
+}
+
+/// Khatib's FIRAS round every near disc, each times the lane's `factor`, plus its value times
+/// `factor_x`, `factor_y` (the factor's gradient): Khatib's own with 1 and 0, Ge and Cui's with
+/// |p - g|^n.
+void add_firas(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
+               const Lanes& factor, const Lanes& factor_x, const Lanes& factor_y,
+               FieldAtLanes& out) {
+  const double eta = term.weight;
+  const double influence = term.influence;
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double n = std::sqrt(vx * vx + vy * vy);
+      const double rho = n - r;
+      const double excess = 1.0 / rho - 1.0 / influence;
+      const double firas = 0.5 * eta * excess * excess;
+      const double slope = -eta * excess / (rho * rho);
+      const bool within = rho <= influence;
+      out.gradient_x[i] += within ? slope * (vx / n) * factor[i] + firas * factor_x[i] : 0.0;
+      out.gradient_y[i] += within ? slope * (vy / n) * factor[i] + firas * factor_y[i] : 0.0;
+    }
+  }
+}
+
+void add_khatib(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
+                FieldAtLanes& out) {
+  Lanes one, zero;
+  one.fill(1.0);
+  zero.fill(0.0);
+  add_firas(near, term, x, y, one, zero, zero, out);
+}
+
+void add_ge_cui(const KernelProblem& problem, const NearDiscs& near, const KernelTerm& term,
+                const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double n = term.exponent;
+  Lanes factor, factor_x, factor_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - problem.goal_x;
+    const double dy = y[i] - problem.goal_y;
+    const double distance = std::sqrt(dx * dx + dy * dy);
+    factor[i] = std::pow(distance, n);
+    // d/dp |p - g|^n = n |p - g|^(n - 2) (p - g), taken as zero at the goal (potential.cpp).
+    const double slope = n * std::pow(distance, n - 2.0);
+    factor_x[i] = distance > 0.0 ? slope * dx : 0.0;
+    factor_y[i] = distance > 0.0 ? slope * dy : 0.0;
+  }
+  add_firas(near, term, x, y, factor, factor_x, factor_y, out);
+}
+
+/// FIRAS's gradient round every near disc turned by 90 degrees, in the lane's sense recorded for
+/// that disc or, with none (or without `memory`), the sense of the side of the line to the goal it
+/// is on. The senses are looked up by disc: the field may be sampled away from the lanes' states
+/// (a Runge-Kutta stage, an offset point), among other near discs than the memory's.
+void add_vortex(const KernelProblem& problem, const NearDiscs& near, const VortexMemory* memory,
+                const KernelTerm& term, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double eta = term.weight;
+  const double influence = term.influence;
+  const std::array<std::int8_t, kLanes> none{};
+  const std::size_t remembered = memory ? memory->discs.size() : 0;
+  std::size_t m = 0;  // the first disc of the memory not before near disc d
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    while (m < remembered && memory->discs[m] < near.index[d]) ++m;
+    const bool known = m < remembered && memory->discs[m] == near.index[d];
+    const std::array<std::int8_t, kLanes>& recorded = known ? memory->senses[m] : none;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double n = std::sqrt(vx * vx + vy * vy);
+      const double rho = n - r;
+      const double excess = 1.0 / rho - 1.0 / influence;
+      const double slope = -eta * excess / (rho * rho);
+      const double firas_x = slope * (vx / n);
+      const double firas_y = slope * (vy / n);
+      const double sense = recorded[i] != 0 ? static_cast<double>(recorded[i])
+                                            : side_sense(problem, cx, cy, x[i], y[i]);
+      // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
+      const bool within = rho <= influence;
+      out.gradient_x[i] += within ? sense * firas_y : 0.0;
+      out.gradient_y[i] += within ? -sense * firas_x : 0.0;
+    }
+  }
+}
+
+/// Rimon and Koditschek's navigation function over every disc; infinite outside the bound.
+void add_navigation(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
+                    const Lanes& y, FieldAtLanes& out) {
+  Lanes beta, beta_x, beta_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double bx = x[i] - term.bound_x;
+    const double by = y[i] - term.bound_y;
+    beta[i] = term.bound_radius * term.bound_radius - (bx * bx + by * by);
+    beta_x[i] = -2.0 * bx;
+    beta_y[i] = -2.0 * by;
+    out.infinite[i] = beta[i] <= 0.0 ? 1.0 : out.infinite[i];
+  }
+  const std::size_t discs = problem.disc_x.size();
+  for (std::size_t d = 0; d < discs; ++d) {
+    const double cx = problem.disc_x[d];
+    const double cy = problem.disc_y[d];
+    const double r = problem.disc_radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      // beta and its gradient as a running product: (f g)' = f' g + f g'.
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double beta_i = (vx * vx + vy * vy) - r * r;
+      beta_x[i] = beta_x[i] * beta_i + beta[i] * (2.0 * vx);
+      beta_y[i] = beta_y[i] * beta_i + beta[i] * (2.0 * vy);
+      beta[i] *= beta_i;
+    }
+  }
+  const double k = term.exponent;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - problem.goal_x;
+    const double dy = y[i] - problem.goal_y;
+    const double gamma = dx * dx + dy * dy;
+    const double s = std::pow(gamma, k) + beta[i];
+    const double root = std::pow(s, 1.0 / k);
+    const double gamma_slope = k * std::pow(gamma, k - 1.0);
+    const double phi = gamma / root;
+    const double s_x = gamma_slope * (2.0 * dx) + beta_x[i];
+    const double s_y = gamma_slope * (2.0 * dy) + beta_y[i];
+    out.gradient_x[i] += (2.0 * dx) / root - phi / (k * s) * s_x;
+    out.gradient_y[i] += (2.0 * dy) / root - phi / (k * s) * s_y;
+  }
+}
+
+/// grad U at every lane's position (x, y), which may be any point (a Runge-Kutta stage, an offset
+/// point), as a robot feels it with the vortices' senses `memories` recorded for `near` (see
+/// record_vortex_senses), or as a field sampled without memory when `memories` is null.
+void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
+                    const std::vector<VortexMemory>* memories, const Lanes& x, const Lanes& y,
+                    FieldAtLanes& out) {
+  clearances_at_lanes(near, x, y, out);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    out.infinite[i] = out.touching[i];
     out.gradient_x[i] = 0.0;
     out.gradient_y[i] = 0.0;
   }
@@ -98,13 +379,63 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
           out.gradient_y[i] += distance > 0.0 ? w * (dy / distance) : 0.0;
         }
         break;
-      case KernelTerm::Kind::inverse:
+      case KernelTerm::Kind::hybrid:
         for (std::size_t i = 0; i < kLanes; ++i) {
-          out.gradient_x[i] += w * out.repulsion_x[i];
-          out.gradient_y[i] += w * out.repulsion_y[i];
+          const double dx = x[i] - problem.goal_x;
+          const double dy = y[i] - problem.goal_y;
+          const double distance = std::sqrt(dx * dx + dy * dy);
+          const bool quadratic = distance <= term.threshold;
+          const double far = term.threshold * w;
+          out.gradient_x[i] += quadratic ? w * dx : far * (dx / distance);
+          out.gradient_y[i] += quadratic ? w * dy : far * (dy / distance);
         }
         break;
+      case KernelTerm::Kind::inverse:
+        add_inverse(problem, term, x, y, out);
+        break;
+      case KernelTerm::Kind::khatib:
+        add_khatib(near, term, x, y, out);
+        break;
+      case KernelTerm::Kind::ge_cui:
+        add_ge_cui(problem, near, term, x, y, out);
+        break;
+      case KernelTerm::Kind::vortex:
+        add_vortex(problem, near, memories ? &(*memories)[term.vortex] : nullptr, term, x, y, out);
+        break;
+      case KernelTerm::Kind::navigation:
+        add_navigation(problem, term, x, y, out);
+        break;
     }
+  }
+}
+
+/// Fixes each vortex's sense round each near disc on every lane that comes within its influence,
+/// and frees it on the lanes that leave (Integration::record_vortex_senses in simulation.cpp): a
+/// disc that is not near any more is left by every lane. Afterwards `memories` follows `near`.
+void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, const Lanes& x,
+                          const Lanes& y, std::vector<VortexMemory>& memories) {
+  for (const KernelTerm& term : problem.terms) {
+    if (term.kind != KernelTerm::Kind::vortex) continue;
+    VortexMemory& memory = memories[term.vortex];
+    std::vector<std::array<std::int8_t, kLanes>> senses(near.index.size());
+    std::size_t old = 0;
+    for (std::size_t d = 0; d < near.index.size(); ++d) {
+      while (old < memory.discs.size() && memory.discs[old] < near.index[d]) ++old;
+      const bool known = old < memory.discs.size() && memory.discs[old] == near.index[d];
+      std::array<std::int8_t, kLanes> lanes{};
+      if (known) lanes = memory.senses[old];
+      for (std::size_t i = 0; i < kLanes; ++i) {
+        const double vx = x[i] - near.x[d];
+        const double vy = y[i] - near.y[d];
+        const bool leaves = std::sqrt(vx * vx + vy * vy) - near.radius[d] > term.influence;
+        const auto side =
+            static_cast<std::int8_t>(side_sense(problem, near.x[d], near.y[d], x[i], y[i]));
+        lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
+      }
+      senses[d] = lanes;
+    }
+    memory.discs = near.index;
+    memory.senses = std::move(senses);
   }
 }
 
@@ -115,7 +446,8 @@ struct StateAtLanes {
 };
 
 /// Every lane's command, as controller.cpp gives it: (ux, uy) for the integrator, (u1, u2) for
-/// the unicycle; `valid` is 0 where the robot is inside a disc and cannot command.
+/// the unicycle; `valid` is 0 where the robot cannot command: inside a disc, or outside a
+/// navigation function's bound, where U is infinite.
 struct ControlAtLanes {
   Lanes first, second, valid;
 };
@@ -123,6 +455,25 @@ struct ControlAtLanes {
 /// How fast every lane's state changes, as robot.cpp's rate().
 struct RateAtLanes {
   Lanes velocity_x, velocity_y, acceleration, turn_rate;
+};
+
+/// Samples the field wherever a step needs it besides the lanes' states, at Runge-Kutta stages
+/// and offset points, with the vortices' senses recorded at the lanes' states, as simulate()'s
+/// command() does: each time among the discs near the points it is sampled at, gathered afresh,
+/// since how far those points lie from the states is not known before they are computed.
+struct FieldSampler {
+  const KernelProblem& problem;
+  const Lanes& active;                        ///< the lanes whose points count
+  const std::vector<VortexMemory>& memories;  ///< the senses, per vortex
+  std::vector<std::uint32_t> scratch;
+  NearDiscs near;  ///< the discs near the points last sampled
+
+  /// grad U at every point (x, y) and whether U is infinite there. The least clearances it gives
+  /// count only the discs within the reach of the terms of finite range.
+  void at(const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+    gather_near(problem, x, y, active, problem.finite_reach, scratch, near);
+    field_at_lanes(problem, near, &memories, x, y, out);
+  }
 };
 
 /// Fills cos and sin of every lane's heading, once per state for its rate and the offset point's
@@ -193,8 +544,10 @@ void saturated_control(const KernelProblem& problem, const UnicycleRobot& robot,
 }
 
 /// controller.cpp's feedback linearisation of the point `offset` ahead of the axle, steered by
-/// the field there, or by the field at the robot where that point is inside a disc.
-void offset_point_control(const KernelProblem& problem, const UnicycleRobot& robot,
+/// the field there, or by the field at the robot where U is infinite at that point. It commands
+/// wherever the robot is outside every disc and U is finite at one of the two points: a robot
+/// outside a navigation function's bound still follows a point inside it.
+void offset_point_control(FieldSampler& sampler, const UnicycleRobot& robot,
                           const StateAtLanes& state, const FieldAtLanes& field, ControlAtLanes& u) {
   const double k1 = robot.speed_gain;
   const double offset = robot.offset;
@@ -207,9 +560,11 @@ void offset_point_control(const KernelProblem& problem, const UnicycleRobot& rob
     point_y[i] = state.y[i] + offset * sin_heading[i];
   }
   FieldAtLanes ahead;
-  field_at_lanes(problem, point_x, point_y, ahead);
+  sampler.at(point_x, point_y, ahead);
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool blocked = ahead.touching[i] != 0.0;
+    const bool blocked = ahead.infinite[i] != 0.0;
+    const bool commands = (field.touching[i] == 0.0) & !(blocked & (field.infinite[i] != 0.0));
+    u.valid[i] = commands ? 1.0 : 0.0;
     double wx = -(blocked ? field.gradient_x[i] : ahead.gradient_x[i]);
     double wy = -(blocked ? field.gradient_y[i] : ahead.gradient_y[i]);
     const double norm = std::sqrt(wx * wx + wy * wy);
@@ -225,9 +580,10 @@ void offset_point_control(const KernelProblem& problem, const UnicycleRobot& rob
 
 /// What every lane's robot commands in `state`, where the field is `field` (controller.cpp's
 /// command()): its controller's law within its limits.
-void command_at_lanes(const KernelProblem& problem, const StateAtLanes& state,
-                      const FieldAtLanes& field, ControlAtLanes& u) {
-  for (std::size_t i = 0; i < kLanes; ++i) u.valid[i] = field.touching[i] != 0.0 ? 0.0 : 1.0;
+void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const FieldAtLanes& field,
+                      ControlAtLanes& u) {
+  const KernelProblem& problem = sampler.problem;
+  for (std::size_t i = 0; i < kLanes; ++i) u.valid[i] = field.infinite[i] != 0.0 ? 0.0 : 1.0;
   if (!problem.unicycle) {
     integrator_control(field, u);
     return;
@@ -241,7 +597,7 @@ void command_at_lanes(const KernelProblem& problem, const StateAtLanes& state,
       saturated_control(problem, robot, state, field, u);
       break;
     case UnicycleController::offset_point:
-      offset_point_control(problem, robot, state, field, u);
+      offset_point_control(sampler, robot, state, field, u);
       break;
   }
   const double acceleration = robot.limits.acceleration;
@@ -301,7 +657,8 @@ void euler_step(const KernelProblem& problem, const StateAtLanes& state, StepAtL
 
 /// simulation.cpp's rk4_step: the controller re-evaluated at each stage, a stage inside a disc a
 /// collision.
-void rk4_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+void rk4_step(FieldSampler& sampler, const StateAtLanes& state, StepAtLanes& s) {
+  const KernelProblem& problem = sampler.problem;
   const double dt = problem.settings.dt;
   RateAtLanes k1, k2, k3, k4;
   rate_at_lanes(problem, state, s.control, k1);
@@ -311,9 +668,9 @@ void rk4_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLan
     advance_lanes(state, slope, h, at);
     orient(problem, at);
     FieldAtLanes field;
-    field_at_lanes(problem, at.x, at.y, field);
+    sampler.at(at.x, at.y, field);
     ControlAtLanes u;
-    command_at_lanes(problem, at, field, u);
+    command_at_lanes(sampler, at, field, u);
     rate_at_lanes(problem, at, u, out);
     for (std::size_t i = 0; i < kLanes; ++i) {
       s.stage_collided[i] = u.valid[i] == 0.0 ? 1.0 : s.stage_collided[i];
@@ -355,13 +712,32 @@ void cap_step(double fraction, const StateAtLanes& state, const FieldAtLanes& fi
   }
 }
 
-/// Whether the end of each lane's step touches a disc.
-void check_endpoints(const KernelProblem& problem, StepAtLanes& s) {
-  const std::size_t discs = problem.disc_x.size();
-  for (std::size_t d = 0; d < discs; ++d) {
-    const double cx = problem.disc_x[d];
-    const double cy = problem.disc_y[d];
-    const double r2 = problem.disc_radius[d] * problem.disc_radius[d];
+/// Gathers into `reachable` the discs the lanes' steps may touch: those at their ends, or with the
+/// swept check anywhere along them, which lie in the box round both ends.
+void gather_reachable(const KernelProblem& problem, const StateAtLanes& state, const StepAtLanes& s,
+                      const Lanes& active, std::vector<std::uint32_t>& scratch,
+                      NearDiscs& reachable) {
+  if (!problem.index) {
+    gather_near(problem, Box{}, 0.0, scratch, reachable);
+    return;
+  }
+  Box box = lanes_box(s.next.x, s.next.y, active);
+  switch (problem.settings.collision) {
+    case CollisionCheck::endpoint:
+      break;
+    case CollisionCheck::swept:
+      box = joined(box, lanes_box(state.x, state.y, active));
+      break;
+  }
+  gather_near(problem, box, 0.0, scratch, reachable);
+}
+
+/// Whether the end of each lane's step touches a reachable disc.
+void check_endpoints(const NearDiscs& reachable, StepAtLanes& s) {
+  for (std::size_t d = 0; d < reachable.index.size(); ++d) {
+    const double cx = reachable.x[d];
+    const double cy = reachable.y[d];
+    const double r2 = reachable.radius[d] * reachable.radius[d];
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = s.next.x[i] - cx;
       const double vy = s.next.y[i] - cy;
@@ -370,14 +746,13 @@ void check_endpoints(const KernelProblem& problem, StepAtLanes& s) {
   }
 }
 
-/// Whether the segment each lane's step moves along touches a disc (simulation.cpp's
+/// Whether the segment each lane's step moves along touches a reachable disc (simulation.cpp's
 /// segment_touches_any): the disc's centre projected onto the segment, clamped to its ends.
-void check_segments(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
-  const std::size_t discs = problem.disc_x.size();
-  for (std::size_t d = 0; d < discs; ++d) {
-    const double cx = problem.disc_x[d];
-    const double cy = problem.disc_y[d];
-    const double r2 = problem.disc_radius[d] * problem.disc_radius[d];
+void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepAtLanes& s) {
+  for (std::size_t d = 0; d < reachable.index.size(); ++d) {
+    const double cx = reachable.x[d];
+    const double cy = reachable.y[d];
+    const double r2 = reachable.radius[d] * reachable.radius[d];
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double ax = state.x[i];
       const double ay = state.y[i];
@@ -393,7 +768,8 @@ void check_segments(const KernelProblem& problem, const StateAtLanes& state, Ste
   }
 }
 
-void check_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+void check_step(const KernelProblem& problem, const NearDiscs& reachable, const StateAtLanes& state,
+                StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
                                         s.next.y[i], s.next.speed[i], s.next.heading[i]);
@@ -402,10 +778,10 @@ void check_step(const KernelProblem& problem, const StateAtLanes& state, StepAtL
   }
   switch (problem.settings.collision) {
     case CollisionCheck::endpoint:
-      check_endpoints(problem, s);
+      check_endpoints(reachable, s);
       break;
     case CollisionCheck::swept:
-      check_segments(problem, state, s);
+      check_segments(reachable, state, s);
       break;
   }
 }
@@ -533,9 +909,9 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
 }
 
 /// The lanes' state 0: a start inside a disc is a collision, a non-finite one a divergence.
-void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
+void start_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b, Lanes& active) {
   FieldAtLanes field;
-  field_at_lanes(problem, b.x, b.y, field);
+  clearances_at_lanes(near, b.x, b.y, field);
   const double tolerance = problem.settings.goal_tolerance;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(b.x[i], b.y[i], b.speed[i], b.heading[i]);
@@ -560,13 +936,13 @@ void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
   }
 }
 
-void finish_lanes(const KernelProblem& problem, LaneBlock& b) {
+void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b) {
   FieldAtLanes field;
-  field_at_lanes(problem, b.x, b.y, field);
+  field_at_lanes(problem, near, nullptr, b.x, b.y, field);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double gx = field.gradient_x[i];
     const double gy = field.gradient_y[i];
-    b.final_gradient_norm[i] = field.touching[i] != 0.0 ? kInfinity : std::sqrt(gx * gx + gy * gy);
+    b.final_gradient_norm[i] = field.infinite[i] != 0.0 ? kInfinity : std::sqrt(gx * gx + gy * gy);
     b.least_clearance[i] = std::min(b.least_clearance[i], field.least_clearance[i]);
     b.final_distance[i] = distance_between(b.x[i], b.y[i], problem.goal_x, problem.goal_y);
   }
@@ -575,10 +951,23 @@ void finish_lanes(const KernelProblem& problem, LaneBlock& b) {
 }  // namespace
 
 void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+  NearDiscs near;       // the discs the field at the lanes' states needs
+  NearDiscs reachable;  // the discs the lanes' steps may touch
+  std::vector<std::uint32_t> scratch;
+  std::vector<VortexMemory> memories(problem.vortices);
+  Lanes every;
+  every.fill(1.0);
+  gather_near(problem, block.x, block.y, every, 0.0, scratch, near);
   Lanes active{};
-  start_lanes(problem, block, active);
+  start_lanes(problem, near, block, active);
   WindowAnchor anchor;
   if (closes_window(0, problem.settings)) close_window(problem, 0, active, anchor, block);
+  // The step cap needs each lane's least clearance where it stands, not only where it is below the
+  // least so far: gathered as for a first state, until every lane has its nearest disc.
+  Lanes unknown;
+  unknown.fill(kInfinity);
+  const Lanes& least = problem.settings.max_step_fraction ? unknown : block.least_clearance;
+  FieldSampler sampler{.problem = problem, .active = active, .memories = memories};
   StateAtLanes state;
   FieldAtLanes field;
   StepAtLanes step;
@@ -589,27 +978,31 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     state.speed = block.speed;
     state.heading = block.heading;
     orient(problem, state);
-    field_at_lanes(problem, state.x, state.y, field);
-    command_at_lanes(problem, state, field, step.control);
+    gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
+    record_vortex_senses(problem, near, state.x, state.y, memories);
+    field_at_lanes(problem, near, &memories, state.x, state.y, field);
+    command_at_lanes(sampler, state, field, step.control);
     switch (problem.settings.integrator) {
       case Integrator::euler:
         euler_step(problem, state, step);
         break;
       case Integrator::rk4:
-        rk4_step(problem, state, step);
+        rk4_step(sampler, state, step);
         break;
     }
     if (problem.settings.max_step_fraction) {
       cap_step(*problem.settings.max_step_fraction, state, field, step);
     }
-    check_step(problem, state, step);
+    gather_reachable(problem, state, step, active, scratch, reachable);
+    check_step(problem, reachable, state, step);
     accept_step(problem, k, field, step, active, block);
     watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);
     }
   }
-  finish_lanes(problem, block);
+  gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
+  finish_lanes(problem, near, block);
 }
 
 }  // namespace apfield::detail

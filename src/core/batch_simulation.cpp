@@ -23,6 +23,10 @@ using detail::KernelTerm;
 using detail::kLanes;
 using detail::LaneBlock;
 
+/// Up to this many discs every step of the kernel looks at each of them: gathering the ones within
+/// reach would cost more than it saves.
+constexpr std::size_t kFewDiscs = 32;
+
 /// Sets the robot's part of `problem`: the kernel has every robot, controller and limit.
 void flatten_robot(const Robot& robot, KernelProblem& problem) {
   std::visit(overloaded{
@@ -32,9 +36,9 @@ void flatten_robot(const Robot& robot, KernelProblem& problem) {
              robot);
 }
 
-/// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
-/// the batch runs simulate() for each start instead.
-std::optional<KernelProblem> flatten(const SimulationInput& input) {
+/// The scenario as the kernel takes it: the kernel has every term, robot and setting, and leaves
+/// only escapes to simulate().
+KernelProblem flatten(const SimulationInput& input) {
   KernelProblem problem;
   flatten_robot(input.robot, problem);
   const EscapeSettings& escape = input.settings.escape;
@@ -43,25 +47,49 @@ std::optional<KernelProblem> flatten(const SimulationInput& input) {
   problem.goal_x = environment.goal.x();
   problem.goal_y = environment.goal.y();
   for (const PotentialTerm& term : input.field.terms) {
+    using Kind = KernelTerm::Kind;
     struct Visitor {
-      std::optional<KernelTerm> operator()(const QuadraticAttraction& t) const {
-        return KernelTerm{KernelTerm::Kind::quadratic, t.weight};
+      std::size_t& vortices;
+      KernelTerm operator()(const QuadraticAttraction& t) const {
+        return {.kind = Kind::quadratic, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const ConicAttraction& t) const {
-        return KernelTerm{KernelTerm::Kind::conic, t.weight};
+      KernelTerm operator()(const ConicAttraction& t) const {
+        return {.kind = Kind::conic, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const InverseRepulsion& t) const {
-        return KernelTerm{KernelTerm::Kind::inverse, t.weight};
+      KernelTerm operator()(const InverseRepulsion& t) const {
+        return {.kind = Kind::inverse, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const HybridAttraction&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const KhatibRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const GeCuiRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const VortexTerm&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const NavigationFunction&) const { return std::nullopt; }
+      KernelTerm operator()(const HybridAttraction& t) const {
+        return {.kind = Kind::hybrid, .weight = t.weight, .threshold = t.threshold};
+      }
+      KernelTerm operator()(const KhatibRepulsion& t) const {
+        return {.kind = Kind::khatib, .weight = t.weight, .influence = t.influence};
+      }
+      KernelTerm operator()(const GeCuiRepulsion& t) const {
+        return {.kind = Kind::ge_cui,
+                .weight = t.weight,
+                .influence = t.influence,
+                .exponent = t.exponent};
+      }
+      KernelTerm operator()(const VortexTerm& t) const {
+        return {.kind = Kind::vortex,
+                .weight = t.weight,
+                .influence = t.influence,
+                .vortex = vortices++};
+      }
+      KernelTerm operator()(const NavigationFunction& t) const {
+        return {.kind = Kind::navigation,
+                .weight = 1.0,
+                .exponent = t.k,
+                .bound_x = t.bound.center.x(),
+                .bound_y = t.bound.center.y(),
+                .bound_radius = t.bound.radius};
+      }
     };
-    const std::optional<KernelTerm> flat = std::visit(Visitor{}, term);
-    if (!flat) return std::nullopt;
-    problem.terms.push_back(*flat);
+    problem.terms.push_back(std::visit(Visitor{problem.vortices}, term));
+  }
+  for (const KernelTerm& term : problem.terms) {
+    problem.finite_reach = std::max(problem.finite_reach, term.influence);
   }
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());
@@ -135,27 +163,20 @@ RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start,
   return run;
 }
 
-/// The summary simulate() gives for `start`.
-RunSummary run_exactly(SimulationInput& input, const RobotState& start) {
+/// The summary simulate() gives for `start`, the discs looked up in `obstacles`.
+RunSummary run_exactly(SimulationInput& input, const ObstacleIndex& obstacles,
+                       const RobotState& start) {
   input.start = start;
-  SimulationResult result = simulate(input);
+  SimulationResult result = simulate(input, obstacles);
   result.metrics.min_clearance.clear();
   return std::move(static_cast<RunSummary&>(result));
 }
 
-/// Runs block `index` of the starts into `results` with the exact simulator, one start at a time.
-void run_block_exactly(const SimulationInput& prototype, std::span<const RobotState> starts,
-                       std::size_t index, std::vector<RunSummary>& results) {
-  const std::size_t first = index * kLanes;
-  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
-  SimulationInput input = prototype;
-  for (std::size_t i = first; i < first + count; ++i) results[i] = run_exactly(input, starts[i]);
-}
-
 /// Runs block `index` of the starts into `results` through the kernel, and through simulate()
 /// the starts the kernel left to it; returns how many it left.
-std::size_t run_block(const SimulationInput& prototype, const KernelProblem& problem,
-                      LaneFunction kernel, std::span<const RobotState> starts, std::size_t index,
+std::size_t run_block(const SimulationInput& prototype, const ObstacleIndex& obstacles,
+                      const KernelProblem& problem, LaneFunction kernel,
+                      std::span<const RobotState> starts, std::size_t index,
                       std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
@@ -177,7 +198,7 @@ std::size_t run_block(const SimulationInput& prototype, const KernelProblem& pro
       // Only an escape leaves the kernel's path, and only for the starts that stall: simulate()
       // runs those with their escapes, and the kernel's result stands for every other start.
       if (!input) input = prototype;
-      results[first + i] = run_exactly(*input, start);
+      results[first + i] = run_exactly(*input, obstacles, start);
       ++exact;
     } else {
       results[first + i] = summarise_lane(problem, start, block, i);
@@ -191,7 +212,10 @@ std::size_t run_block(const SimulationInput& prototype, const KernelProblem& pro
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
                                                       std::span<const RobotState> starts,
                                                       const BatchOptions& options) {
-  const std::optional<KernelProblem> problem = flatten(prototype);
+  // Built once per batch, shared by every block and every exact run.
+  const ObstacleIndex obstacles(prototype.field.environment.obstacles);
+  KernelProblem problem = flatten(prototype);
+  if (obstacles.size() > kFewDiscs) problem.index = &obstacles;
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
@@ -213,13 +237,8 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
-      std::size_t exact = 0;
-      if (problem) {
-        exact = run_block(prototype, *problem, kernel, starts, b, results);
-      } else {
-        run_block_exactly(prototype, starts, b, results);
-        exact = std::min<std::size_t>(kLanes, starts.size() - b * kLanes);
-      }
+      const std::size_t exact =
+          run_block(prototype, obstacles, problem, kernel, starts, b, results);
       if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }

@@ -15,9 +15,10 @@
 namespace apfield {
 namespace {
 
-using testing::expect_batch_matches_exact;
+using testing::expect_every_build_matches_exact;
 using testing::grid_starts;
 using testing::lab_unicycle_two_disc_obstacles;
+using testing::many_discs;
 
 /// The robots the kernel steers: the integrator, and the unicycle under each controller.
 enum class Steering { integrator, lab, saturated, offset_point };
@@ -76,10 +77,7 @@ class BatchDynamics : public ::testing::TestWithParam<Dynamics> {};
 
 TEST_P(BatchDynamics, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
   const SimulationInput prototype = two_disc_scenario(GetParam());
-  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
-    SCOPED_TRACE(static_cast<int>(kernel));
-    expect_batch_matches_exact(prototype, 16, kernel, 2);
-  }
+  expect_every_build_matches_exact(prototype, 16, 2);
 }
 
 TEST_P(BatchDynamics, NeverFallsBackToTheExactSimulator) {
@@ -115,6 +113,133 @@ INSTANTIATE_TEST_SUITE_P(EveryCombination, BatchDynamics, ::testing::ValuesIn(ev
                                   (d.integrator == Integrator::rk4 ? "_rk4" : "_euler") +
                                   (d.collision == CollisionCheck::swept ? "_swept" : "_endpoint") +
                                   (d.limited ? "_limits" : "") + (d.capped ? "_capped" : "");
+                         });
+
+/// The fields the matrix below runs: every term of the kernel in at least one.
+enum class Terms {
+  conic_khatib,
+  quadratic_ge_cui,
+  hybrid_inverse,
+  vortex,
+  navigation,
+  khatib_vortex
+};
+
+std::string name_of(Terms terms) {
+  switch (terms) {
+    case Terms::conic_khatib:
+      return "conic_khatib";
+    case Terms::quadratic_ge_cui:
+      return "ge_cui";
+    case Terms::hybrid_inverse:
+      return "hybrid_inverse";
+    case Terms::vortex:
+      return "vortex";
+    case Terms::navigation:
+      return "navigation";
+    case Terms::khatib_vortex:
+      return "khatib_vortex";
+  }
+  return "";
+}
+
+/// The terms of `terms`. Among many discs the attraction and the repulsion are gentler: robots
+/// that a strong attraction holds against a crowd of discs rattle between them in steps of 0.05 s,
+/// and their runs turn on rounding.
+std::vector<PotentialTerm> terms_of(Terms terms, bool many) {
+  const double attraction = many ? 0.1 : 1.0;
+  const double repulsion = many ? 0.1 : 1.0;
+  const double influence = many ? 0.3 : 1.0;
+  switch (terms) {
+    case Terms::conic_khatib:
+      return {ConicAttraction{many ? 0.5 : 1.0},
+              KhatibRepulsion{.weight = repulsion, .influence = influence}};
+    case Terms::quadratic_ge_cui:
+      // |p - g|^2 multiplies the repulsion by up to 60 on the grid.
+      return {
+          QuadraticAttraction{attraction},
+          GeCuiRepulsion{.weight = many ? 0.005 : 0.5, .influence = influence, .exponent = 2.0}};
+    case Terms::hybrid_inverse:
+      return {HybridAttraction{.weight = 2.0 * attraction, .threshold = 2.0},
+              InverseRepulsion{0.5 * repulsion}};
+    case Terms::vortex:
+      // Without inverse repulsion among many discs: the vortex sends robots round the point discs
+      // so close that the inverse term's gradient there is 1e38 and only its exponent is exact.
+      if (many) {
+        return {QuadraticAttraction{attraction}, VortexTerm{.weight = repulsion, .influence = 0.4}};
+      }
+      return {QuadraticAttraction{attraction}, InverseRepulsion{0.2},
+              VortexTerm{.weight = 1.0, .influence = 1.0}};
+    case Terms::navigation:
+      return {NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 6.0}}};
+    case Terms::khatib_vortex:
+      return {QuadraticAttraction{attraction},
+              KhatibRepulsion{.weight = 0.2 * repulsion, .influence = 0.3},
+              VortexTerm{.weight = 0.2 * repulsion, .influence = 0.4}};
+  }
+  return {};
+}
+
+/// One cell of the matrix: terms, robot, integrator, collision check, and few discs or many.
+struct Combination {
+  Terms terms;
+  Steering steering;
+  Integrator integrator;
+  CollisionCheck collision;
+  bool many;
+};
+
+/// The grid's side in the matrix: small, for 192 combinations to run in a few seconds.
+constexpr int kMatrixGrid = 10;
+
+/// `combination` in the terms tests' workspace (three discs, the goal off the grid's diagonal) or
+/// among 100 discs looked up through the kernel's index; the unicycle with limits. Among many discs
+/// the step is capped too: the cap needs each lane's nearest disc, which the index must find. Runs
+/// stop at the goal: a robot on conic attraction steps straight through the goal, where its winding
+/// is a rounding tie.
+SimulationInput matrix_scenario(const Combination& c) {
+  SimulationInput input = two_disc_scenario({c.steering, c.integrator, c.collision, true, c.many});
+  input.field.environment.goal = {6.1, 5.9};
+  input.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
+                                       {.center = {6, 4}, .radius = 0.2},
+                                       {.center = {3, 7}, .radius = 0.5}};
+  if (c.many) input.field.environment.obstacles = many_discs(grid_starts(input, kMatrixGrid));
+  input.field.terms = terms_of(c.terms, c.many);
+  input.settings.stop_at_goal = true;
+  return input;
+}
+
+class BatchMatrix : public ::testing::TestWithParam<Combination> {};
+
+TEST_P(BatchMatrix, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
+  const SimulationInput prototype = matrix_scenario(GetParam());
+  expect_every_build_matches_exact(prototype, kMatrixGrid, 1);
+}
+
+std::vector<Combination> every_cell() {
+  std::vector<Combination> all;
+  for (Terms terms : {Terms::conic_khatib, Terms::quadratic_ge_cui, Terms::hybrid_inverse,
+                      Terms::vortex, Terms::navigation, Terms::khatib_vortex}) {
+    for (Steering steering :
+         {Steering::integrator, Steering::lab, Steering::saturated, Steering::offset_point}) {
+      for (Integrator integrator : {Integrator::euler, Integrator::rk4}) {
+        for (CollisionCheck collision : {CollisionCheck::endpoint, CollisionCheck::swept}) {
+          for (bool many : {false, true})
+            all.push_back({terms, steering, integrator, collision, many});
+        }
+      }
+    }
+  }
+  return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(TermsTimesDynamics, BatchMatrix, ::testing::ValuesIn(every_cell()),
+                         [](const ::testing::TestParamInfo<Combination>& cell) {
+                           const Combination& c = cell.param;
+                           return name_of(c.terms) + "_" + name_of(c.steering) +
+                                  (c.integrator == Integrator::rk4 ? "_rk4" : "_euler") +
+                                  (c.collision == CollisionCheck::swept ? "_swept" : "_endpoint") +
+                                  (c.many ? "_many" : "_few");
                          });
 
 /// A lattice of 24 small discs every 2 m round the goal, barely repulsive, run for 5 s in steps of
@@ -153,10 +278,7 @@ TEST_P(BatchSweptCollisions, MatchTheExactRunWhereStepsFlyPastDiscs) {
     if (simulate(a).metrics.steps != simulate(b).metrics.steps) ++caught;
   }
   EXPECT_GT(caught, 0) << "the swept check should end some runs the end-point check does not";
-  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
-    SCOPED_TRACE(static_cast<int>(kernel));
-    expect_batch_matches_exact(swept, 16, kernel, 2);
-  }
+  expect_every_build_matches_exact(swept, 16, 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -190,10 +312,7 @@ class BatchEscapes : public ::testing::TestWithParam<EscapeMethod> {};
 
 TEST_P(BatchEscapes, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
   const SimulationInput prototype = disc_trap(GetParam());
-  for (BatchKernel kernel : {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline}) {
-    SCOPED_TRACE(static_cast<int>(kernel));
-    expect_batch_matches_exact(prototype, 16, kernel, 2);
-  }
+  expect_every_build_matches_exact(prototype, 16, 2);
 }
 
 /// simulate() runs again exactly the starts whose runs escape a stall before their last step.

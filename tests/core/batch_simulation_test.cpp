@@ -10,9 +10,11 @@ namespace apfield {
 namespace {
 
 using testing::expect_batch_matches_exact;
+using testing::expect_every_build_matches_exact;
 using testing::grid_starts;
 using testing::lab_integrator_one_point_obstacle;
 using testing::lab_unicycle_two_disc_obstacles;
+using testing::many_discs;
 
 TEST(SimulateBatch, MatchesTheExactUnicycleRunAtEveryStart) {
   expect_batch_matches_exact(lab_unicycle_two_disc_obstacles(), 24, BatchKernel::automatic);
@@ -39,6 +41,109 @@ TEST(SimulateBatch, MatchesConicAttractionAndStopAtGoal) {
   prototype.settings.stop_at_goal = true;
   prototype.settings.steps = 800;
   expect_batch_matches_exact(prototype, 16, BatchKernel::automatic, 2);
+}
+
+/// The lab's two discs and a third with `terms`, for the integrator or the lab's unicycle. The goal
+/// is off the grid's diagonal: a unicycle started on the diagonal with the lab's heading of 45
+/// degrees would drive through the goal, where its winding is a rounding tie.
+SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
+  SimulationInput prototype =
+      unicycle ? lab_unicycle_two_disc_obstacles() : lab_integrator_one_point_obstacle();
+  prototype.field.environment.goal = {6.1, 5.9};
+  prototype.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
+                                           {.center = {6, 4}, .radius = 0.2},
+                                           {.center = {3, 7}, .radius = 0.5}};
+  prototype.field.terms = std::move(terms);
+  return prototype;
+}
+
+/// Every combination of terms, for both robots, in every build of the kernel.
+void expect_every_build_matches(const std::vector<PotentialTerm>& terms,
+                                std::size_t least_outcomes) {
+  for (const bool unicycle : {false, true}) {
+    SCOPED_TRACE(unicycle ? "unicycle" : "integrator");
+    expect_every_build_matches_exact(with_terms(terms, unicycle), 14, least_outcomes);
+  }
+}
+
+TEST(SimulateBatch, MatchesConicAttractionWithKhatibRepulsion) {
+  expect_every_build_matches(
+      {ConicAttraction{1.0}, KhatibRepulsion{.weight = 1.0, .influence = 1.0}}, 2);
+}
+
+TEST(SimulateBatch, MatchesGeCuiRepulsionOfASquareExponent) {
+  expect_every_build_matches(
+      {QuadraticAttraction{1.0}, GeCuiRepulsion{.weight = 0.5, .influence = 1.0, .exponent = 2.0}},
+      2);
+}
+
+TEST(SimulateBatch, MatchesGeCuiRepulsionOfAFractionalExponent) {
+  expect_every_build_matches(
+      {QuadraticAttraction{1.0}, GeCuiRepulsion{.weight = 0.05, .influence = 1.0, .exponent = 3.5}},
+      2);
+}
+
+TEST(SimulateBatch, MatchesHybridAttractionWithInverseRepulsion) {
+  expect_every_build_matches(
+      {HybridAttraction{.weight = 2.0, .threshold = 2.0}, InverseRepulsion{0.5}}, 2);
+}
+
+TEST(SimulateBatch, MatchesAVortexWithItsSensePerEncounter) {
+  expect_every_build_matches({QuadraticAttraction{1.0}, InverseRepulsion{0.2},
+                              VortexTerm{.weight = 1.0, .influence = 1.0}},
+                             2);
+}
+
+TEST(SimulateBatch, MatchesANavigationFunctionOutsideItsBoundToo) {
+  expect_every_build_matches(
+      {NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 6.0}}}, 2);
+}
+
+/// Every build, with `terms` among 100 discs. The attraction is weak, so that the robots that it
+/// holds against a disc rest where the repulsion is gentle: nearer the rim, explicit Euler steps of
+/// 0.01 s overshoot, the robot rattles between discs, and its run turns on rounding. The lab's
+/// unicycle is left out for that reason: at its speed it comes close to rims among so many discs
+/// and is flung off (ResultsAmongManyDiscsDoNotDependOnTheOtherStarts runs it through the index).
+void expect_every_build_matches_among_many_discs(const std::vector<PotentialTerm>& terms) {
+  SimulationInput prototype = with_terms(terms, false);
+  prototype.field.environment.obstacles = many_discs(grid_starts(prototype, 12));
+  expect_every_build_matches_exact(prototype, 12, 2);
+}
+
+TEST(SimulateBatch, MatchesKhatibRepulsionAmongManyDiscs) {
+  expect_every_build_matches_among_many_discs(
+      {QuadraticAttraction{0.1}, KhatibRepulsion{.weight = 0.1, .influence = 0.3}});
+}
+
+TEST(SimulateBatch, MatchesGeCuiRepulsionAndAVortexAmongManyDiscs) {
+  expect_every_build_matches_among_many_discs(
+      {ConicAttraction{0.5}, GeCuiRepulsion{.weight = 0.005, .influence = 0.3, .exponent = 2.0},
+       VortexTerm{.weight = 0.05, .influence = 0.4}});
+}
+
+TEST(SimulateBatch, MatchesInverseRepulsionAmongManyDiscs) {
+  expect_every_build_matches_among_many_discs({QuadraticAttraction{0.1}, InverseRepulsion{0.01},
+                                               KhatibRepulsion{.weight = 0.1, .influence = 0.3}});
+}
+
+/// The discs a block looks at depend on where its other lanes are; the results must not.
+TEST(SimulateBatch, ResultsAmongManyDiscsDoNotDependOnTheOtherStarts) {
+  SimulationInput prototype =
+      with_terms({QuadraticAttraction{1.0}, KhatibRepulsion{.weight = 0.2, .influence = 0.3},
+                  VortexTerm{.weight = 0.2, .influence = 0.4}},
+                 true);
+  const std::vector<RobotState> starts = grid_starts(prototype, 12);
+  prototype.field.environment.obstacles = many_discs(starts);
+  const auto all = simulate_batch(prototype, starts);
+  const std::span<const RobotState> tail(starts.begin() + 37, starts.end());
+  const auto shifted = simulate_batch(prototype, tail);
+  ASSERT_TRUE(all && shifted);
+  for (std::size_t i = 0; i < tail.size(); ++i) {
+    ASSERT_EQ((*all)[i + 37].metrics.path_length, (*shifted)[i].metrics.path_length) << i;
+    ASSERT_EQ((*all)[i + 37].metrics.least_clearance, (*shifted)[i].metrics.least_clearance) << i;
+    ASSERT_EQ((*all)[i + 37].metrics.final_gradient_norm, (*shifted)[i].metrics.final_gradient_norm)
+        << i;
+  }
 }
 
 TEST(SimulateBatch, EndsDivergingRunsBeforeTheirStateIsNotFinite) {

@@ -1,6 +1,8 @@
 #include "support/batch_expectations.h"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <optional>
 
@@ -59,27 +61,63 @@ std::vector<RobotState> grid_starts(const SimulationInput& prototype, int n) {
   return starts;
 }
 
+std::vector<Disc> many_discs(const std::vector<RobotState>& starts) {
+  std::vector<Disc> discs;
+  for (int i = 0; i < 400 && discs.size() < 100; ++i) {
+    // A fixed scatter: the fractional parts of multiples of irrational numbers.
+    const Vec2 center{10.0 * std::fmod(0.5 + i * 0.6180339887498949, 1.0),
+                      10.0 * std::fmod(0.25 + i * 0.7548776662466927, 1.0)};
+    const bool clear = std::all_of(starts.begin(), starts.end(), [&](const RobotState& start) {
+      return (start.position - center).norm() > 0.3;
+    });
+    if (clear) discs.push_back({.center = center, .radius = i % 5 == 0 ? 0.0 : 0.05});
+  }
+  return discs;
+}
+
+namespace {
+
 // Starts whose outcome flips on the rounding that vectorised maths and reassociation bring would
 // be a threshold tie; none occur on the grids the tests use.
-void expect_batch_matches_exact(const SimulationInput& prototype, int n, BatchKernel kernel,
-                                std::size_t least_outcomes) {
+void expect_every_match(const SimulationInput& prototype, int n,
+                        std::initializer_list<BatchKernel> kernels, std::size_t least_outcomes) {
   const std::vector<RobotState> starts = grid_starts(prototype, n);
-  const std::optional<std::vector<RunSummary>> batch =
-      simulate_batch(prototype, starts, {.kernel = kernel});
-  ASSERT_TRUE(batch);
-  ASSERT_EQ(batch->size(), starts.size());
+  std::vector<SimulationResult> exact;
   std::map<Outcome, int> seen;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
+  for (const RobotState& start : starts) {
     SimulationInput input = prototype;
-    input.start = starts[i];
-    const SimulationResult exact = simulate(input);
-    const RunSummary& fast = (*batch)[i];
-    ++seen[exact.outcome];
-    ASSERT_EQ(fast.outcome, exact.outcome) << "start " << i;
-    ASSERT_EQ(fast.outcome_step, exact.outcome_step) << "start " << i;
-    expect_metrics_match(fast.metrics, exact.metrics, i);
+    input.start = start;
+    exact.push_back(simulate(input));
+    ++seen[exact.back().outcome];
   }
   EXPECT_GE(seen.size(), least_outcomes) << "the grid should exercise several outcomes";
+  for (const BatchKernel kernel : kernels) {
+    SCOPED_TRACE(::testing::Message() << "kernel " << static_cast<int>(kernel));
+    const std::optional<std::vector<RunSummary>> batch =
+        simulate_batch(prototype, starts, {.kernel = kernel});
+    ASSERT_TRUE(batch);
+    ASSERT_EQ(batch->size(), starts.size());
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const RunSummary& fast = (*batch)[i];
+      ASSERT_EQ(fast.outcome, exact[i].outcome) << "start " << i;
+      ASSERT_EQ(fast.outcome_step, exact[i].outcome_step) << "start " << i;
+      expect_metrics_match(fast.metrics, exact[i].metrics, i);
+    }
+  }
+}
+
+}  // namespace
+
+void expect_batch_matches_exact(const SimulationInput& prototype, int n, BatchKernel kernel,
+                                std::size_t least_outcomes) {
+  expect_every_match(prototype, n, {kernel}, least_outcomes);
+}
+
+void expect_every_build_matches_exact(const SimulationInput& prototype, int n,
+                                      std::size_t least_outcomes) {
+  expect_every_match(prototype, n,
+                     {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline},
+                     least_outcomes);
 }
 
 }  // namespace apfield::testing
