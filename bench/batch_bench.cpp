@@ -1,7 +1,10 @@
 // Robot-steps per second of the batch kernel on the reference report's two-disc unicycle scenario
 // (the basin-map workload), per instruction-set build and thread count, and of the exact scalar
-// simulator for comparison. Run: build/release/bench/batch_bench
+// simulator for comparison; a 400 x 400 map of every combination of terms beside the lab's; and
+// runs among 10 and 10,000 Khatib discs, exact and batched. Run: build/release/bench/batch_bench
+#include <cstdint>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -67,6 +70,107 @@ void BM_ExactRuns(benchmark::State& state) {
       benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ExactRuns)->Unit(benchmark::kMillisecond);
+
+/// The two-disc unicycle scenario with the terms of combination `which` (0 is the lab's).
+SimulationInput combination(std::int64_t which) {
+  SimulationInput input = two_disc_unicycle();
+  const KhatibRepulsion khatib{.weight = 1.0, .influence = 1.0};
+  switch (which) {
+    case 0:
+      break;
+    case 1:
+      input.field.terms = {ConicAttraction{1.0}, khatib};
+      break;
+    case 2:
+      input.field.terms = {QuadraticAttraction{1.0},
+                           GeCuiRepulsion{.weight = 0.5, .influence = 1.0, .exponent = 2.0}};
+      break;
+    case 3:
+      input.field.terms = {QuadraticAttraction{1.0},
+                           GeCuiRepulsion{.weight = 0.05, .influence = 1.0, .exponent = 3.5}};
+      break;
+    case 4:
+      input.field.terms = {HybridAttraction{.weight = 2.0, .threshold = 2.0},
+                           InverseRepulsion{0.5}};
+      break;
+    case 5:
+      input.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.2},
+                           VortexTerm{.weight = 1.0, .influence = 1.0}};
+      break;
+    default:
+      input.field.terms = {
+          NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 7.5}}};
+      break;
+  }
+  return input;
+}
+
+/// Argument: the combination of terms (0 the lab's quadratic + inverse, 1 conic + khatib,
+/// 2 quadratic + ge_cui n = 2, 3 quadratic + ge_cui n = 3.5, 4 hybrid + inverse,
+/// 5 quadratic + inverse + vortex, 6 navigation function), a 400 x 400 map on one thread.
+void BM_TermCombination(benchmark::State& state) {
+  const SimulationInput input = combination(state.range(0));
+  const std::vector<RobotState> starts = grid(400);
+  for (auto _ : state) benchmark::DoNotOptimize(simulate_batch(input, starts, {.threads = 1}));
+  const double robot_steps = static_cast<double>(starts.size()) * input.settings.steps;
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_TermCombination)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The integrator among `count` Khatib discs (rho0 = 0.3 m, radius 0.1 m) scattered over a 100 m
+/// square, drawn to its centre.
+SimulationInput khatib_discs(std::int64_t count) {
+  SimulationInput input;
+  std::mt19937_64 random(42);
+  auto coordinate = [&random] { return 100.0 * static_cast<double>(random() >> 11) * 0x1p-53; };
+  input.field.environment.goal = {50, 50};
+  for (std::int64_t i = 0; i < count; ++i) {
+    input.field.environment.obstacles.push_back(
+        {.center = {coordinate(), coordinate()}, .radius = 0.1});
+  }
+  input.field.terms = {QuadraticAttraction{0.02},
+                       KhatibRepulsion{.weight = 0.05, .influence = 0.3}};
+  return input;
+}
+
+/// Starts on an n x n grid over the 100 m square.
+std::vector<RobotState> square_grid(int n) {
+  std::vector<RobotState> starts;
+  for (int row = 0; row < n; ++row) {
+    for (int column = 0; column < n; ++column) {
+      starts.push_back({.position = {(column + 0.5) * 100.0 / n, (row + 0.5) * 100.0 / n}});
+    }
+  }
+  return starts;
+}
+
+/// Argument: the number of discs. 100 exact runs with the index built once for all of them.
+void BM_KhatibDiscsExact(benchmark::State& state) {
+  SimulationInput input = khatib_discs(state.range(0));
+  const ObstacleIndex index(input.field.environment.obstacles);
+  const std::vector<RobotState> starts = square_grid(10);
+  for (auto _ : state) {
+    for (const RobotState& start : starts) {
+      input.start = start;
+      benchmark::DoNotOptimize(simulate(input, index));
+    }
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(starts.size()),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_KhatibDiscsExact)->Arg(10)->Arg(10'000)->Unit(benchmark::kMillisecond);
+
+/// Argument: the number of discs. A 200 x 200 map over the square on one thread.
+void BM_KhatibDiscsBatch(benchmark::State& state) {
+  const SimulationInput input = khatib_discs(state.range(0));
+  const std::vector<RobotState> starts = square_grid(200);
+  for (auto _ : state) benchmark::DoNotOptimize(simulate_batch(input, starts, {.threads = 1}));
+  const double robot_steps = static_cast<double>(starts.size()) * input.settings.steps;
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_KhatibDiscsBatch)->Arg(10)->Arg(10'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace apfield

@@ -124,14 +124,30 @@ Box lanes_box(const Lanes& x, const Lanes& y, const Lanes& lanes) {
 }
 
 /// Gathers into `near` the discs that may be within `reach` of the lanes of `lanes`; every disc
-/// without an index.
+/// without an index. Lanes close together ask the index once, for the box round them all; lanes
+/// spread wide (some flung far off by a steep field) ask once each, or the box would hold most
+/// of the discs.
 void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, const Lanes& lanes,
                  double reach, std::vector<std::uint32_t>& scratch, NearDiscs& near) {
   if (!problem.index) {
     if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
     return;
   }
-  problem.index->near(lanes_box(x, y, lanes), reach, scratch);
+  const ObstacleIndex& index = *problem.index;
+  const Box box = lanes_box(x, y, lanes);
+  if (index.cells_near(box, reach) <= kLanes) {
+    index.near(box, reach, scratch);
+  } else {
+    std::vector<std::uint32_t>& lane_discs = near.index;  // refilled by gather() below
+    scratch.clear();
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      if (lanes[i] == 0.0) continue;
+      index.near(Vec2{x[i], y[i]}, reach, lane_discs);
+      scratch.insert(scratch.end(), lane_discs.begin(), lane_discs.end());
+    }
+    std::sort(scratch.begin(), scratch.end());
+    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+  }
   near.gather(problem, &scratch);
 }
 
@@ -140,10 +156,10 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
 /// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
 /// left out is farther than all of that from every lane, so it changes no sum and no least
 /// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
-/// until each such lane has a disc within it.
-void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                        const Lanes& lanes, const Lanes& least, std::vector<std::uint32_t>& scratch,
-                        NearDiscs& near) {
+/// until each such lane has a disc within it. Returns the reach gathered.
+double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                          const Lanes& lanes, const Lanes& least,
+                          std::vector<std::uint32_t>& scratch, NearDiscs& near) {
   double needed = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
     needed = (lanes[i] != 0.0) & (least[i] > needed) ? least[i] : needed;
@@ -152,7 +168,7 @@ void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lane
   if (needed < kInfinity) reach = std::max(reach, needed);
   for (;;) {
     gather_near(problem, x, y, lanes, reach, scratch, near);
-    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return;
+    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return reach;
     FieldAtLanes field;
     clearances_at_lanes(near, x, y, field);
     bool resolved = true;
@@ -160,7 +176,7 @@ void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lane
       resolved = resolved &
                  !((lanes[i] != 0.0) & (least[i] > reach) & !(field.least_clearance[i] <= reach));
     }
-    if (resolved) return;
+    if (resolved) return reach;
     reach = 2.0 * reach + 1.0;
   }
 }
@@ -643,7 +659,8 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
   StepAtLanes step;
   for (int k = 0; k < problem.settings.steps; ++k) {
     if (std::none_of(active.begin(), active.end(), [](double a) { return a != 0.0; })) break;
-    gather_field_discs(problem, block.x, block.y, active, block.least_clearance, scratch, near);
+    const double reach =
+        gather_field_discs(problem, block.x, block.y, active, block.least_clearance, scratch, near);
     record_vortex_senses(problem, near, block.x, block.y, memories);
     field_at_lanes(problem, near, &memories, block.x, block.y, field);
     if (problem.unicycle) {
@@ -651,8 +668,21 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     } else {
       integrator_step(problem, block, field, step);
     }
-    gather_near(problem, step.next_x, step.next_y, active, 0.0, scratch, reachable);
-    check_step(reachable, step);
+    // A disc that a next state touches is at most a step from the lane, so when every step is
+    // well within the reach gathered, the field's discs are enough.
+    double longest = 0.0;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double dx = step.next_x[i] - block.x[i];
+      const double dy = step.next_y[i] - block.y[i];
+      const double length = std::sqrt(dx * dx + dy * dy);
+      longest = (active[i] != 0.0) & (length > longest) ? length : longest;
+    }
+    if (longest < 0.5 * reach) {
+      check_step(near, step);
+    } else {
+      gather_near(problem, step.next_x, step.next_y, active, 0.0, scratch, reachable);
+      check_step(reachable, step);
+    }
     accept_step(problem, k, field, step, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -193,16 +195,18 @@ void run_block_exactly(const SimulationInput& prototype, const ObstacleIndex& ob
   }
 }
 
-/// Runs block `index` of the starts into `results`.
+/// Runs block `index` of the starts into `results`, the starts taken in `order` (empty: as they
+/// come).
 void run_block(const KernelProblem& problem, LaneFunction kernel,
-               std::span<const RobotState> starts, std::size_t index,
-               std::vector<RunSummary>& results) {
+               std::span<const RobotState> starts, std::span<const std::uint32_t> order,
+               std::size_t index, std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
+  auto start_of = [&](std::size_t i) { return order.empty() ? i : std::size_t{order[i]}; };
   LaneBlock block;
   for (std::size_t i = 0; i < kLanes; ++i) {
     // Padding lanes repeat the block's first start; their results are dropped.
-    const RobotState& start = starts[first + (i < count ? i : 0)];
+    const RobotState& start = starts[start_of(first + (i < count ? i : 0))];
     block.x[i] = start.position.x();
     block.y[i] = start.position.y();
     block.speed[i] = start.speed;
@@ -210,8 +214,48 @@ void run_block(const KernelProblem& problem, LaneFunction kernel,
   }
   kernel(problem, block);
   for (std::size_t i = 0; i < count; ++i) {
-    results[first + i] = summarise_lane(problem, starts[first + i], block, i);
+    const std::size_t start = start_of(first + i);
+    results[start] = summarise_lane(problem, starts[start], block, i);
   }
+}
+
+/// The starts in Morton (Z) order of their positions: each block of lanes then holds starts close
+/// together, and the discs within reach of the box round them are few. A row of a map would put
+/// 64 starts along a line across many discs, each lane needing a few and the block all of them.
+std::vector<std::uint32_t> spatial_order(std::span<const RobotState> starts) {
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
+  double x_max = -x_min, y_max = -x_min;
+  for (const RobotState& start : starts) {
+    x_min = std::min(x_min, start.position.x());
+    y_min = std::min(y_min, start.position.y());
+    x_max = std::max(x_max, start.position.x());
+    y_max = std::max(y_max, start.position.y());
+  }
+  auto quantised = [](double value, double low, double high) {
+    const double unit = high > low ? (value - low) / (high - low) : 0.0;
+    return static_cast<std::uint32_t>(std::clamp(unit, 0.0, 1.0) * 65535.0);
+  };
+  auto spread = [](std::uint32_t v) {  // the 16 bits of v at the even bit positions
+    std::uint64_t bits = v;
+    bits = (bits | (bits << 8)) & 0x00ff00ffULL;
+    bits = (bits | (bits << 4)) & 0x0f0f0f0fULL;
+    bits = (bits | (bits << 2)) & 0x33333333ULL;
+    bits = (bits | (bits << 1)) & 0x55555555ULL;
+    return bits;
+  };
+  std::vector<std::uint64_t> keys(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Vec2& p = starts[i].position;
+    keys[i] = (spread(quantised(p.y(), y_min, y_max)) << 1 | spread(quantised(p.x(), x_min, x_max)))
+                  << 32 |
+              i;
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> order(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    order[i] = static_cast<std::uint32_t>(keys[i] & 0xffffffffULL);
+  }
+  return order;
 }
 
 }  // namespace
@@ -222,7 +266,11 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   // Built once per batch, shared by every block and every exact run.
   const ObstacleIndex obstacles(prototype.field.environment.obstacles);
   std::optional<KernelProblem> problem = flatten(prototype);
-  if (problem && obstacles.size() > kFewDiscs) problem->index = &obstacles;
+  std::vector<std::uint32_t> order;
+  if (problem && obstacles.size() > kFewDiscs) {
+    problem->index = &obstacles;
+    order = spatial_order(starts);
+  }
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
@@ -245,7 +293,7 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
       if (problem) {
-        run_block(*problem, kernel, starts, b, results);
+        run_block(*problem, kernel, starts, order, b, results);
       } else {
         run_block_exactly(prototype, obstacles, starts, b, results);
       }

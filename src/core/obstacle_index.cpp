@@ -105,6 +105,15 @@ void ObstacleIndex::for_each_candidate(const Box& box, double reach, Visit visit
   }
 }
 
+double ObstacleIndex::cells_near(const Box& box, double reach) const {
+  const double grown = reach + slack_ + 1e-9 * magnitude(box);
+  const double columns =
+      std::min((box.x_max - box.x_min + 2.0 * grown) / cell_ + 2.0, static_cast<double>(columns_));
+  const double rows =
+      std::min((box.y_max - box.y_min + 2.0 * grown) / cell_ + 2.0, static_cast<double>(rows_));
+  return columns * rows;
+}
+
 void ObstacleIndex::near(const Box& box, double reach, std::vector<std::uint32_t>& out) const {
   out.clear();
   for_each_candidate(box, reach, [&out](std::uint32_t d) { out.push_back(d); });

@@ -40,6 +40,9 @@ class ObstacleIndex {
   /// The same for the box that is the point p.
   void near(const Vec2& p, double reach, std::vector<std::uint32_t>& out) const;
 
+  /// How many cells near(box, reach) looks at: what it costs.
+  double cells_near(const Box& box, double reach) const;
+
   /// True when p is inside or on the rim of one of the discs, as touches() says.
   bool touches_any(const Vec2& p) const;
 
