@@ -1,9 +1,12 @@
 // Robot-steps per second of the batch kernel on the reference report's two-disc unicycle scenario
-// (the basin-map workload), per instruction-set build and thread count; a 400 x 400 map of every
-// robot, integrator and collision check beside the lab's combination; and of the exact scalar
-// simulator for comparison. Run: build/release/bench/batch_bench
+// (the basin-map workload), per instruction-set build and thread count, and of the exact scalar
+// simulator for comparison; a 400 x 400 map of every combination of terms and every combination
+// of robot, integrator and collision check beside the lab's; and runs among 10 and 10,000 Khatib
+// discs, exact and batched. Run: build/release/bench/batch_bench
 #include <atomic>
+#include <cstdint>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -55,39 +58,6 @@ BENCHMARK(BM_BasinBatch)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-/// Arguments: steering (0 integrator, 1 lab, 2 saturated, 3 offset_point unicycle), integrator
-/// (0 Euler, 1 RK4), collision check (0 end point, 1 swept). The lab's combination is (1, 0, 0).
-void BM_EveryDynamics(benchmark::State& state) {
-  SimulationInput input = two_disc_unicycle();
-  const auto steering = state.range(0);
-  if (steering == 0) {
-    input.robot = IntegratorRobot{};
-  } else {
-    UnicycleRobot robot;
-    robot.controller = steering == 1   ? UnicycleController::lab
-                       : steering == 2 ? UnicycleController::saturated
-                                       : UnicycleController::offset_point;
-    robot.dead_band = 0.1;
-    input.robot = robot;
-  }
-  input.settings.integrator = state.range(1) == 0 ? Integrator::euler : Integrator::rk4;
-  input.settings.collision = state.range(2) == 0 ? CollisionCheck::endpoint : CollisionCheck::swept;
-  const std::vector<RobotState> starts = grid(400);
-  std::atomic<std::size_t> exact_runs{0};
-  const BatchOptions options{.threads = 1, .exact_runs = &exact_runs};
-  for (auto _ : state) benchmark::DoNotOptimize(simulate_batch(input, starts, options));
-  const double robot_steps = static_cast<double>(starts.size()) * input.settings.steps;
-  state.counters["robot_steps_per_s"] =
-      benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["exact_runs"] = static_cast<double>(exact_runs.load());
-}
-BENCHMARK(BM_EveryDynamics)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {0, 1}})
-    ->ArgNames({"steering", "rk4", "swept"})
-    ->Iterations(2)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-
 void BM_ExactRuns(benchmark::State& state) {
   SimulationInput input = two_disc_unicycle();
   const std::vector<RobotState> starts = grid(40);
@@ -102,6 +72,149 @@ void BM_ExactRuns(benchmark::State& state) {
       benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ExactRuns)->Unit(benchmark::kMillisecond);
+
+/// The two-disc unicycle scenario's terms replaced by combination `which` (0 keeps the lab's).
+void set_terms(std::int64_t which, SimulationInput& input) {
+  const KhatibRepulsion khatib{.weight = 1.0, .influence = 1.0};
+  switch (which) {
+    case 0:
+      break;
+    case 1:
+      input.field.terms = {ConicAttraction{1.0}, khatib};
+      break;
+    case 2:
+      input.field.terms = {QuadraticAttraction{1.0},
+                           GeCuiRepulsion{.weight = 0.5, .influence = 1.0, .exponent = 2.0}};
+      break;
+    case 3:
+      input.field.terms = {QuadraticAttraction{1.0},
+                           GeCuiRepulsion{.weight = 0.05, .influence = 1.0, .exponent = 3.5}};
+      break;
+    case 4:
+      input.field.terms = {HybridAttraction{.weight = 2.0, .threshold = 2.0},
+                           InverseRepulsion{0.5}};
+      break;
+    case 5:
+      input.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.2},
+                           VortexTerm{.weight = 1.0, .influence = 1.0}};
+      break;
+    default:
+      input.field.terms = {
+          NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 7.5}}};
+      break;
+  }
+}
+
+/// The two-disc scenario's robot replaced by `steering` (0 the integrator, 1 the lab's unicycle,
+/// 2 saturated, 3 offset_point), with `integrator` (0 Euler, 1 RK4) and `collision` (0 end point,
+/// 1 swept).
+void set_dynamics(std::int64_t steering, std::int64_t integrator, std::int64_t collision,
+                  SimulationInput& input) {
+  if (steering == 0) {
+    input.robot = IntegratorRobot{};
+  } else {
+    UnicycleRobot robot;
+    robot.controller = steering == 1   ? UnicycleController::lab
+                       : steering == 2 ? UnicycleController::saturated
+                                       : UnicycleController::offset_point;
+    robot.dead_band = 0.1;
+    input.robot = robot;
+  }
+  input.settings.integrator = integrator == 0 ? Integrator::euler : Integrator::rk4;
+  input.settings.collision = collision == 0 ? CollisionCheck::endpoint : CollisionCheck::swept;
+}
+
+/// Arguments: the terms (0 the lab's quadratic + inverse, 1 conic + khatib, 2 quadratic + ge_cui
+/// n = 2, 3 quadratic + ge_cui n = 3.5, 4 hybrid + inverse, 5 quadratic + inverse + vortex,
+/// 6 navigation function), then the robot, integrator and collision check as set_dynamics() takes
+/// them. A 400 x 400 map on one thread; the lab's combination is (0, 1, 0, 0).
+void BM_Combination(benchmark::State& state) {
+  SimulationInput input = two_disc_unicycle();
+  set_terms(state.range(0), input);
+  set_dynamics(state.range(1), state.range(2), state.range(3), input);
+  const std::vector<RobotState> starts = grid(400);
+  std::atomic<std::size_t> exact_runs{0};
+  const BatchOptions options{.threads = 1, .exact_runs = &exact_runs};
+  for (auto _ : state) benchmark::DoNotOptimize(simulate_batch(input, starts, options));
+  const double robot_steps = static_cast<double>(starts.size()) * input.settings.steps;
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["exact_runs"] = static_cast<double>(exact_runs.load());
+}
+
+/// The lab's combination, then every other combination of terms with the lab's robot, and every
+/// other robot, integrator and collision check with the lab's terms.
+void lab_and_every_other_combination(benchmark::internal::Benchmark* benchmark) {
+  for (std::int64_t terms = 0; terms <= 6; ++terms) benchmark->Args({terms, 1, 0, 0});
+  for (std::int64_t steering = 0; steering <= 3; ++steering) {
+    for (std::int64_t integrator = 0; integrator <= 1; ++integrator) {
+      for (std::int64_t collision = 0; collision <= 1; ++collision) {
+        if (steering == 1 && integrator == 0 && collision == 0) continue;
+        benchmark->Args({0, steering, integrator, collision});
+      }
+    }
+  }
+}
+BENCHMARK(BM_Combination)
+    ->Apply(lab_and_every_other_combination)
+    ->ArgNames({"terms", "steering", "rk4", "swept"})
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// The integrator among `count` Khatib discs (rho0 = 0.3 m, radius 0.1 m) scattered over a 100 m
+/// square, drawn to its centre.
+SimulationInput khatib_discs(std::int64_t count) {
+  SimulationInput input;
+  std::mt19937_64 random(42);
+  auto coordinate = [&random] { return 100.0 * static_cast<double>(random() >> 11) * 0x1p-53; };
+  input.field.environment.goal = {50, 50};
+  for (std::int64_t i = 0; i < count; ++i) {
+    input.field.environment.obstacles.push_back(
+        {.center = {coordinate(), coordinate()}, .radius = 0.1});
+  }
+  input.field.terms = {QuadraticAttraction{0.02},
+                       KhatibRepulsion{.weight = 0.05, .influence = 0.3}};
+  return input;
+}
+
+/// Starts on an n x n grid over the 100 m square.
+std::vector<RobotState> square_grid(int n) {
+  std::vector<RobotState> starts;
+  for (int row = 0; row < n; ++row) {
+    for (int column = 0; column < n; ++column) {
+      starts.push_back({.position = {(column + 0.5) * 100.0 / n, (row + 0.5) * 100.0 / n}});
+    }
+  }
+  return starts;
+}
+
+/// Argument: the number of discs. 100 exact runs with the index built once for all of them.
+void BM_KhatibDiscsExact(benchmark::State& state) {
+  SimulationInput input = khatib_discs(state.range(0));
+  const ObstacleIndex index(input.field.environment.obstacles);
+  const std::vector<RobotState> starts = square_grid(10);
+  for (auto _ : state) {
+    for (const RobotState& start : starts) {
+      input.start = start;
+      benchmark::DoNotOptimize(simulate(input, index));
+    }
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(starts.size()),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_KhatibDiscsExact)->Arg(10)->Arg(10'000)->Unit(benchmark::kMillisecond);
+
+/// Argument: the number of discs. A 200 x 200 map over the square on one thread.
+void BM_KhatibDiscsBatch(benchmark::State& state) {
+  const SimulationInput input = khatib_discs(state.range(0));
+  const std::vector<RobotState> starts = square_grid(200);
+  for (auto _ : state) benchmark::DoNotOptimize(simulate_batch(input, starts, {.threads = 1}));
+  const double robot_steps = static_cast<double>(starts.size()) * input.settings.steps;
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(robot_steps, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_KhatibDiscsBatch)->Arg(10)->Arg(10'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace apfield

@@ -133,23 +133,44 @@ Box joined(const Box& a, const Box& b) {
           .y_max = std::max(a.y_max, b.y_max)};
 }
 
-/// Gathers into `near` the discs that may be within `reach` of some point of `box`; every disc
-/// without an index.
-void gather_near(const KernelProblem& problem, const Box& box, double reach,
+/// Gathers into `near` the discs that may be within `reach` of the lanes of `lanes` (nonzero), each
+/// lane the box from (x0, y0) to (x1, y1): a segment's, or a point's where the two are the same;
+/// every disc without an index. Lanes close together ask the index once, for the box round them
+/// all; lanes spread wide (some flung far off by a steep field) ask once each, or the box would
+/// hold most of the discs.
+void gather_near(const KernelProblem& problem, const Lanes& x0, const Lanes& y0, const Lanes& x1,
+                 const Lanes& y1, const Lanes& lanes, double reach,
                  std::vector<std::uint32_t>& scratch, NearDiscs& near) {
   if (!problem.index) {
     if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
     return;
   }
-  problem.index->near(box, reach, scratch);
+  const ObstacleIndex& index = *problem.index;
+  const Box box = joined(lanes_box(x0, y0, lanes), lanes_box(x1, y1, lanes));
+  if (index.cells_near(box, reach) <= kLanes) {
+    index.near(box, reach, scratch);
+  } else {
+    std::vector<std::uint32_t>& lane_discs = near.index;  // refilled by gather() below
+    scratch.clear();
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      if (lanes[i] == 0.0) continue;
+      const Box lane{.x_min = std::min(x0[i], x1[i]),
+                     .y_min = std::min(y0[i], y1[i]),
+                     .x_max = std::max(x0[i], x1[i]),
+                     .y_max = std::max(y0[i], y1[i])};
+      index.near(lane, reach, lane_discs);
+      scratch.insert(scratch.end(), lane_discs.begin(), lane_discs.end());
+    }
+    std::sort(scratch.begin(), scratch.end());
+    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+  }
   near.gather(problem, &scratch);
 }
 
-/// Gathers into `near` the discs that may be within `reach` of the points (x, y) of the lanes of
-/// `lanes` (nonzero); every disc without an index.
+/// The same for the points (x, y) of the lanes.
 void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, const Lanes& lanes,
                  double reach, std::vector<std::uint32_t>& scratch, NearDiscs& near) {
-  gather_near(problem, problem.index ? lanes_box(x, y, lanes) : Box{}, reach, scratch, near);
+  gather_near(problem, x, y, x, y, lanes, reach, scratch, near);
 }
 
 /// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
@@ -157,10 +178,10 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
 /// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
 /// left out is farther than all of that from every lane, so it changes no sum and no least
 /// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
-/// until each such lane has a disc within it.
-void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                        const Lanes& lanes, const Lanes& least, std::vector<std::uint32_t>& scratch,
-                        NearDiscs& near) {
+/// until each such lane has a disc within it. Returns the reach gathered.
+double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                          const Lanes& lanes, const Lanes& least,
+                          std::vector<std::uint32_t>& scratch, NearDiscs& near) {
   double needed = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
     needed = (lanes[i] != 0.0) & (least[i] > needed) ? least[i] : needed;
@@ -169,7 +190,7 @@ void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lane
   if (needed < kInfinity) reach = std::max(reach, needed);
   for (;;) {
     gather_near(problem, x, y, lanes, reach, scratch, near);
-    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return;
+    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return reach;
     FieldAtLanes field;
     clearances_at_lanes(near, x, y, field);
     bool resolved = true;
@@ -177,7 +198,7 @@ void gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lane
       resolved = resolved &
                  !((lanes[i] != 0.0) & (least[i] > reach) & !(field.least_clearance[i] <= reach));
     }
-    if (resolved) return;
+    if (resolved) return reach;
     reach = 2.0 * reach + 1.0;
   }
 }
@@ -712,24 +733,31 @@ void cap_step(double fraction, const StateAtLanes& state, const FieldAtLanes& fi
   }
 }
 
-/// Gathers into `reachable` the discs the lanes' steps may touch: those at their ends, or with the
-/// swept check anywhere along them, which lie in the box round both ends.
-void gather_reachable(const KernelProblem& problem, const StateAtLanes& state, const StepAtLanes& s,
-                      const Lanes& active, std::vector<std::uint32_t>& scratch,
-                      NearDiscs& reachable) {
-  if (!problem.index) {
-    gather_near(problem, Box{}, 0.0, scratch, reachable);
-    return;
+/// The discs the lanes' steps may touch: those at their ends, or with the swept check anywhere
+/// along them. Such a disc is at most a step's length from the lane's state, so when every step is
+/// well within the `reach` that `near` was gathered with for the field, those discs are enough;
+/// else they are gathered into `reachable` round the steps' ends, or round the whole segments.
+const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLanes& state,
+                                 const StepAtLanes& s, const Lanes& active, double reach,
+                                 const NearDiscs& near, std::vector<std::uint32_t>& scratch,
+                                 NearDiscs& reachable) {
+  double longest = 0.0;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = s.next.x[i] - state.x[i];
+    const double dy = s.next.y[i] - state.y[i];
+    const double length = std::sqrt(dx * dx + dy * dy);
+    longest = (active[i] != 0.0) & (length > longest) ? length : longest;
   }
-  Box box = lanes_box(s.next.x, s.next.y, active);
+  if (longest < 0.5 * reach) return near;
   switch (problem.settings.collision) {
     case CollisionCheck::endpoint:
+      gather_near(problem, s.next.x, s.next.y, active, 0.0, scratch, reachable);
       break;
     case CollisionCheck::swept:
-      box = joined(box, lanes_box(state.x, state.y, active));
+      gather_near(problem, state.x, state.y, s.next.x, s.next.y, active, 0.0, scratch, reachable);
       break;
   }
-  gather_near(problem, box, 0.0, scratch, reachable);
+  return reachable;
 }
 
 /// Whether the end of each lane's step touches a reachable disc.
@@ -978,7 +1006,8 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     state.speed = block.speed;
     state.heading = block.heading;
     orient(problem, state);
-    gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
+    const double reach =
+        gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
     record_vortex_senses(problem, near, state.x, state.y, memories);
     field_at_lanes(problem, near, &memories, state.x, state.y, field);
     command_at_lanes(sampler, state, field, step.control);
@@ -993,8 +1022,9 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     if (problem.settings.max_step_fraction) {
       cap_step(*problem.settings.max_step_fraction, state, field, step);
     }
-    gather_reachable(problem, state, step, active, scratch, reachable);
-    check_step(problem, reachable, state, step);
+    check_step(problem,
+               reachable_discs(problem, state, step, active, reach, near, scratch, reachable),
+               state, step);
     accept_step(problem, k, field, step, active, block);
     watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {

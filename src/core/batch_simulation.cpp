@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -172,18 +174,20 @@ RunSummary run_exactly(SimulationInput& input, const ObstacleIndex& obstacles,
   return std::move(static_cast<RunSummary&>(result));
 }
 
-/// Runs block `index` of the starts into `results` through the kernel, and through simulate()
-/// the starts the kernel left to it; returns how many it left.
+/// Runs block `index` of the starts into `results` through the kernel, the starts taken in
+/// `order` (empty: as they come), and through simulate() the starts the kernel left to it; returns
+/// how many it left.
 std::size_t run_block(const SimulationInput& prototype, const ObstacleIndex& obstacles,
                       const KernelProblem& problem, LaneFunction kernel,
-                      std::span<const RobotState> starts, std::size_t index,
-                      std::vector<RunSummary>& results) {
+                      std::span<const RobotState> starts, std::span<const std::uint32_t> order,
+                      std::size_t index, std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
+  auto start_of = [&](std::size_t i) { return order.empty() ? i : std::size_t{order[i]}; };
   LaneBlock block;
   for (std::size_t i = 0; i < kLanes; ++i) {
     // Padding lanes repeat the block's first start; their results are dropped.
-    const RobotState& start = starts[first + (i < count ? i : 0)];
+    const RobotState& start = starts[start_of(first + (i < count ? i : 0))];
     block.x[i] = start.position.x();
     block.y[i] = start.position.y();
     block.speed[i] = start.speed;
@@ -193,18 +197,57 @@ std::size_t run_block(const SimulationInput& prototype, const ObstacleIndex& obs
   std::size_t exact = 0;
   std::optional<SimulationInput> input;
   for (std::size_t i = 0; i < count; ++i) {
-    const RobotState& start = starts[first + i];
+    const std::size_t start = start_of(first + i);
     if (block.needs_exact[i] != 0.0) {
       // Only an escape leaves the kernel's path, and only for the starts that stall: simulate()
       // runs those with their escapes, and the kernel's result stands for every other start.
       if (!input) input = prototype;
-      results[first + i] = run_exactly(*input, obstacles, start);
+      results[start] = run_exactly(*input, obstacles, starts[start]);
       ++exact;
     } else {
-      results[first + i] = summarise_lane(problem, start, block, i);
+      results[start] = summarise_lane(problem, starts[start], block, i);
     }
   }
   return exact;
+}
+
+/// The starts in Morton (Z) order of their positions: each block of lanes then holds starts close
+/// together, and the discs within reach of the box round them are few. A row of a map would put
+/// 64 starts along a line across many discs, each lane needing a few and the block all of them.
+std::vector<std::uint32_t> spatial_order(std::span<const RobotState> starts) {
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
+  double x_max = -x_min, y_max = -x_min;
+  for (const RobotState& start : starts) {
+    x_min = std::min(x_min, start.position.x());
+    y_min = std::min(y_min, start.position.y());
+    x_max = std::max(x_max, start.position.x());
+    y_max = std::max(y_max, start.position.y());
+  }
+  auto quantised = [](double value, double low, double high) {
+    const double unit = high > low ? (value - low) / (high - low) : 0.0;
+    return static_cast<std::uint32_t>(std::clamp(unit, 0.0, 1.0) * 65535.0);
+  };
+  auto spread = [](std::uint32_t v) {  // the 16 bits of v at the even bit positions
+    std::uint64_t bits = v;
+    bits = (bits | (bits << 8)) & 0x00ff00ffULL;
+    bits = (bits | (bits << 4)) & 0x0f0f0f0fULL;
+    bits = (bits | (bits << 2)) & 0x33333333ULL;
+    bits = (bits | (bits << 1)) & 0x55555555ULL;
+    return bits;
+  };
+  std::vector<std::uint64_t> keys(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Vec2& p = starts[i].position;
+    keys[i] = (spread(quantised(p.y(), y_min, y_max)) << 1 | spread(quantised(p.x(), x_min, x_max)))
+                  << 32 |
+              i;
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> order(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    order[i] = static_cast<std::uint32_t>(keys[i] & 0xffffffffULL);
+  }
+  return order;
 }
 
 }  // namespace
@@ -215,7 +258,11 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   // Built once per batch, shared by every block and every exact run.
   const ObstacleIndex obstacles(prototype.field.environment.obstacles);
   KernelProblem problem = flatten(prototype);
-  if (obstacles.size() > kFewDiscs) problem.index = &obstacles;
+  std::vector<std::uint32_t> order;
+  if (obstacles.size() > kFewDiscs) {
+    problem.index = &obstacles;
+    order = spatial_order(starts);
+  }
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
@@ -238,7 +285,7 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
       const std::size_t exact =
-          run_block(prototype, obstacles, problem, kernel, starts, b, results);
+          run_block(prototype, obstacles, problem, kernel, starts, order, b, results);
       if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }
