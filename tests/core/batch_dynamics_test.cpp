@@ -242,6 +242,25 @@ INSTANTIATE_TEST_SUITE_P(TermsTimesDynamics, BatchMatrix, ::testing::ValuesIn(ev
                                   (c.many ? "_many" : "_few");
                          });
 
+/// Steps of 0.1 s among 100 discs, capped at half the clearance, with no term of finite range and a
+/// safety distance of 1 cm: the discs the field needs are then only those below each lane's least
+/// clearance so far, while the cap needs each lane's nearest disc wherever it stands.
+TEST(BatchStepCap, FindsEachLanesNearestDiscThroughTheIndex) {
+  for (Integrator integrator : {Integrator::euler, Integrator::rk4}) {
+    SCOPED_TRACE(integrator == Integrator::rk4 ? "rk4" : "euler");
+    SimulationInput prototype =
+        two_disc_scenario({Steering::integrator, integrator, CollisionCheck::swept, false, true});
+    prototype.field.environment.goal = {6.1, 5.9};
+    prototype.field.environment.obstacles = many_discs(grid_starts(prototype, kMatrixGrid));
+    prototype.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.001}};
+    prototype.settings.dt = 0.1;
+    prototype.settings.steps = 30;
+    prototype.settings.safety_distance = 0.01;
+    prototype.settings.stop_at_goal = true;
+    expect_every_build_matches_exact(prototype, kMatrixGrid, 2);
+  }
+}
+
 /// A lattice of 24 small discs every 2 m round the goal, barely repulsive, run for 5 s in steps of
 /// 0.1 s: robots fly past discs between two states, and the swept check ends runs the end-point
 /// check lets through.
