@@ -57,6 +57,8 @@ BENCHMARK(BM_BasinBatch)
 
 /// Arguments: steering (0 integrator, 1 lab, 2 saturated, 3 offset_point unicycle), integrator
 /// (0 Euler, 1 RK4), collision check (0 end point, 1 swept). The lab's combination is (1, 0, 0).
+/// One thread, one map per repetition: bench/every_dynamics interleaves repetitions at random and
+/// compares medians, so that the load of a shared machine falls on every combination alike.
 void BM_EveryDynamics(benchmark::State& state) {
   SimulationInput input = two_disc_unicycle();
   const auto steering = state.range(0);
@@ -84,7 +86,7 @@ void BM_EveryDynamics(benchmark::State& state) {
 BENCHMARK(BM_EveryDynamics)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {0, 1}})
     ->ArgNames({"steering", "rk4", "swept"})
-    ->Iterations(2)
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -246,6 +246,8 @@ void command_at_lanes(const KernelProblem& problem, const StateAtLanes& state,
   }
   const double acceleration = robot.limits.acceleration;
   const double turn_rate = robot.limits.turn_rate;
+  // Without limits (the lab's robot) clamping changes nothing: skip the loop.
+  if (!std::isfinite(acceleration) && !std::isfinite(turn_rate)) return;
   for (std::size_t i = 0; i < kLanes; ++i) {
     u.first[i] = std::clamp(u.first[i], -acceleration, acceleration);
     u.second[i] = std::clamp(u.second[i], -turn_rate, turn_rate);
