@@ -127,7 +127,9 @@ void set_dynamics(std::int64_t steering, std::int64_t integrator, std::int64_t c
 /// Arguments: the terms (0 the lab's quadratic + inverse, 1 conic + khatib, 2 quadratic + ge_cui
 /// n = 2, 3 quadratic + ge_cui n = 3.5, 4 hybrid + inverse, 5 quadratic + inverse + vortex,
 /// 6 navigation function), then the robot, integrator and collision check as set_dynamics() takes
-/// them. A 400 x 400 map on one thread; the lab's combination is (0, 1, 0, 0).
+/// them. A 400 x 400 map on one thread, one map per repetition: bench/every_combination interleaves
+/// repetitions at random and compares medians, so that the load of a shared machine falls on every
+/// combination alike. The lab's combination is (0, 1, 0, 0).
 void BM_Combination(benchmark::State& state) {
   SimulationInput input = two_disc_unicycle();
   set_terms(state.range(0), input);
@@ -158,7 +160,7 @@ void lab_and_every_other_combination(benchmark::internal::Benchmark* benchmark) 
 BENCHMARK(BM_Combination)
     ->Apply(lab_and_every_other_combination)
     ->ArgNames({"terms", "steering", "rk4", "swept"})
-    ->Iterations(2)
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
