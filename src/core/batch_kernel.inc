@@ -327,13 +327,17 @@ void add_navigation(const KernelProblem& problem, const KernelTerm& term, const 
     }
   }
   const double k = term.exponent;
+  // gamma^(k - 1) is gamma^k / gamma, one power fewer per lane; at the goal it is what std::pow
+  // gives.
+  const double slope_at_goal = k * std::pow(0.0, k - 1.0);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double dx = x[i] - problem.goal_x;
     const double dy = y[i] - problem.goal_y;
     const double gamma = dx * dx + dy * dy;
-    const double s = std::pow(gamma, k) + beta[i];
+    const double gamma_k = std::pow(gamma, k);
+    const double s = gamma_k + beta[i];
     const double root = std::pow(s, 1.0 / k);
-    const double gamma_slope = k * std::pow(gamma, k - 1.0);
+    const double gamma_slope = gamma > 0.0 ? k * (gamma_k / gamma) : slope_at_goal;
     const double phi = gamma / root;
     const double s_x = gamma_slope * (2.0 * dx) + beta_x[i];
     const double s_y = gamma_slope * (2.0 * dy) + beta_y[i];
