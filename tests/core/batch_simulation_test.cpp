@@ -45,7 +45,9 @@ TEST(SimulateBatch, MatchesConicAttractionAndStopAtGoal) {
 
 /// The lab's two discs and a third with `terms`, for the integrator or the lab's unicycle. The goal
 /// is off the grid's diagonal: a unicycle started on the diagonal with the lab's heading of 45
-/// degrees would drive through the goal, where its winding is a rounding tie.
+/// degrees would drive through the goal, where its winding is a rounding tie. Runs stop at the
+/// goal: on conic attraction the integrator steps straight through it, another such tie (it flips
+/// in the aarch64 build).
 SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
   SimulationInput prototype =
       unicycle ? lab_unicycle_two_disc_obstacles() : lab_integrator_one_point_obstacle();
@@ -54,6 +56,7 @@ SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
                                            {.center = {6, 4}, .radius = 0.2},
                                            {.center = {3, 7}, .radius = 0.5}};
   prototype.field.terms = std::move(terms);
+  prototype.settings.stop_at_goal = true;
   return prototype;
 }
 
