@@ -166,7 +166,8 @@ std::vector<PotentialTerm> terms_of(Terms terms, bool many) {
       // Without inverse repulsion among many discs: the vortex sends robots round the point discs
       // so close that the inverse term's gradient there is 1e38 and only its exponent is exact.
       if (many) {
-        return {QuadraticAttraction{attraction}, VortexTerm{.weight = repulsion, .influence = 0.3}};
+        return {QuadraticAttraction{attraction},
+                VortexTerm{.weight = 0.2 * repulsion, .influence = 0.4}};
       }
       return {QuadraticAttraction{attraction}, InverseRepulsion{0.2},
               VortexTerm{.weight = 1.0, .influence = 1.0}};
