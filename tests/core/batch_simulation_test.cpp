@@ -1,9 +1,11 @@
 #include "apfield/core/batch_simulation.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <variant>
 
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
@@ -113,6 +115,12 @@ SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
   prototype.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
                                            {.center = {6, 4}, .radius = 0.2},
                                            {.center = {3, 7}, .radius = 0.5}};
+  // A conic pull keeps its strength at the goal, so the robot steps to and fro across it, where
+  // its winding is a rounding tie (one build counts a crossing another does not): such runs stop
+  // at the goal.
+  prototype.settings.stop_at_goal = std::any_of(
+      terms.begin(), terms.end(),
+      [](const PotentialTerm& term) { return std::holds_alternative<ConicAttraction>(term); });
   prototype.field.terms = std::move(terms);
   return prototype;
 }
