@@ -1,6 +1,8 @@
 #include "apfield/core/batch_simulation.h"
 
+#include <algorithm>
 #include <atomic>
+#include <variant>
 
 #include "support/batch_expectations.h"
 #include "support/lab_fixtures.h"
@@ -45,9 +47,7 @@ TEST(SimulateBatch, MatchesConicAttractionAndStopAtGoal) {
 
 /// The lab's two discs and a third with `terms`, for the integrator or the lab's unicycle. The goal
 /// is off the grid's diagonal: a unicycle started on the diagonal with the lab's heading of 45
-/// degrees would drive through the goal, where its winding is a rounding tie. Runs stop at the
-/// goal: on conic attraction the integrator steps straight through it, another such tie (it flips
-/// in the aarch64 build).
+/// degrees would drive through the goal, where its winding is a rounding tie.
 SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
   SimulationInput prototype =
       unicycle ? lab_unicycle_two_disc_obstacles() : lab_integrator_one_point_obstacle();
@@ -55,8 +55,13 @@ SimulationInput with_terms(std::vector<PotentialTerm> terms, bool unicycle) {
   prototype.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
                                            {.center = {6, 4}, .radius = 0.2},
                                            {.center = {3, 7}, .radius = 0.5}};
+  // A conic pull keeps its strength at the goal, so the robot steps to and fro across it, where
+  // its winding is a rounding tie (one build counts a crossing another does not): such runs stop
+  // at the goal.
+  prototype.settings.stop_at_goal = std::any_of(
+      terms.begin(), terms.end(),
+      [](const PotentialTerm& term) { return std::holds_alternative<ConicAttraction>(term); });
   prototype.field.terms = std::move(terms);
-  prototype.settings.stop_at_goal = true;
   return prototype;
 }
 
