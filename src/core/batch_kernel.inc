@@ -5,11 +5,13 @@
 // the compiler's fast-math reassociation tells the two apart, in the last bits.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "batch_kernel.h"
 
@@ -42,19 +44,176 @@ inline bool all_finite_bits(Doubles... values) {
   return (... & finite_bit(values)) != 0u;
 }
 
-/// grad U, the least clearance and whether the point touches a disc, at every lane's position.
-struct FieldAtLanes {
-  Lanes gradient_x, gradient_y, repulsion_x, repulsion_y, least_clearance, touching;
+/// The discs that the clearances and the terms of finite range look at this step, in ascending
+/// order of their index in the problem, gathered into arrays of their own.
+struct NearDiscs {
+  std::vector<std::uint32_t> index;
+  std::vector<double> x, y, radius;
+
+  /// The discs of `problem` that `index` lists, or all of them without `index`.
+  void gather(const KernelProblem& problem, const std::vector<std::uint32_t>* listed) {
+    if (listed) {
+      index = *listed;
+    } else {
+      index.clear();
+      for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
+        index.push_back(static_cast<std::uint32_t>(d));
+      }
+    }
+    x.resize(index.size());
+    y.resize(index.size());
+    radius.resize(index.size());
+    for (std::size_t d = 0; d < index.size(); ++d) {
+      x[d] = problem.disc_x[index[d]];
+      y[d] = problem.disc_y[index[d]];
+      radius[d] = problem.disc_radius[index[d]];
+    }
+  }
 };
 
-void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                    FieldAtLanes& out) {
+/// Each lane's sense round each near disc on its current encounter, for one vortex term: +1
+/// clockwise, -1 counterclockwise, 0 none chosen (simulation.cpp's FieldMemory). `discs` lists
+/// the discs near the lanes' states when the senses were recorded, in ascending order, `senses`
+/// holds their lanes: a disc that is not listed has no sense chosen on any lane.
+struct VortexMemory {
+  std::vector<std::uint32_t> discs;
+  std::vector<std::array<std::int8_t, kLanes>> senses;
+};
+
+/// grad U, the least clearance and whether the point touches a disc, at every lane's position;
+/// `infinite` where U is: the point touches a disc, or lies outside a navigation function's bound.
+struct FieldAtLanes {
+  Lanes gradient_x, gradient_y, least_clearance, touching, infinite;
+};
+
+/// The clearance of every lane to every near disc: the least of them, and whether one is touched.
+void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   for (std::size_t i = 0; i < kLanes; ++i) {
-    out.repulsion_x[i] = 0.0;
-    out.repulsion_y[i] = 0.0;
     out.least_clearance[i] = kInfinity;
     out.touching[i] = 0.0;
   }
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double squared = vx * vx + vy * vy;
+      out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
+      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+    }
+  }
+}
+
+/// The box round the lanes of `lanes` (nonzero), or an empty (NaN) box when there are none.
+Box lanes_box(const Lanes& x, const Lanes& y, const Lanes& lanes) {
+  double x_min = kInfinity, y_min = kInfinity, x_max = -kInfinity, y_max = -kInfinity;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool in = lanes[i] != 0.0;
+    x_min = in & (x[i] < x_min) ? x[i] : x_min;
+    y_min = in & (y[i] < y_min) ? y[i] : y_min;
+    x_max = in & (x[i] > x_max) ? x[i] : x_max;
+    y_max = in & (y[i] > y_max) ? y[i] : y_max;
+  }
+  if (!(x_min <= x_max && y_min <= y_max)) {
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    return {.x_min = none, .y_min = none, .x_max = none, .y_max = none};
+  }
+  return {.x_min = x_min, .y_min = y_min, .x_max = x_max, .y_max = y_max};
+}
+
+/// The box round both boxes, either of which may be empty (NaN).
+Box joined(const Box& a, const Box& b) {
+  if (!(a.x_min <= a.x_max)) return b;
+  if (!(b.x_min <= b.x_max)) return a;
+  return {.x_min = std::min(a.x_min, b.x_min),
+          .y_min = std::min(a.y_min, b.y_min),
+          .x_max = std::max(a.x_max, b.x_max),
+          .y_max = std::max(a.y_max, b.y_max)};
+}
+
+/// Gathers into `near` the discs that may be within `reach` of the lanes of `lanes` (nonzero), each
+/// lane the box from (x0, y0) to (x1, y1): a segment's, or a point's where the two are the same;
+/// every disc without an index. Lanes close together ask the index once, for the box round them
+/// all; lanes spread wide (some flung far off by a steep field) ask once each, or the box would
+/// hold most of the discs.
+void gather_near(const KernelProblem& problem, const Lanes& x0, const Lanes& y0, const Lanes& x1,
+                 const Lanes& y1, const Lanes& lanes, double reach,
+                 std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  if (!problem.index) {
+    if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
+    return;
+  }
+  const ObstacleIndex& index = *problem.index;
+  const Box box = joined(lanes_box(x0, y0, lanes), lanes_box(x1, y1, lanes));
+  if (index.cells_near(box, reach) <= kLanes) {
+    index.near(box, reach, scratch);
+  } else {
+    std::vector<std::uint32_t>& lane_discs = near.index;  // refilled by gather() below
+    scratch.clear();
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      if (lanes[i] == 0.0) continue;
+      const Box lane{.x_min = std::min(x0[i], x1[i]),
+                     .y_min = std::min(y0[i], y1[i]),
+                     .x_max = std::max(x0[i], x1[i]),
+                     .y_max = std::max(y0[i], y1[i])};
+      index.near(lane, reach, lane_discs);
+      scratch.insert(scratch.end(), lane_discs.begin(), lane_discs.end());
+    }
+    std::sort(scratch.begin(), scratch.end());
+    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+  }
+  near.gather(problem, &scratch);
+}
+
+/// The same for the points (x, y) of the lanes.
+void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, const Lanes& lanes,
+                 double reach, std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  gather_near(problem, x, y, x, y, lanes, reach, scratch, near);
+}
+
+/// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
+/// within the reach of the terms of finite range, and those that can be the least clearance where
+/// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
+/// left out is farther than all of that from every lane, so it changes no sum and no least
+/// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
+/// until each such lane has a disc within it. Returns the reach gathered.
+double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                          const Lanes& lanes, const Lanes& least,
+                          std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  double needed = 0.0;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    needed = (lanes[i] != 0.0) & (least[i] > needed) ? least[i] : needed;
+  }
+  double reach = std::max(problem.finite_reach, problem.settings.safety_distance);
+  if (needed < kInfinity) reach = std::max(reach, needed);
+  for (;;) {
+    gather_near(problem, x, y, lanes, reach, scratch, near);
+    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return reach;
+    FieldAtLanes field;
+    clearances_at_lanes(near, x, y, field);
+    bool resolved = true;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      resolved = resolved &
+                 !((lanes[i] != 0.0) & (least[i] > reach) & !(field.least_clearance[i] <= reach));
+    }
+    if (resolved) return reach;
+    reach = 2.0 * reach + 1.0;
+  }
+}
+
+/// The sense a vortex sends a robot at (x, y) round the disc at (cx, cy) when none is recorded,
+/// as vortex_sense() chooses it.
+inline double side_sense(const KernelProblem& problem, double cx, double cy, double x, double y) {
+  const double to_goal_x = problem.goal_x - cx;
+  const double to_goal_y = problem.goal_y - cy;
+  return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
+}
+
+void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
+                 const Lanes& y, FieldAtLanes& out) {
+  Lanes sum_x{}, sum_y{};
   const std::size_t discs = problem.disc_x.size();
   for (std::size_t d = 0; d < discs; ++d) {
     const double cx = problem.disc_x[d];
@@ -63,20 +222,167 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = x[i] - cx;
       const double vy = y[i] - cy;
-      const double squared = vx * vx + vy * vy;
-      const double n = std::sqrt(squared);
+      const double n = std::sqrt(vx * vx + vy * vy);
       // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
       // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
       // the lab's order of operations, takes two and four.
       const double clearance = n - r;
       const double scale = 1.0 / (n * clearance * clearance);
-      out.repulsion_x[i] += -vx * scale;
-      out.repulsion_y[i] += -vy * scale;
-      out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
-      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+      sum_x[i] += -vx * scale;
+      sum_y[i] += -vy * scale;
     }
   }
   for (std::size_t i = 0; i < kLanes; ++i) {
+    out.gradient_x[i] += term.weight * sum_x[i];
+    out.gradient_y[i] += term.weight * sum_y[i];
+  }
+}
+
+/// Khatib's FIRAS round every near disc, each times the lane's `factor`, plus its value times
+/// `factor_x`, `factor_y` (the factor's gradient): Khatib's own with 1 and 0, Ge and Cui's with
+/// |p - g|^n.
+void add_firas(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
+               const Lanes& factor, const Lanes& factor_x, const Lanes& factor_y,
+               FieldAtLanes& out) {
+  const double eta = term.weight;
+  const double influence = term.influence;
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double n = std::sqrt(vx * vx + vy * vy);
+      const double rho = n - r;
+      const double excess = 1.0 / rho - 1.0 / influence;
+      const double firas = 0.5 * eta * excess * excess;
+      const double slope = -eta * excess / (rho * rho);
+      const bool within = rho <= influence;
+      out.gradient_x[i] += within ? slope * (vx / n) * factor[i] + firas * factor_x[i] : 0.0;
+      out.gradient_y[i] += within ? slope * (vy / n) * factor[i] + firas * factor_y[i] : 0.0;
+    }
+  }
+}
+
+void add_khatib(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
+                FieldAtLanes& out) {
+  Lanes one, zero;
+  one.fill(1.0);
+  zero.fill(0.0);
+  add_firas(near, term, x, y, one, zero, zero, out);
+}
+
+void add_ge_cui(const KernelProblem& problem, const NearDiscs& near, const KernelTerm& term,
+                const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double n = term.exponent;
+  Lanes factor, factor_x, factor_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - problem.goal_x;
+    const double dy = y[i] - problem.goal_y;
+    const double distance = std::sqrt(dx * dx + dy * dy);
+    factor[i] = std::pow(distance, n);
+    // d/dp |p - g|^n = n |p - g|^(n - 2) (p - g), taken as zero at the goal (potential.cpp).
+    const double slope = n * std::pow(distance, n - 2.0);
+    factor_x[i] = distance > 0.0 ? slope * dx : 0.0;
+    factor_y[i] = distance > 0.0 ? slope * dy : 0.0;
+  }
+  add_firas(near, term, x, y, factor, factor_x, factor_y, out);
+}
+
+/// FIRAS's gradient round every near disc turned by 90 degrees, in the lane's sense recorded for
+/// that disc or, with none (or without `memory`), the sense of the side of the line to the goal it
+/// is on. The senses are looked up by disc: the field may be sampled away from the lanes' states
+/// (a Runge-Kutta stage, an offset point), among other near discs than the memory's.
+void add_vortex(const KernelProblem& problem, const NearDiscs& near, const VortexMemory* memory,
+                const KernelTerm& term, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double eta = term.weight;
+  const double influence = term.influence;
+  const std::array<std::int8_t, kLanes> none{};
+  const std::size_t remembered = memory ? memory->discs.size() : 0;
+  std::size_t m = 0;  // the first disc of the memory not before near disc d
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    const double cx = near.x[d];
+    const double cy = near.y[d];
+    const double r = near.radius[d];
+    while (m < remembered && memory->discs[m] < near.index[d]) ++m;
+    const bool known = m < remembered && memory->discs[m] == near.index[d];
+    const std::array<std::int8_t, kLanes>& recorded = known ? memory->senses[m] : none;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double n = std::sqrt(vx * vx + vy * vy);
+      const double rho = n - r;
+      const double excess = 1.0 / rho - 1.0 / influence;
+      const double slope = -eta * excess / (rho * rho);
+      const double firas_x = slope * (vx / n);
+      const double firas_y = slope * (vy / n);
+      const double sense = recorded[i] != 0 ? static_cast<double>(recorded[i])
+                                            : side_sense(problem, cx, cy, x[i], y[i]);
+      // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
+      const bool within = rho <= influence;
+      out.gradient_x[i] += within ? sense * firas_y : 0.0;
+      out.gradient_y[i] += within ? -sense * firas_x : 0.0;
+    }
+  }
+}
+
+/// Rimon and Koditschek's navigation function over every disc; infinite outside the bound.
+void add_navigation(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
+                    const Lanes& y, FieldAtLanes& out) {
+  Lanes beta, beta_x, beta_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double bx = x[i] - term.bound_x;
+    const double by = y[i] - term.bound_y;
+    beta[i] = term.bound_radius * term.bound_radius - (bx * bx + by * by);
+    beta_x[i] = -2.0 * bx;
+    beta_y[i] = -2.0 * by;
+    out.infinite[i] = beta[i] <= 0.0 ? 1.0 : out.infinite[i];
+  }
+  const std::size_t discs = problem.disc_x.size();
+  for (std::size_t d = 0; d < discs; ++d) {
+    const double cx = problem.disc_x[d];
+    const double cy = problem.disc_y[d];
+    const double r = problem.disc_radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      // beta and its gradient as a running product: (f g)' = f' g + f g'.
+      const double vx = x[i] - cx;
+      const double vy = y[i] - cy;
+      const double beta_i = (vx * vx + vy * vy) - r * r;
+      beta_x[i] = beta_x[i] * beta_i + beta[i] * (2.0 * vx);
+      beta_y[i] = beta_y[i] * beta_i + beta[i] * (2.0 * vy);
+      beta[i] *= beta_i;
+    }
+  }
+  const double k = term.exponent;
+  // gamma^(k - 1) is gamma^k / gamma, one power fewer per lane; at the goal it is what std::pow
+  // gives.
+  const double slope_at_goal = k * std::pow(0.0, k - 1.0);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - problem.goal_x;
+    const double dy = y[i] - problem.goal_y;
+    const double gamma = dx * dx + dy * dy;
+    const double gamma_k = std::pow(gamma, k);
+    const double s = gamma_k + beta[i];
+    const double root = std::pow(s, 1.0 / k);
+    const double gamma_slope = gamma > 0.0 ? k * (gamma_k / gamma) : slope_at_goal;
+    const double phi = gamma / root;
+    const double s_x = gamma_slope * (2.0 * dx) + beta_x[i];
+    const double s_y = gamma_slope * (2.0 * dy) + beta_y[i];
+    out.gradient_x[i] += (2.0 * dx) / root - phi / (k * s) * s_x;
+    out.gradient_y[i] += (2.0 * dy) / root - phi / (k * s) * s_y;
+  }
+}
+
+/// grad U at every lane's position (x, y), which may be any point (a Runge-Kutta stage, an offset
+/// point), as a robot feels it with the vortices' senses `memories` recorded for `near` (see
+/// record_vortex_senses), or as a field sampled without memory when `memories` is null.
+void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
+                    const std::vector<VortexMemory>* memories, const Lanes& x, const Lanes& y,
+                    FieldAtLanes& out) {
+  clearances_at_lanes(near, x, y, out);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    out.infinite[i] = out.touching[i];
     out.gradient_x[i] = 0.0;
     out.gradient_y[i] = 0.0;
   }
@@ -98,80 +404,419 @@ void field_at_lanes(const KernelProblem& problem, const Lanes& x, const Lanes& y
           out.gradient_y[i] += distance > 0.0 ? w * (dy / distance) : 0.0;
         }
         break;
-      case KernelTerm::Kind::inverse:
+      case KernelTerm::Kind::hybrid:
         for (std::size_t i = 0; i < kLanes; ++i) {
-          out.gradient_x[i] += w * out.repulsion_x[i];
-          out.gradient_y[i] += w * out.repulsion_y[i];
+          const double dx = x[i] - problem.goal_x;
+          const double dy = y[i] - problem.goal_y;
+          const double distance = std::sqrt(dx * dx + dy * dy);
+          const bool quadratic = distance <= term.threshold;
+          const double far = term.threshold * w;
+          out.gradient_x[i] += quadratic ? w * dx : far * (dx / distance);
+          out.gradient_y[i] += quadratic ? w * dy : far * (dy / distance);
         }
+        break;
+      case KernelTerm::Kind::inverse:
+        add_inverse(problem, term, x, y, out);
+        break;
+      case KernelTerm::Kind::khatib:
+        add_khatib(near, term, x, y, out);
+        break;
+      case KernelTerm::Kind::ge_cui:
+        add_ge_cui(problem, near, term, x, y, out);
+        break;
+      case KernelTerm::Kind::vortex:
+        add_vortex(problem, near, memories ? &(*memories)[term.vortex] : nullptr, term, x, y, out);
+        break;
+      case KernelTerm::Kind::navigation:
+        add_navigation(problem, term, x, y, out);
         break;
     }
   }
 }
 
-/// The candidate next state of every lane and the control that leads there.
-struct StepAtLanes {
-  Lanes control_x, control_y, next_x, next_y, next_speed, next_heading, cos_heading, sin_heading,
-      finite, hits;
-};
-
-void integrator_step(const KernelProblem& problem, const LaneBlock& b, const FieldAtLanes& field,
-                     StepAtLanes& s) {
-  const double dt = problem.settings.dt;
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    s.control_x[i] = -field.gradient_x[i];
-    s.control_y[i] = -field.gradient_y[i];
-    s.next_x[i] = b.x[i] + dt * s.control_x[i];
-    s.next_y[i] = b.y[i] + dt * s.control_y[i];
-    s.next_speed[i] = b.speed[i];
-    s.next_heading[i] = b.heading[i];
+/// Fixes each vortex's sense round each near disc on every lane that comes within its influence,
+/// and frees it on the lanes that leave (Integration::record_vortex_senses in simulation.cpp): a
+/// disc that is not near any more is left by every lane. Afterwards `memories` follows `near`.
+void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, const Lanes& x,
+                          const Lanes& y, std::vector<VortexMemory>& memories) {
+  for (const KernelTerm& term : problem.terms) {
+    if (term.kind != KernelTerm::Kind::vortex) continue;
+    VortexMemory& memory = memories[term.vortex];
+    std::vector<std::array<std::int8_t, kLanes>> senses(near.index.size());
+    std::size_t old = 0;
+    for (std::size_t d = 0; d < near.index.size(); ++d) {
+      while (old < memory.discs.size() && memory.discs[old] < near.index[d]) ++old;
+      const bool known = old < memory.discs.size() && memory.discs[old] == near.index[d];
+      std::array<std::int8_t, kLanes> lanes{};
+      if (known) lanes = memory.senses[old];
+      for (std::size_t i = 0; i < kLanes; ++i) {
+        const double vx = x[i] - near.x[d];
+        const double vy = y[i] - near.y[d];
+        const bool leaves = std::sqrt(vx * vx + vy * vy) - near.radius[d] > term.influence;
+        const auto side =
+            static_cast<std::int8_t>(side_sense(problem, near.x[d], near.y[d], x[i], y[i]));
+        lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
+      }
+      senses[d] = lanes;
+    }
+    memory.discs = near.index;
+    memory.senses = std::move(senses);
   }
 }
 
-void unicycle_step(const KernelProblem& problem, const LaneBlock& b, const FieldAtLanes& field,
-                   StepAtLanes& s) {
-  const double dt = problem.settings.dt;
-  const double k1 = problem.speed_gain;
-  const double k2 = problem.heading_gain;
+/// Every lane's state: the block's, or a Runge-Kutta stage's, with the direction it heads in.
+struct StateAtLanes {
+  Lanes x, y, speed, heading;
+  Lanes cos_heading, sin_heading;  ///< unicycle only: filled by orient()
+};
+
+/// Every lane's command, as controller.cpp gives it: (ux, uy) for the integrator, (u1, u2) for
+/// the unicycle; `valid` is 0 where the robot cannot command: inside a disc, or outside a
+/// navigation function's bound, where U is infinite.
+struct ControlAtLanes {
+  Lanes first, second, valid;
+};
+
+/// How fast every lane's state changes, as robot.cpp's rate().
+struct RateAtLanes {
+  Lanes velocity_x, velocity_y, acceleration, turn_rate;
+};
+
+/// Samples the field wherever a step needs it besides the lanes' states, at Runge-Kutta stages
+/// and offset points, with the vortices' senses recorded at the lanes' states, as simulate()'s
+/// command() does: each time among the discs near the points it is sampled at, gathered afresh,
+/// since how far those points lie from the states is not known before they are computed.
+struct FieldSampler {
+  const KernelProblem& problem;
+  const Lanes& active;                        ///< the lanes whose points count
+  const std::vector<VortexMemory>& memories;  ///< the senses, per vortex
+  std::vector<std::uint32_t> scratch;
+  NearDiscs near;  ///< the discs near the points last sampled
+
+  /// grad U at every point (x, y) and whether U is infinite there. The least clearances it gives
+  /// count only the discs within the reach of the terms of finite range.
+  void at(const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+    gather_near(problem, x, y, active, problem.finite_reach, scratch, near);
+    field_at_lanes(problem, near, &memories, x, y, out);
+  }
+};
+
+/// Fills cos and sin of every lane's heading, once per state for its rate and the offset point's
+/// controller. Each in a loop of its own: in one loop GCC fuses them into sincos, which has no
+/// vector form, and the whole loop falls back to scalar code.
+void orient(const KernelProblem& problem, StateAtLanes& state) {
+  if (!problem.unicycle) return;
+  for (std::size_t i = 0; i < kLanes; ++i) state.cos_heading[i] = std::cos(state.heading[i]);
+  for (std::size_t i = 0; i < kLanes; ++i) state.sin_heading[i] = std::sin(state.heading[i]);
+}
+
+/// theta/2 - thetaref/2 wrapped into [-pi/2, pi/2], as robot.cpp's half_heading_error.
+inline double wrapped_half_heading_error(double heading, double reference_heading) {
   constexpr double pi = std::numbers::pi;
+  const double half_error = heading / 2.0 - reference_heading / 2.0;
+  return half_error - pi * std::nearbyint(half_error / pi);
+}
+
+void integrator_control(const FieldAtLanes& field, ControlAtLanes& u) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    u.first[i] = -field.gradient_x[i];
+    u.second[i] = -field.gradient_y[i];
+  }
+}
+
+/// The lab's law (robot.cpp), the reference speed capped at the speed limit.
+void lab_control(const UnicycleRobot& robot, const StateAtLanes& state, const FieldAtLanes& field,
+                 ControlAtLanes& u) {
+  const double k1 = robot.speed_gain;
+  const double k2 = robot.heading_gain;
+  const double speed_limit = robot.limits.speed;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double rx = -field.gradient_x[i];
     const double ry = -field.gradient_y[i];
-    const double reference_speed = std::sqrt(rx * rx + ry * ry);
+    const double reference_speed = std::min(std::sqrt(rx * rx + ry * ry), speed_limit);
     const double reference_heading = std::atan2(ry, rx);
-    const double half_error = b.heading[i] / 2.0 - reference_heading / 2.0;
-    const double wrapped = half_error - pi * std::nearbyint(half_error / pi);
-    s.control_x[i] = -k1 * (b.speed[i] - reference_speed);
-    s.control_y[i] = -k2 * wrapped;
-  }
-  // cos and sin in loops of their own: in one loop GCC fuses them into sincos, which has no
-  // vector form, and the whole loop falls back to scalar code.
-  for (std::size_t i = 0; i < kLanes; ++i) s.cos_heading[i] = std::cos(b.heading[i]);
-  for (std::size_t i = 0; i < kLanes; ++i) s.sin_heading[i] = std::sin(b.heading[i]);
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    s.next_x[i] = b.x[i] + dt * (b.speed[i] * s.cos_heading[i]);
-    s.next_y[i] = b.y[i] + dt * (b.speed[i] * s.sin_heading[i]);
-    s.next_speed[i] = b.speed[i] + dt * s.control_x[i];
-    s.next_heading[i] = b.heading[i] + dt * s.control_y[i];
+    u.first[i] = -k1 * (state.speed[i] - reference_speed);
+    u.second[i] = -k2 * wrapped_half_heading_error(state.heading[i], reference_heading);
   }
 }
 
-void check_step(const KernelProblem& problem, StepAtLanes& s) {
+/// controller.cpp's saturated law: the reference speed falls with the heading error, and the
+/// robot parks inside the dead band.
+void saturated_control(const KernelProblem& problem, const UnicycleRobot& robot,
+                       const StateAtLanes& state, const FieldAtLanes& field, ControlAtLanes& u) {
+  const double k1 = robot.speed_gain;
+  const double k2 = robot.heading_gain;
+  const double speed_limit = robot.limits.speed;
+  const double dead_band = robot.dead_band;
+  Lanes reference_heading, alignment;
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool finite = all_finite_bits(s.control_x[i], s.control_y[i], s.next_x[i], s.next_y[i],
-                                        s.next_speed[i], s.next_heading[i]);
+    reference_heading[i] = std::atan2(-field.gradient_y[i], -field.gradient_x[i]);
+  }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    alignment[i] = std::cos(state.heading[i] - reference_heading[i]);
+  }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double rx = -field.gradient_x[i];
+    const double ry = -field.gradient_y[i];
+    const bool parked =
+        distance_between(state.x[i], state.y[i], problem.goal_x, problem.goal_y) <= dead_band;
+    const double reference_speed =
+        std::min(std::sqrt(rx * rx + ry * ry), speed_limit) * std::max(0.0, alignment[i]);
+    const double turn = -k2 * wrapped_half_heading_error(state.heading[i], reference_heading[i]);
+    u.first[i] = -k1 * (state.speed[i] - (parked ? 0.0 : reference_speed));
+    u.second[i] = parked ? 0.0 : turn;
+  }
+}
+
+/// controller.cpp's feedback linearisation of the point `offset` ahead of the axle, steered by
+/// the field there, or by the field at the robot where U is infinite at that point. It commands
+/// wherever the robot is outside every disc and U is finite at one of the two points: a robot
+/// outside a navigation function's bound still follows a point inside it.
+void offset_point_control(FieldSampler& sampler, const UnicycleRobot& robot,
+                          const StateAtLanes& state, const FieldAtLanes& field, ControlAtLanes& u) {
+  const double k1 = robot.speed_gain;
+  const double offset = robot.offset;
+  const double speed_limit = robot.limits.speed;
+  const Lanes& cos_heading = state.cos_heading;
+  const Lanes& sin_heading = state.sin_heading;
+  Lanes point_x, point_y;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    point_x[i] = state.x[i] + offset * cos_heading[i];
+    point_y[i] = state.y[i] + offset * sin_heading[i];
+  }
+  FieldAtLanes ahead;
+  sampler.at(point_x, point_y, ahead);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool blocked = ahead.infinite[i] != 0.0;
+    const bool commands = (field.touching[i] == 0.0) & !(blocked & (field.infinite[i] != 0.0));
+    u.valid[i] = commands ? 1.0 : 0.0;
+    double wx = -(blocked ? field.gradient_x[i] : ahead.gradient_x[i]);
+    double wy = -(blocked ? field.gradient_y[i] : ahead.gradient_y[i]);
+    const double norm = std::sqrt(wx * wx + wy * wy);
+    const double scale = norm > speed_limit ? speed_limit / norm : 1.0;
+    wx = norm > speed_limit ? wx * scale : wx;
+    wy = norm > speed_limit ? wy * scale : wy;
+    const double speed = wx * cos_heading[i] + wy * sin_heading[i];
+    const double turn = (wx * -sin_heading[i] + wy * cos_heading[i]) / offset;
+    u.first[i] = -k1 * (state.speed[i] - speed);
+    u.second[i] = turn;
+  }
+}
+
+/// What every lane's robot commands in `state`, where the field is `field` (controller.cpp's
+/// command()): its controller's law within its limits.
+void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const FieldAtLanes& field,
+                      ControlAtLanes& u) {
+  const KernelProblem& problem = sampler.problem;
+  for (std::size_t i = 0; i < kLanes; ++i) u.valid[i] = field.infinite[i] != 0.0 ? 0.0 : 1.0;
+  if (!problem.unicycle) {
+    integrator_control(field, u);
+    return;
+  }
+  const UnicycleRobot& robot = *problem.unicycle;
+  switch (robot.controller) {
+    case UnicycleController::lab:
+      lab_control(robot, state, field, u);
+      break;
+    case UnicycleController::saturated:
+      saturated_control(problem, robot, state, field, u);
+      break;
+    case UnicycleController::offset_point:
+      offset_point_control(sampler, robot, state, field, u);
+      break;
+  }
+  const double acceleration = robot.limits.acceleration;
+  const double turn_rate = robot.limits.turn_rate;
+  // Without limits (the lab's robot) clamping changes nothing: skip the loop.
+  if (!std::isfinite(acceleration) && !std::isfinite(turn_rate)) return;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    u.first[i] = std::clamp(u.first[i], -acceleration, acceleration);
+    u.second[i] = std::clamp(u.second[i], -turn_rate, turn_rate);
+  }
+}
+
+/// The state's rate under `u`, as robot.cpp's rate().
+void rate_at_lanes(const KernelProblem& problem, const StateAtLanes& state, const ControlAtLanes& u,
+                   RateAtLanes& rate) {
+  if (!problem.unicycle) {
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      rate.velocity_x[i] = u.first[i];
+      rate.velocity_y[i] = u.second[i];
+      rate.acceleration[i] = 0.0;
+      rate.turn_rate[i] = 0.0;
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    rate.velocity_x[i] = state.speed[i] * state.cos_heading[i];
+    rate.velocity_y[i] = state.speed[i] * state.sin_heading[i];
+    rate.acceleration[i] = u.first[i];
+    rate.turn_rate[i] = u.second[i];
+  }
+}
+
+/// The state moved on by h seconds at a constant rate, as robot.cpp's advance().
+void advance_lanes(const StateAtLanes& state, const RateAtLanes& rate, double h,
+                   StateAtLanes& next) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    next.x[i] = state.x[i] + h * rate.velocity_x[i];
+    next.y[i] = state.y[i] + h * rate.velocity_y[i];
+    next.speed[i] = state.speed[i] + h * rate.acceleration[i];
+    next.heading[i] = state.heading[i] + h * rate.turn_rate[i];
+  }
+}
+
+/// The candidate next state of every lane, the control that leads there, and why the step may
+/// be refused.
+struct StepAtLanes {
+  ControlAtLanes control;  ///< at the state the step starts from: what the run records
+  StateAtLanes next;
+  Lanes stage_collided;  ///< 1 where a command failed, at the start or at a Runge-Kutta stage
+  Lanes finite, hits;
+};
+
+void euler_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
+  RateAtLanes rate;
+  rate_at_lanes(problem, state, s.control, rate);
+  advance_lanes(state, rate, problem.settings.dt, s.next);
+  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+}
+
+/// simulation.cpp's rk4_step: the controller re-evaluated at each stage, a stage inside a disc a
+/// collision.
+void rk4_step(FieldSampler& sampler, const StateAtLanes& state, StepAtLanes& s) {
+  const KernelProblem& problem = sampler.problem;
+  const double dt = problem.settings.dt;
+  RateAtLanes k1, k2, k3, k4;
+  rate_at_lanes(problem, state, s.control, k1);
+  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+  auto stage = [&](const RateAtLanes& slope, double h, RateAtLanes& out) {
+    StateAtLanes at;
+    advance_lanes(state, slope, h, at);
+    orient(problem, at);
+    FieldAtLanes field;
+    sampler.at(at.x, at.y, field);
+    ControlAtLanes u;
+    command_at_lanes(sampler, at, field, u);
+    rate_at_lanes(problem, at, u, out);
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      s.stage_collided[i] = u.valid[i] == 0.0 ? 1.0 : s.stage_collided[i];
+    }
+  };
+  stage(k1, dt / 2, k2);
+  stage(k2, dt / 2, k3);
+  stage(k3, dt, k4);
+  RateAtLanes mean;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    mean.velocity_x[i] =
+        (k1.velocity_x[i] + 2.0 * k2.velocity_x[i] + 2.0 * k3.velocity_x[i] + k4.velocity_x[i]) /
+        6.0;
+    mean.velocity_y[i] =
+        (k1.velocity_y[i] + 2.0 * k2.velocity_y[i] + 2.0 * k3.velocity_y[i] + k4.velocity_y[i]) /
+        6.0;
+    mean.acceleration[i] = (k1.acceleration[i] + 2.0 * k2.acceleration[i] +
+                            2.0 * k3.acceleration[i] + k4.acceleration[i]) /
+                           6.0;
+    mean.turn_rate[i] =
+        (k1.turn_rate[i] + 2.0 * k2.turn_rate[i] + 2.0 * k3.turn_rate[i] + k4.turn_rate[i]) / 6.0;
+  }
+  advance_lanes(state, mean, dt, s.next);
+}
+
+/// simulation.cpp's capped(): the step's displacement shortened to at most `fraction` of the
+/// clearance it starts from.
+void cap_step(double fraction, const StateAtLanes& state, const FieldAtLanes& field,
+              StepAtLanes& s) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = s.next.x[i] - state.x[i];
+    const double dy = s.next.y[i] - state.y[i];
+    const double length = std::sqrt(dx * dx + dy * dy);
+    const double allowed = fraction * field.least_clearance[i];
+    const bool long_step = length > allowed;
+    const double scale = allowed / length;
+    s.next.x[i] = long_step ? state.x[i] + dx * scale : s.next.x[i];
+    s.next.y[i] = long_step ? state.y[i] + dy * scale : s.next.y[i];
+  }
+}
+
+/// The discs the lanes' steps may touch: those at their ends, or with the swept check anywhere
+/// along them. Such a disc is at most a step's length from the lane's state, so when every step is
+/// well within the `reach` that `near` was gathered with for the field, those discs are enough;
+/// else they are gathered into `reachable` round the steps' ends, or round the whole segments.
+const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLanes& state,
+                                 const StepAtLanes& s, const Lanes& active, double reach,
+                                 const NearDiscs& near, std::vector<std::uint32_t>& scratch,
+                                 NearDiscs& reachable) {
+  double longest = 0.0;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = s.next.x[i] - state.x[i];
+    const double dy = s.next.y[i] - state.y[i];
+    const double length = std::sqrt(dx * dx + dy * dy);
+    longest = (active[i] != 0.0) & (length > longest) ? length : longest;
+  }
+  if (longest < 0.5 * reach) return near;
+  switch (problem.settings.collision) {
+    case CollisionCheck::endpoint:
+      gather_near(problem, s.next.x, s.next.y, active, 0.0, scratch, reachable);
+      break;
+    case CollisionCheck::swept:
+      gather_near(problem, state.x, state.y, s.next.x, s.next.y, active, 0.0, scratch, reachable);
+      break;
+  }
+  return reachable;
+}
+
+/// Whether the end of each lane's step touches a reachable disc.
+void check_endpoints(const NearDiscs& reachable, StepAtLanes& s) {
+  for (std::size_t d = 0; d < reachable.index.size(); ++d) {
+    const double cx = reachable.x[d];
+    const double cy = reachable.y[d];
+    const double r2 = reachable.radius[d] * reachable.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = s.next.x[i] - cx;
+      const double vy = s.next.y[i] - cy;
+      s.hits[i] = vx * vx + vy * vy <= r2 ? 1.0 : s.hits[i];
+    }
+  }
+}
+
+/// Whether the segment each lane's step moves along touches a reachable disc (simulation.cpp's
+/// segment_touches_any): the disc's centre projected onto the segment, clamped to its ends.
+void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepAtLanes& s) {
+  for (std::size_t d = 0; d < reachable.index.size(); ++d) {
+    const double cx = reachable.x[d];
+    const double cy = reachable.y[d];
+    const double r2 = reachable.radius[d] * reachable.radius[d];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double ax = state.x[i];
+      const double ay = state.y[i];
+      const double along_x = s.next.x[i] - ax;
+      const double along_y = s.next.y[i] - ay;
+      const double length_squared = along_x * along_x + along_y * along_y;
+      const double projection = ((cx - ax) * along_x + (cy - ay) * along_y) / length_squared;
+      const double t = length_squared > 0.0 ? std::clamp(projection, 0.0, 1.0) : 0.0;
+      const double vx = (ax + t * along_x) - cx;
+      const double vy = (ay + t * along_y) - cy;
+      s.hits[i] = vx * vx + vy * vy <= r2 ? 1.0 : s.hits[i];
+    }
+  }
+}
+
+void check_step(const KernelProblem& problem, const NearDiscs& reachable, const StateAtLanes& state,
+                StepAtLanes& s) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
+                                        s.next.y[i], s.next.speed[i], s.next.heading[i]);
     s.finite[i] = finite ? 1.0 : 0.0;
     s.hits[i] = 0.0;
   }
-  const std::size_t discs = problem.disc_x.size();
-  for (std::size_t d = 0; d < discs; ++d) {
-    const double cx = problem.disc_x[d];
-    const double cy = problem.disc_y[d];
-    const double r2 = problem.disc_radius[d] * problem.disc_radius[d];
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      const double vx = s.next_x[i] - cx;
-      const double vy = s.next_y[i] - cy;
-      s.hits[i] = vx * vx + vy * vy <= r2 ? 1.0 : s.hits[i];
-    }
+  switch (problem.settings.collision) {
+    case CollisionCheck::endpoint:
+      check_endpoints(reachable, s);
+      break;
+    case CollisionCheck::swept:
+      check_segments(reachable, state, s);
+      break;
   }
 }
 
@@ -200,9 +845,10 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool live = active[i] != 0.0;
     const bool stop = at_goal[i] != 0.0;
+    const bool stage_collided = s.stage_collided[i] != 0.0;
     const bool finite = s.finite[i] != 0.0;
-    const bool taken = live & !stop & finite & (s.hits[i] == 0.0);
-    const double status = stop ? 3.0 : finite ? 1.0 : 2.0;
+    const bool taken = live & !stop & !stage_collided & finite & (s.hits[i] == 0.0);
+    const double status = stop ? 3.0 : (stage_collided | finite) ? 1.0 : 2.0;
     take[i] = taken ? 1.0 : 0.0;
     b.status[i] = (live & !taken) ? status : b.status[i];
     b.least_clearance[i] =
@@ -211,29 +857,46 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
   }
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool taken = take[i] != 0.0;
+    const double u1 = s.control.first[i];
+    const double u2 = s.control.second[i];
     const double bx = b.x[i] - gx;
     const double by = b.y[i] - gy;
-    const double ax = s.next_x[i] - gx;
-    const double ay = s.next_y[i] - gy;
+    const double ax = s.next.x[i] - gx;
+    const double ay = s.next.y[i] - gy;
     b.crossings[i] += taken ? ray_crossing(bx, by, ax, ay) : 0.0;
-    const double dx = s.next_x[i] - b.x[i];
-    const double dy = s.next_y[i] - b.y[i];
+    const double dx = s.next.x[i] - b.x[i];
+    const double dy = s.next.y[i] - b.y[i];
     const double length = std::sqrt(dx * dx + dy * dy);
-    const double effort = (s.control_x[i] * s.control_x[i] + s.control_y[i] * s.control_y[i]) * dt;
-    const bool inside = distance_between(s.next_x[i], s.next_y[i], gx, gy) <= tolerance;
+    const double effort = (u1 * u1 + u2 * u2) * dt;
+    const bool inside = distance_between(s.next.x[i], s.next.y[i], gx, gy) <= tolerance;
+    const bool still = length <= still_length;
     b.time_near[i] += (taken & (field.least_clearance[i] < safety)) ? dt : 0.0;
     b.path_length[i] += taken ? length : 0.0;
-    b.still_from[i] = (taken & (length > still_length)) ? step + 1.0 : b.still_from[i];
+    b.still_from[i] = (taken & !still) ? step + 1.0 : b.still_from[i];
+    b.still_steps[i] =
+        taken ? ((still & !inside) ? b.still_steps[i] + 1.0 : 0.0) : b.still_steps[i];
     b.control_effort[i] += taken ? effort : 0.0;
-    b.turn_effort[i] += taken ? turning * std::abs(s.control_y[i]) * dt : 0.0;
+    b.turn_effort[i] += taken ? turning * std::abs(u2) * dt : 0.0;
     b.first_inside[i] =
         (taken & inside & (b.first_inside[i] < 0.0)) ? step + 1.0 : b.first_inside[i];
     b.settled_from[i] = (taken & !inside) ? step + 2.0 : b.settled_from[i];
     b.steps[i] = taken ? step + 1.0 : b.steps[i];
-    b.x[i] = taken ? s.next_x[i] : b.x[i];
-    b.y[i] = taken ? s.next_y[i] : b.y[i];
-    b.speed[i] = taken ? s.next_speed[i] : b.speed[i];
-    b.heading[i] = taken ? s.next_heading[i] : b.heading[i];
+    b.x[i] = taken ? s.next.x[i] : b.x[i];
+    b.y[i] = taken ? s.next.y[i] : b.y[i];
+    b.speed[i] = taken ? s.next.speed[i] : b.speed[i];
+    b.heading[i] = taken ? s.next.heading[i] : b.heading[i];
+  }
+}
+
+/// Ends the lanes whose run would escape a stall now, as simulation.cpp's watch_for_stall would
+/// after step k, unless that was the last step: simulate() runs those starts instead.
+void watch_for_stalls(const KernelProblem& problem, int k, Lanes& active, LaneBlock& b) {
+  if (!problem.escapes || k + 1 >= problem.settings.steps) return;
+  const auto window = static_cast<double>(window_steps(problem.settings));
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const bool escapes = (active[i] != 0.0) & (b.still_steps[i] >= window);
+    b.needs_exact[i] = escapes ? 1.0 : b.needs_exact[i];
+    active[i] = escapes ? 0.0 : active[i];
   }
 }
 
@@ -280,9 +943,9 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
 }
 
 /// The lanes' state 0: a start inside a disc is a collision, a non-finite one a divergence.
-void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
+void start_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b, Lanes& active) {
   FieldAtLanes field;
-  field_at_lanes(problem, b.x, b.y, field);
+  clearances_at_lanes(near, b.x, b.y, field);
   const double tolerance = problem.settings.goal_tolerance;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(b.x[i], b.y[i], b.speed[i], b.heading[i]);
@@ -302,16 +965,18 @@ void start_lanes(const KernelProblem& problem, LaneBlock& b, Lanes& active) {
     b.settled_from[i] = distance <= tolerance ? 0.0 : 1.0;
     b.still_from[i] = 0.0;
     b.oscillating_from[i] = -1.0;
+    b.still_steps[i] = 0.0;
+    b.needs_exact[i] = 0.0;
   }
 }
 
-void finish_lanes(const KernelProblem& problem, LaneBlock& b) {
+void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b) {
   FieldAtLanes field;
-  field_at_lanes(problem, b.x, b.y, field);
+  field_at_lanes(problem, near, nullptr, b.x, b.y, field);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double gx = field.gradient_x[i];
     const double gy = field.gradient_y[i];
-    b.final_gradient_norm[i] = field.touching[i] != 0.0 ? kInfinity : std::sqrt(gx * gx + gy * gy);
+    b.final_gradient_norm[i] = field.infinite[i] != 0.0 ? kInfinity : std::sqrt(gx * gx + gy * gy);
     b.least_clearance[i] = std::min(b.least_clearance[i], field.least_clearance[i]);
     b.final_distance[i] = distance_between(b.x[i], b.y[i], problem.goal_x, problem.goal_y);
   }
@@ -320,27 +985,60 @@ void finish_lanes(const KernelProblem& problem, LaneBlock& b) {
 }  // namespace
 
 void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+  NearDiscs near;       // the discs the field at the lanes' states needs
+  NearDiscs reachable;  // the discs the lanes' steps may touch
+  std::vector<std::uint32_t> scratch;
+  std::vector<VortexMemory> memories(problem.vortices);
+  Lanes every;
+  every.fill(1.0);
+  gather_near(problem, block.x, block.y, every, 0.0, scratch, near);
   Lanes active{};
-  start_lanes(problem, block, active);
+  start_lanes(problem, near, block, active);
   WindowAnchor anchor;
   if (closes_window(0, problem.settings)) close_window(problem, 0, active, anchor, block);
+  // The step cap needs each lane's least clearance where it stands, not only where it is below the
+  // least so far: gathered as for a first state, until every lane has its nearest disc.
+  Lanes unknown;
+  unknown.fill(kInfinity);
+  const Lanes& least = problem.settings.max_step_fraction ? unknown : block.least_clearance;
+  FieldSampler sampler{.problem = problem, .active = active, .memories = memories};
+  StateAtLanes state;
   FieldAtLanes field;
   StepAtLanes step;
   for (int k = 0; k < problem.settings.steps; ++k) {
     if (std::none_of(active.begin(), active.end(), [](double a) { return a != 0.0; })) break;
-    field_at_lanes(problem, block.x, block.y, field);
-    if (problem.unicycle) {
-      unicycle_step(problem, block, field, step);
-    } else {
-      integrator_step(problem, block, field, step);
+    state.x = block.x;
+    state.y = block.y;
+    state.speed = block.speed;
+    state.heading = block.heading;
+    orient(problem, state);
+    const double reach =
+        gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
+    record_vortex_senses(problem, near, state.x, state.y, memories);
+    field_at_lanes(problem, near, &memories, state.x, state.y, field);
+    command_at_lanes(sampler, state, field, step.control);
+    switch (problem.settings.integrator) {
+      case Integrator::euler:
+        euler_step(problem, state, step);
+        break;
+      case Integrator::rk4:
+        rk4_step(sampler, state, step);
+        break;
     }
-    check_step(problem, step);
+    if (problem.settings.max_step_fraction) {
+      cap_step(*problem.settings.max_step_fraction, state, field, step);
+    }
+    check_step(problem,
+               reachable_discs(problem, state, step, active, reach, near, scratch, reachable),
+               state, step);
     accept_step(problem, k, field, step, active, block);
+    watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);
     }
   }
-  finish_lanes(problem, block);
+  gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
+  finish_lanes(problem, near, block);
 }
 
 }  // namespace apfield::detail

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -23,60 +25,73 @@ using detail::KernelTerm;
 using detail::kLanes;
 using detail::LaneBlock;
 
-/// Sets the robot's part of `problem`; false for a robot the kernel does not simulate: the
-/// kernel has the lab's unicycle law only, without limits.
-bool flatten_robot(const Robot& robot, KernelProblem& problem) {
-  return std::visit(overloaded{
-                        [](const IntegratorRobot&) { return true; },
-                        [&](const UnicycleRobot& unicycle) {
-                          const UnicycleLimits& limits = unicycle.limits;
-                          if (unicycle.controller != UnicycleController::lab ||
-                              std::isfinite(limits.speed) || std::isfinite(limits.turn_rate) ||
-                              std::isfinite(limits.acceleration)) {
-                            return false;
-                          }
-                          problem.unicycle = true;
-                          problem.speed_gain = unicycle.speed_gain;
-                          problem.heading_gain = unicycle.heading_gain;
-                          return true;
-                        },
-                    },
-                    robot);
+/// Up to this many discs every step of the kernel looks at each of them: gathering the ones within
+/// reach would cost more than it saves.
+constexpr std::size_t kFewDiscs = 32;
+
+/// Sets the robot's part of `problem`: the kernel has every robot, controller and limit.
+void flatten_robot(const Robot& robot, KernelProblem& problem) {
+  std::visit(overloaded{
+                 [&](const IntegratorRobot&) { problem.unicycle.reset(); },
+                 [&](const UnicycleRobot& unicycle) { problem.unicycle = unicycle; },
+             },
+             robot);
 }
 
-/// The scenario as the kernel takes it; empty when a term is one the kernel does not have, and
-/// the batch runs simulate() for each start instead.
-std::optional<KernelProblem> flatten(const SimulationInput& input) {
-  const SimulationSettings& settings = input.settings;
-  if (settings.integrator != Integrator::euler || settings.collision != CollisionCheck::endpoint ||
-      settings.max_step_fraction || settings.escape.method != EscapeMethod::none) {
-    return std::nullopt;
-  }
+/// The scenario as the kernel takes it: the kernel has every term, robot and setting, and leaves
+/// only escapes to simulate().
+KernelProblem flatten(const SimulationInput& input) {
   KernelProblem problem;
-  if (!flatten_robot(input.robot, problem)) return std::nullopt;
+  flatten_robot(input.robot, problem);
+  const EscapeSettings& escape = input.settings.escape;
+  problem.escapes = escape.method != EscapeMethod::none && escape.max_escapes > 0;
   const Environment& environment = input.field.environment;
   problem.goal_x = environment.goal.x();
   problem.goal_y = environment.goal.y();
   for (const PotentialTerm& term : input.field.terms) {
+    using Kind = KernelTerm::Kind;
     struct Visitor {
-      std::optional<KernelTerm> operator()(const QuadraticAttraction& t) const {
-        return KernelTerm{KernelTerm::Kind::quadratic, t.weight};
+      std::size_t& vortices;
+      KernelTerm operator()(const QuadraticAttraction& t) const {
+        return {.kind = Kind::quadratic, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const ConicAttraction& t) const {
-        return KernelTerm{KernelTerm::Kind::conic, t.weight};
+      KernelTerm operator()(const ConicAttraction& t) const {
+        return {.kind = Kind::conic, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const InverseRepulsion& t) const {
-        return KernelTerm{KernelTerm::Kind::inverse, t.weight};
+      KernelTerm operator()(const InverseRepulsion& t) const {
+        return {.kind = Kind::inverse, .weight = t.weight};
       }
-      std::optional<KernelTerm> operator()(const HybridAttraction&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const KhatibRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const GeCuiRepulsion&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const VortexTerm&) const { return std::nullopt; }
-      std::optional<KernelTerm> operator()(const NavigationFunction&) const { return std::nullopt; }
+      KernelTerm operator()(const HybridAttraction& t) const {
+        return {.kind = Kind::hybrid, .weight = t.weight, .threshold = t.threshold};
+      }
+      KernelTerm operator()(const KhatibRepulsion& t) const {
+        return {.kind = Kind::khatib, .weight = t.weight, .influence = t.influence};
+      }
+      KernelTerm operator()(const GeCuiRepulsion& t) const {
+        return {.kind = Kind::ge_cui,
+                .weight = t.weight,
+                .influence = t.influence,
+                .exponent = t.exponent};
+      }
+      KernelTerm operator()(const VortexTerm& t) const {
+        return {.kind = Kind::vortex,
+                .weight = t.weight,
+                .influence = t.influence,
+                .vortex = vortices++};
+      }
+      KernelTerm operator()(const NavigationFunction& t) const {
+        return {.kind = Kind::navigation,
+                .weight = 1.0,
+                .exponent = t.k,
+                .bound_x = t.bound.center.x(),
+                .bound_y = t.bound.center.y(),
+                .bound_radius = t.bound.radius};
+      }
     };
-    const std::optional<KernelTerm> flat = std::visit(Visitor{}, term);
-    if (!flat) return std::nullopt;
-    problem.terms.push_back(*flat);
+    problem.terms.push_back(std::visit(Visitor{problem.vortices}, term));
+  }
+  for (const KernelTerm& term : problem.terms) {
+    problem.finite_reach = std::max(problem.finite_reach, term.influence);
   }
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());
@@ -150,39 +165,89 @@ RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start,
   return run;
 }
 
-/// Runs block `index` of the starts into `results` with the exact simulator, one start at a time.
-void run_block_exactly(const SimulationInput& prototype, std::span<const RobotState> starts,
-                       std::size_t index, std::vector<RunSummary>& results) {
-  const std::size_t first = index * kLanes;
-  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
-  SimulationInput input = prototype;
-  for (std::size_t i = first; i < first + count; ++i) {
-    input.start = starts[i];
-    SimulationResult result = simulate(input);
-    result.metrics.min_clearance.clear();
-    results[i] = std::move(static_cast<RunSummary&>(result));
-  }
+/// The summary simulate() gives for `start`, the discs looked up in `obstacles`.
+RunSummary run_exactly(SimulationInput& input, const ObstacleIndex& obstacles,
+                       const RobotState& start) {
+  input.start = start;
+  SimulationResult result = simulate(input, obstacles);
+  result.metrics.min_clearance.clear();
+  return std::move(static_cast<RunSummary&>(result));
 }
 
-/// Runs block `index` of the starts into `results`.
-void run_block(const KernelProblem& problem, LaneFunction kernel,
-               std::span<const RobotState> starts, std::size_t index,
-               std::vector<RunSummary>& results) {
+/// Runs block `index` of the starts into `results` through the kernel, the starts taken in
+/// `order` (empty: as they come), and through simulate() the starts the kernel left to it; returns
+/// how many it left.
+std::size_t run_block(const SimulationInput& prototype, const ObstacleIndex& obstacles,
+                      const KernelProblem& problem, LaneFunction kernel,
+                      std::span<const RobotState> starts, std::span<const std::uint32_t> order,
+                      std::size_t index, std::vector<RunSummary>& results) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
+  auto start_of = [&](std::size_t i) { return order.empty() ? i : std::size_t{order[i]}; };
   LaneBlock block;
   for (std::size_t i = 0; i < kLanes; ++i) {
     // Padding lanes repeat the block's first start; their results are dropped.
-    const RobotState& start = starts[first + (i < count ? i : 0)];
+    const RobotState& start = starts[start_of(first + (i < count ? i : 0))];
     block.x[i] = start.position.x();
     block.y[i] = start.position.y();
     block.speed[i] = start.speed;
     block.heading[i] = start.heading;
   }
   kernel(problem, block);
+  std::size_t exact = 0;
+  std::optional<SimulationInput> input;
   for (std::size_t i = 0; i < count; ++i) {
-    results[first + i] = summarise_lane(problem, starts[first + i], block, i);
+    const std::size_t start = start_of(first + i);
+    if (block.needs_exact[i] != 0.0) {
+      // Only an escape leaves the kernel's path, and only for the starts that stall: simulate()
+      // runs those with their escapes, and the kernel's result stands for every other start.
+      if (!input) input = prototype;
+      results[start] = run_exactly(*input, obstacles, starts[start]);
+      ++exact;
+    } else {
+      results[start] = summarise_lane(problem, starts[start], block, i);
+    }
   }
+  return exact;
+}
+
+/// The starts in Morton (Z) order of their positions: each block of lanes then holds starts close
+/// together, and the discs within reach of the box round them are few. A row of a map would put
+/// 64 starts along a line across many discs, each lane needing a few and the block all of them.
+std::vector<std::uint32_t> spatial_order(std::span<const RobotState> starts) {
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
+  double x_max = -x_min, y_max = -x_min;
+  for (const RobotState& start : starts) {
+    x_min = std::min(x_min, start.position.x());
+    y_min = std::min(y_min, start.position.y());
+    x_max = std::max(x_max, start.position.x());
+    y_max = std::max(y_max, start.position.y());
+  }
+  auto quantised = [](double value, double low, double high) {
+    const double unit = high > low ? (value - low) / (high - low) : 0.0;
+    return static_cast<std::uint32_t>(std::clamp(unit, 0.0, 1.0) * 65535.0);
+  };
+  auto spread = [](std::uint32_t v) {  // the 16 bits of v at the even bit positions
+    std::uint64_t bits = v;
+    bits = (bits | (bits << 8)) & 0x00ff00ffULL;
+    bits = (bits | (bits << 4)) & 0x0f0f0f0fULL;
+    bits = (bits | (bits << 2)) & 0x33333333ULL;
+    bits = (bits | (bits << 1)) & 0x55555555ULL;
+    return bits;
+  };
+  std::vector<std::uint64_t> keys(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Vec2& p = starts[i].position;
+    keys[i] = (spread(quantised(p.y(), y_min, y_max)) << 1 | spread(quantised(p.x(), x_min, x_max)))
+                  << 32 |
+              i;
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> order(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    order[i] = static_cast<std::uint32_t>(keys[i] & 0xffffffffULL);
+  }
+  return order;
 }
 
 }  // namespace
@@ -190,7 +255,14 @@ void run_block(const KernelProblem& problem, LaneFunction kernel,
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
                                                       std::span<const RobotState> starts,
                                                       const BatchOptions& options) {
-  const std::optional<KernelProblem> problem = flatten(prototype);
+  // Built once per batch, shared by every block and every exact run.
+  const ObstacleIndex obstacles(prototype.field.environment.obstacles);
+  KernelProblem problem = flatten(prototype);
+  std::vector<std::uint32_t> order;
+  if (obstacles.size() > kFewDiscs) {
+    problem.index = &obstacles;
+    order = spatial_order(starts);
+  }
   const LaneFunction kernel = choose_kernel(options.kernel);
   std::vector<RunSummary> results;
   results.reserve(starts.size());
@@ -212,11 +284,9 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
-      if (problem) {
-        run_block(*problem, kernel, starts, b, results);
-      } else {
-        run_block_exactly(prototype, starts, b, results);
-      }
+      const std::size_t exact =
+          run_block(prototype, obstacles, problem, kernel, starts, order, b, results);
+      if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }
     const std::lock_guard lock(mutex);
