@@ -313,16 +313,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 /// A pocket of discs between much of the grid and the goal, open towards the left: starts there
 /// stall in it, the others reach the goal or stop at a disc.
-SimulationInput disc_trap(EscapeMethod method) {
-  SimulationInput input;
-  std::vector<Disc> trap;
-  for (int i = 0; i <= 6; ++i) trap.push_back({{6.0, 3.8 + 0.4 * i}, 0.25});
-  for (int i = 1; i <= 3; ++i) {
-    trap.push_back({{6.0 - 0.4 * i, 3.8}, 0.25});
-    trap.push_back({{6.0 - 0.4 * i, 6.2}, 0.25});
-  }
-  input.field = {.environment = {.goal = {8.5, 5}, .obstacles = trap},
-                 .terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.05}}};
+SimulationInput escaping_trap(EscapeMethod method) {
+  SimulationInput input = testing::disc_trap();
   input.settings.steps = 1500;
   input.settings.escape.method = method;
   return input;
@@ -331,13 +323,13 @@ SimulationInput disc_trap(EscapeMethod method) {
 class BatchEscapes : public ::testing::TestWithParam<EscapeMethod> {};
 
 TEST_P(BatchEscapes, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
-  const SimulationInput prototype = disc_trap(GetParam());
+  const SimulationInput prototype = escaping_trap(GetParam());
   expect_every_build_matches_exact(prototype, 16, 2);
 }
 
 /// simulate() runs again exactly the starts whose runs escape a stall before their last step.
 TEST_P(BatchEscapes, RunsOnlyTheStallingStartsExactly) {
-  const SimulationInput prototype = disc_trap(GetParam());
+  const SimulationInput prototype = escaping_trap(GetParam());
   const std::vector<RobotState> starts = grid_starts(prototype, 16);
   std::size_t escaping = 0;
   for (const RobotState& start : starts) {

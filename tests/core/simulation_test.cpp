@@ -480,24 +480,16 @@ TEST(Collisions, AStepCapKeepsTheRobotOffTheRim) {
   EXPECT_NE(result.outcome, Outcome::collided);
 }
 
-/// A pocket of discs between the start and the goal, open towards the start.
-SimulationInput disc_trap() {
-  SimulationInput input;
-  std::vector<Disc> trap;
-  for (int i = 0; i <= 6; ++i) trap.push_back({{6.0, 3.8 + 0.4 * i}, 0.25});
-  for (int i = 1; i <= 3; ++i) {
-    trap.push_back({{6.0 - 0.4 * i, 3.8}, 0.25});
-    trap.push_back({{6.0 - 0.4 * i, 6.2}, 0.25});
-  }
-  input.field = {.environment = {.goal = {8.5, 5}, .obstacles = trap},
-                 .terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.05}}};
+/// The trap of discs with a start in front of its opening.
+SimulationInput trapped_start() {
+  SimulationInput input = testing::disc_trap();
   input.start.position = {1.5, 5.05};
   input.settings.steps = 3000;
   return input;
 }
 
 TEST(Escapes, ARandomWalkGetsOutOfATrapOfDiscs) {
-  SimulationInput input = disc_trap();
+  SimulationInput input = trapped_start();
   const SimulationResult trapped = simulate(input);
   EXPECT_EQ(trapped.outcome, Outcome::stalled);
   EXPECT_TRUE(trapped.escapes.empty());
@@ -520,7 +512,7 @@ TEST(Escapes, ARandomWalkGetsOutOfATrapOfDiscs) {
 }
 
 TEST(Escapes, AVirtualObstacleLiftsTheMinimumTheRobotStalledIn) {
-  SimulationInput input = disc_trap();
+  SimulationInput input = trapped_start();
   input.settings.escape = {.method = EscapeMethod::virtual_obstacle, .max_escapes = 1};
   const SimulationResult result = simulate(input);
   ASSERT_EQ(result.escapes.size(), 1u);

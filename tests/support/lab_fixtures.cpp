@@ -51,6 +51,19 @@ SimulationInput lab_unicycle_two_disc_obstacles() {
   return input;
 }
 
+SimulationInput disc_trap() {
+  SimulationInput input;
+  std::vector<Disc> trap;
+  for (int i = 0; i <= 6; ++i) trap.push_back({{6.0, 3.8 + 0.4 * i}, 0.25});
+  for (int i = 1; i <= 3; ++i) {
+    trap.push_back({{6.0 - 0.4 * i, 3.8}, 0.25});
+    trap.push_back({{6.0 - 0.4 * i, 6.2}, 0.25});
+  }
+  input.field = {.environment = {.goal = {8.5, 5}, .obstacles = trap},
+                 .terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.05}}};
+  return input;
+}
+
 CsvTable parse_csv(const std::string& text) {
   std::istringstream in(text);
   CsvTable table;

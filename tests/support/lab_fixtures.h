@@ -46,6 +46,11 @@ SimulationInput lab_integrator_one_point_obstacle();
 /// and (6, 4), otherwise as above.
 SimulationInput lab_unicycle_two_disc_obstacles();
 
+/// A pocket of discs round (5, 5), open towards -x, between the left of the workspace and the goal
+/// (8.5, 5): integrator, quadratic attraction with alpha 1 and inverse repulsion with beta 0.05,
+/// so that starts in front of the opening stall in it.
+SimulationInput disc_trap();
+
 /// A numeric CSV file with a header row, as the lab's trajectory files are.
 struct CsvTable {
   std::vector<std::string> header;
