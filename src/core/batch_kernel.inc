@@ -111,10 +111,14 @@ Box lanes_box(const Lanes& x, const Lanes& y, const Lanes& lanes) {
   double x_min = kInfinity, y_min = kInfinity, x_max = -kInfinity, y_max = -kInfinity;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool in = lanes[i] != 0.0;
-    x_min = in & (x[i] < x_min) ? x[i] : x_min;
-    y_min = in & (y[i] < y_min) ? y[i] : y_min;
-    x_max = in & (x[i] > x_max) ? x[i] : x_max;
-    y_max = in & (y[i] > y_max) ? y[i] : y_max;
+    const bool left = x[i] < x_min;
+    const bool below = y[i] < y_min;
+    const bool right = x[i] > x_max;
+    const bool above = y[i] > y_max;
+    x_min = (in & left) ? x[i] : x_min;
+    y_min = (in & below) ? y[i] : y_min;
+    x_max = (in & right) ? x[i] : x_max;
+    y_max = (in & above) ? y[i] : y_max;
   }
   if (!(x_min <= x_max && y_min <= y_max)) {
     const double none = std::numeric_limits<double>::quiet_NaN();
@@ -184,7 +188,9 @@ double gather_field_discs(const KernelProblem& problem, const Lanes& x, const La
                           std::vector<std::uint32_t>& scratch, NearDiscs& near) {
   double needed = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
-    needed = (lanes[i] != 0.0) & (least[i] > needed) ? least[i] : needed;
+    const bool in = lanes[i] != 0.0;
+    const bool larger = least[i] > needed;
+    needed = (in & larger) ? least[i] : needed;
   }
   double reach = std::max(problem.finite_reach, problem.settings.safety_distance);
   if (needed < kInfinity) reach = std::max(reach, needed);
@@ -195,8 +201,10 @@ double gather_field_discs(const KernelProblem& problem, const Lanes& x, const La
     clearances_at_lanes(near, x, y, field);
     bool resolved = true;
     for (std::size_t i = 0; i < kLanes; ++i) {
-      resolved = resolved &
-                 !((lanes[i] != 0.0) & (least[i] > reach) & !(field.least_clearance[i] <= reach));
+      const bool in = lanes[i] != 0.0;
+      const bool unknown = least[i] > reach;
+      const bool found = field.least_clearance[i] <= reach;
+      resolved = resolved & !(in & unknown & !found);
     }
     if (resolved) return reach;
     reach = 2.0 * reach + 1.0;
@@ -588,7 +596,9 @@ void offset_point_control(FieldSampler& sampler, const UnicycleRobot& robot,
   sampler.at(point_x, point_y, ahead);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool blocked = ahead.infinite[i] != 0.0;
-    const bool commands = (field.touching[i] == 0.0) & !(blocked & (field.infinite[i] != 0.0));
+    const bool clear = field.touching[i] == 0.0;
+    const bool infinite_here = field.infinite[i] != 0.0;
+    const bool commands = clear & !(blocked & infinite_here);
     u.valid[i] = commands ? 1.0 : 0.0;
     double wx = -(blocked ? field.gradient_x[i] : ahead.gradient_x[i]);
     double wy = -(blocked ? field.gradient_y[i] : ahead.gradient_y[i]);
@@ -752,7 +762,9 @@ const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLane
     const double dx = s.next.x[i] - state.x[i];
     const double dy = s.next.y[i] - state.y[i];
     const double length = std::sqrt(dx * dx + dy * dy);
-    longest = (active[i] != 0.0) & (length > longest) ? length : longest;
+    const bool live = active[i] != 0.0;
+    const bool longer = length > longest;
+    longest = (live & longer) ? length : longest;
   }
   if (longest < 0.5 * reach) return near;
   switch (problem.settings.collision) {
@@ -894,7 +906,9 @@ void watch_for_stalls(const KernelProblem& problem, int k, Lanes& active, LaneBl
   if (!problem.escapes || k + 1 >= problem.settings.steps) return;
   const auto window = static_cast<double>(window_steps(problem.settings));
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool escapes = (active[i] != 0.0) & (b.still_steps[i] >= window);
+    const bool live = active[i] != 0.0;
+    const bool stalled = b.still_steps[i] >= window;
+    const bool escapes = live & stalled;
     b.needs_exact[i] = escapes ? 1.0 : b.needs_exact[i];
     active[i] = escapes ? 0.0 : active[i];
   }
