@@ -475,28 +475,16 @@ double frame_area(const std::vector<AxesLayout>& panels) {
   return area;
 }
 
-/// The smallest rectangle holding every panel's extent.
-Rect extent_of(const std::vector<AxesLayout>& panels) {
-  double left = panels.front().extent.x, top = panels.front().extent.y;
-  double right = panels.front().extent.right(), bottom = panels.front().extent.bottom();
+/// The smallest rectangle holding one part of every panel: its `extent` or its `frame`.
+Rect bounds_of(const std::vector<AxesLayout>& panels, Rect AxesLayout::*part) {
+  const Rect& first = panels.front().*part;
+  double left = first.x, top = first.y, right = first.right(), bottom = first.bottom();
   for (const AxesLayout& panel : panels) {
-    left = std::min(left, panel.extent.x);
-    top = std::min(top, panel.extent.y);
-    right = std::max(right, panel.extent.right());
-    bottom = std::max(bottom, panel.extent.bottom());
-  }
-  return {left, top, right - left, bottom - top};
-}
-
-/// The smallest rectangle holding every panel's frame.
-Rect frames_of(const std::vector<AxesLayout>& panels) {
-  double left = panels.front().frame.x, top = panels.front().frame.y;
-  double right = panels.front().frame.right(), bottom = panels.front().frame.bottom();
-  for (const AxesLayout& panel : panels) {
-    left = std::min(left, panel.frame.x);
-    top = std::min(top, panel.frame.y);
-    right = std::max(right, panel.frame.right());
-    bottom = std::max(bottom, panel.frame.bottom());
+    const Rect& rect = panel.*part;
+    left = std::min(left, rect.x);
+    top = std::min(top, rect.y);
+    right = std::max(right, rect.right());
+    bottom = std::max(bottom, rect.bottom());
   }
   return {left, top, right - left, bottom - top};
 }
@@ -878,11 +866,11 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   if (beneath) {
     const double band = beneath_band;
     layout.panels = place_panels(beneath_area(band));
-    const Rect group = extent_of(layout.panels);
+    const Rect group = bounds_of(layout.panels, &AxesLayout::extent);
     const double slack = std::max(0.0, content.bottom() - group.bottom() - space.legend_gap - band);
     for (AxesLayout& panel : layout.panels) shift(panel, 0.0, slack / 2);
     // Centred under the frames, top-aligned in the band: the same anchor for every legend.
-    const Rect frames = frames_of(layout.panels);
+    const Rect frames = bounds_of(layout.panels, &AxesLayout::frame);
     const Rect size = row.size();
     Rect legend{frames.x + (frames.width - size.width) / 2,
                 group.bottom() + slack / 2 + space.legend_gap, size.width, size.height};
@@ -892,7 +880,7 @@ FigureLayout layout_figure(const Figure& figure, const MeasureText& measure) {
   } else {
     const double band = beside_band;
     layout.panels = place_panels(beside_area(band));
-    const Rect group = extent_of(layout.panels);
+    const Rect group = bounds_of(layout.panels, &AxesLayout::extent);
     const double slack = std::max(0.0, content.right() - group.right() - space.legend_gap - band);
     for (AxesLayout& panel : layout.panels) shift(panel, slack / 2, 0.0);
     // Left-aligned in the band, level with the panels' top unless that would run it off the
