@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +9,7 @@
 #include "exit_codes.h"
 #include "long_run.h"
 
+#include "apfield/io/atomic_file.h"
 #include "apfield/report/scenario_animation.h"
 
 namespace apfield::cli {
@@ -72,10 +72,7 @@ int run_animate(const AnimateOptions& command) {
   if (!formats) return fail(formats.error());
   options.formats = std::move(formats).value();
   if (const auto problem = parse_size(command.size, options)) return fail(*problem);
-  if (!std::filesystem::is_directory(command.out_dir)) {
-    return fail(
-        {ErrorKind::runtime_failure, "--out: '" + command.out_dir + "' is not a directory"});
-  }
+  if (const auto error = check_out_folder(command.out_dir, "--out")) return fail(*error);
   const InterruptGuard guard;
   auto files = [&] {
     // Erased when it goes out of scope, before anything else is printed.
@@ -88,6 +85,7 @@ int run_animate(const AnimateOptions& command) {
   }();
   if (!files && interrupted()) return fail({ErrorKind::interrupted, kInterruptedMessage});
   if (!files) return fail(files.error());
+  if (const auto error = create_folder(command.out_dir)) return fail(*error);
   if (const auto error = write_files_atomically(files.value())) return fail(*error);
   for (const FileContent& file : files.value()) {
     std::cout << file.path.string() << " (" << file.content.size() << " bytes)\n";

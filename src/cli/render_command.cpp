@@ -1,6 +1,5 @@
 #include "render_command.h"
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -8,6 +7,7 @@
 #include "exit_codes.h"
 #include "long_run.h"
 
+#include "apfield/io/atomic_file.h"
 #include "apfield/report/render_scenario.h"
 
 namespace apfield::cli {
@@ -19,10 +19,7 @@ int run_render(const RenderOptions& options) {
     if (!parsed) return fail(parsed.error());
     formats = std::move(parsed).value();
   }
-  if (!std::filesystem::is_directory(options.out_dir)) {
-    return fail(
-        {ErrorKind::runtime_failure, "--out: '" + options.out_dir + "' is not a directory"});
-  }
+  if (const auto error = check_out_folder(options.out_dir, "--out")) return fail(*error);
   const auto rendered = render_scenario_file(
       options.scenario, options.out_dir,
       {.formats = formats, .style = chosen_style(options.style), .run_json = false});

@@ -74,11 +74,6 @@ std::variant<BasinJob, Error> prepare_basin(const BasinOptions& options, bool gr
                   std::get<std::optional<std::vector<ImageFormat>>>(std::move(formats))};
 }
 
-std::optional<Error> check_out_dir(const std::string& out_dir) {
-  if (std::filesystem::is_directory(out_dir)) return std::nullopt;
-  return Error{ErrorKind::runtime_failure, "--out: '" + out_dir + "' is not a directory"};
-}
-
 /// Runs the study, Ctrl-C stopping it (under the caller's InterruptGuard) and a progress bar
 /// named `what` showing it.
 Result<std::optional<StudyOutput>, Error> run_with_progress(const ScenarioDocument& document,
@@ -97,6 +92,9 @@ int write_study(StudyOutput output, bool list_files) {
   if (output.shard_identity) outputs.push_back(*output.shard_identity);
   std::vector<std::filesystem::path> written;
   for (const FileContent& file : outputs) written.push_back(file.path);
+  for (const FileContent& figure : output.figures) {
+    if (const auto error = create_folder(figure.path.parent_path())) return fail(*error);
+  }
   std::vector<StagedFile> staged;
   if (output.basin_table) {
     written.push_back(output.basin_table->target());
@@ -137,7 +135,7 @@ int run_basin(const BasinOptions& options) {
     if (options.csv.empty()) {
       return fail({ErrorKind::bad_input, "--shard writes only its CSV rows: give --csv FILE"});
     }
-  } else if (auto failure = check_out_dir(options.out_dir)) {
+  } else if (auto failure = check_out_folder(options.out_dir, "--out")) {
     return fail(*failure);
   }
   const InterruptGuard guard;
@@ -159,7 +157,7 @@ int run_merge(const BasinOptions& options) {
   auto prepared = prepare_basin(options, true);
   if (auto* failure = std::get_if<Error>(&prepared)) return fail(*failure);
   const BasinJob& job = std::get<BasinJob>(prepared);
-  if (auto failure = check_out_dir(options.out_dir)) return fail(*failure);
+  if (auto failure = check_out_folder(options.out_dir, "--out")) return fail(*failure);
   MergedCells merged{.shard_files = {options.shard_files.begin(), options.shard_files.end()},
                      .grid = options.grid};
   auto study = run_study(job.document, {.scenario_file = options.scenario,
@@ -179,7 +177,7 @@ int run_sweep(const SweepOptions& options) {
   if (!document) return fail(document.error());
   auto formats = chosen_formats(options.formats);
   if (auto* failure = std::get_if<Error>(&formats)) return fail(*failure);
-  if (auto failure = check_out_dir(options.out_dir)) return fail(*failure);
+  if (auto failure = check_out_folder(options.out_dir, "--out")) return fail(*failure);
   const InterruptGuard guard;
   auto study = run_with_progress(
       document.value(),

@@ -112,4 +112,21 @@ std::optional<Error> write_files_atomically(const std::vector<FileContent>& file
   return std::nullopt;
 }
 
+std::optional<Error> check_out_folder(const std::filesystem::path& folder,
+                                      std::string_view option) {
+  std::error_code status;
+  const bool exists = std::filesystem::exists(folder, status);
+  if (!exists || std::filesystem::is_directory(folder, status)) return std::nullopt;
+  return Error{ErrorKind::runtime_failure,
+               std::string(option) + ": '" + folder.string() + "' is not a directory"};
+}
+
+std::optional<Error> create_folder(const std::filesystem::path& folder) {
+  std::error_code status;
+  std::filesystem::create_directories(folder, status);
+  if (!status) return std::nullopt;
+  return Error{ErrorKind::runtime_failure,
+               folder.string() + ": cannot create: " + status.message()};
+}
+
 }  // namespace apfield

@@ -71,6 +71,7 @@ Result<RenderedScenario, Error> render_scenario_file(const std::filesystem::path
                                                      const RenderOverrides& overrides) {
   auto rendered = render_scenario(scenario_file, out_dir, overrides);
   if (!rendered) return rendered;
+  if (auto error = create_folder(out_dir)) return *error;
   if (auto error = write_files_atomically(rendered.value().outputs)) return *error;
   return rendered;
 }

@@ -193,12 +193,7 @@ Result<Report, Error> build_report(const ReportOptions& options) {
       {options.out_dir / "manifest.json", detail::manifest_json(report, options.out_dir)});
   report.files.push_back(describe(outputs.back()));
 
-  std::error_code status;
-  std::filesystem::create_directories(options.out_dir, status);
-  if (status) {
-    return Error{ErrorKind::runtime_failure,
-                 options.out_dir.string() + ": cannot create: " + status.message()};
-  }
+  if (auto error = create_folder(options.out_dir)) return *error;
   if (auto error = write_files_atomically(outputs)) return *error;
   return report;
 }

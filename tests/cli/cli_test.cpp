@@ -178,15 +178,52 @@ TEST_F(Cli, RenderWritesTheRequestedFormats) {
   EXPECT_FALSE(fs::exists(dir_ / "fig03_integrator_trajectory.pdf"));
 }
 
-TEST_F(Cli, RenderRejectsAnUnknownFormatAndAMissingFolder) {
+TEST_F(Cli, RenderRejectsAnUnknownFormat) {
   const CommandRun format = apfield("render " + figure("fig03_integrator_trajectory") + " --out " +
                                     path("") + " --format png,gif");
   EXPECT_EQ(format.exit_code, 2);
   EXPECT_NE(format.err.find("'gif' is not one of png, svg, pdf"), std::string::npos) << format.err;
-  const CommandRun folder =
-      apfield("render " + figure("fig03_integrator_trajectory") + " --out " + path("nowhere"));
-  EXPECT_EQ(folder.exit_code, 1);
   EXPECT_TRUE(dir_is_empty());
+}
+
+TEST_F(Cli, EveryCommandCreatesItsOutFolderAndItsParents) {
+  const std::string trajectory = figure("fig03_integrator_trajectory");
+  const std::vector<std::pair<std::string, std::string>> commands{
+      {"render " + trajectory + " --format png", "fig03_integrator_trajectory.png"},
+      {"animate " + trajectory + " --stride 30", "fig03_integrator_trajectory.gif"},
+      {"sweep " + trajectory + " --set potential.repulsive.weight=1,2 --quiet --format png",
+       "fig03_integrator_trajectory.png"},
+      {"basin " + trajectory + " --grid 4 --quiet --format png", "fig03_integrator_trajectory.png"},
+  };
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const fs::path out = dir_ / ("made" + std::to_string(i)) / "by" / "the command";
+    const auto& [arguments, written] = commands[i];
+    const CommandRun run = apfield(arguments + " --out '" + out.string() + "'");
+    ASSERT_EQ(run.exit_code, 0) << arguments << ": " << run.err;
+    EXPECT_TRUE(fs::exists(out / written)) << arguments;
+  }
+}
+
+TEST_F(Cli, AFailedCommandLeavesNoOutFolderAndAFileIsNoFolder) {
+  const std::string bad = path("bad.yaml");
+  std::ofstream(dir_ / "bad.yaml") << "robot: {kind: integrator}\nstart: [0, 0]\n";
+  const std::string trajectory = figure("fig03_integrator_trajectory");
+  for (const std::string& arguments :
+       {"render " + bad, "animate " + bad, "sweep " + bad + " --set dt=1,2",
+        "basin " + bad + " --grid 4", "render " + trajectory + " --format gif"}) {
+    const CommandRun run = apfield(arguments + " --out " + path("never/made"));
+    EXPECT_EQ(run.exit_code, 2) << arguments;
+    EXPECT_FALSE(fs::exists(dir_ / "never")) << arguments;
+  }
+  std::ofstream(dir_ / "a file") << "not a folder";
+  for (const std::string& command :
+       {"render " + trajectory, "animate " + trajectory, "basin " + trajectory + " --grid 4"}) {
+    const CommandRun run = apfield(command + " --out " + path("a file"));
+    EXPECT_EQ(run.exit_code, 1) << command;
+    EXPECT_NE(run.err.find("--out: '" + (dir_ / "a file").string() + "' is not a directory"),
+              std::string::npos)
+        << command << run.err;
+  }
 }
 
 TEST_F(Cli, RenderDrawsInTheStyleAskedFor) {
@@ -247,8 +284,6 @@ TEST_F(Cli, AnimateRefusesWhatItCannotAnimateAndWritesNothing) {
     EXPECT_EQ(run.exit_code, 2) << arguments;
     EXPECT_NE(run.err.find(words), std::string::npos) << arguments << ": " << run.err;
   }
-  const CommandRun folder = apfield("animate " + trajectory + " --out " + path("nowhere"));
-  EXPECT_EQ(folder.exit_code, 1);
   EXPECT_TRUE(dir_is_empty());
 }
 

@@ -68,4 +68,13 @@ class StagedFile {
 std::optional<Error> write_files_atomically(const std::vector<FileContent>& files,
                                             std::vector<StagedFile> staged = {});
 
+/// Checks, before a command's work starts, that `folder` can take its outputs: an existing folder,
+/// or a path not there yet, which create_folder makes when the outputs are written (so a run that
+/// fails leaves no empty folder). Returns the runtime_failure, naming `option`, when it is a file.
+std::optional<Error> check_out_folder(const std::filesystem::path& folder, std::string_view option);
+
+/// Creates `folder` and whichever of its parents are missing, as `mkdir -p` does; the
+/// runtime_failure naming it when it cannot.
+std::optional<Error> create_folder(const std::filesystem::path& folder);
+
 }  // namespace apfield
