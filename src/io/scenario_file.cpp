@@ -50,6 +50,7 @@ class ScenarioReader {
     read_robot(yaml_.required(root, "", "robot"), scenario);
     scenario.simulation.field.terms = read_potential(root["potential"], scenario);
     if (root["simulation"]) scenario.simulation.settings = read_settings(root["simulation"]);
+    saturate_by_default(root["robot"], scenario.simulation);
     return scenario;
   }
 
@@ -137,6 +138,16 @@ class ScenarioReader {
     }
     read_controller(node, robot);
     scenario.simulation.robot = robot;
+  }
+
+  /// A robot named saturated saturates even when its file gives no limits: the speed capped at
+  /// kSaturatedSpeedLimit and a dead band as wide as the goal tolerance, so that it parks where
+  /// the run counts as reached instead of circling the goal. What the file gives wins.
+  static void saturate_by_default(const YAML::Node& node, SimulationInput& simulation) {
+    auto* robot = std::get_if<UnicycleRobot>(&simulation.robot);
+    if (robot == nullptr || robot->controller != UnicycleController::saturated) return;
+    if (!node["limits"] || !node["limits"]["speed"]) robot->limits.speed = kSaturatedSpeedLimit;
+    if (!node["dead_band"]) robot->dead_band = simulation.settings.goal_tolerance;
   }
 
   void read_controller(const YAML::Node& node, UnicycleRobot& robot) const {

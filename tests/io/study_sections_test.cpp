@@ -1,5 +1,8 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
+#include "apfield/core/simulation.h"
 #include "apfield/figure/sweep_figure.h"
 #include "apfield/io/run_output.h"
 #include "apfield/io/scenario_file.h"
@@ -419,6 +422,50 @@ TEST(RemedySchema, RejectsKeysTheShapeOrControllerDoesNotTake) {
   ASSERT_FALSE(offset_on_saturated.ok());
   EXPECT_NE(to_string(offset_on_saturated.error()).find("only the offset_point controller"),
             std::string::npos);
+}
+
+/// Figure 5's scenario over 15 s: the lab's controller circles the goal 4.5 times.
+std::string figure5_for_15_s(const std::string& robot_keys) {
+  return "workspace: [0, 10, 0, 10]\ngoal: [6, 6]\nobstacles:\n  - {center: [4, 4], radius: 0}\n"
+         "robot:\n  model: unicycle\n  start: {position: [2, 1], speed: 1, heading: 0.785}\n" +
+         robot_keys + "simulation: {dt: 0.01, steps: 1499}\n";
+}
+
+TEST(RemedySchema, TheSaturatedControllerSaturatesByDefault) {
+  const auto read_robot = [](const std::string& keys) {
+    const auto scenario = parse_scenario(figure5_for_15_s(keys), "r.yaml");
+    EXPECT_TRUE(scenario.ok()) << to_string(scenario.error());
+    return std::get<UnicycleRobot>(scenario.value().simulation.robot);
+  };
+  const UnicycleRobot defaults = read_robot("  controller: saturated\n");
+  EXPECT_EQ(defaults.limits.speed, kSaturatedSpeedLimit);
+  EXPECT_EQ(defaults.dead_band, 0.1);  // the default goal tolerance
+  const UnicycleRobot given =
+      read_robot("  controller: saturated\n  limits: {speed: 2, turn_rate: 6}\n  dead_band: 0\n");
+  EXPECT_EQ(given.limits.speed, 2.0);
+  EXPECT_EQ(given.dead_band, 0.0);
+  EXPECT_TRUE(std::isinf(read_robot("  controller: lab\n").limits.speed));
+  EXPECT_TRUE(std::isinf(read_robot("  controller: offset_point\n").limits.speed));
+
+  const auto run = [](const std::string& controller) {
+    return simulate(parse_scenario(figure5_for_15_s("  controller: " + controller + "\n"), "r.yaml")
+                        .value()
+                        .simulation);
+  };
+  const SimulationResult lab = run("lab");
+  const SimulationResult saturated = run("saturated");
+  EXPECT_GT(lab.metrics.revolutions, 4.0);
+  EXPECT_EQ(saturated.outcome, Outcome::reached);
+  EXPECT_LT(saturated.metrics.path_length, 0.6 * lab.metrics.path_length);
+  EXPECT_LT(*saturated.metrics.turn_effort, 0.2 * *lab.metrics.turn_effort);
+}
+
+TEST(RemedySchema, TheSaturatedDeadBandFollowsTheGoalTolerance) {
+  std::string text = figure5_for_15_s("  controller: saturated\n");
+  text.replace(text.find("steps: 1499}"), 12, "steps: 1499, goal_tolerance: 0.25}");
+  const auto scenario = parse_scenario(text, "r.yaml");
+  ASSERT_TRUE(scenario.ok()) << to_string(scenario.error());
+  EXPECT_EQ(std::get<UnicycleRobot>(scenario.value().simulation.robot).dead_band, 0.25);
 }
 
 }  // namespace

@@ -25,6 +25,11 @@ struct UnicycleLimits {
   double acceleration = std::numeric_limits<double>::infinity();  ///< on |u1|, m/s^2
 };
 
+/// The saturated controller's cap on the reference speed when a scenario sets none, m/s: the
+/// speed the lab's unicycle starts at. Without a cap the quadratic field's pull, and the speed,
+/// grow with the distance to the goal.
+inline constexpr double kSaturatedSpeedLimit = 1.0;
+
 /// A unicycle with state (x, y, v, theta) tracking the speed and heading of -grad U.
 struct UnicycleRobot {
   double speed_gain = 1.0;     ///< K1, 1/s: u1 = -K1 (v - vref)
