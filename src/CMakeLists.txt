@@ -45,8 +45,12 @@ target_link_libraries(apfield_core
 # glibc offers the vector declarations to GCC only, and in Debian 12's glibc (2.36) for x86-64
 # only (aarch64's came in 2.38): under Clang (the sanitize build) and on aarch64 the kernel calls
 # the scalar functions: slower, and as fast-math allows, different in the last bits.
+# Clang 14 turns -ffast-math into LLVM's unsafe-fp-math, under which its x86 back end fuses
+# multiplies and adds into FMA instructions whatever -ffp-contract says (llvm-project issue 53941):
+# the AVX-512 build had 59 of them. Clang sets unsafe-fp-math only while approximate functions are
+# allowed too, which the kernel has no use for under Clang (no libmvec there), so they are off.
 set(apfield_kernel_options -O3 -ffast-math -fno-finite-math-only -ffp-contract=off
-    $<$<CXX_COMPILER_ID:GNU>:-D__FAST_MATH__>)
+    $<$<CXX_COMPILER_ID:GNU>:-D__FAST_MATH__> $<$<CXX_COMPILER_ID:Clang>:-fno-approx-func>)
 set_source_files_properties(core/batch_kernel_baseline.cpp PROPERTIES
   COMPILE_OPTIONS "${apfield_kernel_options}")
 # APFIELD_SIMD adds a build of the kernel per wider x86-64 instruction set; batch_simulation.cpp

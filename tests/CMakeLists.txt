@@ -53,6 +53,15 @@ add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
 
+# The floating point: no object of the core holds a fused multiply-add (x86-64 builds, where the
+# disassembly's mnemonics are known).
+if(apfield_x86_64 AND CMAKE_OBJDUMP)
+  add_test(NAME core_has_no_fused_multiply_add
+           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP}
+                   "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:apfield_core>,|>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_no_fused_multiply_add.cmake)
+endif()
+
 # The documents: every relative link leads to a file of the repository, and the README opens with
 # the two commands it promises, the second being what .ci/run runs.
 add_test(NAME docs_links
