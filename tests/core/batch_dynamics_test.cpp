@@ -2,9 +2,13 @@
 // integrators, both collision checks and the step cap, checked start by start against
 // simulate() in every instruction-set build; and escapes, which only the starts that stall take
 // through simulate().
+#include <array>
 #include <atomic>
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <tuple>
+#include <vector>
 
 #include "support/batch_expectations.h"
 #include "support/lab_fixtures.h"
@@ -23,18 +27,12 @@ using testing::many_discs;
 /// The robots the kernel steers: the integrator, and the unicycle under each controller.
 enum class Steering { integrator, lab, saturated, offset_point };
 
+/// Each Steering's name in the tests' names, in the enum's order.
+constexpr std::array<std::string_view, 4> kSteeringNames{"integrator", "lab", "saturated",
+                                                         "offset_point"};
+
 std::string name_of(Steering steering) {
-  switch (steering) {
-    case Steering::integrator:
-      return "integrator";
-    case Steering::lab:
-      return "lab";
-    case Steering::saturated:
-      return "saturated";
-    case Steering::offset_point:
-      return "offset_point";
-  }
-  return "";
+  return std::string(kSteeringNames.at(static_cast<std::size_t>(steering)));
 }
 
 /// One combination of robot, integrator, collision check, limits and step cap.
@@ -46,12 +44,17 @@ struct Dynamics {
   bool capped;
 };
 
-/// The lab's two-disc workspace run with `dynamics` for the lab's 3 s, in steps of 0.03 s: long
+/// The lab's two-disc workspace run with `dynamics` for the lab's 3 s, in steps of 0.05 s: long
 /// enough for a fast robot to graze a disc between two states, which only the swept check sees.
 /// The saturated controller parks within 0.3 m of the goal; the limits are those of the report's
-/// Figure 5 plus an acceleration limit.
+/// Figure 5 plus an acceleration limit. The goal is off the grid's diagonal, which holds the disc
+/// at (4, 4): a robot started on the diagonal with the lab's heading of 45 degrees would otherwise
+/// drive through the goal, or park and coast through it, where its winding is a rounding tie, or
+/// crawl head-on into that disc under the step cap until it stalls 3e-8 m from its rim, where
+/// |grad U| is 1e15 and one ulp of position moves it by 1e-8.
 SimulationInput two_disc_scenario(const Dynamics& dynamics) {
   SimulationInput input = lab_unicycle_two_disc_obstacles();
+  input.field.environment.goal = {6.1, 5.9};
   if (dynamics.steering == Steering::integrator) {
     input.robot = IntegratorRobot{};
   } else {
@@ -73,19 +76,22 @@ SimulationInput two_disc_scenario(const Dynamics& dynamics) {
   return input;
 }
 
+/// How many of `starts` simulate_batch runs through simulate() instead of the kernel.
+std::size_t exact_runs_of(const SimulationInput& prototype, const std::vector<RobotState>& starts) {
+  std::atomic<std::size_t> exact_runs{0};
+  EXPECT_TRUE(simulate_batch(prototype, starts, {.exact_runs = &exact_runs}));
+  return exact_runs.load();
+}
+
 class BatchDynamics : public ::testing::TestWithParam<Dynamics> {};
 
 TEST_P(BatchDynamics, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
-  const SimulationInput prototype = two_disc_scenario(GetParam());
-  expect_every_build_matches_exact(prototype, 16, 2);
+  expect_every_build_matches_exact(two_disc_scenario(GetParam()), 16, 2);
 }
 
 TEST_P(BatchDynamics, NeverFallsBackToTheExactSimulator) {
   const SimulationInput prototype = two_disc_scenario(GetParam());
-  const std::vector<RobotState> starts = grid_starts(prototype, 8);
-  std::atomic<std::size_t> exact_runs{0};
-  ASSERT_TRUE(simulate_batch(prototype, starts, {.exact_runs = &exact_runs}));
-  EXPECT_EQ(exact_runs.load(), 0u);
+  EXPECT_EQ(exact_runs_of(prototype, grid_starts(prototype, 8)), 0u);
 }
 
 std::vector<Dynamics> every_combination() {
@@ -125,22 +131,12 @@ enum class Terms {
   khatib_vortex
 };
 
+/// Each Terms' name in the tests' names, in the enum's order.
+constexpr std::array<std::string_view, 6> kTermsNames{
+    "conic_khatib", "ge_cui", "hybrid_inverse", "vortex", "navigation", "khatib_vortex"};
+
 std::string name_of(Terms terms) {
-  switch (terms) {
-    case Terms::conic_khatib:
-      return "conic_khatib";
-    case Terms::quadratic_ge_cui:
-      return "ge_cui";
-    case Terms::hybrid_inverse:
-      return "hybrid_inverse";
-    case Terms::vortex:
-      return "vortex";
-    case Terms::navigation:
-      return "navigation";
-    case Terms::khatib_vortex:
-      return "khatib_vortex";
-  }
-  return "";
+  return std::string(kTermsNames.at(static_cast<std::size_t>(terms)));
 }
 
 /// The terms of `terms`. Among many discs the attraction and the repulsion are gentler: robots
@@ -165,9 +161,12 @@ std::vector<PotentialTerm> terms_of(Terms terms, bool many) {
     case Terms::vortex:
       // Without inverse repulsion among many discs: the vortex sends robots round the point discs
       // so close that the inverse term's gradient there is 1e38 and only its exponent is exact.
+      // And a gentle vortex: twice as strong, it swings the integrator round a point disc with
+      // commands of up to 60 m/s under RK4, a chaotic orbit that magnifies a last-bit difference
+      // (Clang reassociates the kernel's slope * (vx / n), GCC does not) 1e7 times in 3 s.
       if (many) {
         return {QuadraticAttraction{attraction},
-                VortexTerm{.weight = 0.2 * repulsion, .influence = 0.4}};
+                VortexTerm{.weight = 0.1 * repulsion, .influence = 0.4}};
       }
       return {QuadraticAttraction{attraction}, InverseRepulsion{0.2},
               VortexTerm{.weight = 1.0, .influence = 1.0}};
@@ -197,10 +196,13 @@ constexpr int kMatrixGrid = 10;
 /// among 100 discs looked up through the kernel's index; the unicycle with limits. Among many discs
 /// the step is capped too: the cap needs each lane's nearest disc, which the index must find. Runs
 /// stop at the goal: a robot on conic attraction steps straight through the goal, where its winding
-/// is a rounding tie.
+/// is a rounding tie. Among many discs a few offset-point robots under Euler steps are steered
+/// through a small disc by their point ahead, beyond it, and crawl into it under the cap until they
+/// stall 1e-16 to 1e-9 m from its rim, where |grad U| is 1e17 to 1e45: those runs match only
+/// because the kernel computes them to the bit as simulate() does. A shorter offset avoids that,
+/// but then hardly a step is capped.
 SimulationInput matrix_scenario(const Combination& c) {
   SimulationInput input = two_disc_scenario({c.steering, c.integrator, c.collision, true, c.many});
-  input.field.environment.goal = {6.1, 5.9};
   input.field.environment.obstacles = {{.center = {4, 4}, .radius = 0.2},
                                        {.center = {6, 4}, .radius = 0.2},
                                        {.center = {3, 7}, .radius = 0.5}};
@@ -251,7 +253,6 @@ TEST(BatchStepCap, FindsEachLanesNearestDiscThroughTheIndex) {
     SCOPED_TRACE(integrator == Integrator::rk4 ? "rk4" : "euler");
     SimulationInput prototype =
         two_disc_scenario({Steering::integrator, integrator, CollisionCheck::swept, false, true});
-    prototype.field.environment.goal = {6.1, 5.9};
     prototype.field.environment.obstacles = many_discs(grid_starts(prototype, kMatrixGrid));
     prototype.field.terms = {QuadraticAttraction{1.0}, InverseRepulsion{0.001}};
     prototype.settings.dt = 0.1;
@@ -323,8 +324,7 @@ SimulationInput escaping_trap(EscapeMethod method) {
 class BatchEscapes : public ::testing::TestWithParam<EscapeMethod> {};
 
 TEST_P(BatchEscapes, EveryKernelBuildMatchesTheExactRunAtEveryStart) {
-  const SimulationInput prototype = escaping_trap(GetParam());
-  expect_every_build_matches_exact(prototype, 16, 2);
+  expect_every_build_matches_exact(escaping_trap(GetParam()), 16, 2);
 }
 
 /// simulate() runs again exactly the starts whose runs escape a stall before their last step.
@@ -338,9 +338,7 @@ TEST_P(BatchEscapes, RunsOnlyTheStallingStartsExactly) {
     const SimulationResult exact = simulate(input);
     if (!exact.escapes.empty() && exact.escapes.front().step < prototype.settings.steps) ++escaping;
   }
-  std::atomic<std::size_t> exact_runs{0};
-  ASSERT_TRUE(simulate_batch(prototype, starts, {.exact_runs = &exact_runs}));
-  EXPECT_EQ(exact_runs.load(), escaping);
+  EXPECT_EQ(exact_runs_of(prototype, starts), escaping);
   EXPECT_GT(escaping, 0u) << "some starts should stall in the trap";
   EXPECT_LT(escaping, starts.size() / 4) << "most starts should not stall";
 }

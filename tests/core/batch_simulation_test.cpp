@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <span>
 #include <variant>
+#include <vector>
 
 #include "support/batch_expectations.h"
 #include "support/lab_fixtures.h"
@@ -134,6 +136,32 @@ TEST(SimulateBatch, MatchesInverseRepulsionAmongManyDiscs) {
                                                KhatibRepulsion{.weight = 0.1, .influence = 0.3}});
 }
 
+/// Expects the two batches to give every start the same outcome and metrics, to the bit.
+void expect_identical_summaries(std::span<const RunSummary> a, std::span<const RunSummary> b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].outcome, b[i].outcome) << i;
+    ASSERT_EQ(a[i].outcome_step, b[i].outcome_step) << i;
+    ASSERT_EQ(a[i].metrics.path_length, b[i].metrics.path_length) << i;
+    ASSERT_EQ(a[i].metrics.control_effort, b[i].metrics.control_effort) << i;
+    ASSERT_EQ(a[i].metrics.revolutions, b[i].metrics.revolutions) << i;
+    ASSERT_EQ(a[i].metrics.least_clearance, b[i].metrics.least_clearance) << i;
+    ASSERT_EQ(a[i].metrics.final_gradient_norm, b[i].metrics.final_gradient_norm) << i;
+  }
+}
+
+/// Expects the starts from the 38th on to give the same bits in a batch of all `starts` as in one
+/// without the first 37, where each lands in another lane of its block beside other robots.
+void expect_results_independent_of_the_other_starts(const SimulationInput& prototype,
+                                                    const std::vector<RobotState>& starts) {
+  constexpr std::size_t kLeftOut = 37;
+  const auto all = simulate_batch(prototype, starts);
+  const auto shifted = simulate_batch(
+      prototype, std::span<const RobotState>(starts.begin() + kLeftOut, starts.end()));
+  ASSERT_TRUE(all && shifted);
+  expect_identical_summaries(std::span<const RunSummary>(*all).subspan(kLeftOut), *shifted);
+}
+
 /// The discs a block looks at depend on where its other lanes are; the results must not.
 TEST(SimulateBatch, ResultsAmongManyDiscsDoNotDependOnTheOtherStarts) {
   SimulationInput prototype =
@@ -142,16 +170,7 @@ TEST(SimulateBatch, ResultsAmongManyDiscsDoNotDependOnTheOtherStarts) {
                  true);
   const std::vector<RobotState> starts = grid_starts(prototype, 12);
   prototype.field.environment.obstacles = many_discs(starts);
-  const auto all = simulate_batch(prototype, starts);
-  const std::span<const RobotState> tail(starts.begin() + 37, starts.end());
-  const auto shifted = simulate_batch(prototype, tail);
-  ASSERT_TRUE(all && shifted);
-  for (std::size_t i = 0; i < tail.size(); ++i) {
-    ASSERT_EQ((*all)[i + 37].metrics.path_length, (*shifted)[i].metrics.path_length) << i;
-    ASSERT_EQ((*all)[i + 37].metrics.least_clearance, (*shifted)[i].metrics.least_clearance) << i;
-    ASSERT_EQ((*all)[i + 37].metrics.final_gradient_norm, (*shifted)[i].metrics.final_gradient_norm)
-        << i;
-  }
+  expect_results_independent_of_the_other_starts(prototype, starts);
 }
 
 TEST(SimulateBatch, EndsDivergingRunsBeforeTheirStateIsNotFinite) {
@@ -178,25 +197,13 @@ TEST(SimulateBatch, ResultsDoNotDependOnTheThreadCount) {
   const auto one = simulate_batch(prototype, starts, {.threads = 1});
   const auto three = simulate_batch(prototype, starts, {.threads = 3});
   ASSERT_TRUE(one && three);
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    ASSERT_EQ((*one)[i].outcome, (*three)[i].outcome);
-    ASSERT_EQ((*one)[i].metrics.path_length, (*three)[i].metrics.path_length);
-    ASSERT_EQ((*one)[i].metrics.control_effort, (*three)[i].metrics.control_effort);
-  }
+  expect_identical_summaries(*one, *three);
 }
 
 /// A robot's result depends on it alone, not on where in a block of lanes it lands.
 TEST(SimulateBatch, ResultsDoNotDependOnTheOtherStartsInTheBatch) {
   const SimulationInput prototype = lab_unicycle_two_disc_obstacles();
-  const std::vector<RobotState> starts = grid_starts(prototype, 10);
-  const auto all = simulate_batch(prototype, starts);
-  const std::span<const RobotState> tail(starts.begin() + 37, starts.end());
-  const auto shifted = simulate_batch(prototype, tail);
-  ASSERT_TRUE(all && shifted);
-  for (std::size_t i = 0; i < tail.size(); ++i) {
-    ASSERT_EQ((*all)[i + 37].metrics.path_length, (*shifted)[i].metrics.path_length) << i;
-    ASSERT_EQ((*all)[i + 37].metrics.revolutions, (*shifted)[i].metrics.revolutions) << i;
-  }
+  expect_results_independent_of_the_other_starts(prototype, grid_starts(prototype, 10));
 }
 
 TEST(SimulateBatch, StopsWhenAskedAndReportsProgress) {
