@@ -95,6 +95,7 @@ add_library(apfield_render2d
   render2d/draw.cpp
   render2d/font.cpp
   render2d/gif_encoder.cpp
+  render2d/gif_lzw.cpp
   render2d/palette.cpp
   render2d/pixel_buffer.cpp
   render2d/png_writer.cpp
@@ -104,7 +105,7 @@ add_library(apfield::render2d ALIAS apfield_render2d)
 apfield_layer_headers(apfield_render2d render2d)
 target_link_libraries(apfield_render2d
   PUBLIC apfield::figure
-  PRIVATE apfield::cairo apfield::freetype apfield::zlib apfield::gif apfield::webp
+  PRIVATE apfield::cairo apfield::freetype apfield::zlib apfield::webp
           Threads::Threads apfield::warnings apfield::determinism)
 target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
 

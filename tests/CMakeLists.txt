@@ -131,6 +131,7 @@ pkg_check_modules(Xml2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # giflib and libwebp's demuxer read animations back, frame by frame, with their timing.
 apfield_add_test(render2d_tests
   render2d/animation_test.cpp
+  render2d/gif_lzw_test.cpp
   render2d/palette_test.cpp
   render2d/png_pixels.cpp
   render2d/render2d_test.cpp

@@ -29,6 +29,25 @@ Error cairo_problem(cairo_status_t status) {
           std::string("Cairo could not draw the animation: ") + cairo_status_to_string(status)};
 }
 
+/// The trail points a frame at `step` shows: its points up to the step.
+std::size_t shown_points(const Track& track, std::size_t step) {
+  if (track.robot.polylines.empty()) return 0;
+  const std::size_t last = std::min(step, track.robot.polylines.size() - 1);
+  return std::min(last + 1, track.trail.points.size());
+}
+
+/// The trail's points [first, last), in its style.
+Path trail_part(const Path& trail, std::size_t first, std::size_t last) {
+  Path part{.stroke = trail.stroke, .scale = trail.scale, .casing = trail.casing};
+  const auto from = static_cast<std::ptrdiff_t>(first);
+  const auto to = static_cast<std::ptrdiff_t>(last);
+  part.points.assign(trail.points.begin() + from, trail.points.begin() + to);
+  if (trail.values.size() == trail.points.size()) {
+    part.values.assign(trail.values.begin() + from, trail.values.begin() + to);
+  }
+  return part;
+}
+
 /// The part of a track a frame shows: its trail up to the step, and its robot there.
 struct TrackAt {
   Path trail;
@@ -39,13 +58,7 @@ TrackAt track_at(const Track& track, std::size_t step) {
   TrackAt shown;
   if (track.robot.polylines.empty()) return shown;
   const std::size_t last = std::min(step, track.robot.polylines.size() - 1);
-  const auto points = static_cast<std::ptrdiff_t>(std::min(last + 1, track.trail.points.size()));
-  shown.trail =
-      Path{.stroke = track.trail.stroke, .scale = track.trail.scale, .casing = track.trail.casing};
-  shown.trail.points.assign(track.trail.points.begin(), track.trail.points.begin() + points);
-  if (track.trail.values.size() == track.trail.points.size()) {
-    shown.trail.values.assign(track.trail.values.begin(), track.trail.values.begin() + points);
-  }
+  shown.trail = trail_part(track.trail, 0, shown_points(track, step));
   shown.robot = Lines{.stroke = track.robot.stroke,
                       .closed = track.robot.closed,
                       .fill = track.robot.fill,
@@ -83,13 +96,18 @@ Figure layout_figure_of(const Animation& animation, const MeasureText& measure) 
   return figure;
 }
 
-/// Draws frames over a copy of the scene, which is drawn once.
+/// Draws frames over a copy of the scene, which is drawn once. A frame after the first need only
+/// be drawn where it differs from the one before: there the scene is put back and the frame drawn
+/// clipped to it, which gives there the pixels a whole drawing gives.
 class FramePainter {
  public:
-  FramePainter(const Animation& animation, cairo_font_face_t* font, double scale)
+  FramePainter(const Animation& animation, cairo_font_face_t* font, double scale, int width,
+               int height)
       : animation_(animation),
         font_(font),
         scale_(scale),
+        width_(width),
+        height_(height),
         layout_(layout_figure(layout_figure_of(animation, detail::text_measurer(font)),
                               detail::text_measurer(font))) {}
 
@@ -105,21 +123,73 @@ class FramePainter {
     cairo_scale(cr.get(), scale_, scale_);
     detail::CairoCanvas canvas(cr.get(), font_);
     detail::draw_figure(canvas, scene, layout_);
+    return finished(surface, cr.get());
+  }
+
+  /// Draws frame `index` over `surface`, which holds the scene, or within `clip` only, where the
+  /// surface holds the scene.
+  Result<std::monostate, Error> paint_frame(cairo_surface_t* surface, std::size_t index,
+                                            const std::optional<detail::PixelRect>& clip) const {
+    ContextPtr cr(cairo_create(surface), cairo_destroy);
+    if (clip) {
+      cairo_rectangle(cr.get(), clip->left, clip->top, clip->width, clip->height);
+      cairo_clip(cr.get());
+    }
+    cairo_scale(cr.get(), scale_, scale_);
+    detail::CairoCanvas canvas(cr.get(), font_);
+    draw_frame(canvas, index);
+    return finished(surface, cr.get());
+  }
+
+  /// The rows where frame `index` can differ from frame `before`, as full-width bands, top to
+  /// bottom and apart: where either draws a robot or a heading, and where a trail grows. Whole
+  /// rows, because Cairo's rasteriser weighs a pixel's coverage by the edges crossing its row:
+  /// clipped to a band of rows it gives their pixels exactly, clipped to a box it does not.
+  std::vector<detail::PixelRect> changes(std::size_t before, std::size_t index) const {
+    const std::size_t from = animation_.frames[before].step;
+    const std::size_t to = animation_.frames[index].step;
+    std::vector<detail::PixelRect> bands;
+    auto add = [&](const detail::PixelRect& band) {
+      if (band.height > 0) bands.push_back(band);
+    };
+    for (const Track& track : animation_.tracks) {
+      const AxesLayout& panel = layout_.panels[track.panel];
+      add(ink_rows([&](detail::Canvas& canvas) {
+        draw(canvas, track_at(track, from).robot, panel);
+        draw(canvas, track_at(track, to).robot, panel);
+        const std::size_t shown = shown_points(track, from);
+        const std::size_t showing = shown_points(track, to);
+        // From the segment that ended the trail before: its end cap becomes a joint.
+        if (showing > shown) {
+          draw(canvas, trail_part(track.trail, shown >= 2 ? shown - 2 : 0, showing), panel);
+        }
+      }));
+    }
+    for (std::size_t p = 0; p < animation_.scene.panels.size(); ++p) {
+      add(ink_rows([&](detail::Canvas& canvas) {
+        draw_heading(canvas, before, p);
+        draw_heading(canvas, index, p);
+      }));
+    }
+    return merged(std::move(bands));
+  }
+
+ private:
+  static void draw(detail::Canvas& canvas, const Layer& layer, const AxesLayout& panel) {
+    detail::draw_layer(canvas, layer, panel);
+  }
+
+  static Result<std::monostate, Error> finished(cairo_surface_t* surface, cairo_t* cr) {
     cairo_surface_flush(surface);
-    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-      return cairo_problem(cairo_status(cr.get()));
+    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) return cairo_problem(cairo_status(cr));
     return std::monostate{};
   }
 
-  /// Draws frame `index` over `surface`, which holds the scene.
-  Result<std::monostate, Error> paint_frame(cairo_surface_t* surface, std::size_t index) const {
-    const AnimationFrame& frame = animation_.frames[index];
+  void draw_frame(detail::Canvas& canvas, std::size_t index) const {
     const bool last = index + 1 == animation_.frames.size();
-    ContextPtr cr(cairo_create(surface), cairo_destroy);
-    cairo_scale(cr.get(), scale_, scale_);
-    detail::CairoCanvas canvas(cr.get(), font_);
     std::vector<TrackAt> shown;
-    for (const Track& track : animation_.tracks) shown.push_back(track_at(track, frame.step));
+    const std::size_t step = animation_.frames[index].step;
+    for (const Track& track : animation_.tracks) shown.push_back(track_at(track, step));
     for (std::size_t p = 0; p < animation_.scene.panels.size(); ++p) {
       const AxesLayout& panel = layout_.panels[p];
       // Every trail first, then every robot: no robot is hidden under another run's trail.
@@ -134,25 +204,61 @@ class FramePainter {
           if (last || !overlay.last_frame_only) draw(canvas, overlay.layer, panel);
         }
       }
-      const std::string heading = p < frame.headings.size() ? frame.headings[p] : std::string();
-      detail::draw_heading(canvas, heading,
-                           animation_.scene.panel_letters ? detail::panel_letter(p) : std::string(),
-                           panel, layout_.typography.panel_title);
+      draw_heading(canvas, index, p);
     }
-    cairo_surface_flush(surface);
-    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-      return cairo_problem(cairo_status(cr.get()));
-    return std::monostate{};
   }
 
- private:
-  static void draw(detail::Canvas& canvas, const Layer& layer, const AxesLayout& panel) {
-    detail::draw_layer(canvas, layer, panel);
+  void draw_heading(detail::Canvas& canvas, std::size_t index, std::size_t p) const {
+    const AnimationFrame& frame = animation_.frames[index];
+    const std::string heading = p < frame.headings.size() ? frame.headings[p] : std::string();
+    detail::draw_heading(canvas, heading,
+                         animation_.scene.panel_letters ? detail::panel_letter(p) : std::string(),
+                         layout_.panels[p], layout_.typography.panel_title);
+  }
+
+  /// The rows what `draw` draws may touch, as Cairo bounds its ink (by the stroke's widest
+  /// reach, the glyphs' boxes), widened by two for anti-aliasing and within the frame.
+  template <typename Draw>
+  detail::PixelRect ink_rows(const Draw& draw) const {
+    SurfacePtr recording(cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, nullptr),
+                         cairo_surface_destroy);
+    {
+      ContextPtr cr(cairo_create(recording.get()), cairo_destroy);
+      cairo_scale(cr.get(), scale_, scale_);
+      detail::CairoCanvas canvas(cr.get(), font_);
+      draw(canvas);
+    }
+    double x = 0, y = 0, width = 0, height = 0;
+    cairo_recording_surface_ink_extents(recording.get(), &x, &y, &width, &height);
+    if (!(width > 0 && height > 0)) return {};
+    constexpr int kMargin = 2;
+    const int top = std::max(0, static_cast<int>(std::floor(y)) - kMargin);
+    const int bottom = std::min(height_, static_cast<int>(std::ceil(y + height)) + kMargin);
+    if (bottom <= top) return {};
+    return {0, top, width_, bottom - top};
+  }
+
+  /// The bands joined where they overlap or touch, top to bottom.
+  static std::vector<detail::PixelRect> merged(std::vector<detail::PixelRect> bands) {
+    std::sort(bands.begin(), bands.end(),
+              [](const detail::PixelRect& a, const detail::PixelRect& b) { return a.top < b.top; });
+    std::vector<detail::PixelRect> joined;
+    for (const detail::PixelRect& band : bands) {
+      if (!joined.empty() && band.top <= joined.back().top + joined.back().height) {
+        detail::PixelRect& last = joined.back();
+        last.height = std::max(last.top + last.height, band.top + band.height) - last.top;
+      } else {
+        joined.push_back(band);
+      }
+    }
+    return joined;
   }
 
   const Animation& animation_;
   cairo_font_face_t* font_;
   double scale_;
+  int width_;
+  int height_;
   FigureLayout layout_;
 };
 
@@ -188,10 +294,41 @@ Result<std::vector<detail::Rgb>, Error> gif_palette(const FramePainter& painter,
   detail::count_colors(scene.pixels, width, height, scene.stride, histogram);
   std::memcpy(frame.pixels, scene.pixels, scene.bytes);
   cairo_surface_mark_dirty(frame.surface.get());
-  const auto painted = painter.paint_frame(frame.surface.get(), last);
+  const auto painted = painter.paint_frame(frame.surface.get(), last, std::nullopt);
   if (!painted) return painted.error();
   detail::count_colors(frame.pixels, width, height, frame.stride, histogram);
   return detail::median_cut_palette(histogram, kGifColors);
+}
+
+/// Frame `index` of `count` drawn over `frame`, which holds frame `index - 1` when there is
+/// one: whole for the first and the last (whose end markers appear), and otherwise band by band
+/// where it changes, each band put back to the scene and drawn over. Returns the rows where it
+/// may differ from the frame before.
+Result<detail::PixelRect, Error> draw_frame(const FramePainter& painter, const Canvas& scene,
+                                            const Canvas& frame, std::size_t index,
+                                            std::size_t count) {
+  const int width = cairo_image_surface_get_width(frame.surface.get());
+  const int height = cairo_image_surface_get_height(frame.surface.get());
+  if (index == 0 || index + 1 == count) {
+    std::memcpy(frame.pixels, scene.pixels, scene.bytes);
+    cairo_surface_mark_dirty(frame.surface.get());
+    auto painted = painter.paint_frame(frame.surface.get(), index, std::nullopt);
+    if (!painted) return painted.error();
+    return detail::PixelRect{0, 0, width, height};
+  }
+  const std::vector<detail::PixelRect> bands = painter.changes(index - 1, index);
+  for (const detail::PixelRect& band : bands) {
+    const std::size_t offset =
+        static_cast<std::size_t>(band.top) * static_cast<std::size_t>(frame.stride);
+    std::memcpy(frame.pixels + offset, scene.pixels + offset,
+                static_cast<std::size_t>(band.height) * static_cast<std::size_t>(frame.stride));
+    cairo_surface_mark_dirty(frame.surface.get());
+    auto painted = painter.paint_frame(frame.surface.get(), index, band);
+    if (!painted) return painted.error();
+  }
+  if (bands.empty()) return detail::PixelRect{};
+  const int top = bands.front().top;
+  return detail::PixelRect{0, top, width, bands.back().top + bands.back().height - top};
 }
 
 }  // namespace
@@ -238,7 +375,7 @@ Result<std::string, Error> render_animation(const Animation& animation, Animatio
   auto frame = canvas(1, w, h);
   if (!frame) return frame.error();
 
-  const FramePainter painter(animation, font.value(), scale);
+  const FramePainter painter(animation, font.value(), scale, w, h);
   if (auto painted = painter.paint_scene(scene.value().surface.get()); !painted) {
     return painted.error();
   }
@@ -252,13 +389,10 @@ Result<std::string, Error> render_animation(const Animation& animation, Animatio
     encoder = detail::webp_encoder(w, h);
   }
   for (std::size_t k = 0; k < animation.frames.size(); ++k) {
-    std::memcpy(frame.value().pixels, scene.value().pixels, scene.value().bytes);
-    cairo_surface_mark_dirty(frame.value().surface.get());
-    if (auto painted = painter.paint_frame(frame.value().surface.get(), k); !painted) {
-      return painted.error();
-    }
+    auto drawn = draw_frame(painter, scene.value(), frame.value(), k, animation.frames.size());
+    if (!drawn) return drawn.error();
     if (auto problem = encoder->add(frame.value().pixels, frame.value().stride,
-                                    animation.frames[k].duration)) {
+                                    animation.frames[k].duration, drawn.value())) {
       return Error{ErrorKind::runtime_failure, *problem};
     }
     if (progress && !progress(k + 1, animation.frames.size()))

@@ -11,16 +11,25 @@
 
 namespace apfield::detail {
 
+/// A rectangle of pixels: its top-left corner and size.
+struct PixelRect {
+  int left = 0;
+  int top = 0;
+  int width = 0;
+  int height = 0;
+};
+
 /// Turns frames into an animated image file, one frame at a time: it keeps the previous frame,
 /// never all of them.
 class FrameEncoder {
  public:
   virtual ~FrameEncoder() = default;
 
-  /// Adds a frame, an opaque Cairo ARGB32 image of the animation's size, shown for `duration` s.
-  /// Returns what went wrong, if anything did.
-  virtual std::optional<std::string> add(const unsigned char* pixels, int stride,
-                                         double duration) = 0;
+  /// Adds a frame, an opaque Cairo ARGB32 image of the animation's size, shown for `duration` s,
+  /// whose pixels outside `changed` are those of the frame before (the first frame's rectangle
+  /// is the whole frame). Returns what went wrong, if anything did.
+  virtual std::optional<std::string> add(const unsigned char* pixels, int stride, double duration,
+                                         const PixelRect& changed) = 0;
 
   /// The whole file.
   virtual Result<std::string, Error> finish() = 0;

@@ -133,14 +133,12 @@ std::vector<Rgb> median_cut_palette(const ColorHistogram& histogram, std::size_t
   return palette;
 }
 
-PaletteMapper::PaletteMapper(std::vector<Rgb> palette) : palette_(std::move(palette)) {
+PaletteMapper::PaletteMapper(std::vector<Rgb> palette)
+    : palette_(std::move(palette)), cache_(std::size_t{1} << kCacheBits) {
   assert(!palette_.empty() && palette_.size() <= 256);
 }
 
-std::uint8_t PaletteMapper::index(Rgb color) {
-  color &= 0xffffffu;
-  const auto found = cache_.find(color);
-  if (found != cache_.end()) return found->second;
+std::uint8_t PaletteMapper::nearest(Rgb color) const {
   std::size_t best = 0;
   std::int64_t best_distance = distance(color, palette_[0]);
   for (std::size_t i = 1; i < palette_.size() && best_distance > 0; ++i) {
@@ -150,9 +148,7 @@ std::uint8_t PaletteMapper::index(Rgb color) {
       best = i;
     }
   }
-  const auto chosen = static_cast<std::uint8_t>(best);
-  cache_.emplace(color, chosen);
-  return chosen;
+  return static_cast<std::uint8_t>(best);
 }
 
 }  // namespace apfield::detail

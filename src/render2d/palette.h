@@ -25,17 +25,33 @@ void count_colors(const unsigned char* pixels, int width, int height, int stride
 std::vector<Rgb> median_cut_palette(const ColorHistogram& histogram, std::size_t size);
 
 /// Maps colours to their nearest palette entry (by a perceptually weighted RGB distance), without
-/// dithering, remembering every colour it has seen.
+/// dithering. It remembers colours in a direct-mapped cache: a frame's colours repeat, and a
+/// hash map's look-up cost a tenth of the GIF encoder's time.
 class PaletteMapper {
  public:
   explicit PaletteMapper(std::vector<Rgb> palette);
 
-  std::uint8_t index(Rgb color);
+  /// The index of the entry nearest `color` (alpha ignored).
+  std::uint8_t index(Rgb color) {
+    color &= 0xffffffu;
+    Remembered& slot = cache_[(color * 2654435761u) >> (32 - kCacheBits)];
+    if (slot.color != color) slot = {color, nearest(color)};
+    return slot.index;
+  }
   const std::vector<Rgb>& palette() const { return palette_; }
 
  private:
+  static constexpr int kCacheBits = 16;
+
+  struct Remembered {
+    Rgb color = 0xffffffffu;  ///< no opaque colour: the slot is empty
+    std::uint8_t index = 0;
+  };
+
+  std::uint8_t nearest(Rgb color) const;
+
   std::vector<Rgb> palette_;
-  std::unordered_map<Rgb, std::uint8_t> cache_;
+  std::vector<Remembered> cache_;
 };
 
 }  // namespace apfield::detail

@@ -35,8 +35,9 @@ class WebpEncoder final : public FrameEncoder {
     if (encoder_ != nullptr) WebPAnimEncoderDelete(encoder_);
   }
 
-  std::optional<std::string> add(const unsigned char* pixels, int stride,
-                                 double duration) override {
+  /// libwebp finds the changed rectangle itself, over the whole frame.
+  std::optional<std::string> add(const unsigned char* pixels, int stride, double duration,
+                                 const PixelRect&) override {
     if (encoder_ == nullptr) return std::string("WebP: the encoder could not be set up");
     WebPPicture picture;
     if (WebPPictureInit(&picture) == 0) return std::string("WebP: version mismatch");

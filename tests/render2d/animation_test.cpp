@@ -28,6 +28,7 @@ struct Playback {
   bool loops_forever = false;
   Pixels first;
   Pixels last;
+  std::vector<Pixels> kept;  ///< the frames asked for by number, in their order
 };
 
 struct GifSource {
@@ -93,8 +94,9 @@ Playback play_gif(const std::string& bytes) {
   return playback;
 }
 
-/// Decodes an animated WebP with libwebp's demuxer.
-Playback play_webp(const std::string& bytes) {
+/// Decodes an animated WebP with libwebp's demuxer, keeping the frames numbered in `keep`
+/// (ascending) besides the first and last.
+Playback play_webp(const std::string& bytes, const std::vector<std::size_t>& keep = {}) {
   Playback playback;
   WebPData data{reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()};
   WebPAnimDecoderOptions options;
@@ -127,6 +129,10 @@ Playback play_webp(const std::string& bytes) {
       frame.rgb.insert(frame.rgb.end(), rgba + 4 * p, rgba + 4 * p + 3);
     }
     if (playback.durations.size() == 1) playback.first = frame;
+    const std::size_t number = playback.durations.size() - 1;
+    if (playback.kept.size() < keep.size() && keep[playback.kept.size()] == number) {
+      playback.kept.push_back(frame);
+    }
     playback.last = std::move(frame);
   }
   WebPAnimDecoderDelete(decoder);
@@ -255,6 +261,28 @@ TEST_F(AnimationRender, WebpHeadersGiveTheFrameCountAndTimingAndFramesAreLossles
   const Difference first = difference(webp.first, static_start(a.frames.front().headings[0]));
   EXPECT_LT(first.rms, 2.0);  // the end marker over the start, as for the GIF
   EXPECT_LT(first.changed_ratio, 5e-4);
+}
+
+TEST_F(AnimationRender, FramesDrawnWhereTheyChangeMatchFramesDrawnWhole) {
+  // A frame after the first is drawn only where it differs from the one before; the first frame
+  // of an animation is drawn whole. Lossless WebP keeps both to the pixel, at a small size to
+  // stay quick.
+  const double dpi = 30.0;
+  const Animation a = animation({.stride = 15});
+  std::vector<std::size_t> picked;
+  for (std::size_t k = 1; k + 1 < a.frames.size(); k += 4) picked.push_back(k);
+  ASSERT_GE(picked.size(), 4u);
+  const auto drawn = render_animation(a, AnimationFormat::webp, dpi);
+  ASSERT_TRUE(drawn);
+  const Playback played = play_webp(drawn.value(), picked);
+  ASSERT_EQ(played.kept.size(), picked.size());
+  for (std::size_t i = 0; i < picked.size(); ++i) {
+    Animation alone = a;
+    alone.frames = {a.frames[picked[i]], a.frames.back()};
+    const auto whole = render_animation(alone, AnimationFormat::webp, dpi);
+    ASSERT_TRUE(whole);
+    EXPECT_TRUE(played.kept[i].rgb == play_webp(whole.value()).first.rgb) << "frame " << picked[i];
+  }
 }
 
 TEST_F(AnimationRender, GivesTheSameBytesEveryTime) {

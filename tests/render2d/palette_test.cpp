@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -71,6 +72,41 @@ TEST(PaletteMapper, MapsToTheNearestEntryWithoutDithering) {
   EXPECT_EQ(mapper.index(0x2020e0), 2);
   EXPECT_EQ(mapper.index(0xff101010), 0);  // alpha is ignored
   EXPECT_EQ(mapper.index(0x101010), 0);    // and the same colour maps the same way again
+}
+
+/// The nearest entry by the mapper's weighted distance (2, 4, 3 for red, green, blue), the
+/// first of equals.
+std::uint8_t nearest_by_search(const std::vector<Rgb>& palette, Rgb color) {
+  std::size_t best = 0;
+  std::int64_t best_distance = -1;
+  for (std::size_t i = 0; i < palette.size(); ++i) {
+    std::int64_t d = 0;
+    for (auto [shift, weight] : {std::pair{16, 2}, std::pair{8, 4}, std::pair{0, 3}}) {
+      const std::int64_t delta = static_cast<std::int64_t>((color >> shift) & 0xff) -
+                                 static_cast<std::int64_t>((palette[i] >> shift) & 0xff);
+      d += weight * delta * delta;
+    }
+    if (best_distance < 0 || d < best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  return static_cast<std::uint8_t>(best);
+}
+
+TEST(PaletteMapper, MapsColoursThatShareARememberedSlotEachToItsOwnEntry) {
+  std::vector<Rgb> palette;
+  for (std::uint32_t k = 0; k < 255; ++k) palette.push_back(k * 2654435761u & 0xffffff);
+  PaletteMapper mapper(palette);
+  // 20,000 colours in 65,536 slots share some thousands of them, twice over: slots are
+  // overwritten, and no colour may be given another's entry.
+  std::vector<Rgb> colors;
+  for (std::uint32_t k = 0; k < 20000; ++k) colors.push_back(k * 40503u & 0xffffff);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (Rgb color : colors) {
+      ASSERT_EQ(mapper.index(color), nearest_by_search(palette, color)) << std::hex << color;
+    }
+  }
 }
 
 TEST(CountColors, CountsEveryPixelOfTheImageAndNoPadding) {
