@@ -36,7 +36,8 @@ if(NOT APFIELD_CORE_ONLY)
   pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-pdf cairo-ft)
   pkg_check_modules(Freetype REQUIRED IMPORTED_TARGET freetype2)
   pkg_check_modules(Md REQUIRED IMPORTED_TARGET libmd)
-  # Animations: GIF (giflib) and animated WebP (libwebp's mux library; demux reads them in tests).
+  # Animations: animated WebP (libwebp's mux library; demux reads them in tests). giflib reads the
+  # GIFs back in tests; apfield writes them itself.
   pkg_check_modules(Gif REQUIRED IMPORTED_TARGET libgif)
   pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
   pkg_check_modules(WebPDemux REQUIRED IMPORTED_TARGET libwebpdemux)
