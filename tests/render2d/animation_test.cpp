@@ -263,12 +263,11 @@ TEST_F(AnimationRender, WebpHeadersGiveTheFrameCountAndTimingAndFramesAreLossles
   EXPECT_LT(first.changed_ratio, 5e-4);
 }
 
-TEST_F(AnimationRender, FramesDrawnWhereTheyChangeMatchFramesDrawnWhole) {
-  // A frame after the first is drawn only where it differs from the one before; the first frame
-  // of an animation is drawn whole. Lossless WebP keeps both to the pixel, at a small size to
-  // stay quick.
+/// Every fourth frame of `a`, drawn where it changes (after the frames before it), against the
+/// same frame drawn whole (as the first of an animation): lossless WebP keeps both to the pixel,
+/// at a small size to stay quick.
+void expect_frames_drawn_whole(const Animation& a) {
   const double dpi = 30.0;
-  const Animation a = animation({.stride = 15});
   std::vector<std::size_t> picked;
   for (std::size_t k = 1; k + 1 < a.frames.size(); k += 4) picked.push_back(k);
   ASSERT_GE(picked.size(), 4u);
@@ -283,6 +282,24 @@ TEST_F(AnimationRender, FramesDrawnWhereTheyChangeMatchFramesDrawnWhole) {
     ASSERT_TRUE(whole);
     EXPECT_TRUE(played.kept[i].rgb == play_webp(whole.value()).first.rgb) << "frame " << picked[i];
   }
+}
+
+TEST_F(AnimationRender, FramesDrawnWhereTheyChangeMatchFramesDrawnWhole) {
+  expect_frames_drawn_whole(animation({.stride = 15}));
+}
+
+TEST_F(AnimationRender, PanelFramesDrawnWhereTheyChangeMatchFramesDrawnWhole) {
+  // Two runs side by side: a robot and a heading in each panel, their rows apart or overlapping.
+  Scenario lower = scenario_;
+  lower.simulation.start.position.y() -= 0.4;
+  const SimulationResult lower_result = simulate(lower.simulation);
+  FigureSpec panels = spec_;
+  panels.layout = VariationLayout::panels;
+  auto built = build_animation(
+      panels, {{"start", &scenario_, &result_}, {"lower start", &lower, &lower_result}},
+      {.stride = 15});
+  ASSERT_TRUE(built) << built.error().message;
+  expect_frames_drawn_whole(built.value());
 }
 
 TEST_F(AnimationRender, GivesTheSameBytesEveryTime) {
