@@ -86,7 +86,15 @@ void count_colors(const unsigned char* pixels, int width, int height, int stride
   for (int y = 0; y < height; ++y) {
     const auto* row =
         reinterpret_cast<const std::uint32_t*>(pixels + static_cast<std::ptrdiff_t>(y) * stride);
-    for (int x = 0; x < width; ++x) ++histogram[row[x] & 0xffffffu];
+    // A run of one colour is counted with one look-up: a frame's field and margins are long runs.
+    int x = 0;
+    while (x < width) {
+      const Rgb color = row[x] & 0xffffffu;
+      int end = x + 1;
+      while (end < width && (row[end] & 0xffffffu) == color) ++end;
+      histogram[color] += static_cast<std::uint64_t>(end - x);
+      x = end;
+    }
   }
 }
 
