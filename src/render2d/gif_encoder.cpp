@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "frame_encoder.h"
@@ -12,7 +14,10 @@ namespace {
 
 constexpr std::uint8_t kTransparent = 255;
 
-/// The blocks of a GIF89a file, byte for byte as giflib 5 wrote them for this encoder.
+// The blocks of a GIF89a file are written byte for byte as giflib 5 wrote them for this encoder,
+// so that the files stayed the same when it was replaced.
+
+/// A 16-bit number, least significant byte first.
 void put_word(std::string& out, int word) {
   out.push_back(static_cast<char>(word & 0xff));
   out.push_back(static_cast<char>((word >> 8) & 0xff));
@@ -101,7 +106,8 @@ class GifEncoder final : public FrameEncoder {
            static_cast<std::size_t>(x);
   }
 
-  /// Row `y` of the first frame in `region`, every pixel in its palette entry.
+  /// One row of the first frame within `region` (`row` is the row's first pixel in the frame),
+  /// every pixel as its palette entry; returns where the next row goes in `out`.
   std::uint8_t* first_row(const std::uint32_t* source, std::size_t row, const PixelRect& region,
                           std::uint8_t* out) {
     for (int x = region.left; x < region.left + region.width; ++x) {
@@ -113,8 +119,8 @@ class GifEncoder final : public FrameEncoder {
     return out;
   }
 
-  /// A row of a later frame in `region`: transparent where the pixel or its palette entry is
-  /// unchanged, a block of 8 unchanged pixels at a time where it can.
+  /// One row of a later frame within `region`, as first_row() but transparent where the pixel or
+  /// its palette entry is unchanged: a block of 8 unchanged pixels at a time where it can.
   std::uint8_t* changed_row(const std::uint32_t* source, std::size_t row, const PixelRect& region,
                             std::uint8_t* out) {
     const int end = region.left + region.width;

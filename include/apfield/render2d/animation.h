@@ -32,7 +32,8 @@ inline constexpr double kMaxAnimationPixels = 4e9;
 using FrameProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
 /// Draws the animation into a file's bytes, the scene at `dpi` (pixels = pt * dpi / 72) once and
-/// then each frame over a copy of it, handing every frame to the encoder as it is drawn: memory
+/// then each frame over a copy of it (after the first, only in the rows where it changes, with the
+/// pixels a whole drawing gives), handing every frame to the encoder as it is drawn: memory
 /// holds a few frames, never all of them. The same animation gives the same bytes on every run.
 /// GIF frames share one palette, chosen by median cut from the first and last frames and used
 /// without dithering, so that the field stays clean. Fails as interrupted when `progress` says
