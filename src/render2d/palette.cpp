@@ -86,7 +86,15 @@ void count_colors(const unsigned char* pixels, int width, int height, int stride
   for (int y = 0; y < height; ++y) {
     const auto* row =
         reinterpret_cast<const std::uint32_t*>(pixels + static_cast<std::ptrdiff_t>(y) * stride);
-    for (int x = 0; x < width; ++x) ++histogram[row[x] & 0xffffffu];
+    // A run of one colour is counted with one look-up: a frame's field and margins are long runs.
+    int x = 0;
+    while (x < width) {
+      const Rgb color = row[x] & 0xffffffu;
+      int end = x + 1;
+      while (end < width && (row[end] & 0xffffffu) == color) ++end;
+      histogram[color] += static_cast<std::uint64_t>(end - x);
+      x = end;
+    }
   }
 }
 
@@ -133,14 +141,12 @@ std::vector<Rgb> median_cut_palette(const ColorHistogram& histogram, std::size_t
   return palette;
 }
 
-PaletteMapper::PaletteMapper(std::vector<Rgb> palette) : palette_(std::move(palette)) {
+PaletteMapper::PaletteMapper(std::vector<Rgb> palette)
+    : palette_(std::move(palette)), cache_(std::size_t{1} << kCacheBits) {
   assert(!palette_.empty() && palette_.size() <= 256);
 }
 
-std::uint8_t PaletteMapper::index(Rgb color) {
-  color &= 0xffffffu;
-  const auto found = cache_.find(color);
-  if (found != cache_.end()) return found->second;
+std::uint8_t PaletteMapper::nearest(Rgb color) const {
   std::size_t best = 0;
   std::int64_t best_distance = distance(color, palette_[0]);
   for (std::size_t i = 1; i < palette_.size() && best_distance > 0; ++i) {
@@ -150,9 +156,7 @@ std::uint8_t PaletteMapper::index(Rgb color) {
       best = i;
     }
   }
-  const auto chosen = static_cast<std::uint8_t>(best);
-  cache_.emplace(color, chosen);
-  return chosen;
+  return static_cast<std::uint8_t>(best);
 }
 
 }  // namespace apfield::detail
