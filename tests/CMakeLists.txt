@@ -96,6 +96,14 @@ add_test(NAME portability.aarch64
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/portability/cross_aarch64.cmake)
 set_tests_properties(portability.aarch64 PROPERTIES LABELS portability TIMEOUT 1800)
 
+# docs/commands.md's GNU parallel and Slurm examples, run as printed on a one-node Slurm cluster
+# that the test starts (and installs, as root, when missing). It needs root and a minute or two,
+# so only `ctest --preset slurm` runs label `slurm` (.ci/run does).
+add_test(NAME slurm.docs_examples
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/docs_examples.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:apfield> ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.docs_examples PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)
+
 apfield_add_test(io_tests
   io/atomic_file_test.cpp
   io/basin_shards_test.cpp
