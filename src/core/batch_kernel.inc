@@ -182,10 +182,15 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
 /// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
 /// left out is farther than all of that from every lane, so it changes no sum and no least
 /// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
-/// until each such lane has a disc within it. Returns the reach gathered.
+/// until each such lane has a disc within it. Returns the reach gathered: infinite without an
+/// index, which leaves every disc in `near`.
 double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
                           const Lanes& lanes, const Lanes& least,
                           std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  if (!problem.index) {  // every disc, whatever the reach: gathered once, on the first step
+    gather_near(problem, x, y, lanes, 0.0, scratch, near);
+    return kInfinity;
+  }
   double needed = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool in = lanes[i] != 0.0;
@@ -219,9 +224,20 @@ inline double side_sense(const KernelProblem& problem, double cx, double cy, dou
   return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
 }
 
-void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
-                 const Lanes& y, FieldAtLanes& out) {
-  Lanes sum_x{}, sum_y{};
+/// The inverse repulsion's sum of -v / (n (n - r)^2) over every disc (its range is infinite),
+/// unweighted, and with `kClearances` the clearances too, from the same square roots: without an
+/// index the near discs are every disc, and a separate pass would take each square root twice.
+template <bool kClearances>
+void inverse_sums(const KernelProblem& problem, const Lanes& x, const Lanes& y, Lanes& sum_x,
+                  Lanes& sum_y, FieldAtLanes& out) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    sum_x[i] = 0.0;
+    sum_y[i] = 0.0;
+    if constexpr (kClearances) {
+      out.least_clearance[i] = kInfinity;
+      out.touching[i] = 0.0;
+    }
+  }
   const std::size_t discs = problem.disc_x.size();
   for (std::size_t d = 0; d < discs; ++d) {
     const double cx = problem.disc_x[d];
@@ -230,7 +246,8 @@ void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lan
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = x[i] - cx;
       const double vy = y[i] - cy;
-      const double n = std::sqrt(vx * vx + vy * vy);
+      const double squared = vx * vx + vy * vy;
+      const double n = std::sqrt(squared);
       // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
       // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
       // the lab's order of operations, takes two and four.
@@ -238,11 +255,11 @@ void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lan
       const double scale = 1.0 / (n * clearance * clearance);
       sum_x[i] += -vx * scale;
       sum_y[i] += -vy * scale;
+      if constexpr (kClearances) {
+        out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
+        out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+      }
     }
-  }
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    out.gradient_x[i] += term.weight * sum_x[i];
-    out.gradient_y[i] += term.weight * sum_y[i];
   }
 }
 
@@ -388,7 +405,16 @@ void add_navigation(const KernelProblem& problem, const KernelTerm& term, const 
 void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
                     const std::vector<VortexMemory>* memories, const Lanes& x, const Lanes& y,
                     FieldAtLanes& out) {
-  clearances_at_lanes(near, x, y, out);
+  const bool inverse = std::any_of(problem.terms.begin(), problem.terms.end(), [](const auto& t) {
+    return t.kind == KernelTerm::Kind::inverse;
+  });
+  Lanes inverse_x, inverse_y;
+  if (inverse && !problem.index) {
+    inverse_sums<true>(problem, x, y, inverse_x, inverse_y, out);
+  } else {
+    clearances_at_lanes(near, x, y, out);
+    if (inverse) inverse_sums<false>(problem, x, y, inverse_x, inverse_y, out);
+  }
   for (std::size_t i = 0; i < kLanes; ++i) {
     out.infinite[i] = out.touching[i];
     out.gradient_x[i] = 0.0;
@@ -424,7 +450,10 @@ void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
         }
         break;
       case KernelTerm::Kind::inverse:
-        add_inverse(problem, term, x, y, out);
+        for (std::size_t i = 0; i < kLanes; ++i) {
+          out.gradient_x[i] += w * inverse_x[i];
+          out.gradient_y[i] += w * inverse_y[i];
+        }
         break;
       case KernelTerm::Kind::khatib:
         add_khatib(near, term, x, y, out);
@@ -472,6 +501,14 @@ void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, c
   }
 }
 
+/// The robot and its controller, a template argument of the steps: each combination gets its own
+/// loop, with no test of the robot's kind per step and no dead branch in the lab's.
+enum class Steering { integrator, lab, saturated, offset_point };
+
+/// Whether the robot is a unicycle, with a heading and a speed of its own.
+template <Steering kSteering>
+inline constexpr bool kUnicycle = kSteering != Steering::integrator;
+
 /// Every lane's state: the block's, or a Runge-Kutta stage's, with the direction it heads in.
 struct StateAtLanes {
   Lanes x, y, speed, heading;
@@ -512,8 +549,9 @@ struct FieldSampler {
 /// Fills cos and sin of every lane's heading, once per state for its rate and the offset point's
 /// controller. Each in a loop of its own: in one loop GCC fuses them into sincos, which has no
 /// vector form, and the whole loop falls back to scalar code.
-void orient(const KernelProblem& problem, StateAtLanes& state) {
-  if (!problem.unicycle) return;
+template <Steering kSteering>
+void orient(StateAtLanes& state) {
+  if constexpr (!kUnicycle<kSteering>) return;
   for (std::size_t i = 0; i < kLanes; ++i) state.cos_heading[i] = std::cos(state.heading[i]);
   for (std::size_t i = 0; i < kLanes; ++i) state.sin_heading[i] = std::sin(state.heading[i]);
 }
@@ -615,25 +653,22 @@ void offset_point_control(FieldSampler& sampler, const UnicycleRobot& robot,
 
 /// What every lane's robot commands in `state`, where the field is `field` (controller.cpp's
 /// command()): its controller's law within its limits.
+template <Steering kSteering>
 void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const FieldAtLanes& field,
                       ControlAtLanes& u) {
   const KernelProblem& problem = sampler.problem;
   for (std::size_t i = 0; i < kLanes; ++i) u.valid[i] = field.infinite[i] != 0.0 ? 0.0 : 1.0;
-  if (!problem.unicycle) {
+  if constexpr (kSteering == Steering::integrator) {
     integrator_control(field, u);
     return;
   }
   const UnicycleRobot& robot = *problem.unicycle;
-  switch (robot.controller) {
-    case UnicycleController::lab:
-      lab_control(robot, state, field, u);
-      break;
-    case UnicycleController::saturated:
-      saturated_control(problem, robot, state, field, u);
-      break;
-    case UnicycleController::offset_point:
-      offset_point_control(sampler, robot, state, field, u);
-      break;
+  if constexpr (kSteering == Steering::lab) lab_control(robot, state, field, u);
+  if constexpr (kSteering == Steering::saturated) {
+    saturated_control(problem, robot, state, field, u);
+  }
+  if constexpr (kSteering == Steering::offset_point) {
+    offset_point_control(sampler, robot, state, field, u);
   }
   const double acceleration = robot.limits.acceleration;
   const double turn_rate = robot.limits.turn_rate;
@@ -646,9 +681,9 @@ void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const Fi
 }
 
 /// The state's rate under `u`, as robot.cpp's rate().
-void rate_at_lanes(const KernelProblem& problem, const StateAtLanes& state, const ControlAtLanes& u,
-                   RateAtLanes& rate) {
-  if (!problem.unicycle) {
+template <Steering kSteering>
+void rate_at_lanes(const StateAtLanes& state, const ControlAtLanes& u, RateAtLanes& rate) {
+  if constexpr (!kUnicycle<kSteering>) {
     for (std::size_t i = 0; i < kLanes; ++i) {
       rate.velocity_x[i] = u.first[i];
       rate.velocity_y[i] = u.second[i];
@@ -685,30 +720,32 @@ struct StepAtLanes {
   Lanes finite, hits;
 };
 
+template <Steering kSteering>
 void euler_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
   RateAtLanes rate;
-  rate_at_lanes(problem, state, s.control, rate);
+  rate_at_lanes<kSteering>(state, s.control, rate);
   advance_lanes(state, rate, problem.settings.dt, s.next);
   for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
 }
 
 /// simulation.cpp's rk4_step: the controller re-evaluated at each stage, a stage inside a disc a
 /// collision.
+template <Steering kSteering>
 void rk4_step(FieldSampler& sampler, const StateAtLanes& state, StepAtLanes& s) {
   const KernelProblem& problem = sampler.problem;
   const double dt = problem.settings.dt;
   RateAtLanes k1, k2, k3, k4;
-  rate_at_lanes(problem, state, s.control, k1);
+  rate_at_lanes<kSteering>(state, s.control, k1);
   for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
   auto stage = [&](const RateAtLanes& slope, double h, RateAtLanes& out) {
     StateAtLanes at;
     advance_lanes(state, slope, h, at);
-    orient(problem, at);
+    orient<kSteering>(at);
     FieldAtLanes field;
     sampler.at(at.x, at.y, field);
     ControlAtLanes u;
-    command_at_lanes(sampler, at, field, u);
-    rate_at_lanes(problem, at, u, out);
+    command_at_lanes<kSteering>(sampler, at, field, u);
+    rate_at_lanes<kSteering>(at, u, out);
     for (std::size_t i = 0; i < kLanes; ++i) {
       s.stage_collided[i] = u.valid[i] == 0.0 ? 1.0 : s.stage_collided[i];
     }
@@ -757,6 +794,7 @@ const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLane
                                  const StepAtLanes& s, const Lanes& active, double reach,
                                  const NearDiscs& near, std::vector<std::uint32_t>& scratch,
                                  NearDiscs& reachable) {
+  if (!problem.index) return near;  // every disc
   double longest = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double dx = s.next.x[i] - state.x[i];
@@ -814,8 +852,9 @@ void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepA
   }
 }
 
-void check_step(const KernelProblem& problem, const NearDiscs& reachable, const StateAtLanes& state,
-                StepAtLanes& s) {
+[[gnu::always_inline]] inline void check_step(const KernelProblem& problem,
+                                              const NearDiscs& reachable, const StateAtLanes& state,
+                                              StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
                                         s.next.y[i], s.next.speed[i], s.next.heading[i]);
@@ -836,14 +875,15 @@ void check_step(const KernelProblem& problem, const NearDiscs& reachable, const 
 // loop with branches stays scalar or turns its selects into masked stores.
 
 /// Takes step k where it is allowed, ends the lanes where it is not, and gathers the evidence.
-void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
-                 const StepAtLanes& s, Lanes& active, LaneBlock& b) {
+template <Steering kSteering>
+[[gnu::always_inline]] inline void accept_step(const KernelProblem& problem, int k,
+                                               const FieldAtLanes& field, const StepAtLanes& s,
+                                               Lanes& active, LaneBlock& b) {
   const SimulationSettings& settings = problem.settings;
   const double dt = settings.dt;
   const double tolerance = settings.goal_tolerance;
   const double still_length = settings.stall_speed * dt;
   const double safety = settings.safety_distance;
-  const double turning = problem.unicycle ? 1.0 : 0.0;
   const double gx = problem.goal_x;
   const double gy = problem.goal_y;
   const auto step = static_cast<double>(k);
@@ -888,7 +928,7 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     b.still_steps[i] =
         taken ? ((still & !inside) ? b.still_steps[i] + 1.0 : 0.0) : b.still_steps[i];
     b.control_effort[i] += taken ? effort : 0.0;
-    b.turn_effort[i] += taken ? turning * std::abs(u2) * dt : 0.0;
+    if constexpr (kUnicycle<kSteering>) b.turn_effort[i] += taken ? std::abs(u2) * dt : 0.0;
     b.first_inside[i] =
         (taken & inside & (b.first_inside[i] < 0.0)) ? step + 1.0 : b.first_inside[i];
     b.settled_from[i] = (taken & !inside) ? step + 2.0 : b.settled_from[i];
@@ -996,9 +1036,9 @@ void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock
   }
 }
 
-}  // namespace
-
-void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+/// The whole kernel for one robot and controller.
+template <Steering kSteering>
+void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   NearDiscs near;       // the discs the field at the lanes' states needs
   NearDiscs reachable;  // the discs the lanes' steps may touch
   std::vector<std::uint32_t> scratch;
@@ -1025,18 +1065,18 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     state.y = block.y;
     state.speed = block.speed;
     state.heading = block.heading;
-    orient(problem, state);
+    orient<kSteering>(state);
     const double reach =
         gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
     record_vortex_senses(problem, near, state.x, state.y, memories);
     field_at_lanes(problem, near, &memories, state.x, state.y, field);
-    command_at_lanes(sampler, state, field, step.control);
+    command_at_lanes<kSteering>(sampler, state, field, step.control);
     switch (problem.settings.integrator) {
       case Integrator::euler:
-        euler_step(problem, state, step);
+        euler_step<kSteering>(problem, state, step);
         break;
       case Integrator::rk4:
-        rk4_step(sampler, state, step);
+        rk4_step<kSteering>(sampler, state, step);
         break;
     }
     if (problem.settings.max_step_fraction) {
@@ -1045,7 +1085,7 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     check_step(problem,
                reachable_discs(problem, state, step, active, reach, near, scratch, reachable),
                state, step);
-    accept_step(problem, k, field, step, active, block);
+    accept_step<kSteering>(problem, k, field, step, active, block);
     watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);
@@ -1053,6 +1093,26 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
   }
   gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
   finish_lanes(problem, near, block);
+}
+
+}  // namespace
+
+void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+  if (!problem.unicycle) {
+    run_lanes<Steering::integrator>(problem, block);
+    return;
+  }
+  switch (problem.unicycle->controller) {
+    case UnicycleController::lab:
+      run_lanes<Steering::lab>(problem, block);
+      break;
+    case UnicycleController::saturated:
+      run_lanes<Steering::saturated>(problem, block);
+      break;
+    case UnicycleController::offset_point:
+      run_lanes<Steering::offset_point>(problem, block);
+      break;
+  }
 }
 
 }  // namespace apfield::detail
