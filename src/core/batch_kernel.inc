@@ -680,23 +680,33 @@ void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const Fi
   }
 }
 
-/// The state's rate under `u`, as robot.cpp's rate().
+/// One lane's rate: velocity, acceleration and turn rate.
+struct Rate {
+  double velocity_x, velocity_y, acceleration, turn_rate;
+};
+
+/// Lane i's rate under `u`, as robot.cpp's rate().
+template <Steering kSteering>
+inline Rate rate_of(const StateAtLanes& state, const ControlAtLanes& u, std::size_t i) {
+  if constexpr (!kUnicycle<kSteering>) {
+    return {
+        .velocity_x = u.first[i], .velocity_y = u.second[i], .acceleration = 0.0, .turn_rate = 0.0};
+  }
+  return {.velocity_x = state.speed[i] * state.cos_heading[i],
+          .velocity_y = state.speed[i] * state.sin_heading[i],
+          .acceleration = u.first[i],
+          .turn_rate = u.second[i]};
+}
+
+/// The state's rate under `u` at every lane.
 template <Steering kSteering>
 void rate_at_lanes(const StateAtLanes& state, const ControlAtLanes& u, RateAtLanes& rate) {
-  if constexpr (!kUnicycle<kSteering>) {
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      rate.velocity_x[i] = u.first[i];
-      rate.velocity_y[i] = u.second[i];
-      rate.acceleration[i] = 0.0;
-      rate.turn_rate[i] = 0.0;
-    }
-    return;
-  }
   for (std::size_t i = 0; i < kLanes; ++i) {
-    rate.velocity_x[i] = state.speed[i] * state.cos_heading[i];
-    rate.velocity_y[i] = state.speed[i] * state.sin_heading[i];
-    rate.acceleration[i] = u.first[i];
-    rate.turn_rate[i] = u.second[i];
+    const Rate lane = rate_of<kSteering>(state, u, i);
+    rate.velocity_x[i] = lane.velocity_x;
+    rate.velocity_y[i] = lane.velocity_y;
+    rate.acceleration[i] = lane.acceleration;
+    rate.turn_rate[i] = lane.turn_rate;
   }
 }
 
@@ -720,12 +730,18 @@ struct StepAtLanes {
   Lanes finite, hits;
 };
 
+/// The Euler step, advance() of rate() lane by lane in one pass.
 template <Steering kSteering>
 void euler_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
-  RateAtLanes rate;
-  rate_at_lanes<kSteering>(state, s.control, rate);
-  advance_lanes(state, rate, problem.settings.dt, s.next);
-  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+  const double dt = problem.settings.dt;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const Rate rate = rate_of<kSteering>(state, s.control, i);
+    s.next.x[i] = state.x[i] + dt * rate.velocity_x;
+    s.next.y[i] = state.y[i] + dt * rate.velocity_y;
+    s.next.speed[i] = state.speed[i] + dt * rate.acceleration;
+    s.next.heading[i] = state.heading[i] + dt * rate.turn_rate;
+    s.stage_collided[i] = 1.0 - s.control.valid[i];
+  }
 }
 
 /// simulation.cpp's rk4_step: the controller re-evaluated at each stage, a stage inside a disc a
@@ -893,7 +909,6 @@ template <Steering kSteering>
       at_goal[i] = distance_between(b.x[i], b.y[i], gx, gy) <= tolerance ? 1.0 : 0.0;
     }
   }
-  Lanes take;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool live = active[i] != 0.0;
     const bool stop = at_goal[i] != 0.0;
@@ -901,14 +916,10 @@ template <Steering kSteering>
     const bool finite = s.finite[i] != 0.0;
     const bool taken = live & !stop & !stage_collided & finite & (s.hits[i] == 0.0);
     const double status = stop ? 3.0 : (stage_collided | finite) ? 1.0 : 2.0;
-    take[i] = taken ? 1.0 : 0.0;
     b.status[i] = (live & !taken) ? status : b.status[i];
     b.least_clearance[i] =
         live ? std::min(b.least_clearance[i], field.least_clearance[i]) : b.least_clearance[i];
-    active[i] = take[i];
-  }
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool taken = take[i] != 0.0;
+    active[i] = taken ? 1.0 : 0.0;
     const double u1 = s.control.first[i];
     const double u2 = s.control.second[i];
     const double bx = b.x[i] - gx;
@@ -959,18 +970,19 @@ void watch_for_stalls(const KernelProblem& problem, int k, Lanes& active, LaneBl
 struct WindowAnchor {
   bool set = false;
   Lanes x{}, y{}, distance{}, path{}, winding{};
-
-  /// Each lane's angle turned around the goal so far, rad.
-  static double winding_of(const KernelProblem& problem, const LaneBlock& b, std::size_t i) {
-    return unwrapped_angle(b.x[i] - problem.goal_x, b.y[i] - problem.goal_y, b.start_angle[i],
-                           b.crossings[i]);
-  }
 };
 
 void close_window(const KernelProblem& problem, int state_index, const Lanes& active,
                   WindowAnchor& anchor, LaneBlock& b) {
   const SimulationSettings& settings = problem.settings;
   const int window = window_steps(settings);
+  // Each lane's angle turned around the goal so far, once per lane and in a loop of its own, which
+  // GCC vectorises: the loop below stays scalar, and its atan2 would be glibc's scalar one.
+  Lanes winding;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    winding[i] = unwrapped_angle(b.x[i] - problem.goal_x, b.y[i] - problem.goal_y, b.start_angle[i],
+                                 b.crossings[i]);
+  }
   for (std::size_t i = 0; i < kLanes; ++i) {
     if (active[i] == 0.0) continue;
     const double distance = distance_between(b.x[i], b.y[i], problem.goal_x, problem.goal_y);
@@ -980,7 +992,7 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
           .distance_after = distance,
           .path = b.path_length[i] - anchor.path[i],
           .displacement = distance_between(b.x[i], b.y[i], anchor.x[i], anchor.y[i]),
-          .winding = WindowAnchor::winding_of(problem, b, i) - anchor.winding[i]};
+          .winding = winding[i] - anchor.winding[i]};
       if (moves_without_progress(motion, settings)) {
         if (b.oscillating_from[i] < 0.0) b.oscillating_from[i] = state_index - window;
       } else {
@@ -991,7 +1003,7 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
     anchor.y[i] = b.y[i];
     anchor.distance[i] = distance;
     anchor.path[i] = b.path_length[i];
-    anchor.winding[i] = WindowAnchor::winding_of(problem, b, i);
+    anchor.winding[i] = winding[i];
   }
   anchor.set = true;
 }
