@@ -698,15 +698,17 @@ inline Rate rate_of(const StateAtLanes& state, const ControlAtLanes& u, std::siz
           .turn_rate = u.second[i]};
 }
 
-/// The state's rate under `u` at every lane.
+/// The state's rate under `u` at every lane, and `collided` set to 1 where `u` is not valid.
 template <Steering kSteering>
-void rate_at_lanes(const StateAtLanes& state, const ControlAtLanes& u, RateAtLanes& rate) {
+void rate_at_lanes(const StateAtLanes& state, const ControlAtLanes& u, RateAtLanes& rate,
+                   Lanes& collided) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const Rate lane = rate_of<kSteering>(state, u, i);
     rate.velocity_x[i] = lane.velocity_x;
     rate.velocity_y[i] = lane.velocity_y;
     rate.acceleration[i] = lane.acceleration;
     rate.turn_rate[i] = lane.turn_rate;
+    collided[i] = u.valid[i] == 0.0 ? 1.0 : collided[i];
   }
 }
 
@@ -751,8 +753,8 @@ void rk4_step(FieldSampler& sampler, const StateAtLanes& state, StepAtLanes& s) 
   const KernelProblem& problem = sampler.problem;
   const double dt = problem.settings.dt;
   RateAtLanes k1, k2, k3, k4;
-  rate_at_lanes<kSteering>(state, s.control, k1);
-  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+  s.stage_collided.fill(0.0);
+  rate_at_lanes<kSteering>(state, s.control, k1, s.stage_collided);
   auto stage = [&](const RateAtLanes& slope, double h, RateAtLanes& out) {
     StateAtLanes at;
     advance_lanes(state, slope, h, at);
@@ -761,29 +763,29 @@ void rk4_step(FieldSampler& sampler, const StateAtLanes& state, StepAtLanes& s) 
     sampler.at(at.x, at.y, field);
     ControlAtLanes u;
     command_at_lanes<kSteering>(sampler, at, field, u);
-    rate_at_lanes<kSteering>(at, u, out);
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      s.stage_collided[i] = u.valid[i] == 0.0 ? 1.0 : s.stage_collided[i];
-    }
+    rate_at_lanes<kSteering>(at, u, out, s.stage_collided);
   };
   stage(k1, dt / 2, k2);
   stage(k2, dt / 2, k3);
   stage(k3, dt, k4);
-  RateAtLanes mean;
+  // The weighted mean of the four rates, and the step along it, lane by lane in one pass.
   for (std::size_t i = 0; i < kLanes; ++i) {
-    mean.velocity_x[i] =
+    const double velocity_x =
         (k1.velocity_x[i] + 2.0 * k2.velocity_x[i] + 2.0 * k3.velocity_x[i] + k4.velocity_x[i]) /
         6.0;
-    mean.velocity_y[i] =
+    const double velocity_y =
         (k1.velocity_y[i] + 2.0 * k2.velocity_y[i] + 2.0 * k3.velocity_y[i] + k4.velocity_y[i]) /
         6.0;
-    mean.acceleration[i] = (k1.acceleration[i] + 2.0 * k2.acceleration[i] +
-                            2.0 * k3.acceleration[i] + k4.acceleration[i]) /
-                           6.0;
-    mean.turn_rate[i] =
+    const double acceleration = (k1.acceleration[i] + 2.0 * k2.acceleration[i] +
+                                 2.0 * k3.acceleration[i] + k4.acceleration[i]) /
+                                6.0;
+    const double turn_rate =
         (k1.turn_rate[i] + 2.0 * k2.turn_rate[i] + 2.0 * k3.turn_rate[i] + k4.turn_rate[i]) / 6.0;
+    s.next.x[i] = state.x[i] + dt * velocity_x;
+    s.next.y[i] = state.y[i] + dt * velocity_y;
+    s.next.speed[i] = state.speed[i] + dt * acceleration;
+    s.next.heading[i] = state.heading[i] + dt * turn_rate;
   }
-  advance_lanes(state, mean, dt, s.next);
 }
 
 /// simulation.cpp's capped(): the step's displacement shortened to at most `fraction` of the
