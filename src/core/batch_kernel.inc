@@ -870,6 +870,9 @@ void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepA
   }
 }
 
+// check_step() and accept_step() are inlined into the step loop whatever GCC's size limits: on
+// their own, the block's and the step's arrays might alias, and GCC left accept_step()'s loop
+// scalar.
 [[gnu::always_inline]] inline void check_step(const KernelProblem& problem,
                                               const NearDiscs& reachable, const StateAtLanes& state,
                                               StepAtLanes& s) {
