@@ -182,10 +182,15 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
 /// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
 /// left out is farther than all of that from every lane, so it changes no sum and no least
 /// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
-/// until each such lane has a disc within it. Returns the reach gathered.
+/// until each such lane has a disc within it. Returns the reach gathered: infinite without an
+/// index, which leaves every disc in `near`.
 double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
                           const Lanes& lanes, const Lanes& least,
                           std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+  if (!problem.index) {  // every disc, whatever the reach: gathered once, on the first step
+    gather_near(problem, x, y, lanes, 0.0, scratch, near);
+    return kInfinity;
+  }
   double needed = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool in = lanes[i] != 0.0;
@@ -219,9 +224,20 @@ inline double side_sense(const KernelProblem& problem, double cx, double cy, dou
   return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
 }
 
-void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lanes& x,
-                 const Lanes& y, FieldAtLanes& out) {
-  Lanes sum_x{}, sum_y{};
+/// The inverse repulsion's sum of -v / (n (n - r)^2) over every disc (its range is infinite),
+/// unweighted, and with `kClearances` the clearances too, from the same square roots: without an
+/// index the near discs are every disc, and a separate pass would take each square root twice.
+template <bool kClearances>
+void inverse_sums(const KernelProblem& problem, const Lanes& x, const Lanes& y, Lanes& sum_x,
+                  Lanes& sum_y, FieldAtLanes& out) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    sum_x[i] = 0.0;
+    sum_y[i] = 0.0;
+    if constexpr (kClearances) {
+      out.least_clearance[i] = kInfinity;
+      out.touching[i] = 0.0;
+    }
+  }
   const std::size_t discs = problem.disc_x.size();
   for (std::size_t d = 0; d < discs; ++d) {
     const double cx = problem.disc_x[d];
@@ -230,7 +246,8 @@ void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lan
     for (std::size_t i = 0; i < kLanes; ++i) {
       const double vx = x[i] - cx;
       const double vy = y[i] - cy;
-      const double n = std::sqrt(vx * vx + vy * vy);
+      const double squared = vx * vx + vy * vy;
+      const double n = std::sqrt(squared);
       // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
       // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
       // the lab's order of operations, takes two and four.
@@ -238,11 +255,11 @@ void add_inverse(const KernelProblem& problem, const KernelTerm& term, const Lan
       const double scale = 1.0 / (n * clearance * clearance);
       sum_x[i] += -vx * scale;
       sum_y[i] += -vy * scale;
+      if constexpr (kClearances) {
+        out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
+        out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+      }
     }
-  }
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    out.gradient_x[i] += term.weight * sum_x[i];
-    out.gradient_y[i] += term.weight * sum_y[i];
   }
 }
 
@@ -388,7 +405,16 @@ void add_navigation(const KernelProblem& problem, const KernelTerm& term, const 
 void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
                     const std::vector<VortexMemory>* memories, const Lanes& x, const Lanes& y,
                     FieldAtLanes& out) {
-  clearances_at_lanes(near, x, y, out);
+  const bool inverse = std::any_of(problem.terms.begin(), problem.terms.end(), [](const auto& t) {
+    return t.kind == KernelTerm::Kind::inverse;
+  });
+  Lanes inverse_x, inverse_y;
+  if (inverse && !problem.index) {
+    inverse_sums<true>(problem, x, y, inverse_x, inverse_y, out);
+  } else {
+    clearances_at_lanes(near, x, y, out);
+    if (inverse) inverse_sums<false>(problem, x, y, inverse_x, inverse_y, out);
+  }
   for (std::size_t i = 0; i < kLanes; ++i) {
     out.infinite[i] = out.touching[i];
     out.gradient_x[i] = 0.0;
@@ -424,7 +450,10 @@ void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
         }
         break;
       case KernelTerm::Kind::inverse:
-        add_inverse(problem, term, x, y, out);
+        for (std::size_t i = 0; i < kLanes; ++i) {
+          out.gradient_x[i] += w * inverse_x[i];
+          out.gradient_y[i] += w * inverse_y[i];
+        }
         break;
       case KernelTerm::Kind::khatib:
         add_khatib(near, term, x, y, out);
@@ -472,6 +501,14 @@ void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, c
   }
 }
 
+/// The robot and its controller, a template argument of the steps: each combination gets its own
+/// loop, with no test of the robot's kind per step and no dead branch in the lab's.
+enum class Steering { integrator, lab, saturated, offset_point };
+
+/// Whether the robot is a unicycle, with a heading and a speed of its own.
+template <Steering kSteering>
+inline constexpr bool kUnicycle = kSteering != Steering::integrator;
+
 /// Every lane's state: the block's, or a Runge-Kutta stage's, with the direction it heads in.
 struct StateAtLanes {
   Lanes x, y, speed, heading;
@@ -512,8 +549,9 @@ struct FieldSampler {
 /// Fills cos and sin of every lane's heading, once per state for its rate and the offset point's
 /// controller. Each in a loop of its own: in one loop GCC fuses them into sincos, which has no
 /// vector form, and the whole loop falls back to scalar code.
-void orient(const KernelProblem& problem, StateAtLanes& state) {
-  if (!problem.unicycle) return;
+template <Steering kSteering>
+void orient(StateAtLanes& state) {
+  if constexpr (!kUnicycle<kSteering>) return;
   for (std::size_t i = 0; i < kLanes; ++i) state.cos_heading[i] = std::cos(state.heading[i]);
   for (std::size_t i = 0; i < kLanes; ++i) state.sin_heading[i] = std::sin(state.heading[i]);
 }
@@ -615,25 +653,22 @@ void offset_point_control(FieldSampler& sampler, const UnicycleRobot& robot,
 
 /// What every lane's robot commands in `state`, where the field is `field` (controller.cpp's
 /// command()): its controller's law within its limits.
+template <Steering kSteering>
 void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const FieldAtLanes& field,
                       ControlAtLanes& u) {
   const KernelProblem& problem = sampler.problem;
   for (std::size_t i = 0; i < kLanes; ++i) u.valid[i] = field.infinite[i] != 0.0 ? 0.0 : 1.0;
-  if (!problem.unicycle) {
+  if constexpr (kSteering == Steering::integrator) {
     integrator_control(field, u);
     return;
   }
   const UnicycleRobot& robot = *problem.unicycle;
-  switch (robot.controller) {
-    case UnicycleController::lab:
-      lab_control(robot, state, field, u);
-      break;
-    case UnicycleController::saturated:
-      saturated_control(problem, robot, state, field, u);
-      break;
-    case UnicycleController::offset_point:
-      offset_point_control(sampler, robot, state, field, u);
-      break;
+  if constexpr (kSteering == Steering::lab) lab_control(robot, state, field, u);
+  if constexpr (kSteering == Steering::saturated) {
+    saturated_control(problem, robot, state, field, u);
+  }
+  if constexpr (kSteering == Steering::offset_point) {
+    offset_point_control(sampler, robot, state, field, u);
   }
   const double acceleration = robot.limits.acceleration;
   const double turn_rate = robot.limits.turn_rate;
@@ -645,23 +680,35 @@ void command_at_lanes(FieldSampler& sampler, const StateAtLanes& state, const Fi
   }
 }
 
-/// The state's rate under `u`, as robot.cpp's rate().
-void rate_at_lanes(const KernelProblem& problem, const StateAtLanes& state, const ControlAtLanes& u,
-                   RateAtLanes& rate) {
-  if (!problem.unicycle) {
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      rate.velocity_x[i] = u.first[i];
-      rate.velocity_y[i] = u.second[i];
-      rate.acceleration[i] = 0.0;
-      rate.turn_rate[i] = 0.0;
-    }
-    return;
+/// One lane's rate: velocity, acceleration and turn rate.
+struct Rate {
+  double velocity_x, velocity_y, acceleration, turn_rate;
+};
+
+/// Lane i's rate under `u`, as robot.cpp's rate().
+template <Steering kSteering>
+inline Rate rate_of(const StateAtLanes& state, const ControlAtLanes& u, std::size_t i) {
+  if constexpr (!kUnicycle<kSteering>) {
+    return {
+        .velocity_x = u.first[i], .velocity_y = u.second[i], .acceleration = 0.0, .turn_rate = 0.0};
   }
+  return {.velocity_x = state.speed[i] * state.cos_heading[i],
+          .velocity_y = state.speed[i] * state.sin_heading[i],
+          .acceleration = u.first[i],
+          .turn_rate = u.second[i]};
+}
+
+/// The state's rate under `u` at every lane, and `collided` set to 1 where `u` is not valid.
+template <Steering kSteering>
+void rate_at_lanes(const StateAtLanes& state, const ControlAtLanes& u, RateAtLanes& rate,
+                   Lanes& collided) {
   for (std::size_t i = 0; i < kLanes; ++i) {
-    rate.velocity_x[i] = state.speed[i] * state.cos_heading[i];
-    rate.velocity_y[i] = state.speed[i] * state.sin_heading[i];
-    rate.acceleration[i] = u.first[i];
-    rate.turn_rate[i] = u.second[i];
+    const Rate lane = rate_of<kSteering>(state, u, i);
+    rate.velocity_x[i] = lane.velocity_x;
+    rate.velocity_y[i] = lane.velocity_y;
+    rate.acceleration[i] = lane.acceleration;
+    rate.turn_rate[i] = lane.turn_rate;
+    collided[i] = u.valid[i] == 0.0 ? 1.0 : collided[i];
   }
 }
 
@@ -685,52 +732,60 @@ struct StepAtLanes {
   Lanes finite, hits;
 };
 
+/// The Euler step, advance() of rate() lane by lane in one pass.
+template <Steering kSteering>
 void euler_step(const KernelProblem& problem, const StateAtLanes& state, StepAtLanes& s) {
-  RateAtLanes rate;
-  rate_at_lanes(problem, state, s.control, rate);
-  advance_lanes(state, rate, problem.settings.dt, s.next);
-  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+  const double dt = problem.settings.dt;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const Rate rate = rate_of<kSteering>(state, s.control, i);
+    s.next.x[i] = state.x[i] + dt * rate.velocity_x;
+    s.next.y[i] = state.y[i] + dt * rate.velocity_y;
+    s.next.speed[i] = state.speed[i] + dt * rate.acceleration;
+    s.next.heading[i] = state.heading[i] + dt * rate.turn_rate;
+    s.stage_collided[i] = 1.0 - s.control.valid[i];
+  }
 }
 
 /// simulation.cpp's rk4_step: the controller re-evaluated at each stage, a stage inside a disc a
 /// collision.
+template <Steering kSteering>
 void rk4_step(FieldSampler& sampler, const StateAtLanes& state, StepAtLanes& s) {
   const KernelProblem& problem = sampler.problem;
   const double dt = problem.settings.dt;
   RateAtLanes k1, k2, k3, k4;
-  rate_at_lanes(problem, state, s.control, k1);
-  for (std::size_t i = 0; i < kLanes; ++i) s.stage_collided[i] = 1.0 - s.control.valid[i];
+  s.stage_collided.fill(0.0);
+  rate_at_lanes<kSteering>(state, s.control, k1, s.stage_collided);
   auto stage = [&](const RateAtLanes& slope, double h, RateAtLanes& out) {
     StateAtLanes at;
     advance_lanes(state, slope, h, at);
-    orient(problem, at);
+    orient<kSteering>(at);
     FieldAtLanes field;
     sampler.at(at.x, at.y, field);
     ControlAtLanes u;
-    command_at_lanes(sampler, at, field, u);
-    rate_at_lanes(problem, at, u, out);
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      s.stage_collided[i] = u.valid[i] == 0.0 ? 1.0 : s.stage_collided[i];
-    }
+    command_at_lanes<kSteering>(sampler, at, field, u);
+    rate_at_lanes<kSteering>(at, u, out, s.stage_collided);
   };
   stage(k1, dt / 2, k2);
   stage(k2, dt / 2, k3);
   stage(k3, dt, k4);
-  RateAtLanes mean;
+  // The weighted mean of the four rates, and the step along it, lane by lane in one pass.
   for (std::size_t i = 0; i < kLanes; ++i) {
-    mean.velocity_x[i] =
+    const double velocity_x =
         (k1.velocity_x[i] + 2.0 * k2.velocity_x[i] + 2.0 * k3.velocity_x[i] + k4.velocity_x[i]) /
         6.0;
-    mean.velocity_y[i] =
+    const double velocity_y =
         (k1.velocity_y[i] + 2.0 * k2.velocity_y[i] + 2.0 * k3.velocity_y[i] + k4.velocity_y[i]) /
         6.0;
-    mean.acceleration[i] = (k1.acceleration[i] + 2.0 * k2.acceleration[i] +
-                            2.0 * k3.acceleration[i] + k4.acceleration[i]) /
-                           6.0;
-    mean.turn_rate[i] =
+    const double acceleration = (k1.acceleration[i] + 2.0 * k2.acceleration[i] +
+                                 2.0 * k3.acceleration[i] + k4.acceleration[i]) /
+                                6.0;
+    const double turn_rate =
         (k1.turn_rate[i] + 2.0 * k2.turn_rate[i] + 2.0 * k3.turn_rate[i] + k4.turn_rate[i]) / 6.0;
+    s.next.x[i] = state.x[i] + dt * velocity_x;
+    s.next.y[i] = state.y[i] + dt * velocity_y;
+    s.next.speed[i] = state.speed[i] + dt * acceleration;
+    s.next.heading[i] = state.heading[i] + dt * turn_rate;
   }
-  advance_lanes(state, mean, dt, s.next);
 }
 
 /// simulation.cpp's capped(): the step's displacement shortened to at most `fraction` of the
@@ -757,6 +812,7 @@ const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLane
                                  const StepAtLanes& s, const Lanes& active, double reach,
                                  const NearDiscs& near, std::vector<std::uint32_t>& scratch,
                                  NearDiscs& reachable) {
+  if (!problem.index) return near;  // every disc
   double longest = 0.0;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double dx = s.next.x[i] - state.x[i];
@@ -814,8 +870,12 @@ void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepA
   }
 }
 
-void check_step(const KernelProblem& problem, const NearDiscs& reachable, const StateAtLanes& state,
-                StepAtLanes& s) {
+// check_step() and accept_step() are inlined into the step loop whatever GCC's size limits: on
+// their own, the block's and the step's arrays might alias, and GCC left accept_step()'s loop
+// scalar.
+[[gnu::always_inline]] inline void check_step(const KernelProblem& problem,
+                                              const NearDiscs& reachable, const StateAtLanes& state,
+                                              StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
                                         s.next.y[i], s.next.speed[i], s.next.heading[i]);
@@ -836,14 +896,15 @@ void check_step(const KernelProblem& problem, const NearDiscs& reachable, const 
 // loop with branches stays scalar or turns its selects into masked stores.
 
 /// Takes step k where it is allowed, ends the lanes where it is not, and gathers the evidence.
-void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
-                 const StepAtLanes& s, Lanes& active, LaneBlock& b) {
+template <Steering kSteering>
+[[gnu::always_inline]] inline void accept_step(const KernelProblem& problem, int k,
+                                               const FieldAtLanes& field, const StepAtLanes& s,
+                                               Lanes& active, LaneBlock& b) {
   const SimulationSettings& settings = problem.settings;
   const double dt = settings.dt;
   const double tolerance = settings.goal_tolerance;
   const double still_length = settings.stall_speed * dt;
   const double safety = settings.safety_distance;
-  const double turning = problem.unicycle ? 1.0 : 0.0;
   const double gx = problem.goal_x;
   const double gy = problem.goal_y;
   const auto step = static_cast<double>(k);
@@ -853,7 +914,6 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
       at_goal[i] = distance_between(b.x[i], b.y[i], gx, gy) <= tolerance ? 1.0 : 0.0;
     }
   }
-  Lanes take;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool live = active[i] != 0.0;
     const bool stop = at_goal[i] != 0.0;
@@ -861,14 +921,10 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     const bool finite = s.finite[i] != 0.0;
     const bool taken = live & !stop & !stage_collided & finite & (s.hits[i] == 0.0);
     const double status = stop ? 3.0 : (stage_collided | finite) ? 1.0 : 2.0;
-    take[i] = taken ? 1.0 : 0.0;
     b.status[i] = (live & !taken) ? status : b.status[i];
     b.least_clearance[i] =
         live ? std::min(b.least_clearance[i], field.least_clearance[i]) : b.least_clearance[i];
-    active[i] = take[i];
-  }
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    const bool taken = take[i] != 0.0;
+    active[i] = taken ? 1.0 : 0.0;
     const double u1 = s.control.first[i];
     const double u2 = s.control.second[i];
     const double bx = b.x[i] - gx;
@@ -888,7 +944,7 @@ void accept_step(const KernelProblem& problem, int k, const FieldAtLanes& field,
     b.still_steps[i] =
         taken ? ((still & !inside) ? b.still_steps[i] + 1.0 : 0.0) : b.still_steps[i];
     b.control_effort[i] += taken ? effort : 0.0;
-    b.turn_effort[i] += taken ? turning * std::abs(u2) * dt : 0.0;
+    if constexpr (kUnicycle<kSteering>) b.turn_effort[i] += taken ? std::abs(u2) * dt : 0.0;
     b.first_inside[i] =
         (taken & inside & (b.first_inside[i] < 0.0)) ? step + 1.0 : b.first_inside[i];
     b.settled_from[i] = (taken & !inside) ? step + 2.0 : b.settled_from[i];
@@ -919,18 +975,19 @@ void watch_for_stalls(const KernelProblem& problem, int k, Lanes& active, LaneBl
 struct WindowAnchor {
   bool set = false;
   Lanes x{}, y{}, distance{}, path{}, winding{};
-
-  /// Each lane's angle turned around the goal so far, rad.
-  static double winding_of(const KernelProblem& problem, const LaneBlock& b, std::size_t i) {
-    return unwrapped_angle(b.x[i] - problem.goal_x, b.y[i] - problem.goal_y, b.start_angle[i],
-                           b.crossings[i]);
-  }
 };
 
 void close_window(const KernelProblem& problem, int state_index, const Lanes& active,
                   WindowAnchor& anchor, LaneBlock& b) {
   const SimulationSettings& settings = problem.settings;
   const int window = window_steps(settings);
+  // Each lane's angle turned around the goal so far, once per lane and in a loop of its own, which
+  // GCC vectorises: the loop below stays scalar, and its atan2 would be glibc's scalar one.
+  Lanes winding;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    winding[i] = unwrapped_angle(b.x[i] - problem.goal_x, b.y[i] - problem.goal_y, b.start_angle[i],
+                                 b.crossings[i]);
+  }
   for (std::size_t i = 0; i < kLanes; ++i) {
     if (active[i] == 0.0) continue;
     const double distance = distance_between(b.x[i], b.y[i], problem.goal_x, problem.goal_y);
@@ -940,7 +997,7 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
           .distance_after = distance,
           .path = b.path_length[i] - anchor.path[i],
           .displacement = distance_between(b.x[i], b.y[i], anchor.x[i], anchor.y[i]),
-          .winding = WindowAnchor::winding_of(problem, b, i) - anchor.winding[i]};
+          .winding = winding[i] - anchor.winding[i]};
       if (moves_without_progress(motion, settings)) {
         if (b.oscillating_from[i] < 0.0) b.oscillating_from[i] = state_index - window;
       } else {
@@ -951,7 +1008,7 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
     anchor.y[i] = b.y[i];
     anchor.distance[i] = distance;
     anchor.path[i] = b.path_length[i];
-    anchor.winding[i] = WindowAnchor::winding_of(problem, b, i);
+    anchor.winding[i] = winding[i];
   }
   anchor.set = true;
 }
@@ -996,9 +1053,9 @@ void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock
   }
 }
 
-}  // namespace
-
-void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+/// The whole kernel for one robot and controller.
+template <Steering kSteering>
+void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   NearDiscs near;       // the discs the field at the lanes' states needs
   NearDiscs reachable;  // the discs the lanes' steps may touch
   std::vector<std::uint32_t> scratch;
@@ -1025,18 +1082,18 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     state.y = block.y;
     state.speed = block.speed;
     state.heading = block.heading;
-    orient(problem, state);
+    orient<kSteering>(state);
     const double reach =
         gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
     record_vortex_senses(problem, near, state.x, state.y, memories);
     field_at_lanes(problem, near, &memories, state.x, state.y, field);
-    command_at_lanes(sampler, state, field, step.control);
+    command_at_lanes<kSteering>(sampler, state, field, step.control);
     switch (problem.settings.integrator) {
       case Integrator::euler:
-        euler_step(problem, state, step);
+        euler_step<kSteering>(problem, state, step);
         break;
       case Integrator::rk4:
-        rk4_step(sampler, state, step);
+        rk4_step<kSteering>(sampler, state, step);
         break;
     }
     if (problem.settings.max_step_fraction) {
@@ -1045,7 +1102,7 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
     check_step(problem,
                reachable_discs(problem, state, step, active, reach, near, scratch, reachable),
                state, step);
-    accept_step(problem, k, field, step, active, block);
+    accept_step<kSteering>(problem, k, field, step, active, block);
     watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {
       close_window(problem, k + 1, active, anchor, block);
@@ -1053,6 +1110,26 @@ void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
   }
   gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
   finish_lanes(problem, near, block);
+}
+
+}  // namespace
+
+void APFIELD_KERNEL_NAME(const KernelProblem& problem, LaneBlock& block) {
+  if (!problem.unicycle) {
+    run_lanes<Steering::integrator>(problem, block);
+    return;
+  }
+  switch (problem.unicycle->controller) {
+    case UnicycleController::lab:
+      run_lanes<Steering::lab>(problem, block);
+      break;
+    case UnicycleController::saturated:
+      run_lanes<Steering::saturated>(problem, block);
+      break;
+    case UnicycleController::offset_point:
+      run_lanes<Steering::offset_point>(problem, block);
+      break;
+  }
 }
 
 }  // namespace apfield::detail
