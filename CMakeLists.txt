@@ -54,6 +54,11 @@ endif()
 add_subdirectory(src)
 
 if(NOT APFIELD_CORE_ONLY)
+  include(ApfieldInstall)
+  include(ApfieldPackage)
+endif()
+
+if(NOT APFIELD_CORE_ONLY)
   add_custom_target(figures
     COMMAND apfield report --figures ${PROJECT_SOURCE_DIR}/figures --out ${PROJECT_BINARY_DIR}/report
     DEPENDS apfield
@@ -64,6 +69,9 @@ endif()
 if(APFIELD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(NOT APFIELD_CORE_ONLY)
+    add_subdirectory(tests/install)
+  endif()
 endif()
 
 if(APFIELD_BUILD_BENCHMARKS AND NOT APFIELD_CORE_ONLY)

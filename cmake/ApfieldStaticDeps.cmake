@@ -24,7 +24,8 @@ pkg_check_modules(Zlib REQUIRED IMPORTED_TARGET zlib)
 # static archives libLIB.a, each needing the next and the last needing DEPENDS, when
 # APFIELD_STATIC_DEPS is on and every archive is installed; else the shared pkg-config TARGET. The
 # archives are imported targets, not paths, so that CMake orders them after the code that uses
-# them on every link line.
+# them on every link line. Installed (ApfieldInstall), apfield::NAME is the shared library: the
+# archives serve the executable's start-up, and a program that embeds apfield links as it likes.
 function(apfield_dependency name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "SHARED" "ARCHIVES;DEPENDS")
   add_library(apfield_${name} INTERFACE)
@@ -53,8 +54,9 @@ function(apfield_dependency name)
     set(needs apfield_${lib}_archive)
   endforeach()
   target_include_directories(apfield_${name} SYSTEM INTERFACE
-    $<TARGET_PROPERTY:${arg_SHARED},INTERFACE_INCLUDE_DIRECTORIES>)
-  target_link_libraries(apfield_${name} INTERFACE ${needs})
+    $<BUILD_INTERFACE:$<TARGET_PROPERTY:${arg_SHARED},INTERFACE_INCLUDE_DIRECTORIES>>)
+  target_link_libraries(apfield_${name} INTERFACE $<BUILD_INTERFACE:${needs}>
+                                                  $<INSTALL_INTERFACE:${arg_SHARED}>)
 endfunction()
 
 apfield_dependency(zlib SHARED PkgConfig::Zlib ARCHIVES z)
@@ -75,8 +77,9 @@ add_library(apfield_yaml INTERFACE)
 add_library(apfield::yaml ALIAS apfield_yaml)
 if(APFIELD_STATIC_DEPS AND APFIELD_YAML_ARCHIVE)
   get_target_property(yaml_includes yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(apfield_yaml SYSTEM INTERFACE ${yaml_includes})
-  target_link_libraries(apfield_yaml INTERFACE ${APFIELD_YAML_ARCHIVE})
+  target_include_directories(apfield_yaml SYSTEM INTERFACE "$<BUILD_INTERFACE:${yaml_includes}>")
+  target_link_libraries(apfield_yaml INTERFACE $<BUILD_INTERFACE:${APFIELD_YAML_ARCHIVE}>
+                                               $<INSTALL_INTERFACE:yaml-cpp>)
 else()
   target_link_libraries(apfield_yaml INTERFACE yaml-cpp)
 endif()
