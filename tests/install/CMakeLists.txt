@@ -1,0 +1,15 @@
+# What a user of an installed apfield relies on. Each test reads the finished build, so they run
+# after it, in seconds (the embed example, one C++ file against the installed headers, takes the
+# longest).
+find_program(APFIELD_BASH bash REQUIRED)
+
+add_test(NAME install.completion
+         COMMAND ${APFIELD_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/completion/apfield.bash $<TARGET_FILE:apfield>)
+add_test(NAME install.prefix
+         COMMAND ${APFIELD_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME install.deb
+         COMMAND ${APFIELD_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.completion install.prefix install.deb PROPERTIES LABELS install
+                     TIMEOUT 180)
