@@ -3,7 +3,7 @@
 # help2man names a page after the program it runs, so each subcommand is run through a one-line
 # wrapper called apfield-SUB; the page's one-line description is the first line of --help.
 file(MAKE_DIRECTORY ${OUT_DIR})
-set(wrapper_dir ${OUT_DIR}/wrappers)
+set(wrapper_dir ${OUT_DIR}/../help2man)
 file(MAKE_DIRECTORY ${wrapper_dir})
 
 # first_help_line(VAR ARGS...): the first line of `apfield ARGS --help`, without its full stop
