@@ -1,5 +1,5 @@
 # `cpack -G DEB` (from the build folder): one Debian package of what `cmake --install` puts under
-# /usr. Its Depends are what dpkg-shlibdeps finds the executable linked against (glibc alone
+# /usr. Its Depends are what dpkg-shlibdeps finds the executable linked against (glibc and zlib
 # while APFIELD_STATIC_DEPS links the rest in), plus what apfield opens by name at run time: the
 # figures' font file, and OSMesa or EGL's Mesa driver for the 3D views (render3d dlopens them).
 set(CPACK_PACKAGE_NAME apfield)

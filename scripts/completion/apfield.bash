@@ -16,7 +16,7 @@ _apfield_options() {
 }
 
 # _apfield_files PATTERN: COMPREPLY gets the folders and the files matching PATTERN (extglob)
-# that start with $cur.
+# that start with $cur. compopt fails outside a completion (as in the test), which is harmless.
 _apfield_files() {
   local IFS=$'\n'
   COMPREPLY=($(compgen -d -- "$cur") $(compgen -f -X "!$1" -- "$cur"))
