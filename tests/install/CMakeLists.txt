@@ -8,7 +8,8 @@ add_test(NAME install.completion
                  ${PROJECT_SOURCE_DIR}/scripts/completion/apfield.bash $<TARGET_FILE:apfield>)
 add_test(NAME install.prefix
          COMMAND ${APFIELD_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
-                 ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}"
+                 "${CMAKE_EXE_LINKER_FLAGS}")
 add_test(NAME install.deb
          COMMAND ${APFIELD_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install.completion install.prefix install.deb PROPERTIES LABELS install

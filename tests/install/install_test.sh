@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# install_test.sh BUILD_DIR SOURCE_DIR: `cmake --install` of the build into a fresh prefix, then
+# install_test.sh BUILD_DIR SOURCE_DIR CXX CXXFLAGS LDFLAGS: `cmake --install` of the build into
+# a fresh prefix, then
 # checks what a user of the prefix relies on: the files' places, a man page for every subcommand,
 # the pkg-config file (a core program compiled and linked through it), and examples/embed built
-# against the CMake package, whose PNG must equal the installed apfield's byte for byte.
+# against the CMake package, whose PNG must equal the installed apfield's byte for byte. The
+# consumers are compiled as the build was (the sanitize preset's libraries need its flags).
 set -euo pipefail
 build=$1
 source=$2
+cxx=$3
+cxxflags=$4
+ldflags=$5
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 prefix=$scratch/prefix
@@ -34,7 +39,7 @@ for subcommand in $("$prefix/bin/apfield" --help | sed -n '/^Subcommands:/,/^$/s
   fi
 done
 
-# A program built with nothing but pkg-config's flags.
+# A program built with nothing but pkg-config's flags (and the build's own).
 cat >"$scratch/core.cpp" <<'CPP'
 #include <iostream>
 #include "apfield/core/outcome.h"
@@ -42,12 +47,14 @@ int main() { std::cout << apfield::to_string(apfield::Outcome::reached) << '\n';
 CPP
 export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 # shellcheck disable=SC2046 # pkg-config's flags are meant to be split
-c++ -o "$scratch/core" "$scratch/core.cpp" $(pkg-config --cflags --libs apfield-core)
+# shellcheck disable=SC2086 # so are the build's
+"$cxx" $cxxflags $ldflags -o "$scratch/core" "$scratch/core.cpp" $(pkg-config --cflags --libs apfield-core)
 [ "$("$scratch/core")" = reached ] || fail "the pkg-config program printed $("$scratch/core")"
 
 # examples/embed against the CMake package.
 cmake -S "$source/examples/embed" -B "$scratch/embed" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DCMAKE_BUILD_TYPE=Release >/dev/null
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$cxxflags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$ldflags" >/dev/null
 cmake --build "$scratch/embed" >/dev/null
 scenario=$source/figures/fig03_integrator_trajectory.yaml
 mkdir "$scratch/embedded" "$scratch/cli"
