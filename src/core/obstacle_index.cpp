@@ -1,7 +1,10 @@
 #include "apfield/core/obstacle_index.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include "apfield/core/potential.h"
@@ -25,6 +28,133 @@ double magnitude(const Box& box) {
   return std::max(
       {std::abs(box.x_min), std::abs(box.y_min), std::abs(box.x_max), std::abs(box.y_max)});
 }
+
+/// Two doubles in one vector register (SSE2, NEON; GCC's and Clang's vector extension): each
+/// operation is the IEEE one lane by lane, so the results are those of scalar code.
+using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+
+Pair load_pair(const double* from) {
+  Pair pair;
+  std::memcpy(&pair, from, sizeof pair);
+  return pair;
+}
+
+/// Per lane, the least squared distance from (cx, cy) to a point of the box, rounded as the one to
+/// a point is: rounding is monotonic and fl(a - b) = -fl(b - a), so it is never more than the
+/// computed squared distance to any point in the box.
+Pair least_squared_to_boxes(Pair x_min, Pair x_max, Pair y_min, Pair y_max, Pair cx, Pair cy) {
+  const Pair zero{0.0, 0.0};
+  const Pair left = x_min - cx;
+  const Pair right = cx - x_max;
+  const Pair below = y_min - cy;
+  const Pair above = cy - y_max;
+  const Pair wider = left > right ? left : right;
+  const Pair taller = below > above ? below : above;
+  const Pair dx = wider > zero ? wider : zero;
+  const Pair dy = taller > zero ? taller : zero;
+  return dx * dx + dy * dy;
+}
+
+/// Per lane, the squared distances computed as dx * dx + dy * dy, dx = x - cx, dy = y - cy.
+Pair squared_distances(Pair x, Pair y, Pair cx, Pair cy) {
+  const Pair dx = x - cx;
+  const Pair dy = y - cy;
+  return dx * dx + dy * dy;
+}
+
+/// Finite points in blocks of consecutive ones, each block with its bounding box: a path's
+/// neighbours in time are its neighbours in space, so the boxes are tight. It finds the least
+/// squared distance from a centre exactly, skipping only the blocks where no point can be nearer.
+/// It starts from the block that held the last centre's least: centres taken in spatial order
+/// mostly find theirs there, and the bound it gives skips nearly every other block.
+class PointBlocks {
+ public:
+  explicit PointBlocks(std::span<const Vec2> points) {
+    for (const Vec2& p : points) {
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;  // its square is NaN or inf
+      x_.push_back(p.x());
+      y_.push_back(p.y());
+    }
+    if (x_.empty()) return;
+    // About the square root of the count per block, so that the boxes and the blocks looked into
+    // cost about the same.
+    const auto side = static_cast<std::size_t>(std::sqrt(static_cast<double>(x_.size())));
+    block_size_ = std::max(kLeastBlockSize, (side + kStride - 1) / kStride * kStride);
+    // Repeating the last point fills the last block without changing any least.
+    x_.resize((x_.size() + block_size_ - 1) / block_size_ * block_size_, x_.back());
+    y_.resize(x_.size(), y_.back());
+    blocks_ = x_.size() / block_size_;
+    for (std::size_t b = 0; b < blocks_; ++b) {
+      const auto first = static_cast<std::ptrdiff_t>(b * block_size_);
+      const auto last = first + static_cast<std::ptrdiff_t>(block_size_);
+      const auto [x_low, x_high] = std::minmax_element(x_.begin() + first, x_.begin() + last);
+      const auto [y_low, y_high] = std::minmax_element(y_.begin() + first, y_.begin() + last);
+      x_min_.push_back(*x_low);
+      x_max_.push_back(*x_high);
+      y_min_.push_back(*y_low);
+      y_max_.push_back(*y_high);
+    }
+    // A last box at infinity fills the last pair of boxes: no centre is ever near it.
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (std::vector<double>* side_of_box : {&x_min_, &x_max_, &y_min_, &y_max_}) {
+      side_of_box->resize(blocks_ + blocks_ % 2, infinity);
+    }
+    bounds_.assign(x_min_.size(), 0.0);
+  }
+
+  double least_squared_distance(const Vec2& centre) {
+    if (x_.empty()) return std::numeric_limits<double>::infinity();
+    const Pair cx{centre.x(), centre.x()};
+    const Pair cy{centre.y(), centre.y()};
+    for (std::size_t b = 0; b < bounds_.size(); b += 2) {
+      const Pair bound =
+          least_squared_to_boxes(load_pair(&x_min_[b]), load_pair(&x_max_[b]),
+                                 load_pair(&y_min_[b]), load_pair(&y_max_[b]), cx, cy);
+      std::memcpy(&bounds_[b], &bound, sizeof bound);
+    }
+    double least = least_in_block(seed_, cx, cy);
+    for (std::size_t b = 0; b < blocks_; ++b) {
+      if (!(bounds_[b] < least)) continue;
+      const double here = least_in_block(b, cx, cy);
+      if (here < least) {
+        least = here;
+        seed_ = b;
+      }
+    }
+    return least;
+  }
+
+ private:
+  /// Points taken at a time: two pairs, so that two chains of minima run side by side.
+  static constexpr std::size_t kStride = 4;
+  static constexpr std::size_t kLeastBlockSize = 16;
+
+  /// The least squared distance from the centre to the points of block b: a least does not depend
+  /// on the order it is taken in.
+  double least_in_block(std::size_t b, Pair cx, Pair cy) const {
+    const double infinity = std::numeric_limits<double>::infinity();
+    Pair first{infinity, infinity};
+    Pair second = first;
+    const double* x = x_.data() + b * block_size_;
+    const double* y = y_.data() + b * block_size_;
+    for (std::size_t k = 0; k < block_size_; k += kStride) {
+      const Pair near = squared_distances(load_pair(x + k), load_pair(y + k), cx, cy);
+      const Pair far = squared_distances(load_pair(x + k + 2), load_pair(y + k + 2), cx, cy);
+      first = near < first ? near : first;
+      second = far < second ? far : second;
+    }
+    const Pair least = first < second ? first : second;
+    return least[0] < least[1] ? least[0] : least[1];
+  }
+
+  std::size_t block_size_ = kLeastBlockSize;
+  std::size_t blocks_ = 0;
+  std::vector<double> x_, y_;  ///< the points, the last repeated to fill the last block
+  /// per block, its box; an even count, the last perhaps at infinity
+  std::vector<double> x_min_, x_max_, y_min_, y_max_;
+  std::vector<double> bounds_;  ///< per block, scratch: the least squared distance to its box
+  std::size_t seed_ = 0;        ///< the block that held the last least
+};
 
 }  // namespace
 
@@ -79,6 +209,28 @@ ObstacleIndex::ObstacleIndex(std::span<const Disc> discs) : discs_(discs.begin()
       cell_discs_[counts[cell]++] = static_cast<std::uint32_t>(d);
     });
   }
+  order_by_cell();
+}
+
+void ObstacleIndex::order_by_cell() {
+  // Row by row, every other row backwards: each disc then lies in the cell of the one before it
+  // or in a neighbouring cell.
+  std::vector<std::uint64_t> keys(discs_.size());
+  for (std::size_t d = 0; d < discs_.size(); ++d) {
+    const Vec2& centre = discs_[d].center;
+    const auto row = static_cast<std::uint64_t>(
+        std::clamp(static_cast<int>((centre.y() - y0_) / cell_), 0, rows_ - 1));
+    const auto column = static_cast<std::uint64_t>(
+        std::clamp(static_cast<int>((centre.x() - x0_) / cell_), 0, columns_ - 1));
+    const auto columns = static_cast<std::uint64_t>(columns_);
+    const std::uint64_t along = row % 2 == 0 ? column : columns - 1 - column;
+    keys[d] = (row * columns + along) << 32 | d;
+  }
+  std::sort(keys.begin(), keys.end());
+  spatial_order_.resize(discs_.size());
+  for (std::size_t d = 0; d < discs_.size(); ++d) {
+    spatial_order_[d] = static_cast<std::uint32_t>(keys[d] & 0xffffffffU);
+  }
 }
 
 template <typename Visit>
@@ -130,6 +282,28 @@ bool ObstacleIndex::touches_any(const Vec2& p) const {
   for_each_candidate(Box{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()}, 0.0,
                      [&](std::uint32_t d) { touched = touched || touches(discs_[d], p); });
   return touched;
+}
+
+double ObstacleIndex::least_clearance(const Vec2& p) const {
+  if (discs_.empty()) return std::numeric_limits<double>::infinity();
+  const Box point{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()};
+  // Every disc left out of a reach is farther than it, so the least within a reach it does not
+  // exceed is the least of all; the reach doubles until it holds one, or covers every disc.
+  for (double reach = cell_;; reach *= 2.0) {
+    double least = std::numeric_limits<double>::infinity();
+    for_each_candidate(point, reach,
+                       [&](std::uint32_t d) { least = std::min(least, clearance(discs_[d], p)); });
+    if (least <= reach || !(reach < std::numeric_limits<double>::max())) return least;
+  }
+}
+
+std::vector<double> ObstacleIndex::least_squared_distances(std::span<const Vec2> points) const {
+  PointBlocks blocks(points);
+  std::vector<double> least(discs_.size());
+  for (const std::uint32_t d : spatial_order_) {
+    least[d] = blocks.least_squared_distance(discs_[d].center);
+  }
+  return least;
 }
 
 bool touches_any(const ObstacleIndex& index, std::span<const Disc> obstacles, const Vec2& p) {

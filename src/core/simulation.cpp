@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <variant>
+#include <vector>
 
 #include "apfield/core/controller.h"
 #include "apfield/core/outcome_detection.h"
@@ -31,12 +33,11 @@ std::optional<Outcome> check_start(const SimulationInput& input, const ObstacleI
 }
 
 /// True when the segment from a to b passes through or touches any of `obstacles`, which `index`
-/// holds: only the discs within reach of the segment's box can.
+/// holds: only the discs within reach of the segment's box can. `near` is scratch.
 bool segment_touches_any(const ObstacleIndex& index, std::span<const Disc> obstacles, const Vec2& a,
-                         const Vec2& b) {
+                         const Vec2& b, std::vector<std::uint32_t>& near) {
   const Vec2 along = b - a;
   const double length_squared = along.squaredNorm();
-  std::vector<std::uint32_t> near;
   index.near(Box{.x_min = std::min(a.x(), b.x()),
                  .y_min = std::min(a.y(), b.y()),
                  .x_max = std::max(a.x(), b.x()),
@@ -79,12 +80,10 @@ std::optional<RobotState> rk4_step(const Robot& robot, const PotentialField& fie
 }
 
 /// The step's displacement shortened to at most `fraction` of the clearance it starts from.
-RobotState capped(std::span<const Disc> obstacles, const RobotState& from, RobotState to,
+RobotState capped(const ObstacleIndex& index, const RobotState& from, RobotState to,
                   double fraction) {
-  double least = std::numeric_limits<double>::infinity();
-  for (const Disc& disc : obstacles) least = std::min(least, clearance(disc, from.position));
   const Vec2 displacement = to.position - from.position;
-  const double allowed = fraction * least;
+  const double allowed = fraction * index.least_clearance(from.position);
   if (displacement.norm() > allowed) {
     to.position = from.position + displacement * (allowed / displacement.norm());
   }
@@ -99,7 +98,6 @@ class Integration {
         settings_(input.settings),
         obstacles_(input.field.environment.obstacles),
         index_(index),
-        field_(input.field),
         random_(input.settings.escape.seed) {
     memory_.index = &index;
   }
@@ -113,21 +111,21 @@ class Integration {
       }
       record_vortex_senses(current.position);
       std::optional<Control> command_here =
-          walking_ > 0 ? walk_command(current) : command(input_.robot, current, field_, memory_);
+          walking_ > 0 ? walk_command(current) : command(input_.robot, current, field(), memory_);
       if (!command_here) return Outcome::collided;
       std::optional<RobotState> next = step(input_.robot, current, *command_here, settings_.dt);
       if (settings_.integrator == Integrator::rk4 && walking_ == 0) {
-        next = rk4_step(input_.robot, field_, memory_, current, *command_here, settings_.dt);
+        next = rk4_step(input_.robot, field(), memory_, current, *command_here, settings_.dt);
         if (!next) return Outcome::collided;
       }
       if (settings_.max_step_fraction) {
-        *next = capped(obstacles_, current, *next, *settings_.max_step_fraction);
+        *next = capped(index_, current, *next, *settings_.max_step_fraction);
       }
       if (!command_here->allFinite() || !is_finite(*next)) return Outcome::diverged;
-      const bool hits =
-          settings_.collision == CollisionCheck::swept
-              ? segment_touches_any(index_, obstacles_, current.position, next->position)
-              : touches_any(index_, obstacles_, next->position);
+      const bool hits = settings_.collision == CollisionCheck::swept
+                            ? segment_touches_any(index_, obstacles_, current.position,
+                                                  next->position, near_segment_)
+                            : touches_any(index_, obstacles_, next->position);
       if (hits && walking_ > 0) {
         // A random step into an obstacle is not taken (Barraquand and Latombe check every random
         // motion): the robot waits this step out and draws a new direction.
@@ -152,11 +150,12 @@ class Integration {
   /// (and the virtual ones, which the index does not hold) are looked at: a sense is only ever
   /// set on an obstacle that was near at the last step, and freed once it is not.
   void record_vortex_senses(const Vec2& p) {
-    const Environment& environment = field_.environment;
-    memory_.vortex_senses.resize(field_.terms.size());
-    near_vortex_.resize(field_.terms.size());
-    for (std::size_t t = 0; t < field_.terms.size(); ++t) {
-      const auto* vortex = std::get_if<VortexTerm>(&field_.terms[t]);
+    const PotentialField& followed = field();
+    const Environment& environment = followed.environment;
+    memory_.vortex_senses.resize(followed.terms.size());
+    near_vortex_.resize(followed.terms.size());
+    for (std::size_t t = 0; t < followed.terms.size(); ++t) {
+      const auto* vortex = std::get_if<VortexTerm>(&followed.terms[t]);
       if (!vortex) continue;
       std::vector<int>& senses = memory_.vortex_senses[t];
       senses.resize(environment.obstacles.size(), 0);
@@ -210,7 +209,14 @@ class Integration {
     // goes round the trap on the right. It repels but is not solid.
     const Vec2 to_goal = (input_.field.environment.goal - after.position).normalized();
     const Vec2 left{-to_goal.y(), to_goal.x()};
-    field_.environment.obstacles.push_back({after.position + escape.offset * left, 0.0});
+    if (!with_virtual_obstacles_) with_virtual_obstacles_ = input_.field;
+    with_virtual_obstacles_->environment.obstacles.push_back(
+        {after.position + escape.offset * left, 0.0});
+  }
+
+  /// The field the robot follows: the scenario's, with the virtual obstacles once there are any.
+  const PotentialField& field() const {
+    return with_virtual_obstacles_ ? *with_virtual_obstacles_ : input_.field;
   }
 
   /// A walk step: a heading drawn afresh every half second, at the walk's speed.
@@ -240,8 +246,10 @@ class Integration {
   const SimulationSettings& settings_;
   std::span<const Disc> obstacles_;  ///< the real ones, for collisions
   const ObstacleIndex& index_;       ///< the real ones, bucketed
-  PotentialField field_;             ///< the field followed, with any virtual obstacles
-  FieldMemory memory_;               ///< the vortices' senses on this encounter
+  /// the field followed once a virtual obstacle is added: a copy of the scenario's, made then
+  std::optional<PotentialField> with_virtual_obstacles_;
+  FieldMemory memory_;                       ///< the vortices' senses on this encounter
+  std::vector<std::uint32_t> near_segment_;  ///< scratch for swept collision checks
   /// per term, for vortices: the obstacles near the robot at the last step, ascending
   std::vector<std::vector<std::uint32_t>> near_vortex_;
   std::mt19937_64 random_;
@@ -309,29 +317,16 @@ class RunMeasurer {
  private:
   /// Each obstacle's least clearance from the states, and the least of all. Square roots and the
   /// subtraction of the radius keep the order of what they round, so the least squared distance
-  /// gives the least clearance to the bit; the loop over the obstacles for each state vectorises.
+  /// gives the least clearance to the bit; the index finds it without pairing every state with
+  /// every obstacle.
   void observe_clearances(const std::vector<RobotState>& states, RunMetrics& m) const {
-    const std::size_t count = obstacles_.size();
-    std::vector<double> x(count), y(count);
-    std::vector<double> least_squared(count, std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < count; ++i) {
-      x[i] = obstacles_[i].center.x();
-      y[i] = obstacles_[i].center.y();
-    }
-    for (const RobotState& state : states) {
-      const double px = state.position.x();
-      const double py = state.position.y();
-      for (std::size_t i = 0; i < count; ++i) {
-        const double dx = px - x[i];
-        const double dy = py - y[i];
-        const double squared = dx * dx + dy * dy;
-        least_squared[i] = squared < least_squared[i] ? squared : least_squared[i];
-      }
-    }
-    m.min_clearance.resize(count);
+    std::vector<Vec2> positions(states.size());
+    std::transform(states.begin(), states.end(), positions.begin(),
+                   [](const RobotState& state) { return state.position; });
+    m.min_clearance = index_.least_squared_distances(positions);
     m.least_clearance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < count; ++i) {
-      m.min_clearance[i] = std::sqrt(least_squared[i]) - obstacles_[i].radius;
+    for (std::size_t i = 0; i < m.min_clearance.size(); ++i) {
+      m.min_clearance[i] = std::sqrt(m.min_clearance[i]) - obstacles_[i].radius;
       m.least_clearance = std::min(m.least_clearance, m.min_clearance[i]);
     }
   }

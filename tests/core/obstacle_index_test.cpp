@@ -115,6 +115,97 @@ TEST(ObstacleIndex, HandlesNoDiscsAndOneDisc) {
   EXPECT_TRUE(near.empty());
 }
 
+/// The definition: per disc, the least of dx * dx + dy * dy over every point, from infinity.
+std::vector<double> least_squared_by_every_pair(const std::vector<Disc>& discs,
+                                                const std::vector<Vec2>& points) {
+  std::vector<double> least(discs.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    for (const Vec2& p : points) {
+      const double dx = p.x() - discs[i].center.x();
+      const double dy = p.y() - discs[i].center.y();
+      const double squared = dx * dx + dy * dy;
+      least[i] = squared < least[i] ? squared : least[i];
+    }
+  }
+  return least;
+}
+
+/// A random walk of `count` points from `start` with steps up to `step` long.
+std::vector<Vec2> random_path(std::size_t count, Vec2 start, double step, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec2> path{start};
+  Vec2 heading{1.0, 0.0};
+  while (path.size() < count) {
+    heading = (heading + 0.3 * Vec2(unit(random), unit(random))).normalized();
+    path.push_back(path.back() + step * (0.5 + 0.5 * unit(random)) * heading);
+  }
+  return path;
+}
+
+TEST(ObstacleIndex, FindsEachDiscsLeastSquaredDistanceToTheBit) {
+  std::vector<Disc> discs = scattered_discs(3000, 100.0, 0.5, 23);
+  std::vector<std::vector<Vec2>> point_sets{
+      {},
+      {{50.0, 50.0}},
+      random_path(300, {20, 30}, 0.02, 1),
+      random_path(2000, {50, 50}, 0.5, 2),
+      random_path(5000, {-40, 10}, 3.0, 3),
+      std::vector<Vec2>(300, Vec2{33.3, 66.6}),  // a stall: the same point again and again
+  };
+  // A path through a few discs' centres, and pairs of points mirrored about others: the least is
+  // zero or a tie between two points.
+  std::vector<Vec2> ties = random_path(500, {10, 10}, 0.1, 4);
+  for (std::size_t i = 0; i < 40; ++i) {
+    const Vec2& centre = discs[i * 50].center;
+    const Vec2 offset{0.1 * static_cast<double>(i % 5), 0.3};
+    if (i % 4 == 0) ties.push_back(centre);
+    ties.push_back(centre + offset);
+    ties.push_back(centre - offset);
+  }
+  point_sets.push_back(ties);
+  // Points far off, whose squares overflow, and points that are not finite.
+  std::vector<Vec2> extreme = random_path(200, {70, 20}, 0.05, 5);
+  const double infinity = std::numeric_limits<double>::infinity();
+  extreme.insert(extreme.begin() + 50, {{1e300, 5.0},
+                                        {-1e300, -1e300},
+                                        {std::nan(""), 5.0},
+                                        {infinity, 0.0},
+                                        {0.0, -infinity},
+                                        {std::nan(""), std::nan("")}});
+  point_sets.push_back(extreme);
+  point_sets.push_back({{1e300, 1e300}, {std::nan(""), 0.0}});
+  const ObstacleIndex index(discs);
+  for (std::size_t set = 0; set < point_sets.size(); ++set) {
+    EXPECT_EQ(index.least_squared_distances(point_sets[set]),
+              least_squared_by_every_pair(discs, point_sets[set]))
+        << "point set " << set;
+  }
+  EXPECT_TRUE(ObstacleIndex().least_squared_distances(point_sets[2]).empty());
+}
+
+TEST(ObstacleIndex, FindsTheLeastClearanceOfAllDiscsToTheBit) {
+  const std::vector<Disc> discs = scattered_discs(2000, 100.0, 1.0, 29);
+  const ObstacleIndex index(discs);
+  std::mt19937_64 random(31);
+  std::uniform_real_distribution<double> coordinate(-300.0, 400.0);
+  for (int query = 0; query < 3000; ++query) {
+    // Most queries among the discs, some far outside them, some on a rim.
+    Vec2 p{coordinate(random), coordinate(random)};
+    if (query % 3 != 0) p = 0.15 * p + Vec2{40.0, 40.0};
+    if (query % 10 == 0) {
+      const Disc& disc = discs[static_cast<std::size_t>(query) % discs.size()];
+      p = disc.center + Vec2{disc.radius, 0.0};
+    }
+    double expected = std::numeric_limits<double>::infinity();
+    for (const Disc& disc : discs) expected = std::min(expected, clearance(disc, p));
+    ASSERT_EQ(index.least_clearance(p), expected) << query;
+  }
+  EXPECT_EQ(ObstacleIndex().least_clearance(Vec2{1, 2}), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(index.least_clearance(Vec2{std::nan(""), 2.0}),
+            std::numeric_limits<double>::infinity());
+}
+
 /// An independent Euler run that looks at every disc, as simulate() did before the index: the
 /// integrator, each vortex's sense chosen on the encounter, stopped at the first step into a disc.
 std::vector<Vec2> every_disc_run(const SimulationInput& input) {

@@ -46,11 +46,24 @@ class ObstacleIndex {
   /// True when p is inside or on the rim of one of the discs, as touches() says.
   bool touches_any(const Vec2& p) const;
 
+  /// The least clearance() from p to any of the discs, m: the same bits as the least over every
+  /// disc; infinite without discs or for a non-finite p.
+  double least_clearance(const Vec2& p) const;
+
+  /// Per disc, in the order of the span the index was built from: the least over `points` of the
+  /// squared distance from the point to the disc's centre, computed as dx * dx + dy * dy with
+  /// dx = p.x - centre.x and dy = p.y - centre.y: to the bit the least a loop over every point
+  /// finds when it starts from infinity and skips NaN squares.
+  std::vector<double> least_squared_distances(std::span<const Vec2> points) const;
+
  private:
   /// Calls visit(d) for every disc d that may be within `reach` of `box`, in no particular order
   /// and possibly more than once.
   template <typename Visit>
   void for_each_candidate(const Box& box, double reach, Visit visit) const;
+
+  /// Fills spatial_order_.
+  void order_by_cell();
 
   std::vector<Disc> discs_;
   double x0_ = 0.0, y0_ = 0.0;  ///< the grid's corner, m
@@ -59,6 +72,8 @@ class ObstacleIndex {
   double slack_ = 0.0;  ///< added to every reach, m: more than the rounding of a clearance
   std::vector<std::uint32_t> cell_start_;  ///< per cell, where its discs begin in cell_discs_
   std::vector<std::uint32_t> cell_discs_;  ///< the discs overlapping each cell, cell by cell
+  /// every disc once, by the cell of its centre, each near the one before it
+  std::vector<std::uint32_t> spatial_order_;
 };
 
 /// True when p is inside or on the rim of any of `obstacles`, the first index.size() of which
