@@ -1,6 +1,7 @@
 #include "apfield/core/batch_simulation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -174,30 +175,38 @@ RunSummary run_exactly(SimulationInput& input, const ObstacleIndex& obstacles,
   return std::move(static_cast<RunSummary&>(result));
 }
 
-/// Runs block `index` of the starts into `results` through the kernel, the starts taken in
-/// `order` (empty: as they come), and through simulate() the starts the kernel left to it; returns
-/// how many it left.
-std::size_t run_block(const SimulationInput& prototype, const ObstacleIndex& obstacles,
-                      const KernelProblem& problem, LaneFunction kernel,
-                      std::span<const RobotState> starts, std::span<const std::uint32_t> order,
-                      std::size_t index, std::vector<RunSummary>& results) {
+/// The starts of block `index` through the kernel, taken in `order` (empty: as they come).
+LaneBlock run_kernel(const KernelProblem& problem, LaneFunction kernel,
+                     std::span<const RobotState> starts, std::span<const std::uint32_t> order,
+                     std::size_t index) {
   const std::size_t first = index * kLanes;
   const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
-  auto start_of = [&](std::size_t i) { return order.empty() ? i : std::size_t{order[i]}; };
   LaneBlock block;
   for (std::size_t i = 0; i < kLanes; ++i) {
     // Padding lanes repeat the block's first start; their results are dropped.
-    const RobotState& start = starts[start_of(first + (i < count ? i : 0))];
+    const std::size_t lane = first + (i < count ? i : 0);
+    const RobotState& start = starts[order.empty() ? lane : std::size_t{order[lane]}];
     block.x[i] = start.position.x();
     block.y[i] = start.position.y();
     block.speed[i] = start.speed;
     block.heading[i] = start.heading;
   }
   kernel(problem, block);
+  return block;
+}
+
+/// Stores block `index`, which the kernel ran, into `results`, and runs through simulate() the
+/// starts the kernel left to it; returns how many it left.
+std::size_t store_block(const SimulationInput& prototype, const ObstacleIndex& obstacles,
+                        const KernelProblem& problem, const LaneBlock& block,
+                        std::span<const RobotState> starts, std::span<const std::uint32_t> order,
+                        std::size_t index, std::vector<RunSummary>& results) {
+  const std::size_t first = index * kLanes;
+  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
   std::size_t exact = 0;
   std::optional<SimulationInput> input;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t start = start_of(first + i);
+    const std::size_t start = order.empty() ? first + i : std::size_t{order[first + i]};
     if (block.needs_exact[i] != 0.0) {
       // Only an escape leaves the kernel's path, and only for the starts that stall: simulate()
       // runs those with their escapes, and the kernel's result stands for every other start.
@@ -264,18 +273,20 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
     order = spatial_order(starts);
   }
   const LaneFunction kernel = choose_kernel(options.kernel);
-  std::vector<RunSummary> results;
-  results.reserve(starts.size());
-  // A map of every start's summary is tens of megabytes, written once: backed by huge pages it
-  // costs a few page faults instead of thousands (a tenth of a 400 x 400 basin map's time).
-  detail::advise_huge_pages(results.data(), results.capacity() * sizeof(RunSummary));
-  results.resize(starts.size());
   const std::size_t blocks = (starts.size() + kLanes - 1) / kLanes;
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const auto threads = static_cast<std::size_t>(
       std::clamp<long long>(options.threads > 0 ? options.threads : static_cast<int>(hardware), 1,
                             static_cast<long long>(std::max<std::size_t>(blocks, 1))));
 
+  // A map of every start's summary is tens of megabytes, written once: its pages are faulted in
+  // and filled while the workers run their first blocks, not before they start (reserving only
+  // maps them). Backed by huge pages they cost a few page faults instead of thousands.
+  std::vector<RunSummary> results;
+  results.reserve(starts.size());
+  detail::advise_huge_pages(results.data(), results.capacity() * sizeof(RunSummary));
+  // Set once `results` holds a summary per start.
+  std::atomic<bool> results_ready{false};
   std::atomic<std::size_t> next_block{0};
   std::atomic<std::size_t> done_blocks{0};
   std::mutex mutex;
@@ -284,8 +295,10 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
+      const LaneBlock block = run_kernel(problem, kernel, starts, order, b);
+      results_ready.wait(false, std::memory_order_acquire);
       const std::size_t exact =
-          run_block(prototype, obstacles, problem, kernel, starts, order, b, results);
+          store_block(prototype, obstacles, problem, block, starts, order, b, results);
       if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }
@@ -295,6 +308,9 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   std::vector<std::jthread> workers;
   workers.reserve(threads);
   for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
+  results.resize(starts.size());  // within the capacity reserved: it cannot throw
+  results_ready.store(true, std::memory_order_release);
+  results_ready.notify_all();
   {
     std::unique_lock lock(mutex);
     while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) {
