@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -214,23 +215,27 @@ ObstacleIndex::ObstacleIndex(std::span<const Disc> discs) : discs_(discs.begin()
 
 void ObstacleIndex::order_by_cell() {
   // Row by row, every other row backwards: each disc then lies in the cell of the one before it
-  // or in a neighbouring cell.
-  std::vector<std::uint64_t> keys(discs_.size());
-  for (std::size_t d = 0; d < discs_.size(); ++d) {
-    const Vec2& centre = discs_[d].center;
-    const auto row = static_cast<std::uint64_t>(
-        std::clamp(static_cast<int>((centre.y() - y0_) / cell_), 0, rows_ - 1));
-    const auto column = static_cast<std::uint64_t>(
-        std::clamp(static_cast<int>((centre.x() - x0_) / cell_), 0, columns_ - 1));
-    const auto columns = static_cast<std::uint64_t>(columns_);
-    const std::uint64_t along = row % 2 == 0 ? column : columns - 1 - column;
-    keys[d] = (row * columns + along) << 32 | d;
+  // or in a neighbouring cell. A disc is listed in every cell it overlaps and taken in the one
+  // that holds its centre.
+  auto cell_of = [&](double coordinate, double origin, int cells) {
+    return std::clamp(static_cast<int>((coordinate - origin) / cell_), 0, cells - 1);
+  };
+  spatial_order_.reserve(discs_.size());
+  for (int row = 0; row < rows_; ++row) {
+    for (int step = 0; step < columns_; ++step) {
+      const int column = row % 2 == 0 ? step : columns_ - 1 - step;
+      const std::size_t cell = static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
+                               static_cast<std::size_t>(column);
+      for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+        const Vec2& centre = discs_[cell_discs_[k]].center;
+        if (cell_of(centre.x(), x0_, columns_) == column &&
+            cell_of(centre.y(), y0_, rows_) == row) {
+          spatial_order_.push_back(cell_discs_[k]);
+        }
+      }
+    }
   }
-  std::sort(keys.begin(), keys.end());
-  spatial_order_.resize(discs_.size());
-  for (std::size_t d = 0; d < discs_.size(); ++d) {
-    spatial_order_[d] = static_cast<std::uint32_t>(keys[d] & 0xffffffffU);
-  }
+  assert(spatial_order_.size() == discs_.size());
 }
 
 template <typename Visit>
