@@ -452,19 +452,21 @@ TEST_F(Cli, InterruptedBasinExitsWith130AndWritesNothing) {
   EXPECT_TRUE(dir_is_empty());
 }
 
-/// A full disk, as a file size limit: the write fails, apfield says so, exits with 1 and leaves no
-/// file, not even a temporary one (the kernel's SIGXFSZ would kill it mid-write).
+/// Ctrl-C during a long animation: it stops at its next frame, exits with 130 and writes nothing.
 TEST_F(Cli, InterruptedAnimationExitsWith130AndWritesNothing) {
-  // 300 frames of 3000 x 3000 px take many seconds: Ctrl-C comes in the middle.
+  // 300 lossless WebP frames of 3000 x 3000 px take half a minute: Ctrl-C comes in the middle.
+  // (The GIF draws and encodes only the rows that change, and is done in well under a second.)
   const std::string command =
       std::string("'") + APFIELD_EXECUTABLE + "' animate " + figure("fig05_unicycle_trajectory") +
-      " --stride 1 --fps 50 --size 3000 --quiet --out " + path("") + " 2>&1";
+      " --stride 1 --fps 50 --size 3000 --format webp --quiet --out " + path("") + " 2>&1";
   const std::string script =
       command + " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo \"exit $?\"";
   EXPECT_EQ(shell_output(script), "apfield: interrupted: nothing was written\nexit 130\n");
   EXPECT_TRUE(dir_is_empty());
 }
 
+/// A full disk, as a file size limit: the write fails, apfield says so, exits with 1 and leaves no
+/// file, not even a temporary one (the kernel's SIGXFSZ would kill it mid-write).
 TEST_F(Cli, AFullDiskLeavesNoFileBehind) {
   const std::string script = "ulimit -f 20; '" + std::string(APFIELD_EXECUTABLE) + "' render " +
                              figure("fig03_integrator_trajectory") +
