@@ -6,6 +6,9 @@ project(apfield VERSION 0.1.0 DESCRIPTION "Artificial potential field navigation
 option(APFIELD_BUILD_TESTS "Build apfield's tests" ${PROJECT_IS_TOP_LEVEL})
 option(APFIELD_BUILD_BENCHMARKS "Build apfield's benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(APFIELD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# `cmake --install`, its CMake package and man pages, and `cpack`: not forced on a project that
+# builds apfield as part of its own.
+option(APFIELD_INSTALL "Install rules, CMake package, man pages and cpack" ${PROJECT_IS_TOP_LEVEL})
 # The core alone builds with Eigen and a C++20 compiler: for cross builds (tests/portability) and
 # for robots that need the simulator without the figures.
 option(APFIELD_CORE_ONLY "Build only the simulation core and its tests" OFF)
@@ -54,7 +57,7 @@ endif()
 
 add_subdirectory(src)
 
-if(NOT APFIELD_CORE_ONLY)
+if(APFIELD_INSTALL AND NOT APFIELD_CORE_ONLY)
   include(ApfieldInstall)
   include(ApfieldPackage)
 endif()
@@ -70,7 +73,7 @@ endif()
 if(APFIELD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  if(NOT APFIELD_CORE_ONLY)
+  if(APFIELD_INSTALL AND NOT APFIELD_CORE_ONLY)
     add_subdirectory(tests/install)
   endif()
 endif()

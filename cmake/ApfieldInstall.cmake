@@ -15,8 +15,7 @@ list(TRANSFORM apfield_layers PREPEND apfield_ OUTPUT_VARIABLE apfield_layer_tar
 # The libraries are static, so their private dependencies are part of the export: the flag
 # targets (empty outside apfield's build) and the C libraries, which a consumer links shared
 # (ApfieldStaticDeps: the archives are for the executable's start-up only).
-set(apfield_link_details warnings determinism fuzz_coverage zlib png freetype gif webp md cairo
-                         yaml)
+set(apfield_link_details warnings determinism fuzz_coverage zlib png freetype webp md cairo yaml)
 list(TRANSFORM apfield_link_details PREPEND apfield_ OUTPUT_VARIABLE apfield_detail_targets)
 install(TARGETS apfield ${apfield_layer_targets} ${apfield_detail_targets}
         EXPORT apfield_targets
@@ -36,30 +35,39 @@ install(FILES ${PROJECT_BINARY_DIR}/apfieldConfig.cmake
 
 # pkg-config: the core alone, the layer a program without CMake most likely wants (the drawing
 # layers need the C libraries, which the CMake package brings along).
+# The way up from the .pc file to the prefix: ../.. for lib/pkgconfig, one more for Debian's
+# lib/x86_64-linux-gnu/pkgconfig.
+file(RELATIVE_PATH apfield_pkgconfig_to_prefix "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" apfield_pkgconfig_to_prefix "${apfield_pkgconfig_to_prefix}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/apfield-core.pc.in
                ${PROJECT_BINARY_DIR}/apfield-core.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/apfield-core.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # The man pages, written by help2man from each command's --help when the executable is built, so
-# that a page cannot say other than the program does.
-find_program(APFIELD_HELP2MAN help2man REQUIRED)
-set(apfield_subcommands simulate render animate report compare basin merge sweep)
-set(apfield_man_dir ${PROJECT_BINARY_DIR}/man/man1)
-set(apfield_man_pages ${apfield_man_dir}/apfield.1)
-foreach(subcommand IN LISTS apfield_subcommands)
-  list(APPEND apfield_man_pages ${apfield_man_dir}/apfield-${subcommand}.1)
-endforeach()
-add_custom_command(
-  OUTPUT ${apfield_man_pages}
-  COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield> -DHELP2MAN=${APFIELD_HELP2MAN}
-          -DVERSION=${PROJECT_VERSION} "-DSUBCOMMANDS=${apfield_subcommands}"
-          -DOUT_DIR=${apfield_man_dir} -P ${PROJECT_SOURCE_DIR}/cmake/ApfieldManPages.cmake
-  DEPENDS apfield ${PROJECT_SOURCE_DIR}/cmake/ApfieldManPages.cmake
-  COMMENT "Writing the man pages from apfield's --help"
-  VERBATIM)
-add_custom_target(apfield_man_pages ALL DEPENDS ${apfield_man_pages})
-install(FILES ${apfield_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# that a page cannot say other than the program does. Without help2man (scripts/setup installs
+# it) there are none, and the install.prefix test says so.
+find_program(APFIELD_HELP2MAN help2man)
+if(APFIELD_HELP2MAN)
+  set(apfield_subcommands simulate render animate report compare basin merge sweep)
+  set(apfield_man_dir ${PROJECT_BINARY_DIR}/man/man1)
+  set(apfield_man_pages ${apfield_man_dir}/apfield.1)
+  foreach(subcommand IN LISTS apfield_subcommands)
+    list(APPEND apfield_man_pages ${apfield_man_dir}/apfield-${subcommand}.1)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${apfield_man_pages}
+    COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield> -DHELP2MAN=${APFIELD_HELP2MAN}
+            -DVERSION=${PROJECT_VERSION} "-DSUBCOMMANDS=${apfield_subcommands}"
+            -DOUT_DIR=${apfield_man_dir} -P ${PROJECT_SOURCE_DIR}/cmake/ApfieldManPages.cmake
+    DEPENDS apfield ${PROJECT_SOURCE_DIR}/cmake/ApfieldManPages.cmake
+    COMMENT "Writing the man pages from apfield's --help"
+    VERBATIM)
+  add_custom_target(apfield_man_pages ALL DEPENDS ${apfield_man_pages})
+  install(FILES ${apfield_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man pages (apt-get install help2man)")
+endif()
 
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/completion/apfield.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME apfield)

@@ -14,5 +14,5 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libosmesa6 | libegl-mesa0")
 # Building against the installed CMake package needs the headers of the layers' dependencies.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-    "libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libcairo2-dev, libgif-dev, libwebp-dev, libmd-dev")
+    "libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libcairo2-dev, libwebp-dev, libmd-dev")
 include(CPack)

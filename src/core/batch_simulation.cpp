@@ -305,12 +305,23 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
     const std::lock_guard lock(mutex);
     if (--running == 0) finished.notify_all();
   };
+  const auto release_results = [&] {
+    results.resize(starts.size());  // within the capacity reserved: it cannot throw
+    results_ready.store(true, std::memory_order_release);
+    results_ready.notify_all();
+  };
   std::vector<std::jthread> workers;
   workers.reserve(threads);
-  for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
-  results.resize(starts.size());  // within the capacity reserved: it cannot throw
-  results_ready.store(true, std::memory_order_release);
-  results_ready.notify_all();
+  try {
+    for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
+  } catch (...) {
+    // A thread that cannot start (a process or thread limit): the ones that did must not wait
+    // for the summaries for ever, or their joins would hang the error's way out.
+    next_block = blocks;
+    release_results();
+    throw;
+  }
+  release_results();
   {
     std::unique_lock lock(mutex);
     while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) {

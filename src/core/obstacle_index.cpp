@@ -1,7 +1,6 @@
 #include "apfield/core/obstacle_index.h"
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstddef>

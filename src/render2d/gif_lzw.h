@@ -23,7 +23,8 @@ class GifLzwEncoder {
   void encode(std::span<const std::uint8_t> indices, std::string& out);
 
  private:
-  /// 2^13 slots for at most 3838 strings: half full at worst, so probes stay short.
+  /// 2^13 slots for at most 3837 strings (codes 258 to 4094): half full at worst, so probes stay
+  /// short.
   static constexpr int kSlotBits = 13;
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
 

@@ -155,6 +155,7 @@ Result<Report, Error> build_report(const ReportOptions& options) {
   if (files.empty()) {
     return input_error({options.figures_dir.string()}, "holds no .yaml scenario files");
   }
+  if (auto error = check_out_folder(options.out_dir, "--out")) return *error;
   const unsigned threads =
       options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
 

@@ -216,8 +216,12 @@ TEST_F(Cli, AFailedCommandLeavesNoOutFolderAndAFileIsNoFolder) {
     EXPECT_FALSE(fs::exists(dir_ / "never")) << arguments;
   }
   std::ofstream(dir_ / "a file") << "not a folder";
+  fs::create_directory(dir_ / "figures");
+  fs::copy_file(testing::figures_dir() / "fig03_integrator_trajectory.yaml",
+                dir_ / "figures" / "fig03_integrator_trajectory.yaml");
   for (const std::string& command :
-       {"render " + trajectory, "animate " + trajectory, "basin " + trajectory + " --grid 4"}) {
+       {"render " + trajectory, "animate " + trajectory, "basin " + trajectory + " --grid 4",
+        "report --figures " + path("figures")}) {
     const CommandRun run = apfield(command + " --out " + path("a file"));
     EXPECT_EQ(run.exit_code, 1) << command;
     EXPECT_NE(run.err.find("--out: '" + (dir_ / "a file").string() + "' is not a directory"),

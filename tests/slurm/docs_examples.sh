@@ -144,6 +144,9 @@ same_as_whole slurm
 
 # What the docs promise of a failed task: the merge waiting on it is cancelled, not left pending.
 failed_job=$(sbatch --parsable --output=/dev/null --wrap false)
-sbatch --dependency=afterok:$failed_job --kill-on-invalid-dep=yes --output=/dev/null --wrap true
+waiting_job=$(sbatch --parsable --dependency=afterok:$failed_job --kill-on-invalid-dep=yes \
+  --output=/dev/null --wrap true)
 wait_for_jobs
+state=$(scontrol show job "$waiting_job" | grep -o 'JobState=[A-Z_]*')
+[ "$state" = JobState=CANCELLED ] || fail "the job waiting on a failed one ended as $state"
 echo "a merge waiting on a failed task was cancelled"

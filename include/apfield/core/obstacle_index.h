@@ -62,7 +62,8 @@ class ObstacleIndex {
   template <typename Visit>
   void for_each_candidate(const Box& box, double reach, Visit visit) const;
 
-  /// Fills spatial_order_.
+  /// Orders the discs by cell, row by row, every other row backwards, so that discs taken one
+  /// after another lie near each other and the last one's nearest point is a good first bound.
   void order_by_cell();
 
   std::vector<Disc> discs_;

@@ -18,7 +18,8 @@ enum class UnicycleController {
   offset_point,  ///< feedback linearisation of a point ahead of the axle along -grad U there
 };
 
-/// Limits on the unicycle's commands; infinite (none) by default, as in the lab.
+/// Limits on the unicycle's commands; infinite (none) by default, as in the lab. A scenario file
+/// that names the saturated controller without a speed limit gets kSaturatedSpeedLimit.
 struct UnicycleLimits {
   double speed = std::numeric_limits<double>::infinity();         ///< on the reference speed, m/s
   double turn_rate = std::numeric_limits<double>::infinity();     ///< on |u2|, rad/s
@@ -37,6 +38,7 @@ struct UnicycleRobot {
   UnicycleController controller = UnicycleController::lab;
   UnicycleLimits limits;
   double dead_band = 0.0;  ///< saturated: distance to the goal within which the robot stops, m
+                           ///< (a scenario file without one gets its goal tolerance)
   double offset = 0.2;     ///< offset_point: distance of the controlled point ahead of the axle, m
 };
 
