@@ -161,7 +161,13 @@ target_link_libraries(apfield_render3d
 
 # Image comparison for snapshot tests: PNG files in, metrics and a diff image out.
 add_library(apfield_compare
+  compare/baseline_update.cpp
+  compare/file_copy.cpp
+  compare/folder_compare.cpp
+  compare/folder_report.cpp
+  compare/folder_summary.cpp
   compare/image_compare.cpp
+  compare/markup.cpp
   compare/png_rows.cpp)
 add_library(apfield::compare ALIAS apfield_compare)
 apfield_layer_headers(apfield_compare compare)

@@ -183,8 +183,10 @@ target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:a
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 add_dependencies(cli_tests apfield)
 
-apfield_add_test(compare_tests compare/image_compare_test.cpp
-  LIBRARIES apfield::compare apfield::png apfield::zlib)
+apfield_add_test(compare_tests compare/baseline_update_test.cpp compare/folder_compare_test.cpp
+  compare/folder_report_test.cpp compare/folder_summary_test.cpp compare/image_compare_test.cpp
+  compare/png_folders.cpp
+  LIBRARIES apfield::compare apfield::png apfield::zlib nlohmann_json::nlohmann_json)
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compare)
 target_compile_definitions(compare_tests PRIVATE
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
@@ -259,6 +261,8 @@ endif()
 if(XMLLINT)
   # render2d_tests parse the SVG of figures that no scenario file draws (yet) with it too.
   target_compile_definitions(render2d_tests PRIVATE APFIELD_XMLLINT="${XMLLINT}")
+  # compare_tests parse the folder comparison's JUnit XML with it.
+  target_compile_definitions(compare_tests PRIVATE APFIELD_XMLLINT="${XMLLINT}")
 endif()
 if(XMLLINT AND PDFFONTS)
   add_test(NAME svg_parses_as_xml

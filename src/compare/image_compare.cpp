@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "compare_images.h"
-#include <nlohmann/json.hpp>
+#include "comparison_json.h"
 
 #include "apfield/core/number_format.h"
 
@@ -163,7 +163,8 @@ namespace detail {
 
 Result<Comparison, Error> compare_images(const NamedImage& expected, const NamedImage& actual,
                                          const CompareTolerance& tolerance,
-                                         const std::optional<std::filesystem::path>& diff_file) {
+                                         const std::optional<std::filesystem::path>& diff_file,
+                                         DiffPanels panels) {
   PngRowReader& a = expected.reader;
   PngRowReader& b = actual.reader;
   if (a.width() != b.width() || a.height() != b.height()) {
@@ -174,9 +175,12 @@ Result<Comparison, Error> compare_images(const NamedImage& expected, const Named
   }
   const std::uint32_t width = a.width();
   const std::uint32_t height = a.height();
+  const bool all_panels = panels == DiffPanels::expected_actual_difference;
+  const std::uint32_t diff_width = all_panels ? 3 * width + 2 * kGap : width;
+  const std::uint32_t difference_at = all_panels ? 2 * (width + kGap) : 0;
   std::unique_ptr<PngRowWriter> diff;
   if (diff_file) {
-    auto opened = PngRowWriter::open(*diff_file, 3 * width + 2 * kGap, height);
+    auto opened = PngRowWriter::open(*diff_file, diff_width, height);
     if (!opened) return Error{ErrorKind::runtime_failure, opened.error()};
     diff = std::move(opened).value();
   }
@@ -185,7 +189,7 @@ Result<Comparison, Error> compare_images(const NamedImage& expected, const Named
   RowWindow second(b);
   const AntialiasingTest antialiasing(width, height);
   const double max_delta = kMaxYiqDelta * tolerance.pixel_threshold * tolerance.pixel_threshold;
-  std::vector<unsigned char> composite(std::size_t{3} * (3 * width + 2 * kGap), 200);
+  std::vector<unsigned char> composite(std::size_t{3} * diff_width, 200);
   std::uint64_t rgb_squares = 0;
   std::uint64_t alpha_squares = 0;
   bool opaque = true;
@@ -218,10 +222,12 @@ Result<Comparison, Error> compare_images(const NamedImage& expected, const Named
         }
       }
       if (diff) {
-        put(composite.data(), x, over_white(p));
-        put(composite.data(), width + kGap + x, over_white(q));
+        if (all_panels) {
+          put(composite.data(), x, over_white(p));
+          put(composite.data(), width + kGap + x, over_white(q));
+        }
         const double faded = 255.0 + (luma(over_white(p)) - 255.0) * 0.15;
-        put(composite.data(), 2 * (width + kGap) + x, changed ? marked : Rgb{faded, faded, faded});
+        put(composite.data(), difference_at + x, changed ? marked : Rgb{faded, faded, faded});
       }
     }
     if (diff) {
@@ -245,46 +251,67 @@ Result<Comparison, Error> compare_images(const NamedImage& expected, const Named
 
 }  // namespace detail
 
+Result<Comparison, Error> detail::compare_files(
+    const std::filesystem::path& expected, const std::filesystem::path& actual,
+    const CompareTolerance& tolerance, const std::optional<std::filesystem::path>& diff_file,
+    DiffPanels panels) {
+  auto expected_reader = PngRowReader::open(expected);
+  if (!expected_reader) return unreadable(expected.string(), expected_reader.error());
+  auto actual_reader = PngRowReader::open(actual);
+  if (!actual_reader) return unreadable(actual.string(), actual_reader.error());
+  return compare_images({*expected_reader.value(), expected.string()},
+                        {*actual_reader.value(), actual.string()}, tolerance, diff_file, panels);
+}
+
 Result<Comparison, Error> compare_png_files(const std::filesystem::path& expected,
                                             const std::filesystem::path& actual,
                                             const CompareTolerance& tolerance,
                                             const std::optional<std::filesystem::path>& diff_file) {
-  auto expected_reader = detail::PngRowReader::open(expected);
-  if (!expected_reader) return unreadable(expected.string(), expected_reader.error());
-  auto actual_reader = detail::PngRowReader::open(actual);
-  if (!actual_reader) return unreadable(actual.string(), actual_reader.error());
-  return detail::compare_images({*expected_reader.value(), expected.string()},
-                                {*actual_reader.value(), actual.string()}, tolerance, diff_file);
+  return detail::compare_files(expected, actual, tolerance, diff_file);
+}
+
+std::string comparison_details(const Comparison& comparison, const CompareTolerance& tolerance) {
+  std::string details = "rms=" + fixed(comparison.rms, 3) + " (tol " + readable(tolerance.rms) +
+                        "), " + std::to_string(comparison.diff_pixels) + " px (" +
+                        fixed(100.0 * comparison.diff_ratio, 2) + "%) differ (max " +
+                        std::to_string(tolerance.max_diff_pixels) + ")";
+  if (comparison.antialiased_pixels > 0) {
+    details += ", " + std::to_string(comparison.antialiased_pixels) + " anti-aliased px ignored";
+  }
+  return details;
 }
 
 std::string comparison_line(const std::string& name, const Comparison& comparison,
                             const CompareTolerance& tolerance) {
-  std::string line = name + ": " + (comparison.passed ? "PASS" : "FAIL") +
-                     " rms=" + fixed(comparison.rms, 3) + " (tol " + readable(tolerance.rms) +
-                     "), " + std::to_string(comparison.diff_pixels) + " px (" +
-                     fixed(100.0 * comparison.diff_ratio, 2) + "%) differ (max " +
-                     std::to_string(tolerance.max_diff_pixels) + ")";
-  if (comparison.antialiased_pixels > 0) {
-    line += ", " + std::to_string(comparison.antialiased_pixels) + " anti-aliased px ignored";
-  }
-  return line;
+  return name + ": " + (comparison.passed ? "PASS " : "FAIL ") +
+         comparison_details(comparison, tolerance);
 }
+
+namespace detail {
+
+nlohmann::ordered_json tolerance_json(const CompareTolerance& tolerance) {
+  return {{"rms", tolerance.rms},
+          {"max_diff_pixels", tolerance.max_diff_pixels},
+          {"max_diff_ratio", tolerance.max_diff_ratio},
+          {"pixel_threshold", tolerance.pixel_threshold}};
+}
+
+nlohmann::ordered_json measurements_json(const Comparison& comparison) {
+  return {{"width", comparison.width},
+          {"height", comparison.height},
+          {"rms", comparison.rms},
+          {"diff_pixels", comparison.diff_pixels},
+          {"diff_ratio", comparison.diff_ratio},
+          {"antialiased_pixels", comparison.antialiased_pixels}};
+}
+
+}  // namespace detail
 
 std::string comparison_json(const std::string& name, const Comparison& comparison,
                             const CompareTolerance& tolerance) {
-  const nlohmann::ordered_json json{{"name", name},
-                                    {"verdict", comparison.passed ? "pass" : "fail"},
-                                    {"width", comparison.width},
-                                    {"height", comparison.height},
-                                    {"rms", comparison.rms},
-                                    {"diff_pixels", comparison.diff_pixels},
-                                    {"diff_ratio", comparison.diff_ratio},
-                                    {"antialiased_pixels", comparison.antialiased_pixels},
-                                    {"tolerance",
-                                     {{"rms", tolerance.rms},
-                                      {"max_diff_pixels", tolerance.max_diff_pixels},
-                                      {"max_diff_ratio", tolerance.max_diff_ratio},
-                                      {"pixel_threshold", tolerance.pixel_threshold}}}};
+  nlohmann::ordered_json json{{"name", name}, {"verdict", comparison.passed ? "pass" : "fail"}};
+  json.update(detail::measurements_json(comparison));
+  json["tolerance"] = detail::tolerance_json(tolerance);
   return json.dump(2) + "\n";
 }
 

@@ -47,7 +47,10 @@ Result<Comparison, Error> compare_png_files(
     const CompareTolerance& tolerance,
     const std::optional<std::filesystem::path>& diff_file = std::nullopt);
 
-/// One line a person reads: "NAME: PASS rms=0 (tol 0), 0 px (0.00%) differ".
+/// The measurements against their tolerance: "rms=0.000 (tol 0), 0 px (0.00%) differ (max 0)".
+std::string comparison_details(const Comparison& comparison, const CompareTolerance& tolerance);
+
+/// One line a person reads: "NAME: PASS " and comparison_details.
 std::string comparison_line(const std::string& name, const Comparison& comparison,
                             const CompareTolerance& tolerance);
 
