@@ -177,7 +177,8 @@ apfield_add_test(study_tests report/study_test.cpp LIBRARIES apfield::report)
 target_compile_definitions(study_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>")
 add_dependencies(study_tests apfield)
 
-apfield_add_test(cli_tests cli/cli_test.cpp cli/exit_codes_test.cpp LIBRARIES apfield::core)
+apfield_add_test(cli_tests cli/cli_test.cpp cli/exit_codes_test.cpp
+  LIBRARIES apfield::core nlohmann_json::nlohmann_json)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:apfield>"
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")

@@ -8,14 +8,28 @@
 #include "exit_codes.h"
 #include <nlohmann/json.hpp>
 
-namespace apfield::cli {
+#include "apfield/compare/baseline_update.h"
+#include "apfield/compare/folder_compare.h"
+#include "apfield/compare/folder_report.h"
+#include "apfield/compare/folder_summary.h"
+#include "apfield/io/atomic_file.h"
 
-int run_compare(const CompareOptions& options) {
+namespace apfield::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int usage_error(const std::string& message) { return fail({ErrorKind::bad_input, message}); }
+
+int run_pair_compare(const CompareOptions& options) {
+  if (!options.report.empty() || !options.junit.empty() || options.update) {
+    return usage_error("compare: --report, --junit and --update need two folders");
+  }
   const std::string name =
-      options.name.empty() ? std::filesystem::path(options.actual).stem().string() : options.name;
+      options.name.empty() ? fs::path(options.actual).stem().string() : options.name;
   const auto compared = compare_png_files(
       options.expected, options.actual, options.tolerance,
-      options.diff.empty() ? std::nullopt : std::optional<std::filesystem::path>(options.diff));
+      options.diff.empty() ? std::nullopt : std::optional<fs::path>(options.diff));
   if (!compared) {
     const Error& error = compared.error();
     // Input that cannot be read is an error of the check; images that cannot be compared fail it.
@@ -35,17 +49,86 @@ int run_compare(const CompareOptions& options) {
   return compared.value().passed ? kExitOk : exit_code(ErrorKind::runtime_failure);
 }
 
+void print_folder_comparison(const FolderComparison& folders, bool json) {
+  if (json) {
+    std::cout << folder_summary_json(folders);
+    return;
+  }
+  for (const ImageResult& image : folders.images) {
+    std::cout << image_line(image, folders.tolerance) << '\n';
+  }
+  std::cout << totals_line(folders.totals()) << '\n';
+}
+
+/// Writes the report and the JUnit file that were asked for.
+std::optional<Error> write_folder_outputs(const FolderComparison& folders,
+                                          const CompareOptions& options) {
+  if (!options.report.empty()) {
+    if (auto error = write_folder_report(folders, options.report)) return error;
+  }
+  if (!options.junit.empty()) {
+    return write_files_atomically({{options.junit, folder_junit_xml(folders)}});
+  }
+  return std::nullopt;
+}
+
+/// With --json, standard output holds the JSON alone, so the update's lines go to stderr.
+int update_and_report(const FolderComparison& folders, bool json) {
+  const auto updates = update_baselines(folders);
+  if (!updates) return fail(updates.error());
+  std::ostream& out = json ? std::cerr : std::cout;
+  for (const BaselineUpdate& update : updates.value()) out << update_line(update) << '\n';
+  return passes_after_update(updates.value()) ? kExitOk : exit_code(ErrorKind::runtime_failure);
+}
+
+int run_folder_compare(const CompareOptions& options) {
+  if (!options.diff.empty() || !options.name.empty()) {
+    return usage_error(
+        "compare: --diff and --name are for two images; with two folders, "
+        "--report DIR writes every failing image's diff");
+  }
+  if (!options.report.empty()) {
+    if (auto error = check_report_folder(options.report)) return fail(*error);
+  }
+  const auto compared = compare_folders(
+      options.expected, options.actual, options.tolerance,
+      {.skip_folder =
+           options.report.empty() ? std::nullopt : std::optional<fs::path>(options.report)});
+  if (!compared) return fail(compared.error());
+  const FolderComparison& folders = compared.value();
+  print_folder_comparison(folders, options.json);
+  if (auto error = write_folder_outputs(folders, options)) return fail(*error);
+  if (options.update) return update_and_report(folders, options.json);
+  return folders.passed() ? kExitOk : exit_code(ErrorKind::runtime_failure);
+}
+
+}  // namespace
+
+int run_compare(const CompareOptions& options) {
+  std::error_code status;
+  const bool expected_folder = fs::is_directory(options.expected, status);
+  const bool actual_folder = fs::is_directory(options.actual, status);
+  if (expected_folder && actual_folder) return run_folder_compare(options);
+  if (expected_folder || actual_folder) {
+    return usage_error("compare: " + (expected_folder ? options.expected : options.actual) +
+                       " is a folder but " + (expected_folder ? options.actual : options.expected) +
+                       " is not: give two PNG files or two folders");
+  }
+  return run_pair_compare(options);
+}
+
 void add_compare_command(CLI::App& app) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand(
       "compare",
-      "Compare two PNG images: exit 0 within tolerance, 1 not (or sizes differ), 2 unreadable.");
-  command->add_option("EXPECTED", options->expected, "the golden image")
+      "Compare two PNG images, or every PNG of two folders: exit 0 within tolerance, 1 not (or "
+      "sizes differ, or an image is missing or new), 2 unreadable.");
+  command->add_option("EXPECTED", options->expected, "the golden image, or the baseline folder")
       ->required()
-      ->option_text("PNG");
-  command->add_option("ACTUAL", options->actual, "the image to check")
+      ->option_text("PNG|DIR");
+  command->add_option("ACTUAL", options->actual, "the image to check, or the results folder")
       ->required()
-      ->option_text("PNG");
+      ->option_text("PNG|DIR");
   command
       ->add_option("--tolerance", options->tolerance.rms,
                    "largest RMS difference allowed, 0-255 per channel (default 0)")
@@ -66,10 +149,22 @@ void add_compare_command(CLI::App& app) {
       ->option_text("PNG");
   command->add_option("--name", options->name, "label for the report line")->option_text("TEXT");
   command->add_flag("--json", options->json, "print the result as JSON");
+  command
+      ->add_option("--report", options->report,
+                   "two folders: write index.html, summary.json, summary.md and the failing "
+                   "images' expected, actual and diff images into DIR")
+      ->option_text("DIR");
+  command->add_option("--junit", options->junit, "two folders: write one JUnit test case per image")
+      ->option_text("FILE");
+  command->add_flag("--update", options->update,
+                    "two folders: copy each differing or new result over its baseline (never "
+                    "deletes one); exit 0 when no image is left failing");
   command->footer(
       "Metrics: rms is matplotlib's (over RGB, or RGBA when either image has transparency); "
       "differing pixels are counted as pixelmatch counts them (YIQ distance over the "
-      "threshold), anti-aliased edge pixels recognised and not counted.\n");
+      "threshold), anti-aliased edge pixels recognised and not counted.\n"
+      "Two folders: every *.png under either, by relative path; one only in the baseline is "
+      "missing, one only in the results is new, and both fail.\n");
   on_run(*command, [options] { return run_compare(*options); });
 }
 

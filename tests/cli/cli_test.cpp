@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "support/lab_fixtures.h"
 #include "support/temporary_directory.h"
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -318,6 +320,123 @@ TEST_F(Cli, CompareExitsZeroOneOrTwo) {
   EXPECT_NE(missing.err.find("absent.png: no such file"), std::string::npos) << missing.err;
   EXPECT_EQ(apfield("compare " + golden).exit_code, 2);
   EXPECT_EQ(apfield("compare " + golden + " " + golden + " --threshold 2").exit_code, 2);
+}
+
+/// Baseline and results folders for `compare`, made of the committed goldens: fig05 on both
+/// sides in a subfolder and, with add_failures(), fig04 over fig05 (changed), one only in the
+/// baseline, one only in the results, and one corrupt result.
+class CliFolders : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    put("baseline/plots/same.png", "fig05_unicycle_trajectory");
+    put("results/plots/same.png", "fig05_unicycle_trajectory");
+  }
+  void put(const std::string& relative, const std::string& golden) const {
+    fs::create_directories((dir_ / relative).parent_path());
+    fs::copy_file(fs::path(APFIELD_SNAPSHOTS_DIR) / (golden + ".png"), dir_ / relative,
+                  fs::copy_options::overwrite_existing);
+  }
+  void add_failures() const {
+    put("baseline/changed.png", "fig05_unicycle_trajectory");
+    put("results/changed.png", "fig04_unicycle_initial_pose");
+    put("baseline/gone.png", "fig05_unicycle_trajectory");
+    put("results/new.png", "fig05_unicycle_trajectory");
+    put("baseline/corrupt.png", "fig05_unicycle_trajectory");
+    std::ofstream(dir_ / "results/corrupt.png") << "not a PNG";
+  }
+  CommandRun compare(const std::string& options = "") const {
+    return apfield("compare " + path("baseline") + " " + path("results") + " " + options);
+  }
+};
+
+TEST_F(CliFolders, CompareOfPassingFoldersExitsZero) {
+  const CommandRun run = compare();
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out,
+            "plots/same.png: PASS rms=0.000 (tol 0), 0 px (0.00%) differ (max 0)\n"
+            "1 image: 1 passed, 0 failed (0 changed, 0 missing, 0 new, 0 unreadable)\n");
+}
+
+TEST_F(CliFolders, CompareOfFailingFoldersExitsOneAndSaysWhy) {
+  add_failures();
+  const CommandRun run = compare("--tolerance 0.5");
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_EQ(run.err, "");
+  std::istringstream lines(run.out);
+  std::vector<std::string> starts;
+  for (std::string line; std::getline(lines, line);) starts.push_back(line.substr(0, 20));
+  EXPECT_EQ(starts, (std::vector<std::string>{"changed.png: FAIL rm", "corrupt.png: ERROR /",
+                                              "gone.png: MISSING on", "new.png: NEW only in",
+                                              "plots/same.png: PASS", "5 images: 1 passed, "}))
+      << run.out;
+  EXPECT_NE(run.out.find("4 failed (1 changed, 1 missing, 1 new, 1 unreadable)"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("rms=0.000 (tol 0.5)"), std::string::npos) << run.out;
+}
+
+TEST_F(CliFolders, CompareWritesTheReportAndJunit) {
+  add_failures();
+  const CommandRun run =
+      compare("--report " + path("report") + " --junit " + path("junit.xml") + " --json");
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["totals"]["failed"], 4);
+  EXPECT_EQ(read_file(dir_ / "report/summary.json"), run.out);
+  const std::string html = read_file(dir_ / "report/index.html");
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "report/images/changed.png/diff.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "report/summary.md"));
+  const std::string junit = read_file(dir_ / "junit.xml");
+  EXPECT_NE(junit.find("tests=\"5\" failures=\"4\""), std::string::npos) << junit;
+  EXPECT_EQ(shell_output("xmllint --xpath 'count(//testcase)' " + path("junit.xml")), "5\n");
+  EXPECT_EQ(shell_output("xmllint --xpath 'count(//testcase/failure)' " + path("junit.xml")), "4\n");
+
+  // The report inside the results folder is no image of the results when compared again.
+  const CommandRun again = apfield("compare " + path("baseline") + " " + path("results") +
+                                   " --report " + path("results/report"));
+  EXPECT_EQ(again.exit_code, 1);
+  const CommandRun inside = apfield("compare " + path("baseline") + " " + path("results") +
+                                    " --report " + path("results/report"));
+  EXPECT_EQ(inside.out, again.out);
+  EXPECT_EQ(inside.out.find("report/"), std::string::npos) << inside.out;
+}
+
+TEST_F(CliFolders, UpdateCopiesOverBaselinesAndKeepsMissingOnes) {
+  add_failures();
+  const CommandRun run = compare("--update");
+  EXPECT_EQ(run.exit_code, 1) << "gone.png is still missing, corrupt.png refused: " << run.out;
+  EXPECT_NE(run.out.find("\nupdated changed.png\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\nadded new.png\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\nkept gone.png: only in the baseline, not deleted\n"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("\nrefused corrupt.png: "), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "baseline/gone.png"));
+  EXPECT_EQ(read_file(dir_ / "baseline/new.png"), read_file(dir_ / "results/new.png"));
+
+  fs::remove(dir_ / "baseline/gone.png");
+  fs::remove(dir_ / "baseline/corrupt.png");
+  fs::remove(dir_ / "results/corrupt.png");
+  put("results/changed.png", "fig10_unicycle_two_discs_trajectory");
+  const CommandRun clean = compare("--update");
+  EXPECT_EQ(clean.exit_code, 0) << clean.out;
+  EXPECT_NE(clean.out.find("\nupdated changed.png\n"), std::string::npos) << clean.out;
+  EXPECT_EQ(compare().exit_code, 0);
+}
+
+TEST_F(CliFolders, CompareRefusesWrongArgumentsWithTwo) {
+  const CommandRun mixed =
+      apfield("compare " + path("baseline") + " " + path("results/plots/same.png"));
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.err.find("is a folder but"), std::string::npos) << mixed.err;
+  EXPECT_EQ(apfield("compare " + path("baseline") + " " + path("absent")).exit_code, 2);
+  EXPECT_EQ(compare("--diff " + path("d.png")).exit_code, 2);
+  const std::string png = path("results/plots/same.png");
+  EXPECT_EQ(apfield("compare " + png + " " + png + " --update").exit_code, 2);
+  EXPECT_EQ(apfield("compare " + png + " " + png + " --report " + path("r")).exit_code, 2);
+  const CommandRun not_a_report = compare("--report " + path("baseline"));
+  EXPECT_EQ(not_a_report.exit_code, 2);
+  EXPECT_NE(not_a_report.err.find("--report needs"), std::string::npos) << not_a_report.err;
 }
 
 TEST_F(Cli, ReportRendersTheFigureSet) {
