@@ -192,6 +192,13 @@ target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compa
 target_compile_definitions(compare_tests PRIVATE
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 
+# The composite action's compare step (.github/actions/compare/compare.sh), run as GitHub runs it
+# with a fake job summary: exit codes, summary, outputs and report.
+add_test(NAME compare_action
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare/compare_action_test.sh
+                 $<TARGET_FILE:apfield> ${CMAKE_CURRENT_SOURCE_DIR}/snapshots
+                 ${CMAKE_CURRENT_BINARY_DIR}/compare-action)
+
 add_subdirectory(fuzz)
 
 # Snapshot tests: every figure in figures/ against its golden in tests/snapshots/, the trajectory
