@@ -123,12 +123,13 @@ void add_compare_command(CLI::App& app) {
       "compare",
       "Compare two PNG images, or every PNG of two folders: exit 0 within tolerance, 1 not (or "
       "sizes differ, or an image is missing or new), 2 unreadable.");
+  // "PNG" alone, which bash completion reads as *.png files and folders, which it offers too.
   command->add_option("EXPECTED", options->expected, "the golden image, or the baseline folder")
       ->required()
-      ->option_text("PNG|DIR");
+      ->option_text("PNG");
   command->add_option("ACTUAL", options->actual, "the image to check, or the results folder")
       ->required()
-      ->option_text("PNG|DIR");
+      ->option_text("PNG");
   command
       ->add_option("--tolerance", options->tolerance.rms,
                    "largest RMS difference allowed, 0-255 per channel (default 0)")

@@ -390,7 +390,8 @@ TEST_F(CliFolders, CompareWritesTheReportAndJunit) {
   const std::string junit = read_file(dir_ / "junit.xml");
   EXPECT_NE(junit.find("tests=\"5\" failures=\"4\""), std::string::npos) << junit;
   EXPECT_EQ(shell_output("xmllint --xpath 'count(//testcase)' " + path("junit.xml")), "5\n");
-  EXPECT_EQ(shell_output("xmllint --xpath 'count(//testcase/failure)' " + path("junit.xml")), "4\n");
+  EXPECT_EQ(shell_output("xmllint --xpath 'count(//testcase/failure)' " + path("junit.xml")),
+            "4\n");
 
   // The report inside the results folder is no image of the results when compared again.
   const CommandRun again = apfield("compare " + path("baseline") + " " + path("results") +
