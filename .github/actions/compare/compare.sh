@@ -22,6 +22,7 @@ if [ "$status" -le 1 ] && [ -f "$report/summary.md" ]; then
   cat "$report/summary.md" >> "$summary"
 else
   # apfield wrote no report (an unreadable folder or a wrong option): say so where people look.
+  # shellcheck disable=SC2016 # the backquotes are Markdown's
   printf '### apfield compare: error\n\n`apfield compare` stopped with exit code %s before writing a report: see the step log.\n' \
     "$status" >> "$summary"
 fi
