@@ -1,7 +1,6 @@
 #include "apfield/compare/baseline_update.h"
 
 #include "compare/png_folders.h"
-#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
@@ -11,14 +10,7 @@ namespace fs = std::filesystem;
 using testing::read_file;
 using testing::write_test_png;
 
-class BaselineUpdate : public testing::TemporaryDirectoryTest {
- protected:
-  FolderComparison compare() const {
-    auto compared = compare_folders(dir_ / "baseline", dir_ / "results", {});
-    EXPECT_TRUE(compared.ok());
-    return compared ? compared.value() : FolderComparison{};
-  }
-};
+using BaselineUpdate = testing::PngFoldersTest;
 
 TEST_F(BaselineUpdate, CopiesChangedAndNewResultsAndDeletesNothing) {
   write_test_png(dir_ / "baseline/same.png");

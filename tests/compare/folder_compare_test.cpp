@@ -3,7 +3,6 @@
 #include <vector>
 
 #include "compare/png_folders.h"
-#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
@@ -13,21 +12,7 @@ namespace fs = std::filesystem;
 using testing::write_test_png;
 using testing::write_text_file;
 
-class FolderCompare : public testing::TemporaryDirectoryTest {
- protected:
-  fs::path baseline() const { return dir_ / "baseline"; }
-  fs::path results() const { return dir_ / "results"; }
-  /// The same image on both sides.
-  void write_both(const std::string& relative, std::uint32_t marked = 0) {
-    write_test_png(baseline() / relative, 8, marked);
-    write_test_png(results() / relative, 8, marked);
-  }
-  FolderComparison compare(const FolderCompareOptions& options = {}) {
-    auto compared = compare_folders(baseline(), results(), {}, options);
-    EXPECT_TRUE(compared.ok()) << (compared ? "" : compared.error().message);
-    return compared ? compared.value() : FolderComparison{};
-  }
-};
+using FolderCompare = testing::PngFoldersTest;
 
 std::vector<std::string> relatives(const FolderComparison& folders) {
   std::vector<std::string> names;

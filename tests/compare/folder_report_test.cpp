@@ -2,7 +2,6 @@
 
 #include "compare/png_folders.h"
 #include "png_rows.h"
-#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,21 +12,15 @@ namespace fs = std::filesystem;
 using testing::read_file;
 using testing::write_test_png;
 
-class FolderReport : public testing::TemporaryDirectoryTest {
+class FolderReport : public testing::PngFoldersTest {
  protected:
   void SetUp() override {
-    TemporaryDirectoryTest::SetUp();
-    write_test_png(dir_ / "baseline/a_pass.png");
-    write_test_png(dir_ / "results/a_pass.png");
+    PngFoldersTest::SetUp();
+    write_both("a_pass.png");
     write_test_png(dir_ / "baseline/plots/<b>&.png", 8, 0);
     write_test_png(dir_ / "results/plots/<b>&.png", 8, 5);
     write_test_png(dir_ / "baseline/z_gone.png");
     write_test_png(dir_ / "results/new.png");
-  }
-  FolderComparison compare() const {
-    auto compared = compare_folders(dir_ / "baseline", dir_ / "results", {});
-    EXPECT_TRUE(compared.ok());
-    return compared ? compared.value() : FolderComparison{};
   }
   fs::path report() const { return dir_ / "out/report"; }
 };

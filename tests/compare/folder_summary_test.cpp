@@ -4,7 +4,6 @@
 #include <fstream>
 
 #include "compare/png_folders.h"
-#include "support/temporary_directory.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -15,12 +14,11 @@ namespace fs = std::filesystem;
 using testing::write_test_png;
 
 /// Two folders with one image of each verdict, one of them with a name that needs escaping.
-class FolderSummary : public testing::TemporaryDirectoryTest {
+class FolderSummary : public testing::PngFoldersTest {
  protected:
   void SetUp() override {
-    TemporaryDirectoryTest::SetUp();
-    write_test_png(dir_ / "baseline/same.png");
-    write_test_png(dir_ / "results/same.png");
+    PngFoldersTest::SetUp();
+    write_both("same.png");
     write_test_png(dir_ / "baseline/a<b>&'q\"|x.png", 8, 0);
     write_test_png(dir_ / "results/a<b>&'q\"|x.png", 8, 4);
     write_test_png(dir_ / "baseline/gone.png");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "png_rows.h"
+#include <gtest/gtest.h>
 
 namespace apfield::testing {
 
@@ -28,6 +29,17 @@ void write_test_png(const std::filesystem::path& path, std::uint32_t side, std::
 void write_text_file(const std::filesystem::path& path, const std::string& content) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << content;
+}
+
+void PngFoldersTest::write_both(const std::string& relative, std::uint32_t marked) const {
+  write_test_png(baseline() / relative, 8, marked);
+  write_test_png(results() / relative, 8, marked);
+}
+
+FolderComparison PngFoldersTest::compare(const FolderCompareOptions& options) const {
+  auto compared = compare_folders(baseline(), results(), {}, options);
+  EXPECT_TRUE(compared.ok()) << (compared ? "" : compared.error().message);
+  return compared ? compared.value() : FolderComparison{};
 }
 
 }  // namespace apfield::testing
