@@ -166,7 +166,9 @@ std::optional<Error> move_into_place(const fs::path& staged, const fs::path& fol
     if (!aside) return aside.error();
     if (std::rename(folder.c_str(), aside.value().path().c_str()) == 0) {
       if (std::rename(staged.c_str(), folder.c_str()) == 0) return std::nullopt;
+      const int failure = errno;
       std::rename(aside.value().path().c_str(), folder.c_str());
+      errno = failure;
     }
   }
   return write_error(folder.string() +
@@ -188,12 +190,17 @@ std::optional<Error> check_report_folder(const fs::path& folder) {
                    "(it holds summary.json) to replace"};
 }
 
-std::optional<Error> write_folder_report(const FolderComparison& folders, const fs::path& folder) {
+std::optional<Error> write_folder_report(const FolderComparison& folders,
+                                         const fs::path& folder_as_given) {
+  // "out/report/" names the folder "out/report": its staging folder goes beside it, not inside.
+  const fs::path folder =
+      folder_as_given.has_filename() ? folder_as_given : folder_as_given.parent_path();
   std::error_code status;
   const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
   fs::create_directories(parent, status);
-  if (status)
+  if (status) {
     return write_error(parent.string() + ": cannot create the folder: " + status.message());
+  }
   auto staging = StagingFolder::create(folder);
   if (!staging) return staging.error();
   const fs::path& staged = staging.value().path();

@@ -77,6 +77,15 @@ TEST_F(FolderReport, ReplacesAnEarlierReportWholeAndLeavesNoStagingFolder) {
   EXPECT_EQ(entries, 1u);
 }
 
+TEST_F(FolderReport, AFolderNamedWithATrailingSlashIsThatFolder) {
+  ASSERT_FALSE(write_folder_report(compare(), report().string() + "/"));
+  ASSERT_FALSE(write_folder_report(compare(), report().string() + "/"));
+  EXPECT_TRUE(fs::exists(report() / "index.html"));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(report())) ++entries;
+  EXPECT_EQ(entries, 4u) << "index.html, summary.json, summary.md, images";
+}
+
 TEST_F(FolderReport, RefusesAFolderThatIsNoReport) {
   EXPECT_FALSE(check_report_folder(dir_ / "not/there/yet"));
   fs::create_directories(dir_ / "empty");
