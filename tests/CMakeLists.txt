@@ -113,6 +113,26 @@ add_test(NAME slurm.docs_examples
                  $<TARGET_FILE:apfield> ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(slurm.docs_examples PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)
 
+# The GitHub Actions files against GitHub's schema, with the validator tests/workflows/
+# package-lock.json pins (scripts/setup installs node and npm). The fixture installs it into this
+# build folder once; with npm unreachable and nothing installed it fails, saying so.
+find_program(APFIELD_NODE node)
+find_program(APFIELD_NPM npm)
+set(workflow_validator_prefix ${CMAKE_CURRENT_BINARY_DIR}/workflows)
+add_test(NAME workflows.install_validator
+         COMMAND ${CMAKE_COMMAND} -DNPM=${APFIELD_NPM}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/workflows
+                 -DPREFIX=${workflow_validator_prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/install_validator.cmake)
+set_tests_properties(workflows.install_validator PROPERTIES FIXTURES_SETUP workflow_validator
+                                                           TIMEOUT 300)
+add_test(NAME workflows.validate
+         COMMAND ${CMAKE_COMMAND} -DNODE=${APFIELD_NODE}
+                 -DVALIDATOR=${workflow_validator_prefix}/node_modules/@action-validator/cli/cli.mjs
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/validate_workflows.cmake)
+set_tests_properties(workflows.validate PROPERTIES FIXTURES_REQUIRED workflow_validator)
+
 apfield_add_test(io_tests
   io/atomic_file_test.cpp
   io/basin_shards_test.cpp

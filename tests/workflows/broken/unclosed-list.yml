@@ -1,0 +1,8 @@
+# expect: Parse Error
+name: YAML that does not parse
+on: [push, pull_request
+jobs:
+  test:
+    runs-on: ubuntu-latest
+    steps:
+      - run: echo never runs
