@@ -1,7 +1,8 @@
 # Installs the workflow validator pinned by package-lock.json (@action-validator/cli and its
 # WebAssembly core, integrity hashes checked by npm) into PREFIX/node_modules, once per lock file:
 # a later run with the same lock does nothing, offline. Nothing is installed globally. Run as:
-#   cmake -DNPM=<npm> -DSOURCE_DIR=<tests/workflows> -DPREFIX=<build folder> -P install_validator.cmake
+#   cmake -DNPM=<npm> -DSOURCE_DIR=<tests/workflows> -DPREFIX=<build folder>
+#         -P install_validator.cmake
 cmake_minimum_required(VERSION 3.25)
 
 set(lock "${SOURCE_DIR}/package-lock.json")

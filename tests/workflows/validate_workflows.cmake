@@ -7,7 +7,8 @@
 cmake_minimum_required(VERSION 3.25)
 
 if(NOT NODE)
-  message(FATAL_ERROR "node not found; scripts/setup installs Debian's nodejs, then configure again")
+  message(FATAL_ERROR "node not found; scripts/setup installs Debian's nodejs, "
+                      "then configure again")
 endif()
 
 # The validator takes a file ending in action.yml or action.yaml as an action, others as workflows.
@@ -29,7 +30,8 @@ foreach(file IN LISTS broken)
   if(status EQUAL 0)
     string(APPEND problems "  ${file}: accepted, but it is broken (${expected})\n")
   elseif(at EQUAL -1)
-    string(APPEND problems "  ${file}: rejected (exit ${status}) without '${expected}':\n${report}\n")
+    string(APPEND problems
+           "  ${file}: rejected (exit ${status}) without '${expected}':\n${report}\n")
   endif()
 endforeach()
 list(LENGTH broken broken_count)
@@ -37,7 +39,8 @@ if(broken_count EQUAL 0)
   string(APPEND problems "  no broken fixture in tests/workflows/broken/\n")
 endif()
 
-file(GLOB workflows "${SOURCE_DIR}/.github/workflows/*.yml" "${SOURCE_DIR}/.github/workflows/*.yaml")
+file(GLOB workflows "${SOURCE_DIR}/.github/workflows/*.yml"
+                    "${SOURCE_DIR}/.github/workflows/*.yaml")
 file(GLOB actions "${SOURCE_DIR}/.github/actions/*/action.yml"
                   "${SOURCE_DIR}/.github/actions/*/action.yaml")
 set(files ${workflows} ${actions})
