@@ -133,6 +133,14 @@ add_test(NAME workflows.validate
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/validate_workflows.cmake)
 set_tests_properties(workflows.validate PROPERTIES FIXTURES_REQUIRED workflow_validator)
 
+# .ci/run's artifacts/summary.md, written by scripts/ci-summary over fixture JUnit files and
+# snapshot results: a run that passed and one that failed in every way the summary reports.
+add_test(NAME ci_summary
+         COMMAND ${CMAKE_COMMAND} -DSUMMARY=${PROJECT_SOURCE_DIR}/scripts/ci-summary
+                 -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/ci_summary
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ci_summary
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ci_summary/check_ci_summary.cmake)
+
 apfield_add_test(io_tests
   io/atomic_file_test.cpp
   io/basin_shards_test.cpp
