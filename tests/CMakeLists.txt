@@ -114,8 +114,10 @@ add_test(NAME slurm.docs_examples
 set_tests_properties(slurm.docs_examples PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)
 
 # The GitHub Actions files against GitHub's schema, with the validator tests/workflows/
-# package-lock.json pins (scripts/setup installs node and npm). The fixture installs it into this
-# build folder once; with npm unreachable and nothing installed it fails, saying so.
+# package-lock.json pins (`scripts/setup --workflows` installs node and npm). The fixture installs
+# it into this build folder once; with npm unreachable and nothing installed it fails, saying so.
+# Label workflows, left out of the release, dev and sanitize presets so that the README's test
+# command needs no Node.js: .ci/run runs `ctest --preset workflows`.
 find_program(APFIELD_NODE node)
 find_program(APFIELD_NPM npm)
 set(workflow_validator_prefix ${CMAKE_CURRENT_BINARY_DIR}/workflows)
@@ -125,13 +127,14 @@ add_test(NAME workflows.install_validator
                  -DPREFIX=${workflow_validator_prefix}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/install_validator.cmake)
 set_tests_properties(workflows.install_validator PROPERTIES FIXTURES_SETUP workflow_validator
-                                                           TIMEOUT 300)
+                                                           TIMEOUT 300 LABELS workflows)
 add_test(NAME workflows.validate
          COMMAND ${CMAKE_COMMAND} -DNODE=${APFIELD_NODE}
                  -DVALIDATOR=${workflow_validator_prefix}/node_modules/@action-validator/cli/cli.mjs
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/validate_workflows.cmake)
-set_tests_properties(workflows.validate PROPERTIES FIXTURES_REQUIRED workflow_validator)
+set_tests_properties(workflows.validate PROPERTIES FIXTURES_REQUIRED workflow_validator
+                                                   LABELS workflows)
 
 # .ci/run's artifacts/summary.md, written by scripts/ci-summary over fixture JUnit files and
 # snapshot results: a run that passed and one that failed in every way the summary reports.
