@@ -6,7 +6,6 @@
 
 #include "command.h"
 #include "exit_codes.h"
-#include <nlohmann/json.hpp>
 
 namespace apfield::cli {
 
@@ -21,9 +20,7 @@ int run_compare(const CompareOptions& options) {
     // Input that cannot be read is an error of the check; images that cannot be compared fail it.
     const bool unreadable = error.kind == ErrorKind::bad_input;
     if (options.json) {
-      const nlohmann::ordered_json json{
-          {"name", name}, {"verdict", unreadable ? "error" : "fail"}, {"error", to_string(error)}};
-      std::cout << json.dump(2) << '\n';
+      std::cout << comparison_failure_json(name, error);
     } else {
       std::cout << name << ": " << (unreadable ? "ERROR " : "FAIL ") << to_string(error) << '\n';
     }

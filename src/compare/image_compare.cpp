@@ -288,4 +288,11 @@ std::string comparison_json(const std::string& name, const Comparison& compariso
   return json.dump(2) + "\n";
 }
 
+std::string comparison_failure_json(const std::string& name, const Error& error) {
+  const bool unreadable = error.kind == ErrorKind::bad_input;
+  const nlohmann::ordered_json json{
+      {"name", name}, {"verdict", unreadable ? "error" : "fail"}, {"error", to_string(error)}};
+  return json.dump(2) + "\n";
+}
+
 }  // namespace apfield

@@ -55,4 +55,8 @@ std::string comparison_line(const std::string& name, const Comparison& compariso
 std::string comparison_json(const std::string& name, const Comparison& comparison,
                             const CompareTolerance& tolerance);
 
+/// A comparison that could not be made, as a JSON object: its verdict "error" when an image could
+/// not be read (bad_input), else "fail" (the sizes differ), and the error's text.
+std::string comparison_failure_json(const std::string& name, const Error& error);
+
 }  // namespace apfield
