@@ -42,12 +42,15 @@ Result<RenderedScenario, Error> render_scenario(ScenarioDocument document,
                            .formats = overrides.formats,
                            .table = sweep ? std::optional(out_dir / (stem + ".csv")) : std::nullopt,
                            .animate = overrides.animate,
-                           .run_json = overrides.run_json});
+                           .run_json = overrides.run_json,
+                           .stop = overrides.stop,
+                           .progress = overrides.progress});
   if (!study) {
     Error error = study.error();
     if (!error.location) error.location = FileLocation{scenario_file.string()};
     return error;
   }
+  if (!study.value()) return Error{ErrorKind::interrupted, stem + ": interrupted"};
   StudyOutput output = *std::move(study).value();
   RenderedScenario rendered{.stem = stem,
                             .scenario_file = scenario_file,

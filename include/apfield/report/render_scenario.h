@@ -1,6 +1,9 @@
 #pragma once
 
+#include <atomic>
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +52,9 @@ struct RenderOverrides {
   std::optional<StyleName> style;                   ///< unset: the figure section's `style`
   bool animate = false;  ///< a trajectory figure's animation too, as out_dir/STEM.gif
   bool run_json = true;  ///< each run's RunRecord::json, for a manifest (StudyOptions::run_json)
+  const std::atomic<bool>* stop = nullptr;  ///< when set, a sweep or basin map ends early: the
+                                            ///< interrupted error (StudyOptions::stop)
+  std::function<void(std::size_t done, std::size_t total)> progress;  ///< StudyOptions::progress
 };
 
 /// Loads, simulates and draws one scenario file, in memory, as out_dir/STEM.EXT for each format,
