@@ -54,6 +54,7 @@ if(NOT APFIELD_CORE_ONLY)
     message(FATAL_ERROR "Figure font ${APFIELD_FONT_FILE} not found: apt-get install fonts-dejavu-core")
   endif()
 endif()
+include(ApfieldPython)
 
 add_subdirectory(src)
 

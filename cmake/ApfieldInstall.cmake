@@ -71,3 +71,8 @@ endif()
 
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/completion/apfield.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME apfield)
+
+# The Python module, into the prefix's site-packages (APFIELD_PYTHON_INSTALL_DIR, cmake/ApfieldPython).
+if(TARGET apfield_python)
+  install(TARGETS apfield_python LIBRARY DESTINATION ${APFIELD_PYTHON_INSTALL_DIR})
+endif()

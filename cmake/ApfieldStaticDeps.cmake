@@ -26,6 +26,8 @@ pkg_check_modules(Zlib REQUIRED IMPORTED_TARGET zlib)
 # archives are imported targets, not paths, so that CMake orders them after the code that uses
 # them on every link line. Installed (ApfieldInstall), apfield::NAME is the shared library: the
 # archives serve the executable's start-up, and a program that embeds apfield links as it likes.
+# A target of the build with APFIELD_SHARED_DEPS set (the Python module, a shared object into
+# which Debian's non-PIC archives cannot go) links the shared libraries too.
 function(apfield_dependency name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "SHARED" "ARCHIVES;DEPENDS")
   add_library(apfield_${name} INTERFACE)
@@ -55,8 +57,9 @@ function(apfield_dependency name)
   endforeach()
   target_include_directories(apfield_${name} SYSTEM INTERFACE
     $<BUILD_INTERFACE:$<TARGET_PROPERTY:${arg_SHARED},INTERFACE_INCLUDE_DIRECTORIES>>)
-  target_link_libraries(apfield_${name} INTERFACE $<BUILD_INTERFACE:${needs}>
-                                                  $<INSTALL_INTERFACE:${arg_SHARED}>)
+  target_link_libraries(apfield_${name} INTERFACE
+    $<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:APFIELD_SHARED_DEPS>>,${arg_SHARED},${needs}>>
+    $<INSTALL_INTERFACE:${arg_SHARED}>)
 endfunction()
 
 apfield_dependency(zlib SHARED PkgConfig::Zlib ARCHIVES z)
@@ -78,8 +81,9 @@ add_library(apfield::yaml ALIAS apfield_yaml)
 if(APFIELD_STATIC_DEPS AND APFIELD_YAML_ARCHIVE)
   get_target_property(yaml_includes yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
   target_include_directories(apfield_yaml SYSTEM INTERFACE "$<BUILD_INTERFACE:${yaml_includes}>")
-  target_link_libraries(apfield_yaml INTERFACE $<BUILD_INTERFACE:${APFIELD_YAML_ARCHIVE}>
-                                               $<INSTALL_INTERFACE:yaml-cpp>)
+  target_link_libraries(apfield_yaml INTERFACE
+    $<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:APFIELD_SHARED_DEPS>>,yaml-cpp,${APFIELD_YAML_ARCHIVE}>>
+    $<INSTALL_INTERFACE:yaml-cpp>)
 else()
   target_link_libraries(apfield_yaml INTERFACE yaml-cpp)
 endif()

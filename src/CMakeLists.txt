@@ -1,5 +1,13 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/apfield/version.h @ONLY)
 
+# The Python module is a shared object that the layers' static libraries are linked into, so their
+# code must be position-independent. Without semantic interposition (which no one does to
+# apfield's functions) the compiler inlines and optimises them as it does for the executable.
+if(apfield_python_enabled)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # apfield_layer_headers(TARGET LAYER): the target's public headers are those of
 # include/apfield/LAYER/, and only those (tests/layering/check_layers.cmake keeps each layer to
 # the layers below it).
@@ -189,4 +197,24 @@ if(APFIELD_STATIC_DEPS)
   # executable position-independent: a PIE applies 6,000 relative relocations at each start, and
   # writing them faults in the pages that hold them (about 4 % of a cold figure's CPU time).
   target_link_options(apfield PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+endif()
+
+# The Python module `apfield`: converts between Python and the layers' structs and calls them, as
+# the command line does. Built into python/ of the build tree, so that PYTHONPATH=BUILD/python
+# imports it from there.
+if(apfield_python_enabled)
+  pybind11_add_module(apfield_python MODULE NO_EXTRAS
+    python/basin_object.cpp
+    python/input_error.cpp
+    python/long_call.cpp
+    python/module.cpp
+    python/run_object.cpp)
+  set_target_properties(apfield_python PROPERTIES
+    OUTPUT_NAME apfield
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
+    APFIELD_SHARED_DEPS ON)
+  target_link_libraries(apfield_python PRIVATE apfield::report apfield::compare Python3::NumPy
+                                               apfield::warnings)
+  # The layers' symbols stay inside the module, where no other extension can clash with them.
+  target_link_options(apfield_python PRIVATE -Wl,--exclude-libs,ALL)
 endif()

@@ -5,7 +5,7 @@
 # include/apfield/, and the layers listed after it. It matches the targets' link libraries in
 # src/CMakeLists.txt.
 cmake_minimum_required(VERSION 3.25)
-set(layers core figure render2d render3d io report compare cli)
+set(layers core figure render2d render3d io report compare cli python)
 set(uses_core)
 set(uses_figure core)
 set(uses_render2d core figure)
@@ -14,6 +14,7 @@ set(uses_io core figure)
 set(uses_report core figure render2d render3d io)
 set(uses_compare core)
 set(uses_cli core figure render2d render3d io report compare)
+set(uses_python core figure render2d render3d io report compare)
 
 file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}"
      "${SOURCE_DIR}/src/*.h" "${SOURCE_DIR}/src/*.cpp" "${SOURCE_DIR}/src/*.inc"
