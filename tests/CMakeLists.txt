@@ -183,6 +183,41 @@ target_compile_definitions(cli_tests PRIVATE APFIELD_EXECUTABLE="$<TARGET_FILE:a
   APFIELD_SNAPSHOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/snapshots")
 add_dependencies(cli_tests apfield)
 
+# The Python module (docs/python.md), by pytest with the interpreter it was built for: one test per
+# file of tests/python/, each checking the module against what the command line writes; and the
+# examples of examples/python/, their figures written into this folder.
+if(apfield_python_enabled)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, matplotlib"
+                  RESULT_VARIABLE python_test_modules_missing OUTPUT_QUIET ERROR_QUIET)
+  if(python_test_modules_missing)
+    message(WARNING "pytest or matplotlib not found for ${Python3_EXECUTABLE} (scripts/setup "
+                    "installs python3-pytest and python3-matplotlib): the Python tests are skipped")
+  else()
+    set(python_environment PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+        APFIELD_EXECUTABLE=$<TARGET_FILE:apfield> APFIELD_FIGURES_DIR=${PROJECT_SOURCE_DIR}/figures
+        MPLBACKEND=Agg MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/python/matplotlib)
+    file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file IN LISTS python_tests)
+      get_filename_component(name ${test_file} NAME_WE)
+      string(REGEX REPLACE "^test_" "" name ${name})
+      add_test(NAME python.${name}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+      set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${python_environment}")
+    endforeach()
+    set(python_examples_dir ${CMAKE_CURRENT_BINARY_DIR}/python/examples)
+    add_test(NAME python.example_basin_map
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/basin_map.py
+                     ${PROJECT_SOURCE_DIR}/figures/basin_two_discs_unicycle.yaml
+                     ${python_examples_dir}/basin_map.png)
+    add_test(NAME python.example_sweep_beta
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/sweep_beta.py
+                     ${PROJECT_SOURCE_DIR}/figures/fig07_unicycle_beta20_trajectory.yaml
+                     ${python_examples_dir}/sweep_beta.png)
+    set_tests_properties(python.example_basin_map python.example_sweep_beta PROPERTIES
+                         ENVIRONMENT "${python_environment}")
+  endif()
+endif()
+
 apfield_add_test(compare_tests compare/image_compare_test.cpp
   LIBRARIES apfield::compare apfield::png apfield::zlib)
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/compare)

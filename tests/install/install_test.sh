@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# install_test.sh BUILD_DIR SOURCE_DIR CXX CXXFLAGS LDFLAGS: `cmake --install` of the build into
-# a fresh prefix, then
+# install_test.sh BUILD_DIR SOURCE_DIR CXX CXXFLAGS LDFLAGS [SITE_PACKAGES PYTHON]: `cmake
+# --install` of the build into a fresh prefix, then
 # checks what a user of the prefix relies on: the files' places, a man page for every subcommand,
-# the pkg-config file (a core program compiled and linked through it), and examples/embed built
-# against the CMake package, whose PNG must equal the installed apfield's byte for byte. The
+# the pkg-config file (a core program compiled and linked through it), examples/embed built
+# against the CMake package, whose PNG must equal the installed apfield's byte for byte, and, when
+# the build has the Python module, `import apfield` by PYTHON from PREFIX/SITE_PACKAGES. The
 # consumers are compiled as the build was (the sanitize preset's libraries need its flags).
 set -euo pipefail
 build=$1
@@ -11,6 +12,8 @@ source=$2
 cxx=$3
 cxxflags=$4
 ldflags=$5
+site_packages=${6:-}
+python=${7:-}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 prefix=$scratch/prefix
@@ -64,4 +67,15 @@ png=fig03_integrator_trajectory.png
 [ "$(head -c 8 "$scratch/embedded/$png" | od -An -tx1 | tr -d ' ')" = 89504e470d0a1a0a ] ||
   fail "embed wrote no PNG"
 cmp "$scratch/embedded/$png" "$scratch/cli/$png" || fail "embed's PNG differs from apfield render's"
+
+# The Python module, from the prefix alone, runs what the installed apfield runs.
+if [ -n "$site_packages" ]; then
+  module_dir=$prefix/$site_packages
+  imported=$(cd "$scratch" && PYTHONPATH=$module_dir "$python" -c \
+    'import sys, apfield; print(apfield.__file__, apfield.simulate(apfield.load(sys.argv[1])).outcome)' \
+    "$scenario") || fail "import apfield from $module_dir failed"
+  cli_outcome=$("$prefix/bin/apfield" simulate "$scenario" | sed -n '1s/.*: \([a-z_]*\) after.*/\1/p')
+  [[ $imported == "$module_dir/apfield."*".so $cli_outcome" ]] ||
+    fail "python imported '$imported', not the prefix's module ending $cli_outcome"
+fi
 [ "$failures" -eq 0 ]
