@@ -15,4 +15,8 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libosmesa6 | libegl-mesa0")
 # Building against the installed CMake package needs the headers of the layers' dependencies.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
     "libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libcairo2-dev, libwebp-dev, libmd-dev")
+# The Python module (lib/python3/dist-packages, when the build has one) makes its arrays with NumPy.
+if(TARGET apfield_python)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy")
+endif()
 include(CPack)

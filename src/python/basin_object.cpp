@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
-
-#include <pybind11/numpy.h>
 
 #include "apfield/core/metric.h"
 #include "apfield/core/outcome.h"
@@ -16,7 +14,8 @@ namespace py = pybind11;
 namespace apfield::python {
 namespace {
 
-/// Cells simulated at a time, so that the starts of a 2000 x 2000 map are not all held at once.
+/// Cells simulated at a time, so that a 2000 x 2000 map's run summaries (about 200 bytes each)
+/// are not all held at once, only its arrays (the 13 metrics' 8 bytes and the outcome's 1).
 constexpr std::size_t kCellsPerSlice = std::size_t{1} << 16;
 
 py::array_t<double> centres(const Workspace& workspace, int grid, bool along_x) {
@@ -30,60 +29,54 @@ py::array_t<double> centres(const Workspace& workspace, int grid, bool along_x) 
   return values;
 }
 
-/// Outcome names as a numpy str array: the names indexed by each cell's outcome.
-py::object outcome_names(int grid, const std::vector<RunSummary>& cells) {
-  py::array_t<std::uint8_t> codes({grid, grid});
-  std::uint8_t* code = codes.mutable_data();
-  for (const RunSummary& cell : cells) *code++ = static_cast<std::uint8_t>(cell.outcome);
-  py::list names;
-  for (Outcome outcome : kOutcomes) names.append(std::string(to_string(outcome)));
-  return py::module_::import("numpy").attr("array")(names)[codes];
-}
-
-py::array_t<double> metric_cells(int grid, const std::vector<RunSummary>& cells, double dt,
-                                 Metric metric) {
-  py::array_t<double> values({grid, grid});
-  double* value = values.mutable_data();
-  for (const RunSummary& cell : cells) {
-    *value++ = metric_value(cell, dt, metric).value_or(std::numeric_limits<double>::quiet_NaN());
-  }
-  return values;
-}
-
 }  // namespace
 
-std::optional<std::vector<RunSummary>> simulate_basin_map(const Scenario& scenario,
-                                                          const BasinSpec& spec,
-                                                          const std::atomic<bool>& stop,
-                                                          WorkProgress& progress) {
+BasinInProgress::BasinInProgress(const Scenario& scenario, int grid)
+    : basin_{.grid = grid,
+             .x = centres(scenario.workspace, grid, true),
+             .y = centres(scenario.workspace, grid, false),
+             .outcome = py::none(),
+             .metrics = {}},
+      outcome_codes_({grid, grid}),
+      codes_(outcome_codes_.mutable_data()) {
+  for (Metric metric : all_metrics()) {
+    py::array_t<double> cells({grid, grid});
+    metric_cells_.push_back(cells.mutable_data());
+    basin_.metrics[py::str(std::string(to_string(metric)))] = std::move(cells);
+  }
+}
+
+bool BasinInProgress::simulate(const Scenario& scenario, const BasinSpec& spec,
+                               const std::atomic<bool>& stop, WorkProgress& progress) {
   const auto total = static_cast<std::size_t>(spec.grid) * static_cast<std::size_t>(spec.grid);
   const auto headings = static_cast<std::size_t>(std::max(spec.headings, 1));
+  const double dt = scenario.simulation.settings.dt;
+  const std::span<const Metric> metrics = all_metrics();
   progress.report(0, total * headings);
-  std::vector<RunSummary> cells;
-  cells.reserve(total);
   for (std::size_t begin = 0; begin < total; begin += kCellsPerSlice) {
     const IndexRange part{begin, std::min(begin + kCellsPerSlice, total)};
     const BatchOptions batch{.stop = &stop, .progress = [&](std::size_t done, std::size_t) {
                                progress.report(begin * headings + done, total * headings);
                              }};
-    auto runs = simulate_basin(scenario, spec, part, batch);
-    if (!runs) return std::nullopt;
-    cells.insert(cells.end(), runs->begin(), runs->end());
+    const auto runs = simulate_basin(scenario, spec, part, batch);
+    if (!runs) return false;
+    for (std::size_t r = 0; r < runs->size(); ++r) {
+      const RunSummary& run = (*runs)[r];
+      codes_[begin + r] = static_cast<std::uint8_t>(run.outcome);
+      for (std::size_t m = 0; m < metrics.size(); ++m) {
+        metric_cells_[m][begin + r] =
+            metric_value(run, dt, metrics[m]).value_or(std::numeric_limits<double>::quiet_NaN());
+      }
+    }
   }
-  return cells;
+  return true;
 }
 
-Basin basin_arrays(const Scenario& scenario, int grid, const std::vector<RunSummary>& cells) {
-  Basin basin{.grid = grid,
-              .x = centres(scenario.workspace, grid, true),
-              .y = centres(scenario.workspace, grid, false),
-              .outcome = outcome_names(grid, cells),
-              .metrics = {}};
-  for (Metric metric : all_metrics()) {
-    basin.metrics[py::str(std::string(to_string(metric)))] =
-        metric_cells(grid, cells, scenario.simulation.settings.dt, metric);
-  }
-  return basin;
+Basin BasinInProgress::finish() && {
+  py::list names;
+  for (Outcome outcome : kOutcomes) names.append(std::string(to_string(outcome)));
+  basin_.outcome = py::module_::import("numpy").attr("array")(names)[outcome_codes_];
+  return std::move(basin_);
 }
 
 void add_basin_class(py::module_& module) {

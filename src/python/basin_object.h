@@ -1,9 +1,11 @@
 #pragma once
 
 #include <atomic>
-#include <optional>
+#include <cstdint>
+#include <vector>
 
 #include "long_call.h"
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include "apfield/core/basin.h"
@@ -21,16 +23,27 @@ struct Basin {
   pybind11::dict metrics;    ///< metric name -> float64 (grid, grid), NaN where none
 };
 
-/// Simulates the map `spec` asks for of `scenario` with simulate_basin(), as `apfield basin`
-/// does, `stop` ending it early; called without the GIL. The cells' summaries in cell order, or
-/// empty when stopped.
-std::optional<std::vector<RunSummary>> simulate_basin_map(const Scenario& scenario,
-                                                          const BasinSpec& spec,
-                                                          const std::atomic<bool>& stop,
-                                                          WorkProgress& progress);
+/// A basin map being made: the arrays its cells are written into without the GIL, each cell's
+/// outcome as its index in kOutcomes until outcome_names() turns them into names.
+class BasinInProgress {
+ public:
+  /// Allocates the arrays of a grid x grid map over `scenario`'s workspace (the GIL held).
+  BasinInProgress(const Scenario& scenario, int grid);
 
-/// The map's summaries as numpy arrays (the GIL held).
-Basin basin_arrays(const Scenario& scenario, int grid, const std::vector<RunSummary>& cells);
+  /// Simulates the map `spec` asks for with simulate_basin(), as `apfield basin` does, writing
+  /// each slice of cells into the arrays; false when `stop` ended it. Called without the GIL.
+  bool simulate(const Scenario& scenario, const BasinSpec& spec, const std::atomic<bool>& stop,
+                WorkProgress& progress);
+
+  /// The finished map (the GIL held).
+  Basin finish() &&;
+
+ private:
+  Basin basin_;
+  pybind11::array_t<std::uint8_t> outcome_codes_;
+  std::uint8_t* codes_ = nullptr;
+  std::vector<double*> metric_cells_;  ///< one per metric of all_metrics()
+};
 
 /// Adds the class `Basin` to `module`.
 void add_basin_class(pybind11::module_& module);

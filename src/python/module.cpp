@@ -116,13 +116,11 @@ Basin basin(const ScenarioHandle& loaded, int grid, std::optional<double> headin
   const ScenarioDocument document = value_or_raise(basin_document(
       loaded->document, loaded->file, {grid, heading, headings, std::nullopt}, false));
   const BasinSpec spec = std::get<BasinSpec>(document.study);
-  std::optional<std::vector<RunSummary>> cells;
-  run_long_call(
-      [&](const std::atomic<bool>& stop, WorkProgress& work) {
-        cells = simulate_basin_map(document.scenario, spec, stop, work);
-      },
-      progress);
-  return basin_arrays(document.scenario, spec.grid, *cells);
+  BasinInProgress map(document.scenario, spec.grid);
+  run_long_call([&](const std::atomic<bool>& stop,
+                    WorkProgress& work) { map.simulate(document.scenario, spec, stop, work); },
+                progress);
+  return std::move(map).finish();
 }
 
 /// One value of a swept key as YAML flow text: 20, 1e-05, true, [3, 3].
