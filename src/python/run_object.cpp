@@ -54,8 +54,9 @@ py::array_t<double> state_rows(const Run& run, bool full_state) {
 
 /// The critical points as `apfield simulate --json` lists them: kind, position, potential.
 py::list critical_points(Run& run) {
+  // Found with the GIL held, so that two threads asking the same Run cannot race on its cache;
+  // they take milliseconds.
   if (!run.critical_points) {
-    const py::gil_scoped_release released;
     run.critical_points =
         find_critical_points(run.scenario->simulation.field, run.scenario->workspace);
   }
