@@ -50,6 +50,16 @@ install(FILES ${PROJECT_BINARY_DIR}/apfield-core.pc
 find_program(APFIELD_HELP2MAN help2man)
 if(APFIELD_HELP2MAN)
   set(apfield_subcommands simulate render animate report compare basin merge sweep)
+  # A page is dated by the sources, not by the day it was built, so that two builds of one commit
+  # give the same pages and package: SOURCE_DATE_EPOCH when the builder sets it (as Debian's
+  # tools do), else the last commit's time, else (a tarball without .git) help2man's today.
+  set(apfield_source_date "$ENV{SOURCE_DATE_EPOCH}")
+  find_package(Git QUIET)
+  if(apfield_source_date STREQUAL "" AND Git_FOUND)
+    execute_process(COMMAND ${GIT_EXECUTABLE} log -1 --format=%ct
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE apfield_source_date
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  endif()
   set(apfield_man_dir ${PROJECT_BINARY_DIR}/man/man1)
   set(apfield_man_pages ${apfield_man_dir}/apfield.1)
   foreach(subcommand IN LISTS apfield_subcommands)
@@ -58,7 +68,8 @@ if(APFIELD_HELP2MAN)
   add_custom_command(
     OUTPUT ${apfield_man_pages}
     COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield> -DHELP2MAN=${APFIELD_HELP2MAN}
-            -DVERSION=${PROJECT_VERSION} "-DSUBCOMMANDS=${apfield_subcommands}"
+            -DVERSION=${PROJECT_VERSION} -DSOURCE_DATE=${apfield_source_date}
+            "-DSUBCOMMANDS=${apfield_subcommands}"
             -DOUT_DIR=${apfield_man_dir} -P ${PROJECT_SOURCE_DIR}/cmake/ApfieldManPages.cmake
     DEPENDS apfield ${PROJECT_SOURCE_DIR}/cmake/ApfieldManPages.cmake
     COMMENT "Writing the man pages from apfield's --help"

@@ -1,8 +1,13 @@
-# cmake -DAPFIELD=EXE -DHELP2MAN=EXE -DVERSION=X.Y.Z -DSUBCOMMANDS=a;b -DOUT_DIR=DIR -P this:
-# DIR/apfield.1 and DIR/apfield-SUB.1 for each subcommand, by help2man from the --help text.
+# cmake -DAPFIELD=EXE -DHELP2MAN=EXE -DVERSION=X.Y.Z [-DSOURCE_DATE=EPOCH] -DSUBCOMMANDS=a;b
+#       -DOUT_DIR=DIR -P this:
+# DIR/apfield.1 and DIR/apfield-SUB.1 for each subcommand, by help2man from the --help text, dated
+# SOURCE_DATE when given (help2man reads SOURCE_DATE_EPOCH).
 # help2man names a page after the program it runs, so each subcommand is run through a one-line
 # wrapper called apfield-SUB; the page's one-line description is the first line of --help.
 file(MAKE_DIRECTORY ${OUT_DIR})
+if(NOT SOURCE_DATE STREQUAL "")
+  set(ENV{SOURCE_DATE_EPOCH} ${SOURCE_DATE})
+endif()
 set(wrapper_dir ${OUT_DIR}/../help2man)
 file(MAKE_DIRECTORY ${wrapper_dir})
 
