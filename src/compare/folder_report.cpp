@@ -88,7 +88,7 @@ constexpr const char* kStyle =
     "body{font-family:sans-serif;margin:1.5em;color:#222}"
     "h3 .verdict{background:#c62828;color:#fff;border-radius:3px;padding:0 .4em;font-size:.8em}"
     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.3em .6em;"
-    "vertical-align:top;text-align:left}img{max-width:30vw;image-rendering:pixelated}"
+    "vertical-align:top;text-align:left}img{max-width:30vw}"
     "td.none{color:#888}section{margin-bottom:2em}";
 
 std::string report_html(const FolderComparison& folders, const std::vector<ShownImages>& shown) {
