@@ -38,26 +38,28 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
   return files;
 }
 
-/// How costly a document is to render, roughly, to start the costliest first: basin maps (by
-/// robot-steps), then animated figures (by steps), then surfaces, then the rest. Only the order
-/// of the work depends on it, never what is drawn.
+/// When to start a document, as a rank and a rough cost, the highest first. Files drawn on one
+/// core go first, the costliest first (3D surfaces, then animated figures by robot-steps, then
+/// the rest), so that none of them is left running alone at the end; basin maps go last, the
+/// costliest first: their simulation, most of their cost, runs on every core, so they keep both
+/// cores busy to the end. Only the order of the work depends on it, never what is drawn.
 std::pair<int, double> cost(const ScenarioDocument& document) {
   const double steps = document.scenario.simulation.settings.steps;
   const auto drawn_runs = [&](std::size_t runs) {
-    const int rank = document.figure.kind == FigureKind::surface ? 1
+    const int rank = document.figure.kind == FigureKind::surface ? 3
                      : animates(document.figure)                 ? 2
-                                                                 : 0;
+                                                                 : 1;
     return std::pair{rank, static_cast<double>(runs) * steps};
   };
   return std::visit(
       overloaded{[&](const SingleRun&) { return drawn_runs(1); },
                  [&](const VariedRuns& varied) { return drawn_runs(varied.runs.size()); },
                  [&](const SweepPlan& plan) {
-                   return std::pair{0, static_cast<double>(plan.runs.size()) * steps};
+                   return std::pair{1, static_cast<double>(plan.runs.size()) * steps};
                  },
                  [&](const BasinSpec& spec) {
                    const double cells = static_cast<double>(spec.grid) * spec.grid;
-                   return std::pair{3, cells * std::max(spec.headings, 1) * steps};
+                   return std::pair{0, cells * std::max(spec.headings, 1) * steps};
                  }},
       document.study);
 }
@@ -100,8 +102,8 @@ class RenderedSlots {
   std::vector<std::optional<DocumentPage>> pages_;
 };
 
-/// Every file rendered on `threads` workers, the costliest first, and report.pdf drawn a page at
-/// a time as the files come in; the results keep the files' order whatever the timing.
+/// Every file rendered on `threads` workers in the order of their cost(), and report.pdf drawn a
+/// page at a time as the files come in; the results keep the files' order whatever the timing.
 struct RenderedSet {
   std::vector<Result<RenderedScenario, Error>> figures;
   Result<std::string, Error> document;
