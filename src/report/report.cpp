@@ -4,6 +4,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <future>
+#include <iterator>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -64,15 +65,40 @@ std::pair<int, double> cost(const ScenarioDocument& document) {
       document.study);
 }
 
+WrittenFile describe(const FileContent& file) {
+  return {file.path, sha256_hex(file.content), file.content.size()};
+}
+
+/// A rendered file's entry, its outputs moved out of it and described (their SHA-256 found) on
+/// the worker that drew them, so that the hashing is spread over the workers, not done after.
+struct DescribedFigure {
+  ReportEntry entry;
+  std::vector<FileContent> outputs;
+};
+
+Result<DescribedFigure, Error> described(Result<RenderedScenario, Error> rendered) {
+  if (!rendered) return rendered.error();
+  DescribedFigure figure{{std::move(rendered).value(), {}}, {}};
+  for (FileContent& output : figure.entry.figure.outputs) {
+    figure.entry.files.push_back(describe(output));
+    figure.outputs.push_back(std::move(output));
+  }
+  figure.entry.figure.outputs.clear();
+  return figure;
+}
+
 /// The rendered files, put in their slots by the workers in any order, and read in the files'
 /// order by whoever draws the document.
 class RenderedSlots {
  public:
   explicit RenderedSlots(std::size_t count) : slots_(count), pages_(count) {}
 
-  void put(std::size_t index, Result<RenderedScenario, Error> rendered) {
+  void put(std::size_t index, Result<DescribedFigure, Error> rendered) {
     std::optional<DocumentPage> page;
-    if (rendered) page = DocumentPage{rendered.value().figure, rendered.value().caption};
+    if (rendered) {
+      const RenderedScenario& figure = rendered.value().entry.figure;
+      page = DocumentPage{figure.figure, figure.caption};
+    }
     {
       const std::lock_guard lock(mutex_);
       slots_[index] = std::move(rendered);
@@ -89,8 +115,8 @@ class RenderedSlots {
   }
 
   /// Every file's result, in the files' order; call once every file is put.
-  std::vector<Result<RenderedScenario, Error>> take() {
-    std::vector<Result<RenderedScenario, Error>> results;
+  std::vector<Result<DescribedFigure, Error>> take() {
+    std::vector<Result<DescribedFigure, Error>> results;
     for (auto& slot : slots_) results.push_back(std::move(*slot));
     return results;
   }
@@ -98,14 +124,14 @@ class RenderedSlots {
  private:
   std::mutex mutex_;
   std::condition_variable ready_;
-  std::vector<std::optional<Result<RenderedScenario, Error>>> slots_;
+  std::vector<std::optional<Result<DescribedFigure, Error>>> slots_;
   std::vector<std::optional<DocumentPage>> pages_;
 };
 
 /// Every file rendered on `threads` workers in the order of their cost(), and report.pdf drawn a
 /// page at a time as the files come in; the results keep the files' order whatever the timing.
 struct RenderedSet {
-  std::vector<Result<RenderedScenario, Error>> figures;
+  std::vector<Result<DescribedFigure, Error>> figures;
   Result<std::string, Error> document;
 };
 
@@ -123,8 +149,8 @@ RenderedSet render_all(std::vector<ScenarioDocument> documents,
   auto work = [&] {
     for (std::size_t k = next++; k < order.size(); k = next++) {
       const std::size_t i = order[k];
-      slots.put(i, render_scenario(std::move(documents[i]), files[i], options.out_dir,
-                                   {.style = options.style, .animate = true}));
+      slots.put(i, described(render_scenario(std::move(documents[i]), files[i], options.out_dir,
+                                             {.style = options.style, .animate = true})));
     }
   };
   auto draw_document = [&] {
@@ -141,10 +167,6 @@ RenderedSet render_all(std::vector<ScenarioDocument> documents,
   for (std::thread& worker : workers) worker.join();
   Result<std::string, Error> pdf = document.get();
   return {slots.take(), std::move(pdf)};
-}
-
-WrittenFile describe(const FileContent& file) {
-  return {file.path, sha256_hex(file.content), file.content.size()};
 }
 
 }  // namespace
@@ -173,13 +195,9 @@ Result<Report, Error> build_report(const ReportOptions& options) {
   RenderedSet rendered_set = render_all(std::move(documents), files, options, threads);
   for (auto& rendered : rendered_set.figures) {
     if (!rendered) return rendered.error();
-    ReportEntry entry{std::move(rendered).value(), {}};
-    for (FileContent& output : entry.figure.outputs) {
-      entry.files.push_back(describe(output));
-      outputs.push_back(std::move(output));
-    }
-    entry.figure.outputs.clear();
-    report.entries.push_back(std::move(entry));
+    DescribedFigure figure = std::move(rendered).value();
+    std::move(figure.outputs.begin(), figure.outputs.end(), std::back_inserter(outputs));
+    report.entries.push_back(std::move(figure.entry));
   }
 
   auto& document = rendered_set.document;
