@@ -191,21 +191,34 @@ std::vector<RobotState> square_grid(int n) {
   return starts;
 }
 
-/// Argument: the number of discs. 100 exact runs with the index built once for all of them.
-void BM_KhatibDiscsExact(benchmark::State& state) {
+/// 100 exact runs among `state.range(0)` discs with the index built once for all of them, their
+/// clearances as `detail` asks.
+void run_among_khatib_discs(benchmark::State& state, ClearanceDetail detail) {
   SimulationInput input = khatib_discs(state.range(0));
   const ObstacleIndex index(input.field.environment.obstacles);
   const std::vector<RobotState> starts = square_grid(10);
   for (auto _ : state) {
     for (const RobotState& start : starts) {
       input.start = start;
-      benchmark::DoNotOptimize(simulate(input, index));
+      benchmark::DoNotOptimize(simulate(input, index, detail));
     }
   }
   state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(starts.size()),
                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
+
+/// Argument: the number of discs. Runs that report every disc's clearance, as `apfield simulate`.
+void BM_KhatibDiscsExact(benchmark::State& state) {
+  run_among_khatib_discs(state, ClearanceDetail::per_obstacle);
+}
 BENCHMARK(BM_KhatibDiscsExact)->Arg(10)->Arg(10'000)->Unit(benchmark::kMillisecond);
+
+/// Argument: the number of discs. Runs that report the least clearance only, as a basin map's
+/// starts that stall are run.
+void BM_KhatibDiscsExactLeast(benchmark::State& state) {
+  run_among_khatib_discs(state, ClearanceDetail::least_only);
+}
+BENCHMARK(BM_KhatibDiscsExactLeast)->Arg(10)->Arg(10'000)->Unit(benchmark::kMillisecond);
 
 /// Argument: the number of discs. A 200 x 200 map over the square on one thread.
 void BM_KhatibDiscsBatch(benchmark::State& state) {

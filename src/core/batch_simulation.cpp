@@ -170,8 +170,7 @@ RunSummary summarise_lane(const KernelProblem& problem, const RobotState& start,
 RunSummary run_exactly(SimulationInput& input, const ObstacleIndex& obstacles,
                        const RobotState& start) {
   input.start = start;
-  SimulationResult result = simulate(input, obstacles);
-  result.metrics.min_clearance.clear();
+  SimulationResult result = simulate(input, obstacles, ClearanceDetail::least_only);
   return std::move(static_cast<RunSummary&>(result));
 }
 

@@ -124,6 +124,17 @@ class PointBlocks {
     return least;
   }
 
+  /// How many blocks the finite points fill: none without one.
+  std::size_t blocks() const { return blocks_; }
+
+  /// The bounding box of block b's points.
+  Box box(std::size_t b) const {
+    return {.x_min = x_min_[b], .y_min = y_min_[b], .x_max = x_max_[b], .y_max = y_max_[b]};
+  }
+
+  /// The first finite point; precondition: blocks() > 0.
+  Vec2 first() const { return {x_.front(), y_.front()}; }
+
  private:
   /// Points taken at a time: two pairs, so that two chains of minima run side by side.
   static constexpr std::size_t kStride = 4;
@@ -306,6 +317,28 @@ std::vector<double> ObstacleIndex::least_squared_distances(std::span<const Vec2>
   std::vector<double> least(discs_.size());
   for (const std::uint32_t d : spatial_order_) {
     least[d] = blocks.least_squared_distance(discs_[d].center);
+  }
+  return least;
+}
+
+double ObstacleIndex::least_clearance(std::span<const Vec2> points) const {
+  PointBlocks blocks(points);
+  if (blocks.blocks() == 0 || discs_.empty()) return std::numeric_limits<double>::infinity();
+  // The least is at most the first point's, and a disc farther than that from every block's box
+  // is farther from all of its points: only the discs within that reach of a box can hold it. A
+  // point inside a disc has a negative clearance; a reach of 0 still holds that disc.
+  const double reach = std::max(0.0, least_clearance(blocks.first()));
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t b = 0; b < blocks.blocks(); ++b) {
+    for_each_candidate(blocks.box(b), reach,
+                       [&candidates](std::uint32_t d) { candidates.push_back(d); });
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  double least = std::numeric_limits<double>::infinity();
+  for (const std::uint32_t d : candidates) {
+    const double squared = blocks.least_squared_distance(discs_[d].center);
+    least = std::min(least, std::sqrt(squared) - discs_[d].radius);
   }
   return least;
 }

@@ -263,11 +263,12 @@ class Integration {
 /// Walks a finished trajectory once, gathering its metrics and the evidence for its outcome.
 class RunMeasurer {
  public:
-  RunMeasurer(const SimulationInput& input, const ObstacleIndex& index)
+  RunMeasurer(const SimulationInput& input, const ObstacleIndex& index, ClearanceDetail detail)
       : input_(input),
         settings_(input.settings),
         obstacles_(input.field.environment.obstacles),
         index_(index),
+        detail_(detail),
         goal_(input.field.environment.goal) {}
 
   SimulationResult measure(Trajectory trajectory, std::optional<Outcome> stopped) {
@@ -315,19 +316,19 @@ class RunMeasurer {
   }
 
  private:
-  /// Each obstacle's least clearance from the states, and the least of all. Square roots and the
-  /// subtraction of the radius keep the order of what they round, so the least squared distance
-  /// gives the least clearance to the bit; the index finds it without pairing every state with
-  /// every obstacle.
+  /// The least clearance from the states, and with ClearanceDetail::per_obstacle each obstacle's.
+  /// Square roots and the subtraction of the radius keep the order of what they round, so the
+  /// least squared distance gives the least clearance to the bit; the index finds it without
+  /// pairing every state with every obstacle.
   void observe_clearances(const std::vector<RobotState>& states, RunMetrics& m) const {
     std::vector<Vec2> positions(states.size());
     std::transform(states.begin(), states.end(), positions.begin(),
                    [](const RobotState& state) { return state.position; });
+    m.least_clearance = index_.least_clearance(positions);
+    if (detail_ == ClearanceDetail::least_only) return;
     m.min_clearance = index_.least_squared_distances(positions);
-    m.least_clearance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m.min_clearance.size(); ++i) {
       m.min_clearance[i] = std::sqrt(m.min_clearance[i]) - obstacles_[i].radius;
-      m.least_clearance = std::min(m.least_clearance, m.min_clearance[i]);
     }
   }
 
@@ -383,6 +384,7 @@ class RunMeasurer {
   const SimulationSettings& settings_;
   const std::vector<Disc>& obstacles_;
   const ObstacleIndex& index_;
+  ClearanceDetail detail_;
   std::vector<std::uint32_t> near_;  ///< scratch for near_obstacles()
   Vec2 goal_;
   double start_angle_ = 0.0;
@@ -401,7 +403,8 @@ SimulationResult simulate(const SimulationInput& input) {
   return simulate(input, ObstacleIndex(input.field.environment.obstacles));
 }
 
-SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index) {
+SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index,
+                          ClearanceDetail detail) {
   assert(input.settings.dt > 0.0);
   assert(input.settings.steps >= 1 && input.settings.steps <= kMaxSteps);
   assert(index.size() == input.field.environment.obstacles.size());
@@ -414,7 +417,8 @@ SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& ind
   std::optional<Outcome> stopped = check_start(input, index);
   Integration integration(input, index);
   if (!stopped) stopped = integration.run(trajectory);
-  SimulationResult result = RunMeasurer(input, index).measure(std::move(trajectory), stopped);
+  SimulationResult result =
+      RunMeasurer(input, index, detail).measure(std::move(trajectory), stopped);
   result.escapes = std::move(integration).escapes();
   return result;
 }

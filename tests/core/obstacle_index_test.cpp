@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <span>
 #include <variant>
 
 #include <gtest/gtest.h>
@@ -143,15 +144,19 @@ std::vector<Vec2> random_path(std::size_t count, Vec2 start, double step, std::u
   return path;
 }
 
-TEST(ObstacleIndex, FindsEachDiscsLeastSquaredDistanceToTheBit) {
-  std::vector<Disc> discs = scattered_discs(3000, 100.0, 0.5, 23);
+/// Paths among `discs` that are hard to get right: none, one point, random walks near and far,
+/// a stall, ties, overflowing squares and points that are not finite.
+std::vector<std::vector<Vec2>> awkward_point_sets(const std::vector<Disc>& discs) {
   std::vector<std::vector<Vec2>> point_sets{
       {},
       {{50.0, 50.0}},
       random_path(300, {20, 30}, 0.02, 1),
       random_path(2000, {50, 50}, 0.5, 2),
       random_path(5000, {-40, 10}, 3.0, 3),
-      std::vector<Vec2>(300, Vec2{33.3, 66.6}),  // a stall: the same point again and again
+      std::vector<Vec2>(300, Vec2{33.3, 66.6}),    // a stall: the same point again and again
+      random_path(300, discs[3].center, 0.02, 6),  // from inside a disc
+      // a stall inside a disc, off its centre
+      std::vector<Vec2>(300, discs[3].center + Vec2{0.5 * discs[3].radius, 0.0}),
   };
   // A path through a few discs' centres, and pairs of points mirrored about others: the least is
   // zero or a tie between two points.
@@ -175,6 +180,12 @@ TEST(ObstacleIndex, FindsEachDiscsLeastSquaredDistanceToTheBit) {
                                         {std::nan(""), std::nan("")}});
   point_sets.push_back(extreme);
   point_sets.push_back({{1e300, 1e300}, {std::nan(""), 0.0}});
+  return point_sets;
+}
+
+TEST(ObstacleIndex, FindsEachDiscsLeastSquaredDistanceToTheBit) {
+  const std::vector<Disc> discs = scattered_discs(3000, 100.0, 0.5, 23);
+  const std::vector<std::vector<Vec2>> point_sets = awkward_point_sets(discs);
   const ObstacleIndex index(discs);
   for (std::size_t set = 0; set < point_sets.size(); ++set) {
     EXPECT_EQ(index.least_squared_distances(point_sets[set]),
@@ -182,6 +193,37 @@ TEST(ObstacleIndex, FindsEachDiscsLeastSquaredDistanceToTheBit) {
         << "point set " << set;
   }
   EXPECT_TRUE(ObstacleIndex().least_squared_distances(point_sets[2]).empty());
+}
+
+TEST(ObstacleIndex, FindsThePointsLeastClearanceToTheBit) {
+  const std::vector<Disc> discs = scattered_discs(3000, 100.0, 0.5, 23);
+  const ObstacleIndex index(discs);
+  for (const double far : {0.0, 300.0}) {
+    std::vector<std::vector<Vec2>> point_sets = awkward_point_sets(discs);
+    // The same paths moved away from the discs, where every disc is about as far as the nearest.
+    for (std::vector<Vec2>& points : point_sets) {
+      for (Vec2& p : points) p += Vec2{far, -far};
+    }
+    for (std::size_t set = 0; set < point_sets.size(); ++set) {
+      const std::vector<double> squared = least_squared_by_every_pair(discs, point_sets[set]);
+      double expected = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < discs.size(); ++i) {
+        expected = std::min(expected, std::sqrt(squared[i]) - discs[i].radius);
+      }
+      EXPECT_EQ(index.least_clearance(std::span<const Vec2>(point_sets[set])), expected)
+          << "point set " << set << " moved by " << far;
+    }
+  }
+  // Runs that start inside a disc and stop there: a negative least.
+  for (std::size_t i = 1; i < 300; i += 7) {
+    const Vec2 inside = discs[i].center + Vec2{0.6 * discs[i].radius, -0.5 * discs[i].radius};
+    double expected = std::numeric_limits<double>::infinity();
+    for (const Disc& disc : discs) expected = std::min(expected, clearance(disc, inside));
+    ASSERT_LT(expected, 0.0) << i;
+    EXPECT_EQ(index.least_clearance(std::span<const Vec2>(&inside, 1)), expected) << i;
+  }
+  EXPECT_EQ(ObstacleIndex().least_clearance(std::span<const Vec2>(awkward_point_sets(discs)[2])),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(ObstacleIndex, FindsTheLeastClearanceOfAllDiscsToTheBit) {
@@ -277,6 +319,9 @@ TEST(ObstacleIndex, LeavesEverySimulatedBitAsItWasAmongManyDiscs) {
     }
     EXPECT_EQ(result.metrics.min_clearance, least_of_disc) << run;
     EXPECT_EQ(result.metrics.least_clearance, least) << run;
+    const SimulationResult summary = simulate(input, index, ClearanceDetail::least_only);
+    EXPECT_TRUE(summary.metrics.min_clearance.empty()) << run;
+    EXPECT_EQ(summary.metrics.least_clearance, least) << run;
     EXPECT_EQ(result.metrics.time_near_obstacles, near_time) << run;
     const std::optional<Vec2> g = gradient(input.field, expected.back());
     EXPECT_EQ(result.metrics.final_gradient_norm,

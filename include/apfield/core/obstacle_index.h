@@ -56,6 +56,11 @@ class ObstacleIndex {
   /// finds when it starts from infinity and skips NaN squares.
   std::vector<double> least_squared_distances(std::span<const Vec2> points) const;
 
+  /// The least clearance() from any of the finite `points` to any of the discs, m: the same bits
+  /// as the least over the discs of the square root of least_squared_distances() less the radius;
+  /// infinite without discs or finite points. It looks only at the discs near the points.
+  double least_clearance(std::span<const Vec2> points) const;
+
  private:
   /// Calls visit(d) for every disc d that may be within `reach` of `box`, in no particular order
   /// and possibly more than once.

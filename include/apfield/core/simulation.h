@@ -125,8 +125,17 @@ struct SimulationResult : RunSummary {
 /// collision at step 0. Preconditions: dt > 0, 1 <= steps <= kMaxSteps.
 SimulationResult simulate(const SimulationInput& input);
 
+/// How much of the clearances a run reports.
+enum class ClearanceDetail {
+  per_obstacle,  ///< RunMetrics::min_clearance for every obstacle, and the least of them
+  least_only,    ///< only RunMetrics::least_clearance (min_clearance stays empty): a run among
+                 ///< many obstacles then looks only at those near its path
+};
+
 /// The same run, looking the obstacles up in `index`, which holds input.field.environment.obstacles
-/// (built once per scenario and shared by its runs): the same result to the bit.
-SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index);
+/// (built once per scenario and shared by its runs): the same result to the bit, the clearances as
+/// `detail` asks.
+SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index,
+                          ClearanceDetail detail = ClearanceDetail::per_obstacle);
 
 }  // namespace apfield
