@@ -69,7 +69,8 @@ Pair squared_distances(Pair x, Pair y, Pair cx, Pair cy) {
 /// mostly find theirs there, and the bound it gives skips nearly every other block.
 class PointBlocks {
  public:
-  explicit PointBlocks(std::span<const Vec2> points) {
+  // Inlined where it is used, so that the blocks' fields stay in registers through the search.
+  [[gnu::always_inline]] explicit PointBlocks(std::span<const Vec2> points) {
     for (const Vec2& p : points) {
       if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;  // its square is NaN or inf
       x_.push_back(p.x());

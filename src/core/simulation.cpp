@@ -324,11 +324,15 @@ class RunMeasurer {
     std::vector<Vec2> positions(states.size());
     std::transform(states.begin(), states.end(), positions.begin(),
                    [](const RobotState& state) { return state.position; });
-    m.least_clearance = index_.least_clearance(positions);
-    if (detail_ == ClearanceDetail::least_only) return;
+    if (detail_ == ClearanceDetail::least_only) {
+      m.least_clearance = index_.least_clearance(positions);
+      return;
+    }
     m.min_clearance = index_.least_squared_distances(positions);
+    m.least_clearance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m.min_clearance.size(); ++i) {
       m.min_clearance[i] = std::sqrt(m.min_clearance[i]) - obstacles_[i].radius;
+      m.least_clearance = std::min(m.least_clearance, m.min_clearance[i]);
     }
   }
 
