@@ -116,20 +116,20 @@ set_tests_properties(slurm.docs_examples PROPERTIES LABELS slurm TIMEOUT 900 RUN
 # The GitHub Actions files against GitHub's schema, with the validator tests/workflows/
 # package-lock.json pins (`scripts/setup --workflows` installs node and npm). The fixture installs
 # it into this build folder once; with npm unreachable and nothing installed it fails, saying so.
+# node and npm are looked for when the tests run, not at configure time: .ci/run installs them
+# after the release build is configured.
 # Label workflows, left out of the release, dev and sanitize presets so that the README's test
 # command needs no Node.js: .ci/run runs `ctest --preset workflows`.
-find_program(APFIELD_NODE node)
-find_program(APFIELD_NPM npm)
 set(workflow_validator_prefix ${CMAKE_CURRENT_BINARY_DIR}/workflows)
 add_test(NAME workflows.install_validator
-         COMMAND ${CMAKE_COMMAND} -DNPM=${APFIELD_NPM}
+         COMMAND ${CMAKE_COMMAND}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/workflows
                  -DPREFIX=${workflow_validator_prefix}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/install_validator.cmake)
 set_tests_properties(workflows.install_validator PROPERTIES FIXTURES_SETUP workflow_validator
                                                            TIMEOUT 300 LABELS workflows)
 add_test(NAME workflows.validate
-         COMMAND ${CMAKE_COMMAND} -DNODE=${APFIELD_NODE}
+         COMMAND ${CMAKE_COMMAND}
                  -DVALIDATOR=${workflow_validator_prefix}/node_modules/@action-validator/cli/cli.mjs
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/workflows/validate_workflows.cmake)

@@ -1,7 +1,7 @@
 # Installs the workflow validator pinned by package-lock.json (@action-validator/cli and its
 # WebAssembly core, integrity hashes checked by npm) into PREFIX/node_modules, once per lock file:
 # a later run with the same lock does nothing, offline. Nothing is installed globally. Run as:
-#   cmake -DNPM=<npm> -DSOURCE_DIR=<tests/workflows> -DPREFIX=<build folder>
+#   cmake [-DNPM=<npm>] -DSOURCE_DIR=<tests/workflows> -DPREFIX=<build folder>
 #         -P install_validator.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -18,8 +18,11 @@ if(EXISTS "${stamp}" AND EXISTS "${cli}")
 endif()
 
 if(NOT NPM)
-  message(FATAL_ERROR "workflow validator: npm not found; scripts/setup installs Debian's nodejs "
-                      "and npm, then configure again")
+  find_program(NPM npm)
+endif()
+if(NOT NPM)
+  message(FATAL_ERROR "workflow validator: npm not found; scripts/setup --workflows installs "
+                      "Debian's nodejs and npm")
 endif()
 file(REMOVE "${stamp}")
 file(MAKE_DIRECTORY "${PREFIX}")

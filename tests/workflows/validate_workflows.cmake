@@ -3,12 +3,15 @@
 # that the validator rejects each file of broken/ with the error that file's first line expects
 # (a validator that passed everything would prove nothing), then validates every
 # .github/workflows/*.yml and every .github/actions/*/action.yml. Run as:
-#   cmake -DNODE=<node> -DVALIDATOR=<cli.mjs> -DSOURCE_DIR=<repository> -P validate_workflows.cmake
+#   cmake [-DNODE=<node>] -DVALIDATOR=<cli.mjs> -DSOURCE_DIR=<repository>
+#         -P validate_workflows.cmake
 cmake_minimum_required(VERSION 3.25)
 
 if(NOT NODE)
-  message(FATAL_ERROR "node not found; scripts/setup installs Debian's nodejs, "
-                      "then configure again")
+  find_program(NODE node)
+endif()
+if(NOT NODE)
+  message(FATAL_ERROR "node not found; scripts/setup --workflows installs Debian's nodejs")
 endif()
 
 # The validator takes a file ending in action.yml or action.yaml as an action, others as workflows.
