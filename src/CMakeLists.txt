@@ -26,6 +26,7 @@ add_library(apfield_core
   core/number_format.cpp
   core/obstacle.cpp
   core/obstacle_index.cpp
+  core/occupancy_grid.cpp
   core/controller.cpp
   core/critical_points.cpp
   core/error.cpp
@@ -121,13 +122,17 @@ target_link_libraries(apfield_render2d
           Threads::Threads apfield::warnings apfield::determinism)
 target_compile_definitions(apfield_render2d PRIVATE APFIELD_FONT_FILE="${APFIELD_FONT_FILE}")
 
-# Scenario files in (YAML), trajectories and metrics out (CSV, JSON).
+# Scenario files and occupancy maps in (YAML, PGM, PNG), trajectories and metrics out (CSV, JSON).
 add_library(apfield_io
   io/atomic_file.cpp
   io/annotation_section.cpp
   io/basin_shards.cpp
   io/figure_section.cpp
   io/key_path.cpp
+  io/map_image.cpp
+  io/map_png_reader.cpp
+  io/occupancy_map.cpp
+  io/pgm_reader.cpp
   io/study_output.cpp
   io/sweep_section.cpp
   io/run_output.cpp
@@ -137,7 +142,7 @@ add_library(apfield::io ALIAS apfield_io)
 apfield_layer_headers(apfield_io io)
 target_link_libraries(apfield_io
   PUBLIC apfield::core apfield::figure
-  PRIVATE apfield::yaml nlohmann_json::nlohmann_json PkgConfig::Zlib Threads::Threads
+  PRIVATE apfield::yaml apfield::png nlohmann_json::nlohmann_json PkgConfig::Zlib Threads::Threads
           apfield::warnings apfield::determinism apfield::fuzz_coverage)
 
 

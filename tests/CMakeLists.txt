@@ -80,6 +80,7 @@ apfield_add_test(core_tests
   core/field_grid_test.cpp
   core/obstacle_index_test.cpp
   core/obstacle_test.cpp
+  core/occupancy_grid_test.cpp
   core/metric_test.cpp
   core/number_format_test.cpp
   core/outcome_detection_test.cpp
@@ -150,10 +151,11 @@ apfield_add_test(io_tests
   io/figure_section_test.cpp
   io/figures_test.cpp
   io/key_path_test.cpp
+  io/occupancy_map_test.cpp
   io/run_output_test.cpp
   io/scenario_file_test.cpp
   io/study_sections_test.cpp
-  LIBRARIES apfield::io nlohmann_json::nlohmann_json)
+  LIBRARIES apfield::io apfield::png nlohmann_json::nlohmann_json)
 target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 apfield_add_test(figure_tests
