@@ -54,6 +54,16 @@ apfield_add_fuzzer(scenario_reader
   OPTIONS -max_len=8192 -dict=${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict)
 target_include_directories(scenario_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
+# The occupancy maps' PGM reader: its largest honest allocation is one row, 32 MB of 16-bit
+# samples at the cell limit.
+apfield_add_fuzzer(pgm_reader
+  SOURCES pgm_reader_fuzzer.cpp
+  LIBRARIES apfield::io
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/pgm_reader ${PROJECT_SOURCE_DIR}/tests/data/maps
+  LIMITS -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=64
+  OPTIONS -max_len=65536 -dict=${CMAKE_CURRENT_SOURCE_DIR}/pgm.dict)
+target_include_directories(pgm_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+
 set(png_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds/png_reader)
 apfield_add_fuzzer(png_reader
   SOURCES png_reader_fuzzer.cpp
