@@ -547,10 +547,7 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
   } catch (const detail::ReadFailure& failure) {
     return failure.error;
   } catch (const YAML::Exception& error) {
-    const bool known = !error.mark.is_null();
-    return input_error(
-        {file_name, known ? error.mark.line + 1 : 0, known ? error.mark.column + 1 : 0},
-        "not valid YAML: " + error.msg);
+    return detail::yaml_syntax_error(file_name, error);
   }
 }
 

@@ -31,6 +31,13 @@ bool is_scalar(const YAML::Node& node) { return node.IsDefined() && node.IsScala
 
 }  // namespace
 
+Error yaml_syntax_error(const std::string& file_name, const YAML::Exception& error) {
+  const bool known = !error.mark.is_null();
+  return input_error(
+      {file_name, known ? error.mark.line + 1 : 0, known ? error.mark.column + 1 : 0},
+      "not valid YAML: " + error.msg);
+}
+
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsMap()) return "a mapping";

@@ -52,6 +52,9 @@ class YamlReader {
   std::string file_name_;
 };
 
+/// yaml-cpp's syntax error in `file_name` as a bad_input Error at its line and column.
+Error yaml_syntax_error(const std::string& file_name, const YAML::Exception& error);
+
 /// What kind of YAML node this is, as a user would call it ("a mapping", "a list", "'abc'").
 std::string describe(const YAML::Node& node);
 

@@ -48,31 +48,41 @@ void expect_cells_match_raster(const OccupancyGrid& grid, const std::filesystem:
   EXPECT_EQ(read, expected);
 }
 
-TEST(OccupancyMap, ReadsTheTurtleBot3World) {
-  const auto map = load_occupancy_map(kMaps / "tb3_sandbox.yaml");
+/// One of the real maps of tests/data/maps/, what its YAML file says, and its count of occupied
+/// pixels (value 0), counted by `od`.
+struct RealMap {
+  std::string name;
+  int width = 0;
+  int height = 0;
+  Vec2 origin;
+  double occupied_thresh = 0.0;
+  double free_thresh = 0.0;
+  long occupied_pixels = 0;
+};
+
+class RealMaps : public ::testing::TestWithParam<RealMap> {};
+
+TEST_P(RealMaps, ReadCellByCellAsTheirImagesSay) {
+  const RealMap& real = GetParam();
+  const auto map = load_occupancy_map(kMaps / (real.name + ".yaml"));
   ASSERT_TRUE(map.ok()) << to_string(map.error());
   const OccupancyGrid& grid = map.value();
-  EXPECT_EQ(grid.width, 384);
-  EXPECT_EQ(grid.height, 384);
+  EXPECT_EQ(grid.width, real.width);
+  EXPECT_EQ(grid.height, real.height);
   EXPECT_EQ(grid.resolution, 0.05);
-  EXPECT_EQ(grid.origin, Vec2(-10.0, -10.0));
-  expect_cells_match_raster(grid, kMaps / "tb3_sandbox.pgm", 0.65, 0.196);
-  // The image holds 7,903 free (254), 870 occupied (0) and 138,683 unknown (205) pixels.
-  EXPECT_EQ(std::count(grid.cells.begin(), grid.cells.end(), Cell::free), 7903);
-  EXPECT_EQ(std::count(grid.cells.begin(), grid.cells.end(), Cell::occupied), 870);
+  EXPECT_EQ(grid.origin, real.origin);
+  expect_cells_match_raster(grid, kMaps / (real.name + ".pgm"), real.occupied_thresh,
+                            real.free_thresh);
+  EXPECT_EQ(std::count(grid.cells.begin(), grid.cells.end(), Cell::occupied), real.occupied_pixels);
 }
 
-TEST(OccupancyMap, ReadsTheDepot) {
-  const auto map = load_occupancy_map(kMaps / "depot.yaml");
-  ASSERT_TRUE(map.ok()) << to_string(map.error());
-  const OccupancyGrid& grid = map.value();
-  EXPECT_EQ(grid.width, 604);
-  EXPECT_EQ(grid.height, 307);
-  EXPECT_EQ(grid.resolution, 0.05);
-  EXPECT_EQ(grid.origin, Vec2(0.0, 0.0));
-  expect_cells_match_raster(grid, kMaps / "depot.pgm", 0.65, 0.25);
-  EXPECT_EQ(std::count(grid.cells.begin(), grid.cells.end(), Cell::occupied), 5947);
-}
+// The TurtleBot3 world's image holds 7,903 free (254), 870 occupied (0) and 138,683 unknown (205)
+// pixels; the depot's 170,587, 5,947 and 8,894.
+INSTANTIATE_TEST_SUITE_P(
+    OccupancyMap, RealMaps,
+    ::testing::Values(RealMap{"tb3_sandbox", 384, 384, Vec2(-10.0, -10.0), 0.65, 0.196, 870},
+                      RealMap{"depot", 604, 307, Vec2(0.0, 0.0), 0.65, 0.25, 5947}),
+    [](const auto& test) { return test.param.name; });
 
 /// A map of small hand-made images in a fresh folder.
 class SmallMap : public testing::TemporaryDirectoryTest {
