@@ -1,11 +1,14 @@
-// Gradient evaluations and simulation steps per second for 1, 2 and 16 obstacles.
+// Gradient evaluations and simulation steps per second for 1, 2 and 16 obstacles, and the
+// distance transform of a map.
 // Run: build/release/bench/core_bench  (Release build; numbers in docs/speed.md).
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "apfield/core/distance_transform.h"
 #include "apfield/core/simulation.h"
 
 namespace apfield {
@@ -62,6 +65,51 @@ BENCHMARK(BM_SimulateIntegrator)->ArgName("obstacles")->Arg(1)->Arg(2)->Arg(16);
 
 void BM_SimulateUnicycle(benchmark::State& state) { simulate_steps(state, UnicycleRobot{}); }
 BENCHMARK(BM_SimulateUnicycle)->ArgName("obstacles")->Arg(1)->Arg(2)->Arg(16);
+
+/// A width × height map: kind 0 is random obstacles over 10 % of the cells; kind 1 is a building,
+/// its outer walls and inner ones every 100 cells, each with a door 20 cells wide.
+std::vector<std::uint8_t> map_mask(int width, int height, int kind) {
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(width) *
+                                 static_cast<std::size_t>(height));
+  const auto cell = [&](int column, int row) -> std::uint8_t& {
+    return mask[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                static_cast<std::size_t>(column)];
+  };
+  if (kind == 0) {
+    std::mt19937_64 random(42);
+    std::bernoulli_distribution occupied(0.1);
+    for (std::uint8_t& c : mask) c = occupied(random) ? 1 : 0;
+    return mask;
+  }
+  for (int row = 0; row < height; ++row) {
+    for (int column = 0; column < width; ++column) {
+      const bool wall =
+          row % 100 == 0 || column % 100 == 0 || row == height - 1 || column == width - 1;
+      const bool door =
+          row % 100 >= 40 && row % 100 < 60 && column % 100 >= 40 && column % 100 < 60;
+      cell(column, row) = wall && !door ? 1 : 0;
+    }
+  }
+  return mask;
+}
+
+void BM_DistanceTransform(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const int height = static_cast<int>(state.range(1));
+  const std::vector<std::uint8_t> mask = map_mask(width, height, static_cast<int>(state.range(2)));
+  for (auto _ : state) {
+    const CellDistances cells = distance_transform(width, height, mask);
+    benchmark::DoNotOptimize(cells.nearest.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(mask.size()));
+}
+BENCHMARK(BM_DistanceTransform)
+    ->ArgNames({"width", "height", "walls"})
+    ->Args({1000, 1700, 0})
+    ->Args({1000, 1700, 1})
+    ->Args({1700, 1000, 0})
+    ->Args({1700, 1000, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace apfield

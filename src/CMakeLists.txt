@@ -28,6 +28,7 @@ add_library(apfield_core
   core/obstacle_index.cpp
   core/controller.cpp
   core/critical_points.cpp
+  core/distance_transform.cpp
   core/error.cpp
   core/field_grid.cpp
   core/outcome.cpp

@@ -76,6 +76,7 @@ apfield_add_test(core_tests
   core/batch_dynamics_test.cpp
   core/batch_simulation_test.cpp
   core/critical_points_test.cpp
+  core/distance_transform_test.cpp
   core/error_test.cpp
   core/field_grid_test.cpp
   core/obstacle_index_test.cpp
