@@ -9,7 +9,7 @@ namespace apfield {
 namespace {
 
 /// The distance, in rows, of a column without occupied cells: larger than any real one, and small
-/// enough that adding 1 and squaring stays inside an int64.
+/// enough that adding 1 does not overflow.
 constexpr std::int32_t kNoRowDistance = std::numeric_limits<std::int32_t>::max() - 1;
 
 std::size_t at(int row, int width, int column) {
@@ -53,87 +53,92 @@ void column_pass(int width, int height, std::span<const std::uint8_t> occupied,
 }
 
 /// ⌊numerator / denominator⌋ for denominator > 0 (C++ division truncates towards 0).
-std::int64_t floor_divide(std::int64_t numerator, std::int64_t denominator) {
-  const std::int64_t quotient = numerator / denominator;
+std::int32_t floor_divide(std::int32_t numerator, std::int32_t denominator) {
+  const std::int32_t quotient = numerator / denominator;
   const bool rounded_up = numerator % denominator != 0 && numerator < 0;
   return rounded_up ? quotient - 1 : quotient;
 }
 
-/// The parabolas of one row: parabola c is (x - c)² + height_squared[c], one per column with an
-/// occupied cell (the same columns in every row).
+/// The parabolas of one row, one per column with an occupied cell (the same columns in every
+/// row): parabola k is (x - columns[k])² + height_squared[k]. Every value and breakpoint fits an
+/// int32 for sides up to kMaxDistanceTransformSide, where the division is the quicker one.
 struct RowParabolas {
   std::span<const std::int32_t> columns;  ///< ascending
-  std::span<const std::int64_t> height_squared;
+  std::vector<std::int32_t> height_squared;
+  std::vector<std::int32_t> source_cell;  ///< the occupied cell each parabola stands for
 
-  std::int64_t value(std::int32_t parabola, std::int64_t x) const {
-    const std::int64_t dx = x - columns[static_cast<std::size_t>(parabola)];
+  std::int32_t value(std::int32_t parabola, std::int32_t x) const {
+    const std::int32_t dx = x - columns[static_cast<std::size_t>(parabola)];
     return dx * dx + height_squared[static_cast<std::size_t>(parabola)];
   }
   /// The last integer x at which parabola `left` is at most parabola `right` (left < right): where
   /// they are equal the one of the lesser column wins.
-  std::int64_t last_win(std::int32_t left, std::int32_t right) const {
-    const std::int64_t l = columns[static_cast<std::size_t>(left)];
-    const std::int64_t r = columns[static_cast<std::size_t>(right)];
-    const std::int64_t numerator = r * r - l * l + height_squared[static_cast<std::size_t>(right)] -
+  std::int32_t last_win(std::int32_t left, std::int32_t right) const {
+    const std::int32_t l = columns[static_cast<std::size_t>(left)];
+    const std::int32_t r = columns[static_cast<std::size_t>(right)];
+    const std::int32_t numerator = (r - l) * (r + l) +
+                                   height_squared[static_cast<std::size_t>(right)] -
                                    height_squared[static_cast<std::size_t>(left)];
     return floor_divide(numerator, 2 * (r - l));
   }
 };
 
-/// Scratch space of the row pass, reused row after row.
+/// The lower envelope of a row's parabolas over x = 0 … width - 1, reused row after row.
 struct Envelope {
-  std::vector<std::int32_t> parabola;  ///< the parabolas of the lower envelope, left to right
-  std::vector<std::int64_t> start;     ///< the first integer x at which each one is the least
+  std::vector<std::int32_t> parabola;  ///< its parabolas, left to right
+  std::vector<std::int32_t> start;     ///< the first integer x at which each one is the least
+  std::size_t size = 0;
 };
 
-/// The lower envelope of the row's parabolas over x = 0 … width - 1, built left to right: a new
-/// parabola removes those it is strictly below at the point where they begin to win, so that the
-/// one of lesser column stays where two are equal.
-void build_envelope(const RowParabolas& row, int width, Envelope& envelope) {
-  envelope.parabola.clear();
-  envelope.start.clear();
+/// Builds the envelope left to right: a new parabola removes those it is strictly below at the
+/// point where they begin to win, so that the one of lesser column stays where two are equal.
+void build_envelope(const RowParabolas& row, std::int32_t width, Envelope& envelope) {
   const auto count = static_cast<std::int32_t>(row.columns.size());
-  for (std::int32_t next = 0; next < count; ++next) {
-    while (!envelope.parabola.empty() &&
-           row.value(envelope.parabola.back(), envelope.start.back()) >
-               row.value(next, envelope.start.back())) {
-      envelope.parabola.pop_back();
-      envelope.start.pop_back();
+  envelope.parabola[0] = 0;
+  envelope.start[0] = 0;
+  std::size_t top = 0;  // the last parabola of the envelope so far
+  for (std::int32_t next = 1; next < count; ++next) {
+    while (row.value(envelope.parabola[top], envelope.start[top]) >
+           row.value(next, envelope.start[top])) {
+      if (top == 0) break;
+      --top;
     }
-    if (envelope.parabola.empty()) {
-      envelope.parabola.push_back(next);
-      envelope.start.push_back(0);
+    const bool replaces_all = top == 0 && row.value(envelope.parabola[0], 0) > row.value(next, 0);
+    if (replaces_all) {
+      envelope.parabola[0] = next;
       continue;
     }
-    const std::int64_t begins = row.last_win(envelope.parabola.back(), next) + 1;
+    const std::int32_t begins = row.last_win(envelope.parabola[top], next) + 1;
     if (begins < width) {
-      envelope.parabola.push_back(next);
-      envelope.start.push_back(begins);
+      ++top;
+      envelope.parabola[top] = next;
+      envelope.start[top] = begins;
     }
   }
+  envelope.size = top + 1;
 }
 
-/// The second pass over one row: the least of the column distances combined with the distance
-/// along the row, and the occupied cell it comes from.
-void row_pass(int row, int width, std::span<const std::int32_t> occupied_columns,
-              std::span<const std::int32_t> nearest_row, std::vector<std::int64_t>& height_squared,
-              Envelope& envelope, CellDistances& out) {
-  height_squared.clear();
-  for (const std::int32_t column : occupied_columns) {
-    const auto rows_away = static_cast<std::int64_t>(out.squared_distance[at(row, width, column)]);
-    height_squared.push_back(rows_away * rows_away);
+/// The second pass over one row: the least of the column distances (which the first pass left in
+/// the row's squared_distance, and their rows in its nearest) combined with the distance along
+/// the row, and the occupied cell it comes from.
+void row_pass(int row, RowParabolas& parabolas, Envelope& envelope, CellDistances& out) {
+  const int width = out.width;
+  for (std::size_t k = 0; k < parabolas.columns.size(); ++k) {
+    const std::size_t cell = at(row, width, parabolas.columns[k]);
+    const std::int32_t rows_away = out.squared_distance[cell];
+    parabolas.height_squared[k] = rows_away * rows_away;
+    parabolas.source_cell[k] =
+        static_cast<std::int32_t>(at(out.nearest[cell], width, parabolas.columns[k]));
   }
-  const RowParabolas parabolas{.columns = occupied_columns, .height_squared = height_squared};
   build_envelope(parabolas, width, envelope);
-  std::size_t piece = envelope.parabola.size() - 1;
-  for (int x = width - 1; x >= 0; --x) {
-    while (envelope.start[piece] > x) --piece;
+  const std::size_t first = at(row, width, 0);
+  std::size_t piece = 0;
+  for (std::int32_t x = 0; x < width; ++x) {
+    while (piece + 1 < envelope.size && envelope.start[piece + 1] <= x) ++piece;
     const std::int32_t parabola = envelope.parabola[piece];
-    const std::int32_t column = occupied_columns[static_cast<std::size_t>(parabola)];
-    const std::size_t cell = at(row, width, x);
-    out.squared_distance[cell] = static_cast<std::int32_t>(parabolas.value(parabola, x));
-    out.nearest[cell] =
-        static_cast<std::int32_t>(at(nearest_row[static_cast<std::size_t>(column)], width, column));
+    out.squared_distance[first + static_cast<std::size_t>(x)] = parabolas.value(parabola, x);
+    out.nearest[first + static_cast<std::size_t>(x)] =
+        parabolas.source_cell[static_cast<std::size_t>(parabola)];
   }
 }
 
@@ -148,10 +153,9 @@ CellDistances distance_transform(int width, int height, std::span<const std::uin
                     .height = height,
                     .squared_distance = std::vector<std::int32_t>(cells),
                     .nearest = std::vector<std::int32_t>(cells)};
-  // The column pass leaves its distances in squared_distance, which the row pass overwrites row
-  // by row, and its rows in nearest_rows.
-  std::vector<std::int32_t> nearest_rows(cells);
-  column_pass(width, height, occupied, out.squared_distance, nearest_rows);
+  // The column pass leaves its distances in squared_distance and its rows in nearest, which the
+  // row pass overwrites row by row.
+  column_pass(width, height, occupied, out.squared_distance, out.nearest);
   std::vector<std::int32_t> occupied_columns;
   for (int column = 0; column < width && height > 0; ++column) {
     if (out.squared_distance[at(0, width, column)] < kNoRowDistance) {
@@ -163,13 +167,13 @@ CellDistances distance_transform(int width, int height, std::span<const std::uin
     std::fill(out.nearest.begin(), out.nearest.end(), kNoOccupiedCell);
     return out;
   }
-  std::vector<std::int64_t> height_squared;
-  Envelope envelope;
-  for (int row = 0; row < height; ++row) {
-    const std::span<const std::int32_t> row_nearest(nearest_rows.data() + at(row, width, 0),
-                                                    static_cast<std::size_t>(width));
-    row_pass(row, width, occupied_columns, row_nearest, height_squared, envelope, out);
-  }
+  const std::size_t count = occupied_columns.size();
+  RowParabolas parabolas{.columns = occupied_columns,
+                         .height_squared = std::vector<std::int32_t>(count),
+                         .source_cell = std::vector<std::int32_t>(count)};
+  Envelope envelope{.parabola = std::vector<std::int32_t>(count),
+                    .start = std::vector<std::int32_t>(count)};
+  for (int row = 0; row < height; ++row) row_pass(row, parabolas, envelope, out);
   return out;
 }
 
