@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "platform.h"
+
 namespace apfield {
 namespace {
 
@@ -50,6 +52,16 @@ void column_pass(int width, int height, std::span<const std::uint8_t> occupied,
       }
     }
   }
+}
+
+/// `size` zeros, in huge pages where the system gives them: a map's grid is megabytes, and on a
+/// virtual machine faulting it in 4 KiB pages took as long as the transform itself.
+std::vector<std::int32_t> huge_page_vector(std::size_t size) {
+  std::vector<std::int32_t> values;
+  values.reserve(size);
+  detail::advise_huge_pages(values.data(), size * sizeof(std::int32_t));
+  values.resize(size);
+  return values;
 }
 
 /// ⌊numerator / denominator⌋ for denominator > 0 (C++ division truncates towards 0).
@@ -151,8 +163,8 @@ CellDistances distance_transform(int width, int height, std::span<const std::uin
   const std::size_t cells = occupied.size();
   CellDistances out{.width = width,
                     .height = height,
-                    .squared_distance = std::vector<std::int32_t>(cells),
-                    .nearest = std::vector<std::int32_t>(cells)};
+                    .squared_distance = huge_page_vector(cells),
+                    .nearest = huge_page_vector(cells)};
   // The column pass leaves its distances in squared_distance and its rows in nearest, which the
   // row pass overwrites row by row.
   column_pass(width, height, occupied, out.squared_distance, out.nearest);
