@@ -10,8 +10,7 @@
 namespace apfield {
 namespace {
 
-/// The distance, in rows, of a column without occupied cells: larger than any real one, and small
-/// enough that adding 1 does not overflow.
+/// The distance, in rows, of a column without occupied cells: larger than any real one.
 constexpr std::int32_t kNoRowDistance = std::numeric_limits<std::int32_t>::max() - 1;
 
 std::size_t at(int row, int width, int column) {
@@ -20,9 +19,9 @@ std::size_t at(int row, int width, int column) {
 }
 
 /// The first pass: per cell, the distance in rows to the nearest occupied cell of its column
-/// (into `rows_away`) and that cell's row (into `nearest_row`). It sweeps down then up the whole
-/// grid a row at a time, so that the inner loops run along memory. On a tie the upward sweep
-/// keeps what the downward one found: the lesser row.
+/// (into `rows_away`) and that cell's row (into `nearest_row`). It sweeps the whole grid from row 0
+/// to the last and back, a row at a time, so that the inner loops run along memory. On a tie the
+/// sweep back keeps what the first one found: the lesser row.
 void column_pass(int width, int height, std::span<const std::uint8_t> occupied,
                  std::vector<std::int32_t>& rows_away, std::vector<std::int32_t>& nearest_row) {
   for (int row = 0; row < height; ++row) {

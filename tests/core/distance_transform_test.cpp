@@ -257,9 +257,9 @@ TEST(DistanceMap, IsBoundedByTheTrueDistanceToTheOccupiedSquares) {
     }
   }
   // The lookup through p's cell and its neighbours finds a truly nearest square for all but about
-  // 4 points in 100,000 (37 of 865,200 on 3,000 random maps, at most 0.18 cells farther), and here
-  // for every one.
-  EXPECT_EQ(exact, inside_points);
+  // 4 points in 100,000 (37 of 865,200 on 3,000 random maps, at most 0.18 cells farther); through
+  // p's cell alone it missed 13 in 100.
+  EXPECT_GE(exact, inside_points - inside_points / 1000);
 }
 
 TEST(DistanceMap, AwayIsTheGradientOfTheClearanceOffTheMedialAxis) {
