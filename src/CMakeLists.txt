@@ -29,6 +29,7 @@ add_library(apfield_core
   core/occupancy_grid.cpp
   core/controller.cpp
   core/critical_points.cpp
+  core/distance_transform.cpp
   core/error.cpp
   core/field_grid.cpp
   core/outcome.cpp
