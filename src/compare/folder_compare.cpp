@@ -3,7 +3,7 @@
 #include <set>
 #include <system_error>
 
-#include "parallel.h"
+#include "apfield/core/parallel.h"
 
 namespace apfield {
 namespace {
@@ -115,7 +115,7 @@ Result<FolderComparison, Error> compare_folders(const fs::path& baseline, const 
   FolderComparison folders{.baseline = baseline, .results = results, .tolerance = tolerance};
   folders.images.resize(every.size());
   const std::vector<fs::path> relatives(every.begin(), every.end());
-  detail::for_each_index(relatives.size(), options.threads, [&](std::size_t i) {
+  for_each_index(relatives.size(), options.threads, [&](std::size_t i) {
     const fs::path& relative = relatives[i];
     if (!actual.value().contains(relative)) {
       folders.images[i] = {relative, ImageVerdict::missing, {}, "only in the baseline: no result"};

@@ -11,12 +11,12 @@
 #include "compare_images.h"
 #include "file_copy.h"
 #include "markup.h"
-#include "parallel.h"
 #include <fcntl.h>
 #include <sys/stat.h>
 
 #include "apfield/compare/folder_summary.h"
 #include "apfield/core/number_format.h"
+#include "apfield/core/parallel.h"
 
 namespace apfield {
 namespace {
@@ -207,7 +207,7 @@ std::optional<Error> write_folder_report(const FolderComparison& folders,
 
   std::vector<ShownImages> shown(folders.images.size());
   std::vector<std::optional<Error>> errors(folders.images.size());
-  detail::for_each_index(folders.images.size(), 0, [&](std::size_t i) {
+  for_each_index(folders.images.size(), 0, [&](std::size_t i) {
     if (folders.images[i].verdict == ImageVerdict::pass) return;
     auto staged_images = stage_images(folders, folders.images[i], staged);
     if (staged_images) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cassert>
 #include <charconv>
 #include <cstring>
@@ -10,13 +9,13 @@
 #include <limits>
 #include <span>
 #include <sstream>
-#include <thread>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
 
 #include "apfield/core/number_format.h"
 #include "apfield/core/outcome.h"
+#include "apfield/core/parallel.h"
 
 namespace apfield {
 namespace {
@@ -411,21 +410,12 @@ Result<BasinMap, Error> merge_shards(const ShardSet& set, StagedFile* csv) {
     offsets.push_back(offsets.back() + identity.bytes - header.size());
   }
   std::vector<std::optional<Error>> failures(set.files.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t k = next++; k < set.files.size(); k = next++) {
-      const IndexRange range = shard_range(cells, set.identities[k].shard);
-      failures[k] =
-          merge_shard(set.files[k], set.identities[k],
-                      std::span(map.cells).subspan(range.begin, range.size()), csv, offsets[k]);
-    }
-  };
-  {
-    const std::size_t threads =
-        std::min<std::size_t>(set.files.size(), std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::jthread> workers;
-    for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
-  }
+  for_each_index(set.files.size(), 0, [&](std::size_t k) {
+    const IndexRange range = shard_range(cells, set.identities[k].shard);
+    failures[k] =
+        merge_shard(set.files[k], set.identities[k],
+                    std::span(map.cells).subspan(range.begin, range.size()), csv, offsets[k]);
+  });
   for (std::optional<Error>& failure : failures) {
     if (failure) return *std::move(failure);
   }

@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace apfield::detail {
+namespace apfield {
 
 /// Calls `work(i)` for every i in [0, count) on up to `threads` threads (0: one per hardware
 /// thread), each taking the next index as it finishes one; returns once all are done. `work`
@@ -36,4 +36,4 @@ void for_each_index(std::size_t count, unsigned threads, const Work& work) {
   }
 }
 
-}  // namespace apfield::detail
+}  // namespace apfield
