@@ -25,6 +25,7 @@ add_library(apfield_core
   core/metric.cpp
   core/number_format.cpp
   core/obstacle.cpp
+  core/obstacle_map.cpp
   core/obstacle_index.cpp
   core/occupancy_grid.cpp
   core/controller.cpp
@@ -37,7 +38,7 @@ add_library(apfield_core
   core/platform.cpp
   core/potential.cpp
   core/robot.cpp
-  core/scenario.cpp
+  core/workspace.cpp
   core/sweep_simulation.cpp
   core/simulation.cpp
   core/trajectory.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "apfield/core/obstacle_index.h"
 
@@ -164,6 +165,26 @@ int vortex_sense(const Disc& disc, const Vec2& goal, const Vec2& p) {
 bool touches_any(std::span<const Disc> obstacles, const Vec2& p) {
   return std::any_of(obstacles.begin(), obstacles.end(),
                      [&p](const Disc& disc) { return touches(disc, p); });
+}
+
+bool touches_any(const Environment& environment, const Vec2& p) {
+  const double r = environment.robot_radius;
+  const auto touches_grown = [&](const Disc& disc) { return touches(grown(disc, r), p); };
+  const auto touches_polygon = [&](const Polygon& polygon) { return clearance(polygon, p) <= r; };
+  return std::any_of(environment.obstacles.begin(), environment.obstacles.end(), touches_grown) ||
+         std::any_of(environment.polygons.begin(), environment.polygons.end(), touches_polygon) ||
+         (environment.map && environment.map->distances.clearance(p) <= r);
+}
+
+double least_clearance(const Environment& environment, const Vec2& p) {
+  const double r = environment.robot_radius;
+  double least = std::numeric_limits<double>::infinity();
+  for (const Disc& disc : environment.obstacles)
+    least = std::min(least, clearance(grown(disc, r), p));
+  for (const Polygon& polygon : environment.polygons)
+    least = std::min(least, clearance(polygon, p) - r);
+  if (environment.map) least = std::min(least, environment.map->distances.clearance(p) - r);
+  return least;
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "apfield/core/vec2.h"
 
 namespace apfield {
@@ -19,5 +21,26 @@ bool touches(const Disc& disc, const Vec2& p);
 /// The vector from the nearest point of the disc's rim to p, (p - c)/|p - c| * (|p - c| - R),
 /// computed in the lab's order of operations. Precondition: p is not the centre.
 Vec2 rim_offset(const Disc& disc, const Vec2& p);
+
+/// The disc a robot of radius `robot_radius` (m, >= 0) cannot let its centre enter: the same
+/// centre, the radius grown by the robot's. A robot of radius 0 gets the disc itself, to the bit.
+Disc grown(const Disc& disc, double robot_radius);
+
+/// A simple polygon obstacle: its edges meet only at shared vertices. The vertices go round it
+/// in either orientation, the edge from the last vertex back to the first implied.
+struct Polygon {
+  std::vector<Vec2> vertices;  ///< m, at least 3, no two consecutive ones equal
+};
+
+/// The point of the polygon's boundary (its edges) nearest p; on a tie, the one on the edge that
+/// starts at the lowest vertex index. Precondition: at least 3 vertices.
+Vec2 nearest_boundary_point(const Polygon& polygon, const Vec2& p);
+
+/// True when p is inside the polygon or on its boundary.
+bool encloses(const Polygon& polygon, const Vec2& p);
+
+/// Signed distance from p to the polygon's boundary, m: positive outside, zero on an edge,
+/// negative inside.
+double clearance(const Polygon& polygon, const Vec2& p);
 
 }  // namespace apfield

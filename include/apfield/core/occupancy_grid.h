@@ -4,8 +4,8 @@
 #include <optional>
 #include <vector>
 
-#include "apfield/core/scenario.h"
 #include "apfield/core/vec2.h"
+#include "apfield/core/workspace.h"
 
 namespace apfield {
 

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <span>
 #include <variant>
 #include <vector>
 
 #include "apfield/core/obstacle.h"
+#include "apfield/core/obstacle_map.h"
 #include "apfield/core/vec2.h"
 
 namespace apfield {
@@ -83,9 +85,17 @@ using PotentialTerm =
                  KhatibRepulsion, GeCuiRepulsion, VortexTerm, NavigationFunction>;
 
 /// Where the robot is going and what it must avoid: what every potential term is evaluated against.
+///
+/// Its obstacles are numbered discs first, then polygons, then the map (one obstacle, when there
+/// is one): the order of the per-obstacle clearances and of a vortex's senses. Every distance to
+/// an obstacle is measured from the robot's rim: from the disc grown by the robot's radius, and
+/// for polygons and the map the distance to their nearest point less the radius.
 struct Environment {
-  Vec2 goal = Vec2::Zero();     ///< goal position, m
-  std::vector<Disc> obstacles;  ///< any number, possibly none
+  Vec2 goal = Vec2::Zero();                ///< goal position, m
+  std::vector<Disc> obstacles;             ///< discs, any number, possibly none
+  std::vector<Polygon> polygons;           ///< any number, possibly none
+  std::shared_ptr<const ObstacleMap> map;  ///< null without a map
+  double robot_radius = 0.0;               ///< m, >= 0; 0 is the lab's point robot
 };
 
 /// The potential U as a sum of weighted terms over one environment.
@@ -130,5 +140,14 @@ std::optional<Vec2> gradient(const PotentialField& field, const Vec2& p,
 
 /// True when p is inside or on the rim of any of the obstacles.
 bool touches_any(std::span<const Disc> obstacles, const Vec2& p);
+
+/// True when a robot centred at p overlaps or touches any obstacle of the environment (its discs,
+/// polygons and map), its rim included.
+bool touches_any(const Environment& environment, const Vec2& p);
+
+/// The least distance from the rim of a robot centred at p to any obstacle of the environment, m:
+/// negative where the robot overlaps a disc or a polygon, at most 0 where its centre is in an
+/// obstacle cell of the map; infinite without obstacles.
+double least_clearance(const Environment& environment, const Vec2& p);
 
 }  // namespace apfield

@@ -1,4 +1,4 @@
-#include "apfield/core/scenario.h"
+#include "apfield/core/workspace.h"
 
 namespace apfield {
 
