@@ -14,8 +14,9 @@ struct ReportSection {
 
 /// The section a scenario file belongs to, by the start of its name: the reference report's
 /// sketches, figures and studies first (sketch, fig, study, potential), then its 3D views
-/// (surface), the studies at scale (sweep, basin), and the remedies beyond the lab (beyond). A
-/// sketch explains the geometry the figures use, so it opens its section.
+/// (surface), the studies at scale (sweep, basin), the remedies beyond the lab (beyond), and the
+/// runs on real occupancy maps (map). A sketch explains the geometry the figures use, so it opens
+/// its section.
 ReportSection report_section(std::string_view stem);
 
 }  // namespace apfield::detail
