@@ -133,8 +133,11 @@ add_library(apfield_io
   io/key_path.cpp
   io/map_image.cpp
   io/map_png_reader.cpp
+  io/map_section.cpp
   io/occupancy_map.cpp
   io/pgm_reader.cpp
+  io/placement.cpp
+  io/polygon_shape.cpp
   io/study_output.cpp
   io/sweep_section.cpp
   io/run_output.cpp

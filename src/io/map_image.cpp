@@ -1,5 +1,6 @@
 #include "map_image.h"
 
+#include "apfield/core/distance_transform.h"
 #include "apfield/io/occupancy_map.h"
 
 namespace apfield::detail {
@@ -14,6 +15,13 @@ std::optional<std::string> check_map_image_size(std::uint64_t width, std::uint64
   if (too_large) {
     return "claims " + std::to_string(width) + " x " + std::to_string(height) +
            " pixels, more than the limit of " + std::to_string(kMaxMapCells) + " map cells";
+  }
+  // A strip within the cell limit can still be too long for the distance transform's integers.
+  const auto side = static_cast<std::uint64_t>(kMaxDistanceTransformSide);
+  if (width > side || height > side) {
+    return "is " + std::to_string(width) + " x " + std::to_string(height) +
+           " pixels, more than the limit of " + std::to_string(side) +
+           " cells a side (the distance to its obstacles is computed in 32-bit integers)";
   }
   return std::nullopt;
 }

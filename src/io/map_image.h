@@ -26,7 +26,8 @@ class ImageRowSink {
 };
 
 /// What is wrong with an image of `width` x `height` pixels as a map: none, or too few or too
-/// many cells (kMaxMapCells). Checked on the header's claim, before anything is allocated.
+/// many cells (kMaxMapCells), or a side longer than kMaxDistanceTransformSide. Checked on the
+/// header's claim, before anything is allocated.
 std::optional<std::string> check_map_image_size(std::uint64_t width, std::uint64_t height);
 
 }  // namespace apfield::detail

@@ -53,6 +53,22 @@ std::string point_text(const Vec2& p) {
   return "(" + fixed(p.x(), 4) + ", " + fixed(p.y(), 4) + ")";
 }
 
+/// Each obstacle as the summary names it, in the environment's order (discs, polygons, the map),
+/// which is the file's.
+std::vector<std::string> obstacle_names(const Environment& environment) {
+  std::vector<std::string> names;
+  for (const Disc& disc : environment.obstacles) {
+    names.push_back("obstacles[" + std::to_string(names.size()) + "] at " +
+                    point_text(disc.center));
+  }
+  for (const Polygon& polygon : environment.polygons) {
+    names.push_back("obstacles[" + std::to_string(names.size()) + "], a polygon of " +
+                    std::to_string(polygon.vertices.size()) + " vertices");
+  }
+  if (environment.map) names.emplace_back("the map");
+  return names;
+}
+
 nlohmann::ordered_json critical_points_json(const std::vector<CriticalPoint>& critical_points) {
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const CriticalPoint& point : critical_points) {
@@ -166,10 +182,9 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
     text += "  moving without approaching the goal from t = " + fixed(result.outcome_step * dt, 2) +
             " s\n";
   }
-  const std::vector<Disc>& obstacles = scenario.simulation.field.environment.obstacles;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    text += "  min clearance " + fixed(m.min_clearance[i], 4) + " m to obstacles[" +
-            std::to_string(i) + "] at " + point_text(obstacles[i].center) + "\n";
+  const std::vector<std::string> obstacles = obstacle_names(scenario.simulation.field.environment);
+  for (std::size_t i = 0; i < m.min_clearance.size(); ++i) {
+    text += "  min clearance " + fixed(m.min_clearance[i], 4) + " m to " + obstacles[i] + "\n";
   }
   text += "  path length " + fixed(m.path_length, 4) + " m";
   text += m.path_ratio ? " (" + fixed(*m.path_ratio, 3) + " x the straight line)\n" : "\n";

@@ -6,6 +6,9 @@
 #include <system_error>
 
 #include "figure_section.h"
+#include "map_section.h"
+#include "placement.h"
+#include "polygon_shape.h"
 #include "sweep_section.h"
 #include "yaml_reader.h"
 
@@ -14,6 +17,7 @@
 namespace apfield {
 namespace {
 
+using detail::MapCache;
 using detail::YamlReader;
 
 std::string describe_point(const Vec2& p) {
@@ -25,29 +29,40 @@ std::string describe_workspace(const Workspace& w) {
          shortest(w.y_max) + "]";
 }
 
-/// Reads one scenario document; each member reads one section of the schema.
+/// Reads one scenario document; each member reads one section of the schema. Its maps come from
+/// `maps`, which the readers of one document's variants and sweep runs share.
 class ScenarioReader {
  public:
-  explicit ScenarioReader(const std::string& file_name) : yaml_(file_name) {}
+  ScenarioReader(const std::string& file_name, MapCache& maps) : yaml_(file_name), maps_(maps) {}
 
   Scenario read(const YAML::Node& root) {
     if (!root.IsDefined() || root.IsNull()) {
       yaml_.fail_at(YAML::Mark::null_mark(),
-                    "the file is empty; a scenario is a mapping with keys workspace, goal, "
-                    "obstacles and robot (see docs/scenarios.md)");
+                    "the file is empty; a scenario is a mapping with keys workspace (or map), "
+                    "goal, obstacles and robot (see docs/scenarios.md)");
     }
     yaml_.expect_keys(root, "",
-                      {"title", "workspace", "goal", "obstacles", "robot", "potential",
+                      {"title", "workspace", "map", "goal", "obstacles", "robot", "potential",
                        "simulation", "figure", "sweep", "basin"});
     Scenario scenario;
     if (root["title"]) scenario.title = yaml_.text(root["title"], "title");
-    scenario.workspace = read_workspace(yaml_.required(root, "", "workspace"));
     Environment& environment = scenario.simulation.field.environment;
-    environment.obstacles = read_obstacles(yaml_.required(root, "", "obstacles"));
+    if (root["map"]) environment.map = detail::read_map_section(yaml_, root["map"], maps_);
+    // A map's extent is the workspace unless the file says otherwise; without one it is required.
+    scenario.workspace = environment.map && !root["workspace"]
+                             ? grid_extent(environment.map->grid)
+                             : read_workspace(yaml_.required(root, "", "workspace"));
+    if (root["obstacles"] || !environment.map) {
+      read_obstacles(yaml_.required(root, "", "obstacles"), environment);
+    }
+    const YAML::Node robot = yaml_.required(root, "", "robot");
+    if (robot.IsMap() && robot["radius"]) {
+      environment.robot_radius = yaml_.non_negative(robot["radius"], "robot.radius");
+    }
     const YAML::Node goal = yaml_.required(root, "", "goal");
     environment.goal = yaml_.point(goal, "goal");
     check_free(goal, "goal", environment.goal, scenario);
-    read_robot(yaml_.required(root, "", "robot"), scenario);
+    read_robot(robot, scenario);
     scenario.simulation.field.terms = read_potential(root["potential"], scenario);
     if (root["simulation"]) scenario.simulation.settings = read_settings(root["simulation"]);
     saturate_by_default(root["robot"], scenario.simulation);
@@ -65,10 +80,13 @@ class ScenarioReader {
     return workspace;
   }
 
-  std::vector<Disc> read_obstacles(const YAML::Node& node) const {
+  /// The discs and polygons of `obstacles:`, into `environment`. The discs come first, so that
+  /// the file's numbering of its obstacles is the environment's (discs, polygons, the map).
+  void read_obstacles(const YAML::Node& node, Environment& environment) const {
     if (!node.IsSequence()) {
       yaml_.fail(node, "obstacles",
-                 "expected a list of {center: [x, y], radius: R} (or [] for none), got " +
+                 "expected a list of discs {center: [x, y], radius: R} and polygons "
+                 "{polygon: [[x, y], ...]} (or [] for none), got " +
                      detail::describe(node));
     }
     if (node.size() > kMaxObstacles) {
@@ -76,29 +94,53 @@ class ScenarioReader {
                  std::to_string(node.size()) + " obstacles is more than the limit of " +
                      std::to_string(kMaxObstacles) + " (each costs work at every step)");
     }
-    std::vector<Disc> obstacles;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
       const YAML::Node entry = node[i];
+      if (entry.IsMap() && entry["polygon"]) {
+        yaml_.expect_keys(entry, path, {"polygon"});
+        environment.polygons.push_back(read_polygon(entry["polygon"], path + ".polygon"));
+        continue;
+      }
       yaml_.expect_keys(entry, path, {"center", "radius"});
-      obstacles.push_back(
+      if (!environment.polygons.empty()) {
+        yaml_.fail(entry, path,
+                   "a disc after a polygon: list the discs first, then the polygons (clearances "
+                   "and vortex senses number the obstacles discs first, as the file must)");
+      }
+      environment.obstacles.push_back(
           {yaml_.point(yaml_.required(entry, path, "center"), path + ".center"),
            yaml_.non_negative(yaml_.required(entry, path, "radius"), path + ".radius")});
     }
-    return obstacles;
   }
 
-  /// Fails when p, read from `node`, is inside an obstacle or outside the workspace.
+  Polygon read_polygon(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsSequence()) {
+      yaml_.fail(node, path,
+                 "expected a list of vertices [[x, y], ...], got " + detail::describe(node));
+    }
+    if (node.size() > detail::kMaxPolygonVertices) {
+      yaml_.fail(node, path,
+                 std::to_string(node.size()) + " vertices is more than the limit of " +
+                     std::to_string(detail::kMaxPolygonVertices) +
+                     " (its edges are checked pairwise for crossings)");
+    }
+    Polygon polygon;
+    for (std::size_t k = 0; k < node.size(); ++k) {
+      polygon.vertices.push_back(yaml_.point(node[k], path + "[" + std::to_string(k) + "]"));
+    }
+    if (const auto problem = detail::polygon_problem(polygon.vertices)) {
+      yaml_.fail(node, path, *problem);
+    }
+    return polygon;
+  }
+
+  /// Fails when a robot centred at p, read from `node`, would overlap an obstacle, or when p is
+  /// outside the workspace.
   void check_free(const YAML::Node& node, const std::string& path, const Vec2& p,
                   const Scenario& scenario) const {
-    const std::vector<Disc>& obstacles = scenario.simulation.field.environment.obstacles;
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (touches(obstacles[i], p)) {
-        yaml_.fail(node, path,
-                   describe_point(p) + " is inside obstacles[" + std::to_string(i) + "] (centre " +
-                       describe_point(obstacles[i].center) + ", radius " +
-                       shortest(obstacles[i].radius) + ")");
-      }
+    if (const auto problem = detail::placement_problem(scenario.simulation.field.environment, p)) {
+      yaml_.fail(node, path, *problem);
     }
     if (!contains(scenario.workspace, p)) {
       yaml_.fail(node, path,
@@ -108,8 +150,9 @@ class ScenarioReader {
   }
 
   void read_robot(const YAML::Node& node, Scenario& scenario) const {
-    yaml_.expect_keys(node, "robot",
-                      {"model", "start", "gains", "controller", "limits", "dead_band", "offset"});
+    yaml_.expect_keys(
+        node, "robot",
+        {"model", "radius", "start", "gains", "controller", "limits", "dead_band", "offset"});
     const std::string model = yaml_.choice(yaml_.required(node, "robot", "model"), "robot.model",
                                            {"integrator", "unicycle"});
     const bool unicycle = model == "unicycle";
@@ -255,6 +298,13 @@ class ScenarioReader {
     }
     if (shape == "navigation_function") {
       yaml_.expect_keys(node, path, {"shape", "k", "bound"});
+      const Environment& environment = scenario.simulation.field.environment;
+      if (environment.map || !environment.polygons.empty()) {
+        yaml_.fail(node["shape"], path + ".shape",
+                   std::string("the navigation function is defined among discs only, and this "
+                               "scenario has ") +
+                       (environment.map ? "a map" : "polygons"));
+      }
       return read_navigation_function(node, path, scenario);
     }
     yaml_.expect_keys(node, path, {"shape", "weight"});
@@ -272,15 +322,19 @@ class ScenarioReader {
         yaml_.point(yaml_.required(bound, path + ".bound", "center"), path + ".bound.center"),
         yaml_.positive(yaml_.required(bound, path + ".bound", "radius"), path + ".bound.radius")};
     const Environment& environment = scenario.simulation.field.environment;
+    // The robot's rim, and every disc grown by the robot's radius, must lie inside the bound.
+    const double r = environment.robot_radius;
     auto inside = [&](const Vec2& p, double margin) {
       return (p - nf.bound.center).norm() + margin < nf.bound.radius;
     };
-    if (!inside(environment.goal, 0.0) || !inside(scenario.simulation.start.position, 0.0)) {
+    if (!inside(environment.goal, r) || !inside(scenario.simulation.start.position, r)) {
       yaml_.fail(bound, path + ".bound",
-                 "the goal and the start must lie inside the bounding disc");
+                 r > 0.0
+                     ? "the robot at the goal and at the start must lie inside the bounding disc"
+                     : "the goal and the start must lie inside the bounding disc");
     }
     for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
-      if (!inside(environment.obstacles[i].center, environment.obstacles[i].radius)) {
+      if (!inside(environment.obstacles[i].center, environment.obstacles[i].radius + r)) {
         yaml_.fail(bound, path + ".bound",
                    "obstacles[" + std::to_string(i) + "] is not inside the bounding disc");
       }
@@ -404,6 +458,7 @@ class ScenarioReader {
   }
 
   YamlReader yaml_;
+  MapCache& maps_;
 };
 
 BasinSpec read_basin(const YamlReader& yaml, const YAML::Node& node, const Scenario& scenario) {
@@ -504,7 +559,8 @@ std::optional<BasinRule> broken_basin_rule(const Scenario& scenario, bool headin
 
 Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
                                                         const std::string& file_name,
-                                                        const SweepRequest& sweep) {
+                                                        const SweepRequest& sweep,
+                                                        const std::filesystem::path& folder) {
   if (yaml.size() > kMaxScenarioFileBytes) return size_error(file_name, yaml.size());
   if (const auto bad = first_invalid_utf8(yaml)) {
     return file_error(file_name, "not UTF-8 text (byte " + std::to_string(*bad + 1) +
@@ -513,9 +569,11 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
   try {
     const YAML::Node root = YAML::Load(std::string(yaml));
     const YamlReader yaml_reader(file_name);
+    MapCache maps(folder);
     ScenarioDocument document;
     document.text = std::string(yaml);
-    document.scenario = ScenarioReader(file_name).read(root);
+    document.folder = folder;
+    document.scenario = ScenarioReader(file_name, maps).read(root);
     const bool sweeps = root["sweep"] || !sweep.sets.empty();
     check_one_study(yaml_reader, root, sweeps);
     const YAML::Node absent(YAML::NodeType::Undefined);
@@ -524,7 +582,7 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
       document.figure = detail::read_figure_section(yaml_reader, figure, document.scenario);
     const YAML::Node vary = figure ? figure["vary"] : absent;
     const auto read = [&](const YAML::Node& variant) {
-      return ScenarioReader(file_name).read(variant);
+      return ScenarioReader(file_name, maps).read(variant);
     };
     if (vary) {
       VariedRuns varied{detail::varied_key(yaml_reader, vary), {}};
@@ -543,6 +601,7 @@ Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
         document.figure.basin_coloring = read_basin_coloring(yaml_reader, color);
       }
     }
+    document.maps = maps.maps();
     return document;
   } catch (const detail::ReadFailure& failure) {
     return failure.error;
@@ -566,7 +625,7 @@ Result<ScenarioDocument, Error> load_scenario_document(const std::filesystem::pa
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) return file_error(path, "cannot read the file");
-  return parse_scenario_document(text.str(), path.string(), sweep);
+  return parse_scenario_document(text.str(), path.string(), sweep, path.parent_path());
 }
 
 Result<Scenario, Error> parse_scenario(std::string_view yaml, const std::string& file_name) {

@@ -243,15 +243,37 @@ Metric read_metric(const Origin& origin, const std::string& name) {
   origin.fail("'" + name + "' is not a metric; the metrics are " + names);
 }
 
-/// The most obstacles one run can hold: the file's, or the longest list a swept `obstacles` sets.
+/// What a list of obstacles costs a run to hold: a disc counts 1, a polygon its vertices.
+std::size_t obstacle_weight(const YAML::Node& obstacles) {
+  std::size_t weight = 0;
+  for (const YAML::Node& entry : obstacles) {
+    const YAML::Node polygon = entry.IsMap() ? entry["polygon"] : YAML::Node();
+    weight += polygon.IsDefined() && polygon.IsSequence() ? polygon.size() : 1;
+  }
+  return weight;
+}
+
+/// The most obstacles one run can hold, polygons counted by their vertices: the file's, or the
+/// heaviest list a swept `obstacles` sets, and a swept polygon's vertices beside them.
 std::size_t most_obstacles(const YAML::Node& root, const std::vector<SweepAxis>& axes,
                            const std::vector<std::vector<YAML::Node>>& values) {
-  std::size_t most = root["obstacles"].size();
+  std::size_t most = obstacle_weight(root["obstacles"]);
+  std::size_t swept_polygons = 0;
+  static const std::regex polygon(R"(obstacles\[\d+\]\.polygon)");
   for (std::size_t a = 0; a < axes.size(); ++a) {
-    if (axes[a].key != "obstacles") continue;
-    for (const YAML::Node& value : values[a]) most = std::max(most, value.size());
+    const bool polygon_axis = std::regex_match(axes[a].key, polygon);
+    if (axes[a].key != "obstacles" && !polygon_axis) continue;
+    std::size_t heaviest = 0;
+    for (const YAML::Node& value : values[a]) {
+      heaviest = std::max(heaviest, polygon_axis ? value.size() : obstacle_weight(value));
+    }
+    if (polygon_axis) {
+      swept_polygons += heaviest;
+    } else {
+      most = std::max(most, heaviest);
+    }
   }
-  return most;
+  return most + swept_polygons;
 }
 
 }  // namespace
@@ -311,7 +333,8 @@ SweepPlan read_sweep(const YamlReader& yaml, const YAML::Node& root, const Scena
   if (runs * most_obstacles(root, plan.axes, values) > kMaxSweepObstacles) {
     origins.back().fail("the sweep's " + std::to_string(runs) + " runs would hold more than " +
                         std::to_string(kMaxSweepObstacles) +
-                        " obstacles in all, the limit (each run keeps its own copy of them)");
+                        " obstacles in all (a polygon counting its vertices), the limit (each run "
+                        "keeps its own copy of them)");
   }
   std::vector<std::vector<PathStep>> steps;
   for (const SweepAxis& axis : plan.axes) steps.push_back(parse_key_path(axis.key));

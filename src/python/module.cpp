@@ -84,9 +84,10 @@ std::string study_name(const ScenarioStudy& study) {
 
 std::string scenario_repr(const LoadedScenario& loaded) {
   const Scenario& scenario = loaded.document.scenario;
+  const Environment& environment = scenario.simulation.field.environment;
   return "<apfield.Scenario " + loaded.file + ": " + robot_name(scenario) + ", " +
-         std::to_string(scenario.simulation.field.environment.obstacles.size()) + " obstacles, " +
-         study_name(loaded.document.study) + ">";
+         std::to_string(environment.obstacles.size() + environment.polygons.size()) + " obstacles" +
+         (environment.map ? " and a map, " : ", ") + study_name(loaded.document.study) + ">";
 }
 
 /// Bad input unless `low <= value <= high`, worded for the argument `name`.
@@ -155,9 +156,10 @@ std::vector<Run> sweep(const ScenarioHandle& loaded, const py::dict& set,
                        const py::object& progress) {
   SweepRequest request;
   for (const auto& [key, values] : set) request.sets.push_back(set_option(key, values));
-  ScenarioDocument document = value_or_raise(sweep_document(
-      value_or_raise(parse_scenario_document(loaded->document.text, loaded->file, request)),
-      loaded->file));
+  ScenarioDocument document = value_or_raise(
+      sweep_document(value_or_raise(parse_scenario_document(loaded->document.text, loaded->file,
+                                                            request, loaded->document.folder)),
+                     loaded->file));
   const auto plan =
       std::make_shared<const SweepPlan>(std::get<SweepPlan>(std::move(document.study)));
   std::optional<std::vector<SimulationResult>> results;
@@ -278,6 +280,13 @@ py::list obstacle_list(const LoadedScenario& loaded) {
     entry["radius"] = disc.radius;
     obstacles.append(entry);
   }
+  for (const Polygon& polygon : environment(loaded).polygons) {
+    py::list vertices;
+    for (const Vec2& v : polygon.vertices) vertices.append(py::make_tuple(v.x(), v.y()));
+    py::dict entry;
+    entry["polygon"] = vertices;
+    obstacles.append(entry);
+  }
   return obstacles;
 }
 
@@ -303,7 +312,8 @@ void add_scenario_class(py::module_& module) {
           },
           "(x, y), m")
       .def_property_readonly("obstacles", &obstacle_list,
-                             "list of dicts {center: (x, y), radius}, m")
+                             "list of dicts, the discs {center: (x, y), radius} then the polygons "
+                             "{polygon: [(x, y), ...]}, m; a map is not in it")
       .def_property_readonly(
           "yaml", [](const LoadedScenario& loaded) { return loaded.document.text; },
           "the file's text")

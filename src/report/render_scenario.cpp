@@ -5,19 +5,50 @@
 
 #include <sha2.h>
 
+#include "apfield/core/number_format.h"
 #include "apfield/io/atomic_file.h"
 #include "apfield/io/scenario_file.h"
 #include "apfield/report/study.h"
 
 namespace apfield {
 
-std::string sha256_hex(const std::string& bytes) {
-  SHA2_CTX context;
-  SHA256Init(&context);
-  SHA256Update(&context, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+namespace {
+
+void add_bytes(SHA2_CTX& context, const void* bytes, std::size_t size) {
+  SHA256Update(&context, static_cast<const std::uint8_t*>(bytes), size);
+}
+
+std::string hex_digest(SHA2_CTX& context) {
   std::array<char, SHA256_DIGEST_STRING_LENGTH> hex{};
   SHA256End(&context, hex.data());
   return hex.data();
+}
+
+}  // namespace
+
+std::string sha256_hex(const std::string& bytes) {
+  SHA2_CTX context;
+  SHA256Init(&context);
+  add_bytes(context, bytes.data(), bytes.size());
+  return hex_digest(context);
+}
+
+std::string scenario_sha256(const ScenarioDocument& document) {
+  SHA2_CTX context;
+  SHA256Init(&context);
+  add_bytes(context, document.text.data(), document.text.size());
+  for (const auto& map : document.maps) {
+    const OccupancyGrid& grid = map->grid;
+    // The header line keeps two maps whose cells happen to line up from hashing alike.
+    const std::string header =
+        "\nmap " + std::to_string(grid.width) + " " + std::to_string(grid.height) + " " +
+        shortest(grid.resolution) + " " + shortest(grid.origin.x()) + " " +
+        shortest(grid.origin.y()) +
+        (map->unknown == UnknownCells::free ? " unknown free\n" : " unknown occupied\n");
+    add_bytes(context, header.data(), header.size());
+    add_bytes(context, grid.cells.data(), grid.cells.size() * sizeof(Cell));
+  }
+  return hex_digest(context);
 }
 
 Result<RenderedScenario, Error> render_scenario(const std::filesystem::path& scenario_file,
@@ -54,7 +85,7 @@ Result<RenderedScenario, Error> render_scenario(ScenarioDocument document,
   StudyOutput output = *std::move(study).value();
   RenderedScenario rendered{.stem = stem,
                             .scenario_file = scenario_file,
-                            .scenario_sha256 = sha256_hex(document.text),
+                            .scenario_sha256 = scenario_sha256(document),
                             .title = output.figure.title,
                             .caption = document.figure.caption,
                             .parameters = std::move(output.parameters),

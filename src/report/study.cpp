@@ -239,7 +239,7 @@ StudyResult simulate_basin_cells(const ScenarioDocument& document, const BasinSp
     return draw_basin_map(document, spec, map, options, std::move(output));
   }
   assert(csv && "a shard makes only its CSV rows");
-  const ShardIdentity identity{.scenario_sha256 = sha256_hex(document.text),
+  const ShardIdentity identity{.scenario_sha256 = scenario_sha256(document),
                                .grid = spec.grid,
                                .heading = spec.heading,
                                .headings = spec.headings,
@@ -262,7 +262,7 @@ StudyResult merge_basin_cells(const ScenarioDocument& document, const BasinSpec&
                               const MergedCells& merged, const StudyOptions& options) {
   const auto set =
       check_shard_set(merged.shard_files, {.scenario_file = options.scenario_file.string(),
-                                           .scenario_sha256 = sha256_hex(document.text),
+                                           .scenario_sha256 = scenario_sha256(document),
                                            .heading = spec.heading,
                                            .headings = spec.headings,
                                            .grid = merged.grid});

@@ -150,6 +150,29 @@ TEST_F(Cli, ABadScenarioExitsWithTwoNamesTheLineAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "out.json"));
 }
 
+TEST_F(Cli, ABadMapExitsWithTwoNamingTheMapAndWritesNothing) {
+  std::ofstream(dir_ / "scene.yaml") << "map: {file: maps/room.yaml}\ngoal: [1, 1]\n"
+                                        "robot: {model: integrator, start: {position: [2, 2]}}\n";
+  const CommandRun missing = apfield("simulate " + path("scene.yaml") + " --csv " +
+                                     path("out.csv") + " --json " + path("out.json"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("scene.yaml:1:13: map.file: cannot use the map: " +
+                             (dir_ / "maps" / "room.yaml").string() + ": no such file"),
+            std::string::npos)
+      << missing.err;
+  fs::create_directory(dir_ / "maps");
+  std::ofstream(dir_ / "maps" / "room.yaml") << "image: room.pgm\nresolution: 0.05\n"
+                                                "origin: [0, 0, 0]\nnegate: 0\n"
+                                                "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  std::ofstream(dir_ / "maps" / "room.pgm") << "P5\n100000 100000\n255\n";
+  const CommandRun huge = apfield("simulate " + path("scene.yaml") + " --csv " + path("out.csv"));
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.err.find("room.pgm: claims 100000 x 100000 pixels"), std::string::npos)
+      << huge.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+}
+
 TEST_F(Cli, AMissingScenarioExitsWithTwo) {
   const CommandRun run = apfield("simulate " + path("absent.yaml"));
   EXPECT_EQ(run.exit_code, 2);

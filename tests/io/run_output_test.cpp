@@ -139,6 +139,24 @@ TEST(RunSummary, SaysHowTheRunEndedAndWhere) {
   EXPECT_EQ(summary.find("nan"), std::string::npos);
 }
 
+/// The summary names each obstacle as the file numbers them: discs, polygons, then the map.
+TEST(RunSummary, NamesPolygonsAndTheMapAfterTheDiscs) {
+  Scenario scenario = scenario_of(testing::lab_integrator_one_point_obstacle());
+  SimulationResult result = simulate(scenario.simulation);
+  Environment& environment = scenario.simulation.field.environment;
+  environment.polygons.push_back({{{8, 1}, {9, 1}, {9, 2}}});
+  environment.map = make_obstacle_map(
+      {.width = 1, .height = 1, .resolution = 1, .origin = {0, 9}, .cells = {Cell::occupied}},
+      UnknownCells::occupied);
+  result.metrics.min_clearance = {0.5, 0.25, 1.0};
+  const std::string summary = run_summary(scenario, "s.yaml", result, {});
+  EXPECT_NE(summary.find("  min clearance 0.5000 m to obstacles[0] at (4.0000, 4.0000)\n"
+                         "  min clearance 0.2500 m to obstacles[1], a polygon of 3 vertices\n"
+                         "  min clearance 1.0000 m to the map\n"),
+            std::string::npos)
+      << summary;
+}
+
 /// A run that blows up to 1e300 m: the summary stays readable, without "inf" or "nan".
 TEST(RunSummary, WritesHugeAndInfiniteNumbersReadably) {
   SimulationInput input = testing::lab_integrator_one_point_obstacle();

@@ -1,5 +1,6 @@
 #include "apfield/io/scenario_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -124,6 +125,18 @@ std::string minimal_with(int line, const std::string& replacement) {
   return text.replace(begin, end - begin, replacement);
 }
 
+/// `count` vertices of a convex polygon in flow style, "[x, y], ..." (a circle's, in the
+/// workspace away from the start and goal).
+std::string many_vertices(int count) {
+  std::string text;
+  for (int k = 0; k < count; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / count;
+    text += (k == 0 ? "[" : ", [") + std::to_string(8 + std::cos(angle)) + ", " +
+            std::to_string(8 + std::sin(angle)) + "]";
+  }
+  return text;
+}
+
 /// A unicycle scenario whose robot section ends with the lines `robot_tail`.
 std::string unicycle_with(const std::string& robot_tail) {
   return "workspace: [0, 10, 0, 10]\ngoal: [6, 6]\nobstacles: []\nrobot:\n  model: unicycle\n" +
@@ -215,7 +228,82 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"gain_zero",
                     unicycle_with("  start: {position: [2, 1], speed: 1, heading: 0}\n"
                                   "  gains: {heading: 0}\n"),
-                    7, 20, "robot.gains.heading: must be > 0"}),
+                    7, 20, "robot.gains.heading: must be > 0"},
+        BadScenario{"polygon_two_vertices",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, 4]]}"), 4, 15,
+                    "obstacles[0].polygon: has 2 vertices; a polygon needs at least 3"},
+        BadScenario{"polygon_not_a_list", minimal_with(3, "obstacles:\n  - {polygon: 3}"), 4, 15,
+                    "obstacles[0].polygon: expected a list of vertices [[x, y], ...], got '3'"},
+        BadScenario{"polygon_vertex_nan",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, .nan], [5, 5]]}"), 4,
+                    28, "obstacles[0].polygon[1][1]: expected a finite number, got .nan"},
+        BadScenario{"polygon_repeated_vertex",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, 4], [5, 4], [5, 5]]}"),
+                    4, 15,
+                    "obstacles[0].polygon: vertices 1 and 2 are the same point (5, 4); remove one"},
+        BadScenario{"polygon_closed_by_hand",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, 4], [5, 5], [4, 4]]}"),
+                    4, 15, "vertices 3 and 0 are the same point (4, 4)"},
+        BadScenario{"polygon_crossing",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, 5], [5, 4], [4, 5]]}"),
+                    4, 15, "obstacles[0].polygon: edges 0 and 2 cross at (4.5, 4.5)"},
+        BadScenario{"polygon_touching_itself",
+                    minimal_with(3,
+                                 "obstacles:\n  - {polygon: [[0, 0], [4, 0], [4, 4], [2, 0], "
+                                 "[0, 4]]}"),
+                    4, 15, "obstacles[0].polygon: edges 0 and 2 cross at (2, 0)"},
+        BadScenario{"polygon_folding_back",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [6, 4], [5, 4], [5, 5]]}"),
+                    4, 15, "edges 0 and 1 fold back along each other at vertex 1 (6, 4)"},
+        BadScenario{"polygon_on_a_line",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, 5], [7, 7]]}"), 4, 15,
+                    "obstacles[0].polygon: has no area: its vertices lie on one line"},
+        BadScenario{"polygon_too_many_vertices",
+                    minimal_with(3, "obstacles:\n  - {polygon: [" + many_vertices(1001) + "]}"), 4,
+                    15, "1001 vertices is more than the limit of 1000"},
+        BadScenario{"polygon_with_a_radius",
+                    minimal_with(3,
+                                 "obstacles:\n  - {polygon: [[4, 4], [5, 4], [5, 5]], "
+                                 "radius: 1}"),
+                    4, 41, "obstacles[0].radius: unknown key"},
+        BadScenario{"disc_after_polygon",
+                    minimal_with(3,
+                                 "obstacles:\n  - {polygon: [[4, 4], [5, 4], [5, 5]]}\n"
+                                 "  - {center: [8, 8], radius: 0.5}"),
+                    5, 5, "obstacles[1]: a disc after a polygon: list the discs first"},
+        BadScenario{"start_in_polygon",
+                    minimal_with(3,
+                                 "obstacles:\n  - {center: [8, 8], radius: 0.5}\n"
+                                 "  - {polygon: [[1, 0], [3, 0], [3, 2], [1, 2]]}"),
+                    8, 21, "robot.start.position: (2, 1) is inside obstacles[1] (a polygon)"},
+        BadScenario{"robot_radius_negative", minimal_with(5, "  model: integrator\n  radius: -0.1"),
+                    6, 11, "robot.radius: must be >= 0, got -0.1"},
+        BadScenario{"start_near_polygon",
+                    minimal_with(3,
+                                 "obstacles:\n  - {center: [8, 8], radius: 0.5}\n"
+                                 "  - {polygon: [[2.08, 0], [3, 0], [3, 2], [2.08, 2]]}") +
+                        "  radius: 0.105\n",
+                    8, 21,
+                    "robot.start.position: (2, 1) is 0.08 m from obstacles[1] (a polygon), less "
+                    "than the robot's radius 0.105 m"},
+        BadScenario{
+            "goal_near_disc",
+            minimal_with(3, "obstacles:\n  - {center: [6, 6.3], radius: 0.2}") + "  radius: 0.1\n",
+            2, 7,
+            "goal: (6, 6) is 0.1 m from obstacles[0] (centre (6, 6.3), radius 0.2), less "
+            "than the robot's radius 0.1 m"},
+        BadScenario{"navigation_function_among_polygons",
+                    minimal_with(3, "obstacles:\n  - {polygon: [[4, 4], [5, 4], [5, 5]]}") +
+                        "potential:\n  attractive: {shape: navigation_function, bound: {center: "
+                        "[5, 5], radius: 7}}\n",
+                    9, 23,
+                    "potential.attractive.shape: the navigation function is defined among discs "
+                    "only, and this scenario has polygons"},
+        BadScenario{"navigation_function_bound_and_radius",
+                    std::string(kMinimal) + "  radius: 0.5\npotential:\n  attractive: {shape: "
+                                            "navigation_function, bound: {center: [5, 5], radius: "
+                                            "5.3}}\n",
+                    9, 51, "the robot at the goal and at the start must lie inside the bounding"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) {
       return std::string(param_info.param.name);
     });
@@ -287,6 +375,184 @@ TEST(ParseScenario, RefusesTextThatIsNotUtf8OrOverTheSizeLimit) {
   EXPECT_NE(oversized.error().message.find("more than the limit of 1048576 bytes"),
             std::string::npos)
       << oversized.error().message;
+}
+
+TEST(ParseScenario, ReadsPolygonsInEitherOrientationAndTheRobotsRadius) {
+  const auto parsed = parse_scenario(R"(workspace: [0, 10, 0, 10]
+goal: [6, 6]
+obstacles:
+  - {center: [8, 2], radius: 0.5}
+  - {polygon: [[3, 3], [4, 3], [4, 4], [3, 4]]}
+  - {polygon: [[7, 7], [7, 8], [8, 8], [8, 7]]}
+robot: {model: integrator, radius: 0.105, start: {position: [2, 1]}}
+)",
+                                     "polygons.yaml");
+  ASSERT_TRUE(parsed.ok()) << to_string(parsed.error());
+  const Environment& environment = parsed.value().simulation.field.environment;
+  ASSERT_EQ(environment.obstacles.size(), 1u);
+  ASSERT_EQ(environment.polygons.size(), 2u);
+  EXPECT_EQ(environment.polygons[0].vertices[2], Vec2(4, 4));
+  EXPECT_EQ(environment.polygons[1].vertices[1], Vec2(7, 8));
+  EXPECT_EQ(environment.robot_radius, 0.105);
+  EXPECT_EQ(environment.map, nullptr);
+}
+
+TEST(ParseScenario, ARobotIsAPointUnlessGivenARadius) {
+  const auto parsed = parse_scenario(kMinimal, "minimal.yaml");
+  ASSERT_TRUE(parsed.ok()) << to_string(parsed.error());
+  EXPECT_EQ(parsed.value().simulation.field.environment.robot_radius, 0.0);
+}
+
+/// Scenarios on a 4 x 4-cell map of 1 m cells, written with them: cell (column 1, row 2) is
+/// occupied, cell (2, 2) unknown, the rest free.
+class ScenarioOnAMap : public testing::TemporaryDirectoryTest {
+ protected:
+  void SetUp() override {
+    TemporaryDirectoryTest::SetUp();
+    write_map(dir_ / "maps");
+  }
+
+  static void write_map(const std::filesystem::path& folder) {
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "tiny.yaml") << "image: tiny.pgm\nresolution: 1\norigin: [0, 0, 0]\n"
+                                           "negate: 0\noccupied_thresh: 0.65\n"
+                                           "free_thresh: 0.196\n";
+    std::ofstream(folder / "tiny.pgm") << "P2\n4 4\n255\n255 255 255 255\n255 0 205 255\n"
+                                          "255 255 255 255\n255 255 255 255\n";
+  }
+
+  /// A scenario on the map at `map_file`, its start at `start` and its goal at (0.5, 0.5).
+  static std::string on_map(const std::string& map_file, const std::string& start,
+                            const std::string& extra = "") {
+    return "map: {file: " + map_file + extra + "}\ngoal: [0.5, 0.5]\n" +
+           "robot: {model: integrator, start: {position: " + start + "}}\n";
+  }
+
+  Result<ScenarioDocument, Error> load(const std::string& text) const {
+    std::ofstream(dir_ / "scenario.yaml") << text;
+    return load_scenario_document(dir_ / "scenario.yaml");
+  }
+
+  /// The error of loading `text` as a file, "FILE:LINE:COLUMN: message" with the folder left out.
+  std::string error_of(const std::string& text) const {
+    const auto loaded = load(text);
+    if (loaded.ok()) return "accepted";
+    std::string message = to_string(loaded.error());
+    for (std::size_t at; (at = message.find(dir_.string() + "/")) != std::string::npos;) {
+      message.erase(at, dir_.string().size() + 1);
+    }
+    return message;
+  }
+};
+
+TEST_F(ScenarioOnAMap, TakesTheMapsExtentAsTheWorkspaceAndNeedsNoObstacles) {
+  const auto loaded = load(on_map("maps/tiny.yaml", "[3.5, 0.5]"));
+  ASSERT_TRUE(loaded.ok()) << to_string(loaded.error());
+  const Scenario& scenario = loaded.value().scenario;
+  EXPECT_EQ(scenario.workspace.x_min, 0.0);
+  EXPECT_EQ(scenario.workspace.x_max, 4.0);
+  EXPECT_EQ(scenario.workspace.y_max, 4.0);
+  const Environment& environment = scenario.simulation.field.environment;
+  EXPECT_TRUE(environment.obstacles.empty());
+  ASSERT_NE(environment.map, nullptr);
+  EXPECT_EQ(environment.map->unknown, UnknownCells::occupied);
+  EXPECT_EQ(cell_at(environment.map->grid, {1, 2}), Cell::occupied);
+  EXPECT_EQ(cell_at(environment.map->grid, {2, 2}), Cell::unknown);
+  EXPECT_EQ(environment.map->distances.clearance({1.5, 1.5}), 0.5);
+  ASSERT_EQ(loaded.value().maps.size(), 1u);
+  EXPECT_EQ(loaded.value().maps[0], environment.map);
+}
+
+TEST_F(ScenarioOnAMap, AWorkspaceGivenWinsOverTheMaps) {
+  const auto loaded = load("workspace: [-1, 5, -1, 5]\n" + on_map("maps/tiny.yaml", "[3.5, 0.5]"));
+  ASSERT_TRUE(loaded.ok()) << to_string(loaded.error());
+  EXPECT_EQ(loaded.value().scenario.workspace.x_min, -1.0);
+}
+
+TEST_F(ScenarioOnAMap, LeadsTheMapsPathFromTheScenarioFilesFolder) {
+  const std::filesystem::path nested = dir_ / "scenes" / "deep";
+  write_map(nested / "maps");
+  std::ofstream(nested / "s.yaml") << on_map("maps/tiny.yaml", "[3.5, 0.5]");
+  const auto loaded = load_scenario_document(nested / "s.yaml");
+  ASSERT_TRUE(loaded.ok()) << to_string(loaded.error());
+  EXPECT_EQ(loaded.value().folder, nested);
+  // Text without a file leads its paths from the folder it is given, or the current one.
+  const std::string text = on_map("maps/tiny.yaml", "[3.5, 0.5]");
+  EXPECT_TRUE(parse_scenario_document(text, "<string>", {}, nested).ok());
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(nested);
+  const bool from_here = parse_scenario_document(text, "<string>").ok();
+  std::filesystem::current_path(before);
+  EXPECT_TRUE(from_here);
+}
+
+TEST_F(ScenarioOnAMap, RefusesAStartInAnObstacleCellOrTooNearOne) {
+  EXPECT_EQ(error_of(on_map("maps/tiny.yaml", "[1.5, 2.5]")),
+            "scenario.yaml:3:46: robot.start.position: (1.5, 2.5) is in an occupied cell of the "
+            "map (column 1, row 2 from the bottom)");
+  EXPECT_EQ(error_of(on_map("maps/tiny.yaml", "[2.5, 2.5]")),
+            "scenario.yaml:3:46: robot.start.position: (2.5, 2.5) is in an unknown cell of the "
+            "map (column 2, row 2 from the bottom), an obstacle unless the scenario says map: "
+            "{unknown: free}");
+  EXPECT_EQ(error_of(on_map("maps/tiny.yaml", "[2.5, 2.5]", ", unknown: free")), "accepted");
+}
+
+TEST_F(ScenarioOnAMap, MeasuresTheRobotsRadiusFromTheMap) {
+  const std::string text =
+      "map: {file: maps/tiny.yaml}\ngoal: [0.5, 0.5]\n"
+      "robot: {model: integrator, radius: 0.6, start: {position: [0.5, 2.5]}}\n";
+  EXPECT_EQ(error_of(text),
+            "scenario.yaml:3:59: robot.start.position: (0.5, 2.5) is 0.5 m from the map's "
+            "obstacle cell at (1, 2.5), less than the robot's radius 0.6 m");
+}
+
+TEST_F(ScenarioOnAMap, NamesTheMapFileInItsErrors) {
+  EXPECT_EQ(error_of(on_map("maps/absent.yaml", "[3.5, 0.5]")),
+            "scenario.yaml:1:13: map.file: cannot use the map: maps/absent.yaml: no such file");
+  std::ofstream(dir_ / "maps" / "flat.yaml") << "image: tiny.pgm\nresolution: 0\n";
+  EXPECT_EQ(error_of(on_map("maps/flat.yaml", "[3.5, 0.5]")),
+            "scenario.yaml:1:13: map.file: cannot use the map: maps/flat.yaml:2:13: resolution: "
+            "must be > 0, got 0");
+  std::ofstream(dir_ / "maps" / "strip.yaml") << "image: strip.pgm\nresolution: 1\n"
+                                                 "origin: [0, 0, 0]\nnegate: 0\n"
+                                                 "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  std::ofstream(dir_ / "maps" / "strip.pgm") << "P5\n40000 1\n255\n" << std::string(40000, '\xff');
+  EXPECT_EQ(error_of(on_map("maps/strip.yaml", "[3.5, 0.5]")),
+            "scenario.yaml:1:13: map.file: cannot use the map: maps/strip.pgm: is 40000 x 1 "
+            "pixels, more than the limit of 32767 cells a side (the distance to its obstacles is "
+            "computed in 32-bit integers)");
+  EXPECT_EQ(error_of(on_map("maps/tiny.yaml", "[3.5, 0.5]", ", unknown: maybe")),
+            "scenario.yaml:1:38: map.unknown: 'maybe' is not one of occupied, free");
+  EXPECT_EQ(error_of("map: {unknown: free}\n"),
+            "scenario.yaml:1:6: map: missing required key 'file'");
+}
+
+TEST_F(ScenarioOnAMap, TheNavigationFunctionRefusesAMap) {
+  EXPECT_EQ(error_of(on_map("maps/tiny.yaml", "[3.5, 0.5]") +
+                     "potential:\n  attractive: {shape: navigation_function, bound: {center: [2, "
+                     "2], radius: 3}}\n"),
+            "scenario.yaml:5:23: potential.attractive.shape: the navigation function is defined "
+            "among discs only, and this scenario has a map");
+}
+
+TEST_F(ScenarioOnAMap, WithoutAMapTheWorkspaceAndObstaclesAreRequired) {
+  EXPECT_EQ(error_of("goal: [0.5, 0.5]\nrobot: {model: integrator, start: {position: [1, 1]}}\n"),
+            "scenario.yaml:1:1: scenario: missing required key 'workspace'");
+  EXPECT_EQ(error_of("workspace: [0, 4, 0, 4]\ngoal: [0.5, 0.5]\n"
+                     "robot: {model: integrator, start: {position: [1, 1]}}\n"),
+            "scenario.yaml:1:1: scenario: missing required key 'obstacles'");
+}
+
+/// A sweep reads its document once per run; the runs share the map read once.
+TEST_F(ScenarioOnAMap, ASweepsRunsShareOneMap) {
+  const auto loaded = load(on_map("maps/tiny.yaml", "[3.5, 0.5]") +
+                           "sweep: {set: {robot.start.position: [[3.5, 0.5], [3.5, 1.5]]}}\n");
+  ASSERT_TRUE(loaded.ok()) << to_string(loaded.error());
+  const auto& plan = std::get<SweepPlan>(loaded.value().study);
+  ASSERT_EQ(plan.runs.size(), 2u);
+  EXPECT_EQ(plan.runs[1].scenario.simulation.field.environment.map,
+            loaded.value().scenario.simulation.field.environment.map);
+  EXPECT_EQ(loaded.value().maps.size(), 1u);
 }
 
 TEST(ParseScenario, SurvivesHostileDocuments) {

@@ -87,8 +87,8 @@ TEST(SweepSection, RefusesMoreObstaclesInAllThanTheLimit) {
   ASSERT_FALSE(swept.ok());
   EXPECT_EQ(to_string(swept.error()),
             "s.yaml:12:33: sweep.set.potential.repulsive.weight: the sweep's 100000 runs would "
-            "hold more than 1000000 obstacles in all, the limit (each run keeps its own copy of "
-            "them)");
+            "hold more than 1000000 obstacles in all (a polygon counting its vertices), the "
+            "limit (each run keeps its own copy of them)");
   const std::string own = "workspace: [0, 10, 0, 10]\ngoal: [6, 6]\nobstacles: [" + discs +
                           "]\nrobot: {model: integrator, start: {position: [2, 1]}}\n";
   const auto file = parse_scenario_document(own + "sweep:\n  set:\n" + runs, "o.yaml");
@@ -98,6 +98,27 @@ TEST(SweepSection, RefusesMoreObstaclesInAllThanTheLimit) {
   const auto within = parse_scenario_document(
       own + "sweep:\n  set:\n    potential.repulsive.weight: \"1:2:1000\"\n", "o.yaml");
   EXPECT_TRUE(within.ok()) << to_string(within.error());
+}
+
+/// A polygon costs a run its vertices: 2,000 runs of one 1,000-vertex polygon are over the limit,
+/// though they hold 2,000 obstacles.
+TEST(SweepSection, CountsAPolygonByItsVertices) {
+  std::string vertices;
+  for (int k = 0; k < 1000; ++k) {
+    const double angle = 6.283185307179586 * k / 1000;
+    vertices += (k == 0 ? "[" : ", [") + std::to_string(8 + std::cos(angle)) + ", " +
+                std::to_string(8 + std::sin(angle)) + "]";
+  }
+  const std::string own = "workspace: [0, 10, 0, 10]\ngoal: [6, 6]\nobstacles: [{polygon: [" +
+                          vertices + "]}]\nrobot: {model: integrator, start: {position: [2, 1]}}\n";
+  const std::string runs =
+      "sweep:\n  set:\n    potential.attractive.weight: \"1:2:1000\"\n"
+      "    potential.repulsive.weight: [1, 2]\n";
+  const auto swept = parse_scenario_document(own + runs, "o.yaml");
+  ASSERT_FALSE(swept.ok());
+  EXPECT_NE(swept.error().message.find("the sweep's 2000 runs would hold more than 1000000"),
+            std::string::npos)
+      << swept.error().message;
 }
 
 struct BadSweep {

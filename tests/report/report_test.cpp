@@ -211,5 +211,23 @@ TEST(Sha256, MatchesTheStandardTestVector) {
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
+/// A basin shard made on one map must not merge with shards of another: the scenario's hash
+/// covers its maps' cells, and without a map it is the hash of the text, as before.
+TEST(Sha256, AScenariosHashCoversItsMaps) {
+  ScenarioDocument document;
+  document.text = "abc";
+  EXPECT_EQ(scenario_sha256(document), sha256_hex("abc"));
+  const OccupancyGrid grid{.width = 2, .height = 1, .cells = {Cell::free, Cell::occupied}};
+  document.maps = {make_obstacle_map(grid, UnknownCells::occupied)};
+  const std::string with_map = scenario_sha256(document);
+  EXPECT_NE(with_map, sha256_hex("abc"));
+  OccupancyGrid changed = grid;
+  changed.cells = {Cell::unknown, Cell::occupied};
+  document.maps = {make_obstacle_map(changed, UnknownCells::occupied)};
+  EXPECT_NE(scenario_sha256(document), with_map);
+  document.maps = {make_obstacle_map(grid, UnknownCells::free)};
+  EXPECT_NE(scenario_sha256(document), with_map);
+}
+
 }  // namespace
 }  // namespace apfield

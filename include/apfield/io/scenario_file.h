@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,7 +25,8 @@ inline constexpr std::size_t kMaxScenarioFileBytes = 1 << 20;
 /// 10 m workspace could do in a minute.
 inline constexpr double kMaxTimeStep = 60.0;
 
-/// The largest number of obstacles one scenario may hold: each costs work at every step.
+/// The largest number of obstacles (discs and polygons) one scenario may list: each costs work at
+/// every step.
 inline constexpr std::size_t kMaxObstacles = 10'000;
 
 /// The most runs one sweep may ask for: each is a full simulation.
@@ -33,8 +35,9 @@ inline constexpr std::size_t kMaxSweepRuns = 100'000;
 /// The most values one swept key may take.
 inline constexpr std::size_t kMaxSweepValues = 1'000;
 
-/// The most obstacles a sweep's runs may hold in all: each run keeps a copy of its scenario, so
-/// 100,000 runs of 10,000 discs would take minutes to read and 24 GB to hold.
+/// The most obstacles a sweep's runs may hold in all, a polygon counting as many as it has
+/// vertices: each run keeps a copy of its scenario, so 100,000 runs of 10,000 discs would take
+/// minutes to read and 24 GB to hold.
 inline constexpr std::size_t kMaxSweepObstacles = 1'000'000;
 
 /// One run of a scenario file: the scenario with one value of the varied key set.
@@ -62,6 +65,12 @@ struct ScenarioDocument {
   FigureSpec figure;
   ScenarioStudy study;
   std::string text;  ///< the file's text as read, for what records its provenance (hashes)
+  /// Where the file's relative paths (`map.file`) lead from: its folder; empty for text read
+  /// without a file, whose paths lead from the current directory.
+  std::filesystem::path folder;
+  /// Every map its scenarios use (as written, varied or swept), in the order first read: with
+  /// `text`, what its results depend on.
+  std::vector<std::shared_ptr<const ObstacleMap>> maps;
 };
 
 /// The rules a basin map's options obey, wherever they are given (the `basin:` section or the
@@ -83,15 +92,18 @@ struct SweepRequest {
 };
 
 /// Reads and checks a whole scenario file, figure section, variations, sweep and basin sections
-/// included; `sweep` adds the command line's sweep (and makes the document a sweep).
+/// included, and the map it names (relative to the file's folder); `sweep` adds the command
+/// line's sweep (and makes the document a sweep).
 Result<ScenarioDocument, Error> load_scenario_document(const std::filesystem::path& path,
                                                        const SweepRequest& sweep = {});
 
 /// The same for text in memory, checked as a file's is (at most kMaxScenarioFileBytes, UTF-8);
-/// `file_name` is used in error messages only.
+/// `file_name` is used in error messages only, and relative map paths lead from `folder` (empty:
+/// the current directory).
 Result<ScenarioDocument, Error> parse_scenario_document(std::string_view yaml,
                                                         const std::string& file_name,
-                                                        const SweepRequest& sweep = {});
+                                                        const SweepRequest& sweep = {},
+                                                        const std::filesystem::path& folder = {});
 
 /// Reads and checks a scenario file (YAML, schema in docs/scenarios.md). Every error names the
 /// file, line and column, what is wrong and what is allowed.

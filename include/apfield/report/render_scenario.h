@@ -77,4 +77,9 @@ Result<RenderedScenario, Error> render_scenario_file(const std::filesystem::path
 /// The SHA-256 of `bytes`, as 64 hex digits.
 std::string sha256_hex(const std::string& bytes);
 
+/// The SHA-256 of what a scenario document's results depend on, as 64 hex digits: its text, and
+/// after it each of its maps as read (size, resolution, origin, how unknown cells count, and every
+/// cell). Without a map, the SHA-256 of its text.
+std::string scenario_sha256(const ScenarioDocument& document);
+
 }  // namespace apfield
