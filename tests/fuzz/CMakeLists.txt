@@ -53,6 +53,12 @@ apfield_add_fuzzer(scenario_reader
   LIMITS -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=512
   OPTIONS -max_len=8192 -dict=${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict)
 target_include_directories(scenario_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+# Scenario inputs name their maps relative to the working directory: tests/fuzz, for maps/.
+set_tests_properties(fuzz.scenario_reader.regressions PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+if(APFIELD_BUILD_FUZZERS)
+  set_tests_properties(fuzz.scenario_reader PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 
 # The occupancy maps' PGM reader: its largest honest allocation is one row, 32 MB of 16-bit
 # samples at the cell limit.

@@ -4,7 +4,8 @@
 // its file or its sentence, or when a scenario the reader accepts breaks a documented limit.
 //
 // Lines at the start of the input that begin with "--set " or "--metric " are taken as the
-// command line's sweep options, so that their syntax is fuzzed too; the rest is the file.
+// command line's sweep options, so that their syntax is fuzzed too; the rest is the file. Its map
+// paths lead from the working directory, tests/fuzz, whose maps/ the seeds use.
 
 #include <algorithm>
 #include <cmath>
@@ -17,10 +18,13 @@
 #include <vector>
 
 #include "figure_section.h"
+#include "polygon_shape.h"
 
 #include "apfield/core/obstacle.h"
 #include "apfield/core/overloaded.h"
+#include "apfield/core/potential.h"
 #include "apfield/core/simulation.h"
+#include "apfield/io/occupancy_map.h"
 #include "apfield/io/scenario_file.h"
 
 namespace {
@@ -49,9 +53,30 @@ bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y())
 
 void check_free(const Scenario& scenario, const Vec2& p, const std::string& what) {
   expect(finite(p) && contains(scenario.workspace, p), what + " is outside the workspace");
-  for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
-    expect(!touches(disc, p), what + " is inside an obstacle");
+  expect(!touches_any(scenario.simulation.field.environment, p),
+         what + " is inside an obstacle or nearer one than the robot's radius");
+}
+
+/// The polygons are simple and the map within the limits, as docs/scenarios.md says.
+void check_shapes(const Environment& environment) {
+  for (const Polygon& polygon : environment.polygons) {
+    expect(polygon.vertices.size() <= detail::kMaxPolygonVertices &&
+               std::all_of(polygon.vertices.begin(), polygon.vertices.end(), finite) &&
+               !detail::polygon_problem(polygon.vertices),
+           "a polygon is not simple, not finite or has too many vertices");
   }
+  expect(environment.obstacles.size() + environment.polygons.size() <= kMaxObstacles,
+         "more obstacles than kMaxObstacles");
+  expect(std::isfinite(environment.robot_radius) && environment.robot_radius >= 0.0,
+         "the robot's radius is not a finite number >= 0");
+  if (!environment.map) return;
+  const OccupancyGrid& grid = environment.map->grid;
+  expect(grid.width >= 1 && grid.width <= kMaxDistanceTransformSide && grid.height >= 1 &&
+             grid.height <= kMaxDistanceTransformSide &&
+             grid.cells.size() ==
+                 static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height) &&
+             grid.cells.size() <= kMaxMapCells && grid.resolution > 0.0,
+         "the map is empty, too large or has no resolution");
 }
 
 /// What docs/scenarios.md's schema tables promise of every scenario the reader accepts.
@@ -61,7 +86,7 @@ void check_scenario(const Scenario& scenario) {
              std::isfinite(w.y_max) && w.x_min < w.x_max && w.y_min < w.y_max,
          "the workspace is empty or not finite");
   const auto& obstacles = scenario.simulation.field.environment.obstacles;
-  expect(obstacles.size() <= kMaxObstacles, "more obstacles than kMaxObstacles");
+  check_shapes(scenario.simulation.field.environment);
   for (const Disc& disc : obstacles) {
     expect(finite(disc.center) && std::isfinite(disc.radius) && disc.radius >= 0.0,
            "an obstacle is not a finite disc");
@@ -117,10 +142,13 @@ void check_sweep(const SweepPlan& plan) {
   std::size_t obstacles = 0;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     check_scenario(plan.runs[i].scenario);
-    obstacles += plan.runs[i].scenario.simulation.field.environment.obstacles.size();
+    const Environment& environment = plan.runs[i].scenario.simulation.field.environment;
+    obstacles += environment.obstacles.size();
+    for (const Polygon& polygon : environment.polygons) obstacles += polygon.vertices.size();
     if (i < kSweepRunsSimulated) simulate_briefly(plan.runs[i].scenario);
   }
-  expect(obstacles <= kMaxSweepObstacles, "the sweep's runs hold more than kMaxSweepObstacles");
+  expect(obstacles <= kMaxSweepObstacles,
+         "the sweep's runs hold more than kMaxSweepObstacles, polygons counted by vertices");
 }
 
 void check_basin(const BasinSpec& spec) {
