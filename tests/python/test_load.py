@@ -73,3 +73,47 @@ def test_input_error_is_an_exception_class():
     assert issubclass(apfield.InputError, Exception)
     assert apfield.InputError.file is None
     assert pathlib.Path(apfield.__file__).name.startswith("apfield")
+
+
+ON_A_MAP = """
+map: {file: maps/room.yaml}
+goal: [0.5, 0.5]
+obstacles: [{center: [3.5, 3.5], radius: 0.2}, {polygon: [[3, 0], [3.8, 0.2], [3.2, 1]]}]
+robot: {model: integrator, start: {position: [0.5, 3.5]}}
+"""
+
+
+def write_room(folder):
+    """A 4 x 4 m map of 1 m cells, its one occupied cell at (1..2, 2..3), beside a scenario."""
+    maps = folder / "maps"
+    maps.mkdir(parents=True)
+    (maps / "room.yaml").write_text("image: room.pgm\nresolution: 1\norigin: [0, 0, 0]\n"
+                                    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    (maps / "room.pgm").write_text("P2\n4 4\n255\n255 255 255 255\n255 0 255 255\n"
+                                   "255 255 255 255\n255 255 255 255\n")
+    (folder / "scene.yaml").write_text(ON_A_MAP)
+    return folder / "scene.yaml"
+
+
+def test_a_scenario_on_a_map_reads_its_map_beside_the_file(tmp_path, monkeypatch):
+    scene = write_room(tmp_path / "scenes")
+    monkeypatch.chdir(tmp_path)
+    scenario = apfield.load(scene)
+    assert scenario.workspace == (0, 4, 0, 4)
+    assert scenario.obstacles == [{"center": (3.5, 3.5), "radius": 0.2},
+                                  {"polygon": [(3, 0), (3.8, 0.2), (3.2, 1)]}]
+    assert "integrator, 2 obstacles and a map, run" in repr(scenario)
+    # A sweep re-reads the file's text: its map still leads from the file's folder.
+    runs = apfield.sweep(scenario, set={"robot.start.position": [[0.5, 3.5], [3.5, 2.5]]})
+    assert len(runs) == 2
+
+
+def test_text_leads_its_map_path_from_the_current_directory(tmp_path, monkeypatch):
+    write_room(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    assert apfield.load(ON_A_MAP).workspace == (0, 4, 0, 4)
+    monkeypatch.chdir(tmp_path / "maps")
+    with pytest.raises(apfield.InputError) as raised:
+        apfield.load(ON_A_MAP)
+    assert str(raised.value) == ("<string>:2:13: map.file: cannot use the map: maps/room.yaml: "
+                                 "no such file")
