@@ -28,7 +28,7 @@ std::string too_near(const Vec2& p, const std::string& what, double distance, do
          " the robot's radius " + shortest(radius) + " m";
 }
 
-std::optional<std::string> disc_problem(const Environment& environment, const Vec2& p) {
+std::optional<std::string> disc_contact(const Environment& environment, const Vec2& p) {
   const double r = environment.robot_radius;
   for (std::size_t i = 0; i < environment.obstacles.size(); ++i) {
     const Disc& disc = environment.obstacles[i];
@@ -40,7 +40,7 @@ std::optional<std::string> disc_problem(const Environment& environment, const Ve
   return std::nullopt;
 }
 
-std::optional<std::string> polygon_problem(const Environment& environment, const Vec2& p) {
+std::optional<std::string> polygon_contact(const Environment& environment, const Vec2& p) {
   const double r = environment.robot_radius;
   for (std::size_t i = 0; i < environment.polygons.size(); ++i) {
     const Polygon& polygon = environment.polygons[i];
@@ -52,7 +52,7 @@ std::optional<std::string> polygon_problem(const Environment& environment, const
   return std::nullopt;
 }
 
-std::optional<std::string> map_problem(const ObstacleMap& map, double r, const Vec2& p) {
+std::optional<std::string> map_contact(const ObstacleMap& map, double r, const Vec2& p) {
   if (const auto index = cell_of(map.grid, p)) {
     const std::string where = " cell of the map (column " + std::to_string(index->column) +
                               ", row " + std::to_string(index->row) + " from the bottom)";
@@ -72,9 +72,9 @@ std::optional<std::string> map_problem(const ObstacleMap& map, double r, const V
 }  // namespace
 
 std::optional<std::string> placement_problem(const Environment& environment, const Vec2& p) {
-  if (auto problem = disc_problem(environment, p)) return problem;
-  if (auto problem = polygon_problem(environment, p)) return problem;
-  if (environment.map) return map_problem(*environment.map, environment.robot_radius, p);
+  if (auto problem = disc_contact(environment, p)) return problem;
+  if (auto problem = polygon_contact(environment, p)) return problem;
+  if (environment.map) return map_contact(*environment.map, environment.robot_radius, p);
   return std::nullopt;
 }
 

@@ -105,8 +105,8 @@ class ScenarioReader {
       yaml_.expect_keys(entry, path, {"center", "radius"});
       if (!environment.polygons.empty()) {
         yaml_.fail(entry, path,
-                   "a disc after a polygon: list the discs first, then the polygons (clearances "
-                   "and vortex senses number the obstacles discs first, as the file must)");
+                   "a disc after a polygon: list the discs first, then the polygons, so that "
+                   "the file numbers its obstacles as the results do (clearances, vortex senses)");
       }
       environment.obstacles.push_back(
           {yaml_.point(yaml_.required(entry, path, "center"), path + ".center"),

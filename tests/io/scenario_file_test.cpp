@@ -384,13 +384,14 @@ obstacles:
   - {center: [8, 2], radius: 0.5}
   - {polygon: [[3, 3], [4, 3], [4, 4], [3, 4]]}
   - {polygon: [[7, 7], [7, 8], [8, 8], [8, 7]]}
+  - {polygon: [[0, 5], [2, 5], [2, 6], [1, 6], [1, 8], [0, 8]]}
 robot: {model: integrator, radius: 0.105, start: {position: [2, 1]}}
 )",
                                      "polygons.yaml");
   ASSERT_TRUE(parsed.ok()) << to_string(parsed.error());
   const Environment& environment = parsed.value().simulation.field.environment;
   ASSERT_EQ(environment.obstacles.size(), 1u);
-  ASSERT_EQ(environment.polygons.size(), 2u);
+  ASSERT_EQ(environment.polygons.size(), 3u);
   EXPECT_EQ(environment.polygons[0].vertices[2], Vec2(4, 4));
   EXPECT_EQ(environment.polygons[1].vertices[1], Vec2(7, 8));
   EXPECT_EQ(environment.robot_radius, 0.105);
