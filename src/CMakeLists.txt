@@ -93,6 +93,7 @@ add_library(apfield_figure
   figure/figure_style.cpp
   figure/image_format.cpp
   figure/metric_label.cpp
+  figure/occupancy_layers.cpp
   figure/parameters.cpp
   figure/sweep_figure.cpp
   figure/ticks.cpp)

@@ -169,6 +169,7 @@ apfield_add_test(figure_tests
   figure/figure_builder_test.cpp
   figure/figure_layout_test.cpp
   figure/figure_style_test.cpp
+  figure/map_figure_test.cpp
   figure/metric_label_test.cpp
   figure/parameters_test.cpp
   figure/study_figures_test.cpp
@@ -183,6 +184,7 @@ pkg_check_modules(Xml2 REQUIRED IMPORTED_TARGET libxml-2.0)
 apfield_add_test(render2d_tests
   render2d/animation_test.cpp
   render2d/gif_lzw_test.cpp
+  render2d/map_render_test.cpp
   render2d/palette_test.cpp
   render2d/png_pixels.cpp
   render2d/render2d_test.cpp

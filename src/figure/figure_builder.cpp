@@ -105,6 +105,8 @@ Axes single_run_axes(const FigureBuilder& builder, const FigureRun& run) {
   Axes axes = builder.base_axes(*run.scenario);
   builder.add_background(axes, *run.scenario);
   builder.add_obstacles(axes, *run.scenario);
+  builder.add_footprint(axes, run);
+  builder.add_robot_bodies(axes, run);
   builder.add_path(axes, run, kPath, "trajectory", true);
   builder.add_poses(axes, run);
   builder.add_start(axes, *run.scenario);
@@ -123,6 +125,11 @@ Axes overlay_axes(const FigureBuilder& builder, const std::vector<FigureRun>& ru
   builder.add_background(axes, first);
   const bool shared_obstacles = same_obstacles(runs);
   if (shared_obstacles) builder.add_obstacles(axes, first);
+  // Every band and body under every path, so that none hides another run's line.
+  for (const FigureRun& run : runs) {
+    builder.add_footprint(axes, run);
+    builder.add_robot_bodies(axes, run);
+  }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Color& color = colors[i];
     if (!shared_obstacles) builder.add_obstacle_outlines(axes, *runs[i].scenario, color);
@@ -210,9 +217,9 @@ void add_obstacle_layers(const FigureSpec& spec, Axes& axes, const Scenario& sce
   const auto first = static_cast<std::ptrdiff_t>(axes.layers.size());
   FigureBuilder(spec, 1).add_obstacles(axes, scenario);
   for (auto layer = axes.layers.begin() + first; layer != axes.layers.end(); ++layer) {
-    if (auto* discs = std::get_if<Discs>(&*layer)) {
-      discs->edge = {{1, 1, 1}, spec.look().marks.marker_edge};
-    }
+    const Stroke rim{{1, 1, 1}, spec.look().marks.marker_edge};
+    if (auto* discs = std::get_if<Discs>(&*layer)) discs->edge = rim;
+    if (auto* polygons = std::get_if<Lines>(&*layer)) polygons->stroke = rim;
   }
 }
 

@@ -414,6 +414,12 @@ void add_series_areas(const Series& series, const AxesLayout& layout, std::vecto
   }
 }
 
+/// A legend's swatch of an area's colour, edged in a darker shade of it.
+LegendItem swatch(const Color& c) {
+  const Color edge{0.6 * c.red, 0.6 * c.green, 0.6 * c.blue};
+  return {.symbol = LegendSymbol::patch, .stroke = {edge, 0.6}, .fill = c};
+}
+
 /// Legend entries for the labelled categories that some cell uses, in category order.
 std::vector<LegendItem> category_items(const CategoryMap& map) {
   std::vector<bool> used(map.categories.size(), false);
@@ -424,18 +430,27 @@ std::vector<LegendItem> category_items(const CategoryMap& map) {
   for (std::size_t k = 0; k < map.categories.size(); ++k) {
     const Category& category = map.categories[k];
     if (!used[k] || category.label.empty()) continue;
-    const Color& c = category.color;
-    const Color edge{0.6 * c.red, 0.6 * c.green, 0.6 * c.blue};
-    items.push_back(
-        {.label = category.label, .symbol = LegendSymbol::patch, .stroke = {edge, 0.6}, .fill = c});
+    LegendItem item = swatch(category.color);
+    item.label = category.label;
+    items.push_back(std::move(item));
   }
   return items;
 }
 
+/// A colour drawn on the legend's white box: light or translucent colours (arrows drawn over a
+/// heat map) would vanish there, so they become a mid grey.
+Color on_white(const Color& color) {
+  const double lightness = 0.2126 * color.red + 0.7152 * color.green + 0.0722 * color.blue;
+  return lightness > 0.8 || color.alpha < 0.9 ? Color{0.45, 0.45, 0.45} : color;
+}
+
 /// The legend entry of closed outlines shows what they stand for; of open lines, a line.
 LegendItem lines_item(const Lines& lines) {
-  const LegendItem line{.symbol = LegendSymbol::line, .stroke = lines.stroke, .fill = lines.fill};
-  if (!lines.closed) return line;
+  if (!lines.closed) {
+    // Contour lines drawn light over a heat map would vanish on the legend's white.
+    const Stroke stroke{on_white(lines.stroke.color), lines.stroke.width, lines.stroke.dash};
+    return {.symbol = LegendSymbol::line, .stroke = stroke, .fill = lines.fill};
+  }
   switch (lines.legend_outline) {
     case OutlineKind::circle:
       return {.symbol = LegendSymbol::outline, .stroke = lines.stroke, .fill = lines.fill};
@@ -448,14 +463,7 @@ LegendItem lines_item(const Lines& lines) {
               .shape = MarkerShape::triangle,
               .marker_size = 11.0};
   }
-  return line;
-}
-
-/// A colour drawn on the legend's white box: light or translucent colours (arrows drawn over a
-/// heat map) would vanish there, so they become a mid grey.
-Color on_white(const Color& color) {
-  const double lightness = 0.2126 * color.red + 0.7152 * color.green + 0.0722 * color.blue;
-  return lightness > 0.8 || color.alpha < 0.9 ? Color{0.45, 0.45, 0.45} : color;
+  return {.stroke = lines.stroke};  // not reached: the switch names every kind
 }
 
 void shift(AxesLayout& panel, double dx, double dy) {
@@ -598,6 +606,13 @@ std::vector<Rect> occupied_areas(const Axes& axes, const AxesLayout& layout,
                 }
               }
             },
+            [&](const Band& band) {
+              const double width = layout.to_page_length(band.width);
+              for (std::size_t k = 1; k < band.points.size(); ++k) {
+                areas.push_back(segment_box(layout.to_page(band.points[k - 1]),
+                                            layout.to_page(band.points[k]), width));
+              }
+            },
             [&](const Discs& discs) {
               for (std::size_t i = 0; i < discs.centers.size(); ++i) {
                 areas.push_back(marker_box(layout.to_page(discs.centers[i]),
@@ -664,6 +679,7 @@ std::vector<LegendItem> legend_items(const Figure& figure) {
               [&](const CategoryMap& map) {
                 for (const LegendItem& item : category_items(map)) add(item.label, item);
               },
+              [&](const Band& band) { add(band.label, swatch(band.color)); },
               // A heat map is explained by its colour bar; pictures, texts and annotations by
               // themselves.
               [](const Heatmap&) {},
@@ -744,6 +760,7 @@ std::vector<Layer> inset_layers(const std::vector<Layer>& layers, double magnifi
                        [](const CategoryMap& map) -> Layer { return map; },
                        [](const Series& series) -> Layer { return series; },
                        [](const Annotations& annotations) -> Layer { return annotations; },
+                       [](const Band& band) -> Layer { return band; },
                    },
                    layer));
   }

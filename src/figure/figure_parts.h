@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "map_layers.h"
+#include "occupancy_layers.h"
 
 #include "apfield/core/critical_points.h"
 #include "apfield/core/field_grid.h"
@@ -40,13 +41,19 @@ inline ColorScale bulk_scale(const std::vector<double>& values, double low, doub
   return scale;
 }
 
+/// Whether every run has the first run's discs, polygons and map.
 inline bool same_obstacles(const std::vector<FigureRun>& runs) {
-  const auto& first = runs.front().scenario->simulation.field.environment.obstacles;
+  const Environment& first = runs.front().scenario->simulation.field.environment;
   return std::all_of(runs.begin(), runs.end(), [&first](const FigureRun& run) {
-    const auto& other = run.scenario->simulation.field.environment.obstacles;
-    return std::equal(
-        first.begin(), first.end(), other.begin(), other.end(),
+    const Environment& other = run.scenario->simulation.field.environment;
+    const bool same_discs = std::equal(
+        first.obstacles.begin(), first.obstacles.end(), other.obstacles.begin(),
+        other.obstacles.end(),
         [](const Disc& a, const Disc& b) { return a.center == b.center && a.radius == b.radius; });
+    const bool same_polygons = std::equal(
+        first.polygons.begin(), first.polygons.end(), other.polygons.begin(), other.polygons.end(),
+        [](const Polygon& a, const Polygon& b) { return a.vertices == b.vertices; });
+    return same_discs && same_polygons && first.map == other.map;
   });
 }
 
@@ -64,14 +71,23 @@ class FigureBuilder {
     return axes;
   }
 
+  /// Whether a heat map lies under the arrows and paths: they are then drawn to read over it.
+  bool on_heatmap() const {
+    return spec_.shows(FigureElement::potential) || spec_.shows(FigureElement::distance);
+  }
+
   void add_background(Axes& axes, const Scenario& scenario) const {
     const bool heatmap = spec_.shows(FigureElement::potential);
     if (heatmap || spec_.shows(FigureElement::contours)) add_potential(axes, scenario, heatmap);
-    if (spec_.shows(FigureElement::field)) add_field(axes, scenario, heatmap);
+    if (spec_.shows(FigureElement::distance)) add_clearance(axes, scenario);
+    if (spec_.shows(FigureElement::field)) add_field(axes, scenario, on_heatmap());
   }
 
+  /// The map's cells, the discs, the polygons and the point obstacles, in that order.
   void add_obstacles(Axes& axes, const Scenario& scenario) const {
     if (!spec_.shows(FigureElement::obstacles)) return;
+    const Environment& environment = scenario.simulation.field.environment;
+    if (environment.map) axes.layers.emplace_back(occupancy_layer(*environment.map));
     Discs discs{.fill = palette::kObstacle, .edge = {palette::kObstacle, 0.0}, .label = "obstacle"};
     Markers points{.shape = MarkerShape::circle,
                    .size = marks().point_obstacle,
@@ -86,7 +102,12 @@ class FigureBuilder {
         points.positions.push_back(disc.center);
       }
     }
+    // Filled and edged as the discs are, so that the legend's one "obstacle" names both.
+    Lines polygons{.stroke = discs.edge, .closed = true, .fill = discs.fill, .label = discs.label};
+    for (const Polygon& polygon : environment.polygons)
+      polygons.polylines.push_back(polygon.vertices);
     if (!discs.centers.empty()) axes.layers.emplace_back(std::move(discs));
+    if (!polygons.polylines.empty()) axes.layers.emplace_back(std::move(polygons));
     if (!points.positions.empty()) axes.layers.emplace_back(std::move(points));
   }
 
@@ -98,18 +119,19 @@ class FigureBuilder {
     Lines outlines{.stroke = {color, marks().outline, {on, off}},
                    .closed = true,
                    .label = "obstacle (each run)"};
-    for (const Disc& disc : scenario.simulation.field.environment.obstacles) {
+    const Environment& environment = scenario.simulation.field.environment;
+    for (const Disc& disc : environment.obstacles) {
       outlines.polylines.push_back(circle_outline(disc.center, std::max(disc.radius, 0.03), 72));
     }
+    for (const Polygon& polygon : environment.polygons)
+      outlines.polylines.push_back(polygon.vertices);
     axes.layers.emplace_back(std::move(outlines));
   }
 
   /// The run's trajectory as build_figure draws it, with its scale when coloured by time or speed.
   Path path_layer(const FigureRun& run, const Color& color, const std::string& label) const {
     Path path{.stroke = {color, marks().path}, .label = label};
-    if (spec_.shows(FigureElement::potential)) {
-      path.casing = Stroke{kPathCasing, marks().path_casing};
-    }
+    if (on_heatmap()) path.casing = Stroke{kPathCasing, marks().path_casing};
     const auto& states = run.result->trajectory.states;
     for (const RobotState& state : states) path.points.push_back(state.position);
     if (spec_.path_coloring != PathColoring::uniform) {
@@ -131,6 +153,33 @@ class FigureBuilder {
     Path path = path_layer(run, color, label);
     if (colorbar && path.scale) axes.colorbar = path.scale;
     axes.layers.emplace_back(std::move(path));
+  }
+
+  /// The band the robot's disc sweeps along the run's path, under the path's line.
+  void add_footprint(Axes& axes, const FigureRun& run) const {
+    const double radius = run.scenario->simulation.field.environment.robot_radius;
+    if (!spec_.shows(FigureElement::footprint) || !(radius > 0)) return;
+    Band band{.width = 2 * radius,
+              .color = on_heatmap() ? palette::kFootprintOnHeatmap : palette::kFootprint,
+              .label = "footprint"};
+    for (const RobotState& state : run.result->trajectory.states)
+      band.points.push_back(state.position);
+    axes.layers.emplace_back(std::move(band));
+  }
+
+  /// The robot's disc to scale where the run starts and where it ends, under their marks, when
+  /// the robot has a size.
+  void add_robot_bodies(Axes& axes, const FigureRun& run) const {
+    const double radius = run.scenario->simulation.field.environment.robot_radius;
+    if (!(radius > 0)) return;
+    Discs bodies{.fill = palette::kRobotBodyFill,
+                 .edge = {palette::kRobotBodyEdge, marks().pose_edge},
+                 .label = "robot (radius " + readable(radius) + " m)"};
+    const auto& states = run.result->trajectory.states;
+    if (spec_.shows(FigureElement::start)) bodies.centers.push_back(states.front().position);
+    if (spec_.shows(FigureElement::end)) bodies.centers.push_back(states.back().position);
+    bodies.radii.assign(bodies.centers.size(), radius);
+    if (!bodies.centers.empty()) axes.layers.emplace_back(std::move(bodies));
   }
 
   void add_start(Axes& axes, const Scenario& scenario) const {
@@ -287,7 +336,11 @@ class FigureBuilder {
     for (int j = 0; j < grid.rows; ++j) {
       for (int i = 0; i < grid.columns; ++i) {
         const auto& sample = grid.at(i, j);
-        if (!sample) continue;
+        // Arrows only in free space: not where the field is undefined, nor in a map's occupied
+        // or unknown cells, even where unknown cells count as free.
+        if (!sample || !in_free_cell(scenario.simulation.field.environment, grid.point(i, j))) {
+          continue;
+        }
         // An arrow under the goal's ring would only clutter it.
         const Vec2 goal = scenario.simulation.field.environment.goal;
         if (spec_.shows(FigureElement::goal) && (grid.point(i, j) - goal).norm() < 0.4 * spacing) {
@@ -307,6 +360,17 @@ class FigureBuilder {
       quiver.values.clear();
     }
     axes.layers.emplace_back(std::move(quiver));
+  }
+
+  /// The clearance as a heat map at the map's resolution (else the potential's cells), with its
+  /// contours and colour bar.
+  void add_clearance(Axes& axes, const Scenario& scenario) const {
+    Heatmap clearance = clearance_heatmap(scenario.simulation.field.environment, scenario.workspace,
+                                          kHeatmapColumns);
+    Lines contours = clearance_contours(clearance, {Color{1, 1, 1, 0.7}, marks().contour});
+    axes.colorbar = clearance.scale;
+    axes.layers.emplace_back(std::move(clearance));
+    if (!contours.polylines.empty()) axes.layers.emplace_back(std::move(contours));
   }
 
   void add_potential(Axes& axes, const Scenario& scenario, bool heatmap) const {

@@ -18,7 +18,7 @@ struct ElementName {
   FigureElement element;
 };
 
-constexpr std::array<ElementName, 10> kElements{{
+constexpr std::array<ElementName, 12> kElements{{
     {"field", FigureElement::field},
     {"potential", FigureElement::potential},
     {"contours", FigureElement::contours},
@@ -29,7 +29,15 @@ constexpr std::array<ElementName, 10> kElements{{
     {"path", FigureElement::path},
     {"pose", FigureElement::pose},
     {"critical_points", FigureElement::critical_points},
+    {"distance", FigureElement::distance},
+    {"footprint", FigureElement::footprint},
 }};
+
+std::string_view element_name(FigureElement element) {
+  return std::find_if(kElements.begin(), kElements.end(),
+                      [element](const ElementName& e) { return e.element == element; })
+      ->name;
+}
 
 std::string element_names() {
   std::string names;
@@ -226,12 +234,13 @@ void check_one_color_scale(const YamlReader& yaml, const YAML::Node& figure,
                            const FigureSpec& spec) {
   int scales = 0;
   scales += spec.shows(FigureElement::potential) ? 1 : 0;
+  scales += spec.shows(FigureElement::distance) ? 1 : 0;
   scales += spec.shows(FigureElement::field) && spec.field_coloring == FieldColoring::magnitude;
   scales += spec.shows(FigureElement::path) && spec.path_coloring != PathColoring::uniform;
   if (scales > 1) {
     yaml.fail(figure, "figure",
-              "a figure has one colour bar: choose one of the potential heat map, field "
-              "color: magnitude, and path color: time or speed");
+              "a figure has one colour bar: choose one of the potential heat map, the distance "
+              "heat map, field color: magnitude, and path color: time or speed");
   }
 }
 
@@ -254,6 +263,33 @@ Scenario read_variant(const YamlReader& yaml, const YAML::Node& key_node, const 
     yaml.fail(key_node, "figure.vary.key",
               "'" + key + "' leads to an invalid scenario: " + failure.error.message);
   }
+}
+
+/// Refuses a field of more arrows than kMaxArrows over this scenario's workspace.
+void check_arrow_count(const YamlReader& yaml, const YAML::Node& where, const FigureSpec& figure,
+                       const Scenario& scenario) {
+  if (!figure.shows(FigureElement::field)) return;
+  const Workspace& w = scenario.workspace;
+  const double spacing = field_spacing(figure, w, 1);
+  const double columns = std::floor((w.x_max - w.x_min) / spacing) + 1;
+  const double rows = std::floor((w.y_max - w.y_min) / spacing) + 1;
+  if (columns * rows > kMaxArrows) {
+    yaml.fail(where, "figure.field.spacing",
+              "a spacing of " + std::to_string(spacing) + " m gives " +
+                  std::to_string(static_cast<long long>(columns * rows)) +
+                  " arrows over this workspace, more than the limit of " +
+                  std::to_string(kMaxArrows) + "; use a larger spacing");
+  }
+}
+
+/// Refuses a footprint of a robot without a size: it would be a band of no width.
+void check_footprint(const YamlReader& yaml, const YAML::Node& where, const FigureSpec& figure,
+                     const Scenario& scenario) {
+  if (!figure.shows(FigureElement::footprint)) return;
+  if (scenario.simulation.field.environment.robot_radius > 0) return;
+  yaml.fail(where, "figure.show",
+            "'footprint' draws the band the robot's disc sweeps, but this robot is a point "
+            "(robot.radius is 0): give robot.radius or remove footprint");
 }
 
 }  // namespace
@@ -307,28 +343,25 @@ FigureSpec read_figure_section(const YamlReader& yaml, const YAML::Node& figure,
       yaml.fail(figure[key], std::string("figure.") + key, "is drawn on maps, not on a surface");
     }
   }
+  for (const FigureElement element : {FigureElement::distance, FigureElement::footprint}) {
+    if (spec.kind == FigureKind::surface && spec.shows(element)) {
+      yaml.fail(figure["show"], "figure.show",
+                "'" + std::string(element_name(element)) + "' is drawn on maps, not on a surface");
+    }
+  }
   if (figure["axes"]) spec.axes = yaml.boolean(figure["axes"], "figure.axes");
   if (figure["annotations"]) spec.annotations = read_annotations(yaml, figure["annotations"]);
   if (figure["inset"]) spec.inset = read_inset(yaml, figure["inset"], scenario.workspace);
   check_one_color_scale(yaml, figure, spec);
-  check_figure_fits(yaml, figure["field"] ? figure["field"] : figure, spec, scenario);
+  check_footprint(yaml, figure["show"] ? figure["show"] : figure, spec, scenario);
+  check_arrow_count(yaml, figure["field"] ? figure["field"] : figure, spec, scenario);
   return spec;
 }
 
 void check_figure_fits(const YamlReader& yaml, const YAML::Node& where, const FigureSpec& figure,
                        const Scenario& scenario) {
-  if (!figure.shows(FigureElement::field)) return;
-  const Workspace& w = scenario.workspace;
-  const double spacing = field_spacing(figure, w, 1);
-  const double columns = std::floor((w.x_max - w.x_min) / spacing) + 1;
-  const double rows = std::floor((w.y_max - w.y_min) / spacing) + 1;
-  if (columns * rows > kMaxArrows) {
-    yaml.fail(where, "figure.field.spacing",
-              "a spacing of " + std::to_string(spacing) + " m gives " +
-                  std::to_string(static_cast<long long>(columns * rows)) +
-                  " arrows over this workspace, more than the limit of " +
-                  std::to_string(kMaxArrows) + "; use a larger spacing");
-  }
+  check_footprint(yaml, where, figure, scenario);
+  check_arrow_count(yaml, where, figure, scenario);
 }
 
 std::string varied_key(const YamlReader& yaml, const YAML::Node& vary) {

@@ -227,7 +227,8 @@ void draw_lines(Canvas& canvas, const Lines& lines, const AxesLayout& layout) {
       }
     }
     set_stroke(canvas, lines.stroke);
-    canvas.stroke();
+    if (lines.stroke.width > 0) canvas.stroke();
+    canvas.new_path();
   }
 }
 
@@ -267,6 +268,22 @@ void draw_path(Canvas& canvas, const Path& path, const AxesLayout& layout) {
     canvas.line_to(page.x(), page.y());
   }
   canvas.set_color(path.stroke.color);
+  canvas.stroke();
+}
+
+/// One stroke of the whole polyline, so that a translucent band is as light where it crosses
+/// itself as elsewhere; its width is a length in data units, scaled to the page as the axes are.
+void draw_band(Canvas& canvas, const Band& band, const AxesLayout& layout) {
+  if (band.points.size() < 2 || !(band.width > 0)) return;
+  FrameClip clip(canvas, layout.frame);
+  canvas.set_line_join(LineJoin::round);
+  canvas.set_line_cap(LineCap::round);
+  canvas.new_path();
+  for (const Vec2& p : band.points) {
+    const Vec2 page = layout.to_page(p);
+    canvas.line_to(page.x(), page.y());
+  }
+  set_stroke(canvas, {band.color, layout.to_page_length(band.width)});
   canvas.stroke();
 }
 
@@ -508,6 +525,7 @@ void draw_layer(Canvas& canvas, const Layer& layer, const AxesLayout& layout) {
           [&](const CategoryMap& map) { draw_category_map(canvas, map, layout); },
           [&](const Series& series) { draw_series(canvas, series, layout); },
           [&](const Annotations& annotations) { draw_annotations(canvas, annotations, layout); },
+          [&](const Band& band) { draw_band(canvas, band, layout); },
       },
       layer);
 }

@@ -62,6 +62,12 @@ TEST(FigureSection, ReadsEveryKey) {
   EXPECT_FALSE(spec.parameters);
 }
 
+TEST(FigureSection, ReadsTheDistanceHeatMap) {
+  const auto document = parse_with_figure("  show: [distance, obstacles, path]\n");
+  ASSERT_TRUE(document.ok()) << to_string(document.error());
+  EXPECT_TRUE(document.value().figure.shows(FigureElement::distance));
+}
+
 TEST(FigureSection, ReadsPhysicalSizesInEveryUnit) {
   struct Case {
     std::string size;
@@ -203,6 +209,12 @@ INSTANTIATE_TEST_SUITE_P(
                   "figure.style: 'poster' is not one of screen, paper, slides"},
         BadFigure{"two_colour_bars", "  show: [potential, path]\n  path: {color: time}\n", 9,
                   "one colour bar"},
+        BadFigure{"footprint_of_a_point_robot", "  show: [path, footprint]\n", 9,
+                  "figure.show: 'footprint' draws the band the robot's disc sweeps, but this "
+                  "robot is a point (robot.radius is 0)"},
+        BadFigure{"distance_and_potential", "  show: [potential, distance]\n", 9, "one colour bar"},
+        BadFigure{"distance_on_a_surface", "  kind: surface\n  show: [distance]\n", 10,
+                  "figure.show: 'distance' is drawn on maps, not on a surface"},
         BadFigure{"too_many_arrows", "  field: {spacing: 0.01}\n", 9,
                   "more than the limit of 40000"},
         BadFigure{"vary_without_values", "  vary: {key: simulation.dt}\n", 9,

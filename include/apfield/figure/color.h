@@ -37,6 +37,20 @@ inline constexpr Color kArrowOnHeatmap{1.0, 1.0, 1.0, 0.75};  ///< field arrows 
 inline constexpr Color kPoseEdge{0.05, 0.05, 0.05};           ///< the outline of a unicycle's pose
 inline constexpr Color kPoseFill{1, 1, 1, 0.85};              ///< the inside of a unicycle's pose
 inline constexpr Color kMarkHalo{1, 1, 1, 0.85};  ///< under a cross mark's strokes, on any ground
+/// A map's occupied cells (its free cells are left transparent: the axes' white, or the heat map
+/// drawn under them): the obstacle discs' near-black, so that walls, discs and polygons
+/// read as one kind of thing.
+inline constexpr Color kMapOccupied = kObstacle;
+/// A map's unknown cells: a light grey that stays apart from white and from the occupied cells
+/// in print, and from the basin map's light grey of runs out of time (0.9).
+inline constexpr Color kMapUnknown{0.74, 0.74, 0.74};
+/// The robot drawn to scale at its start and end: a light fill under a thin outline.
+inline constexpr Color kRobotBodyFill{1.0, 1.0, 1.0, 0.55};
+inline constexpr Color kRobotBodyEdge{0.05, 0.05, 0.05};
+/// The band a robot of its size sweeps along its path, under the path's line: a light blue on
+/// white, and a translucent white over a heat map, where blue would vanish into viridis.
+inline constexpr Color kFootprint{0.35, 0.60, 0.90, 0.30};
+inline constexpr Color kFootprintOnHeatmap{1.0, 1.0, 1.0, 0.40};
 }  // namespace palette
 
 /// The colour written as "#rrggbb" (alpha left out), as HTML and SVG spell it.

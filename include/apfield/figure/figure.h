@@ -90,6 +90,16 @@ struct Discs {
   std::string label;
 };
 
+/// A polyline stroked `width` data units wide with round caps and joins, in one translucent
+/// colour that does not darken where the band overlaps itself: the ground a robot of diameter
+/// `width` sweeps along its path.
+struct Band {
+  std::vector<Vec2> points;  ///< m
+  double width = 0.0;        ///< m, along x; drawn only when > 0
+  Color color;
+  std::string label;
+};
+
 /// Marker glyphs.
 enum class MarkerShape { circle, square, diamond, triangle, triangle_down, star, cross };
 
@@ -240,7 +250,7 @@ struct Annotations {
 
 /// One thing drawn on an axes; drawn in the order given.
 using Layer = std::variant<Heatmap, Quiver, Lines, Discs, Path, Markers, Picture, Texts,
-                           CategoryMap, Series, Annotations>;
+                           CategoryMap, Series, Annotations, Band>;
 
 /// An axis' range and label.
 struct Axis {

@@ -26,6 +26,9 @@ enum class FigureElement {
   path,   ///< the trajectory
   pose,   ///< the unicycle's pose glyph at the start and end
   critical_points,  ///< the minima, saddles and maxima of U (core/critical_points.h)
+  distance,         ///< the clearance from the robot's rim to the nearest obstacle, a heat map
+                    ///< with contours
+  footprint,        ///< the band the robot's disc sweeps along the path (robot.radius > 0)
 };
 
 /// How field arrows are coloured.
