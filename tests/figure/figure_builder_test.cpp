@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "support/figure_layers.h"
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 
@@ -14,6 +15,8 @@
 namespace apfield {
 namespace {
 
+using testing::layers_of;
+
 /// A stand-in for the font: 0.55 em per character, ascent 0.75 em, descent 0.25 em.
 TextSize fake_measure(const std::string& text, double size) {
   return {0.55 * size * static_cast<double>(text.size()), 0.75 * size, 0.25 * size};
@@ -21,15 +24,6 @@ TextSize fake_measure(const std::string& text, double size) {
 
 Scenario lab_scenario(SimulationInput input) {
   return {.title = "Lab", .workspace = {}, .simulation = std::move(input)};
-}
-
-template <class T>
-std::vector<const T*> layers_of(const Axes& axes) {
-  std::vector<const T*> found;
-  for (const Layer& layer : axes.layers) {
-    if (const auto* typed = std::get_if<T>(&layer)) found.push_back(typed);
-  }
-  return found;
 }
 
 TEST(BuildFigure, DrawsTheDefaultLayersOfOneRun) {

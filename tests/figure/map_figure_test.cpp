@@ -3,26 +3,22 @@
 #include <string>
 #include <vector>
 
+#include "support/figure_layers.h"
 #include "support/map_fixture.h"
 #include <gtest/gtest.h>
 
 #include "apfield/core/simulation.h"
+#include "apfield/figure/animation_builder.h"
+#include "apfield/figure/basin_figure.h"
 #include "apfield/figure/color.h"
 #include "apfield/figure/figure_builder.h"
 
 namespace apfield {
 namespace {
 
-using testing::hand_made_map_scenario;
+using testing::layers_of;
 
-template <class T>
-std::vector<const T*> layers_of(const Axes& axes) {
-  std::vector<const T*> found;
-  for (const Layer& layer : axes.layers) {
-    if (const auto* typed = std::get_if<T>(&layer)) found.push_back(typed);
-  }
-  return found;
-}
+using testing::hand_made_map_scenario;
 
 template <class T>
 std::ptrdiff_t index_of(const Axes& axes) {
@@ -43,6 +39,15 @@ Figure map_figure(const FigureSpec& spec, const Scenario& scenario, SimulationRe
   return build_figure(spec, {{"", &scenario, &result}});
 }
 
+/// Expects `layer`'s cells to be the hand-made map's: 10 x 10 cells of 1 m from (0, 0).
+template <class CellLayer>
+void expect_on_the_maps_cells(const CellLayer& layer) {
+  EXPECT_EQ(layer.columns, 10);
+  EXPECT_EQ(layer.rows, 10);
+  EXPECT_EQ(layer.spacing, 1.0);
+  EXPECT_EQ(layer.origin, Vec2(0.5, 0.5));  // the centre of cell (0, 0)
+}
+
 TEST(MapFigure, DrawsTheMapsCellsAtItsResolutionUnderThePath) {
   const Scenario scenario = hand_made_map_scenario();
   SimulationResult result;
@@ -51,10 +56,7 @@ TEST(MapFigure, DrawsTheMapsCellsAtItsResolutionUnderThePath) {
   const auto maps = layers_of<CategoryMap>(axes);
   ASSERT_EQ(maps.size(), 1u);
   const CategoryMap& map = *maps[0];
-  EXPECT_EQ(map.columns, 10);
-  EXPECT_EQ(map.rows, 10);
-  EXPECT_EQ(map.spacing, 1.0);
-  EXPECT_EQ(map.origin, Vec2(0.5, 0.5));  // the centre of cell (0, 0)
+  expect_on_the_maps_cells(map);
   ASSERT_EQ(map.cells.size(), 100u);
   auto category = [&map](int column, int row) -> const Category* {
     const std::uint8_t cell = map.cells[static_cast<std::size_t>(row * 10 + column)];
@@ -99,9 +101,7 @@ TEST(MapFigure, DrawsTheClearanceAtTheMapsCellsLeavingObstaclesTransparent) {
   const auto heatmaps = layers_of<Heatmap>(axes);
   ASSERT_EQ(heatmaps.size(), 1u);
   const Heatmap& clearance = *heatmaps[0];
-  EXPECT_EQ(clearance.columns, 10);
-  EXPECT_EQ(clearance.spacing, 1.0);
-  EXPECT_EQ(clearance.origin, Vec2(0.5, 0.5));
+  expect_on_the_maps_cells(clearance);
   const Environment& environment = scenario.simulation.field.environment;
   auto value = [&clearance](int i, int j) {
     return clearance.values[static_cast<std::size_t>(j * clearance.columns + i)];
@@ -199,6 +199,27 @@ TEST(MapFigure, FillsPolygonsAsDiscsAreFilled) {
   EXPECT_EQ(lines[0]->fill, discs.fill);
   EXPECT_EQ(lines[0]->label, discs.label);
   EXPECT_EQ(lines[0]->polylines, (std::vector<std::vector<Vec2>>{{{6, 2}, {8, 2}, {7, 4}}}));
+}
+
+TEST(MapFigure, DrawsTheMapsObstacleCellsOverABasinMap) {
+  const Scenario scenario = hand_made_map_scenario();
+  const BasinMap basin{.grid = 5, .cells = std::vector<BasinCell>(25, {Outcome::reached, 1.0})};
+  const Figure figure = build_basin_figure(FigureSpec{}, scenario, BasinSpec{.grid = 5}, basin);
+  const auto maps = layers_of<CategoryMap>(figure.panels[0]);
+  ASSERT_EQ(maps.size(), 2u);  // the basin's cells, then the map's over them
+  EXPECT_EQ(maps[0]->columns, 5);
+  EXPECT_EQ(maps[1]->columns, 10);
+  EXPECT_EQ(maps[1]->cells[0], kNoCategory);  // a free cell lets the basin show through
+}
+
+TEST(MapFigure, AnimatesOverTheMap) {
+  const Scenario scenario = hand_made_map_scenario();
+  const SimulationResult result = simulate(scenario.simulation);
+  const auto animation = build_animation(FigureSpec{}, {{"", &scenario, &result}}, {});
+  ASSERT_TRUE(animation.ok()) << animation.error().message;
+  const auto maps = layers_of<CategoryMap>(animation.value().scene.panels[0]);
+  ASSERT_EQ(maps.size(), 1u);
+  EXPECT_EQ(maps[0]->columns, 10);
 }
 
 }  // namespace

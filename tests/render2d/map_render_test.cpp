@@ -117,38 +117,5 @@ TEST(RenderMap, EmbedsAnImagePdfViewersAreToldNotToInterpolate) {
   EXPECT_EQ(text.find("/Interpolate true"), std::string::npos);
 }
 
-/// A 140 x 110 pt figure with one undecorated axes over [0, 4] x [0, 3] and `layer` alone: its
-/// frame, 120 x 90 pt, puts 30 pt in a metre.
-Figure bare_figure(Layer layer) {
-  Figure figure{.width = 140, .height = 110, .legend = LegendPlacement::none};
-  Axes axes{.x = {0, 4, ""}, .y = {0, 3, ""}, .decorations = false};
-  axes.layers.push_back(std::move(layer));
-  figure.panels.push_back(std::move(axes));
-  return figure;
-}
-
-AxesLayout layout_of_bare(const Figure& figure) {
-  const AxesLayout panel =
-      layout_figure(figure, [](const std::string&, double) { return TextSize{}; }).panels[0];
-  EXPECT_EQ(panel.frame.width, 120.0);
-  EXPECT_EQ(panel.frame.height, 90.0);
-  return panel;
-}
-
-TEST(RenderBand, IsAsWideAsItsWidthInDataUnitsWithRoundEnds) {
-  const Figure figure =
-      bare_figure(Band{.points = {{1, 1.5}, {3, 1.5}}, .width = 1.0, .color = {0, 0, 1}});
-  const AxesLayout layout = layout_of_bare(figure);
-  const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
-  const Rgb blue{0, 0, 255};
-  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 + 0.45})), blue);
-  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 - 0.45})), blue);
-  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 + 0.55})), kWhite);
-  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 - 0.55})), kWhite);
-  // Round caps: half a width beyond each end on the line, not at the corners of a square cap.
-  EXPECT_EQ(pixels.at(layout.to_page({0.55, 1.5})), blue);
-  EXPECT_EQ(pixels.at(layout.to_page({0.6, 1.9})), kWhite);
-}
-
 }  // namespace
 }  // namespace apfield

@@ -345,6 +345,22 @@ TEST(RenderCategoryMap, AsksSvgViewersForCrispCellsAndLeavesHeatMapsSmooth) {
   EXPECT_EQ(occurrences(pdf, "/Interpolate true"), 1u);   // the heat map
 }
 
+TEST(RenderBand, IsAsWideAsItsWidthInDataUnitsWithRoundEnds) {
+  const Figure figure =
+      bare_figure(Band{.points = {{1, 1.5}, {3, 1.5}}, .width = 1.0, .color = {0, 0, 1}});
+  const AxesLayout layout = bare_layout(figure);
+  const Pixels pixels = decode_png(render_figure(figure, ImageFormat::png, 72.0).value());
+  const Rgb blue{0, 0, 255};
+  const Rgb white{255, 255, 255};
+  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 + 0.45})), blue);
+  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 - 0.45})), blue);
+  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 + 0.55})), white);
+  EXPECT_EQ(pixels.at(layout.to_page({2, 1.5 - 0.55})), white);
+  // Round caps: half a width beyond each end on the line, not at the corners of a square cap.
+  EXPECT_EQ(pixels.at(layout.to_page({0.55, 1.5})), blue);
+  EXPECT_EQ(pixels.at(layout.to_page({0.6, 1.9})), white);
+}
+
 const Color kLine{0, 0, 1};
 const Color kMarker{1, 0, 0};
 
