@@ -174,7 +174,7 @@ class FigureBuilder {
     if (!(radius > 0)) return;
     Discs bodies{.fill = palette::kRobotBodyFill,
                  .edge = {palette::kRobotBodyEdge, marks().pose_edge},
-                 .label = "robot (radius " + readable(radius) + " m)"};
+                 .label = "robot, r = " + readable(radius) + " m"};
     const auto& states = run.result->trajectory.states;
     if (spec_.shows(FigureElement::start)) bodies.centers.push_back(states.front().position);
     if (spec_.shows(FigureElement::end)) bodies.centers.push_back(states.back().position);

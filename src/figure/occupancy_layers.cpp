@@ -29,11 +29,11 @@ std::uint8_t category_of(Cell cell) {
 std::string unknown_label(UnknownCells unknown) {
   switch (unknown) {
     case UnknownCells::occupied:
-      return "unknown cell (as occupied)";
+      return "unknown (as occupied)";
     case UnknownCells::free:
-      return "unknown cell (as free)";
+      return "unknown (as free)";
   }
-  return "unknown cell";  // not reached: the switch names every reading
+  return "unknown";  // not reached: the switch names every reading
 }
 
 /// Where contour lines of values from `low` to `high` go: multiples of a round step, about four
@@ -58,7 +58,7 @@ CategoryMap occupancy_layer(const ObstacleMap& map) {
                     .spacing = grid.resolution,
                     .columns = grid.width,
                     .rows = grid.height,
-                    .categories = {{palette::kMapOccupied, "occupied cell"},
+                    .categories = {{palette::kMapOccupied, "occupied"},
                                    {palette::kMapUnknown, unknown_label(map.unknown)}}};
   layer.cells.reserve(grid.cells.size());
   for (const Cell cell : grid.cells) layer.cells.push_back(category_of(cell));

@@ -65,10 +65,10 @@ TEST(MapFigure, DrawsTheMapsCellsAtItsResolutionUnderThePath) {
   EXPECT_EQ(category(0, 0), nullptr);  // free: transparent, the axes' white
   ASSERT_NE(category(4, 5), nullptr);
   EXPECT_EQ(category(4, 5)->color, palette::kMapOccupied);
-  EXPECT_EQ(category(4, 5)->label, "occupied cell");
+  EXPECT_EQ(category(4, 5)->label, "occupied");
   ASSERT_NE(category(9, 3), nullptr);
   EXPECT_EQ(category(9, 3)->color, palette::kMapUnknown);
-  EXPECT_EQ(category(9, 3)->label, "unknown cell (as occupied)");
+  EXPECT_EQ(category(9, 3)->label, "unknown (as occupied)");
   EXPECT_LT(index_of<CategoryMap>(axes), index_of<Path>(axes));
 }
 
@@ -168,7 +168,7 @@ TEST(MapFigure, DrawsTheRobotToScaleAndItsFootprintUnderThePath) {
   EXPECT_EQ(bodies[0]->centers, (std::vector<Vec2>{scenario.simulation.start.position,
                                                    result.trajectory.states.back().position}));
   EXPECT_EQ(bodies[0]->radii, (std::vector<double>{radius, radius}));
-  EXPECT_EQ(bodies[0]->label, "robot (radius 0.3 m)");
+  EXPECT_EQ(bodies[0]->label, "robot, r = 0.3 m");
   EXPECT_LT(index_of<Band>(axes), index_of<Path>(axes));
   EXPECT_LT(index_of<Discs>(axes), index_of<Path>(axes));
   EXPECT_LT(index_of<Discs>(axes), index_of<Markers>(axes));
