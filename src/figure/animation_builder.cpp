@@ -82,6 +82,11 @@ class AnimationBuilder {
     track.trail.points.resize(drawable);
     if (!track.trail.values.empty()) track.trail.values.resize(drawable);
     const bool heading = std::holds_alternative<UnicycleRobot>(run.scenario->simulation.robot);
+    const double radius = run.scenario->simulation.field.environment.robot_radius;
+    if (!heading && radius > 0) {
+      track.robot = body_track(run, drawable, radius);
+      return track;
+    }
     // The unicycle is its pose glyph; a point robot is the robot mark, a triangle unlike the
     // start's circle.
     const MarkStyle& mark = mark_style(Mark::robot);
@@ -98,6 +103,20 @@ class AnimationBuilder {
                                               : triangle(states[k].position, 0.22 * size));
     }
     return track;
+  }
+
+  /// A point robot with a size moves as its disc to scale, in the robot mark's colours.
+  Lines body_track(const FigureRun& run, std::size_t drawable, double radius) const {
+    const MarkStyle& mark = mark_style(Mark::robot);
+    Lines body{.stroke = {mark.edge, builder_.marks().pose_edge},
+               .closed = true,
+               .fill = mark.fill,
+               .label = "robot, r = " + readable(radius) + " m"};
+    const auto& states = run.result->trajectory.states;
+    for (std::size_t k = 0; k < drawable; ++k) {
+      body.polylines.push_back(FigureBuilder::circle_outline(states[k].position, radius, 48));
+    }
+    return body;
   }
 
   /// Obstacles that differ between overlaid runs, as build_figure outlines them.

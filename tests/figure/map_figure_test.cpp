@@ -212,14 +212,20 @@ TEST(MapFigure, DrawsTheMapsObstacleCellsOverABasinMap) {
   EXPECT_EQ(maps[1]->cells[0], kNoCategory);  // a free cell lets the basin show through
 }
 
-TEST(MapFigure, AnimatesOverTheMap) {
-  const Scenario scenario = hand_made_map_scenario();
+TEST(MapFigure, AnimatesOverTheMapAPointRobotWithASizeAsItsDiscToScale) {
+  const Scenario scenario = hand_made_map_scenario(0.25);
   const SimulationResult result = simulate(scenario.simulation);
   const auto animation = build_animation(FigureSpec{}, {{"", &scenario, &result}}, {});
   ASSERT_TRUE(animation.ok()) << animation.error().message;
   const auto maps = layers_of<CategoryMap>(animation.value().scene.panels[0]);
   ASSERT_EQ(maps.size(), 1u);
   EXPECT_EQ(maps[0]->columns, 10);
+  const Lines& robot = animation.value().tracks[0].robot;
+  ASSERT_FALSE(robot.polylines.empty());
+  EXPECT_EQ(robot.label, "robot, r = 0.25 m");
+  for (const Vec2& point : robot.polylines.front()) {
+    EXPECT_NEAR((point - scenario.simulation.start.position).norm(), 0.25, 1e-12);
+  }
 }
 
 }  // namespace
