@@ -12,6 +12,7 @@
 #include "apfield/figure/basin_figure.h"
 #include "apfield/figure/color.h"
 #include "apfield/figure/figure_builder.h"
+#include "apfield/figure/figure_layout.h"
 
 namespace apfield {
 namespace {
@@ -70,6 +71,26 @@ TEST(MapFigure, DrawsTheMapsCellsAtItsResolutionUnderThePath) {
   EXPECT_EQ(category(9, 3)->color, palette::kMapUnknown);
   EXPECT_EQ(category(9, 3)->label, "unknown (as occupied)");
   EXPECT_LT(index_of<CategoryMap>(axes), index_of<Path>(axes));
+}
+
+/// The labels of the figure's legend, in its order.
+std::vector<std::string> legend_labels(const Figure& figure) {
+  std::vector<std::string> labels;
+  for (const LegendItem& item : legend_items(figure)) labels.push_back(item.label);
+  return labels;
+}
+
+TEST(MapFigure, NamesOccupiedCellsInTheLegendAndUnknownOnesWhenThereAreSome) {
+  Scenario scenario = hand_made_map_scenario();
+  SimulationResult result;
+  const FigureSpec spec = showing({FigureElement::obstacles});
+  EXPECT_EQ(legend_labels(map_figure(spec, scenario, result)),
+            (std::vector<std::string>{"occupied", "unknown (as occupied)"}));
+  OccupancyGrid known = testing::hand_made_grid();
+  std::replace(known.cells.begin(), known.cells.end(), Cell::unknown, Cell::free);
+  scenario.simulation.field.environment.map = make_obstacle_map(known, UnknownCells::free);
+  EXPECT_EQ(legend_labels(map_figure(spec, scenario, result)),
+            (std::vector<std::string>{"occupied"}));
 }
 
 TEST(MapFigure, DrawsNoArrowInAnOccupiedOrUnknownCell) {
