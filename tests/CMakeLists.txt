@@ -79,6 +79,7 @@ apfield_add_test(core_tests
   core/distance_transform_test.cpp
   core/error_test.cpp
   core/field_grid_test.cpp
+  core/map_potential_test.cpp
   core/obstacle_index_test.cpp
   core/obstacle_test.cpp
   core/occupancy_grid_test.cpp
@@ -86,6 +87,7 @@ apfield_add_test(core_tests
   core/number_format_test.cpp
   core/outcome_detection_test.cpp
   core/outcome_test.cpp
+  core/polygon_test.cpp
   core/potential_test.cpp
   core/robot_test.cpp
   core/scenario_test.cpp
