@@ -40,6 +40,7 @@ add_library(apfield_core
   core/robot.cpp
   core/workspace.cpp
   core/sweep_simulation.cpp
+  core/swept_collision.cpp
   core/simulation.cpp
   core/trajectory.cpp)
 add_library(apfield::core ALIAS apfield_core)

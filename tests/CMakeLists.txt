@@ -11,8 +11,8 @@ endif()
 include(GoogleTest)
 
 # Fixtures shared by the tests of every layer: the lab's scenarios and trajectory files.
-add_library(apfield_test_support STATIC support/batch_expectations.cpp support/lab_fixtures.cpp
-                                        support/temporary_directory.cpp)
+add_library(apfield_test_support STATIC support/batch_expectations.cpp support/field_checks.cpp
+                                        support/lab_fixtures.cpp support/temporary_directory.cpp)
 target_include_directories(apfield_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apfield_test_support PUBLIC apfield::core GTest::gtest PRIVATE apfield::warnings)
 target_compile_definitions(apfield_test_support PUBLIC
@@ -80,6 +80,7 @@ apfield_add_test(core_tests
   core/error_test.cpp
   core/field_grid_test.cpp
   core/map_potential_test.cpp
+  core/map_simulation_test.cpp
   core/obstacle_index_test.cpp
   core/obstacle_test.cpp
   core/occupancy_grid_test.cpp
@@ -92,6 +93,7 @@ apfield_add_test(core_tests
   core/robot_test.cpp
   core/scenario_test.cpp
   core/simulation_test.cpp
+  core/swept_collision_test.cpp
   core/trajectory_test.cpp
   LIBRARIES apfield::core)
 

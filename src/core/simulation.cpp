@@ -15,6 +15,7 @@
 #include "apfield/core/controller.h"
 #include "apfield/core/outcome_detection.h"
 #include "apfield/core/overloaded.h"
+#include "apfield/core/swept_collision.h"
 
 namespace apfield {
 namespace {
@@ -26,16 +27,18 @@ double distance_to_goal(const SimulationInput& input, const RobotState& state) {
 /// Why a run stopped before its last step, if it did.
 std::optional<Outcome> check_start(const SimulationInput& input, const ObstacleIndex& index) {
   if (!is_finite(input.start)) return Outcome::diverged;
-  if (touches_any(index, input.field.environment.obstacles, input.start.position)) {
+  if (touches_any(input.field.environment, input.start.position, &index)) {
     return Outcome::collided;
   }
   return std::nullopt;
 }
 
-/// True when the segment from a to b passes through or touches any of `obstacles`, which `index`
-/// holds: only the discs within reach of the segment's box can. `near` is scratch.
-bool segment_touches_any(const ObstacleIndex& index, std::span<const Disc> obstacles, const Vec2& a,
-                         const Vec2& b, std::vector<std::uint32_t>& near) {
+/// True when the segment from a to b passes through or touches any of the discs `index` holds
+/// (grown by the robot's radius): only those within reach of the segment's box can. `near` is
+/// scratch.
+bool segment_touches_any_disc(const ObstacleIndex& index, const Vec2& a, const Vec2& b,
+                              std::vector<std::uint32_t>& near) {
+  const std::span<const Disc> obstacles = index.discs();
   const Vec2 along = b - a;
   const double length_squared = along.squaredNorm();
   index.near(Box{.x_min = std::min(a.x(), b.x()),
@@ -50,6 +53,19 @@ bool segment_touches_any(const ObstacleIndex& index, std::span<const Disc> obsta
                          : 0.0;
     return touches(disc, a + t * along);
   });
+}
+
+/// True when a robot whose centre moves from a to b touches an obstacle of `environment` on the
+/// way: a disc `index` holds, a polygon or the map (swept_collision.h).
+bool segment_touches_any(const Environment& environment, const ObstacleIndex& index, const Vec2& a,
+                         const Vec2& b, std::vector<std::uint32_t>& near) {
+  const double r = environment.robot_radius;
+  const auto touches_polygon = [&](const Polygon& polygon) {
+    return segment_touches(polygon, a, b, r);
+  };
+  return segment_touches_any_disc(index, a, b, near) ||
+         std::any_of(environment.polygons.begin(), environment.polygons.end(), touches_polygon) ||
+         (environment.map && segment_touches(*environment.map, a, b, r));
 }
 
 /// The classic RK4 step: the controller is evaluated at the four stages, so the step follows the
@@ -80,10 +96,10 @@ std::optional<RobotState> rk4_step(const Robot& robot, const PotentialField& fie
 }
 
 /// The step's displacement shortened to at most `fraction` of the clearance it starts from.
-RobotState capped(const ObstacleIndex& index, const RobotState& from, RobotState to,
-                  double fraction) {
+RobotState capped(const Environment& environment, const ObstacleIndex& index,
+                  const RobotState& from, RobotState to, double fraction) {
   const Vec2 displacement = to.position - from.position;
-  const double allowed = fraction * index.least_clearance(from.position);
+  const double allowed = fraction * least_clearance(environment, from.position, &index);
   if (displacement.norm() > allowed) {
     to.position = from.position + displacement * (allowed / displacement.norm());
   }
@@ -96,7 +112,7 @@ class Integration {
   Integration(const SimulationInput& input, const ObstacleIndex& index)
       : input_(input),
         settings_(input.settings),
-        obstacles_(input.field.environment.obstacles),
+        environment_(input.field.environment),
         index_(index),
         random_(input.settings.escape.seed) {
     memory_.index = &index;
@@ -119,13 +135,13 @@ class Integration {
         if (!next) return Outcome::collided;
       }
       if (settings_.max_step_fraction) {
-        *next = capped(index_, current, *next, *settings_.max_step_fraction);
+        *next = capped(environment_, index_, current, *next, *settings_.max_step_fraction);
       }
       if (!command_here->allFinite() || !is_finite(*next)) return Outcome::diverged;
       const bool hits = settings_.collision == CollisionCheck::swept
-                            ? segment_touches_any(index_, obstacles_, current.position,
+                            ? segment_touches_any(environment_, index_, current.position,
                                                   next->position, near_segment_)
-                            : touches_any(index_, obstacles_, next->position);
+                            : touches_any(environment_, next->position, &index_);
       if (hits && walking_ > 0) {
         // A random step into an obstacle is not taken (Barraquand and Latombe check every random
         // motion): the robot waits this step out and draws a new direction.
@@ -146,9 +162,10 @@ class Integration {
 
  private:
   /// Fixes each vortex's sense round an obstacle when the robot comes within its influence, and
-  /// frees it when the robot leaves: one sense per encounter. Only the obstacles near the robot
-  /// (and the virtual ones, which the index does not hold) are looked at: a sense is only ever
-  /// set on an obstacle that was near at the last step, and freed once it is not.
+  /// frees it when the robot leaves: one sense per encounter. Only the discs near the robot (and
+  /// the virtual ones, which the index does not hold) are looked at: a sense is only ever set on
+  /// a disc that was near at the last step, and freed once it is not. Polygons and the map are
+  /// looked at every step.
   void record_vortex_senses(const Vec2& p) {
     const PotentialField& followed = field();
     const Environment& environment = followed.environment;
@@ -158,7 +175,9 @@ class Integration {
       const auto* vortex = std::get_if<VortexTerm>(&followed.terms[t]);
       if (!vortex) continue;
       std::vector<int>& senses = memory_.vortex_senses[t];
-      senses.resize(environment.obstacles.size(), 0);
+      senses.resize(
+          environment.obstacles.size() + environment.polygons.size() + (environment.map ? 1 : 0),
+          0);
       std::vector<std::uint32_t>& near = near_vortex_[t];
       const std::vector<std::uint32_t> before = std::move(near);
       index_.near(p, vortex->influence, near);
@@ -169,13 +188,37 @@ class Integration {
         if (!std::binary_search(near.begin(), near.end(), i)) senses[i] = 0;
       }
       for (const std::uint32_t i : near) {
-        const Disc& disc = environment.obstacles[i];
+        const Disc disc = grown(environment.obstacles[i], environment.robot_radius);
         if (clearance(disc, p) > vortex->influence) {
           senses[i] = 0;
         } else if (senses[i] == 0) {
           senses[i] = vortex_sense(disc, environment.goal, p);
         }
       }
+      record_polygon_and_map_senses(environment, vortex->influence, p, senses);
+    }
+  }
+
+  /// The same for the polygons and the map, numbered after the discs, the sense taken from the
+  /// nearest point as the potential takes it (potential.h).
+  static void record_polygon_and_map_senses(const Environment& environment, double influence,
+                                            const Vec2& p, std::vector<int>& senses) {
+    std::size_t i = environment.obstacles.size();
+    const auto record = [&](const Vec2& nearest, double distance) {
+      if (distance - environment.robot_radius > influence) {
+        senses[i] = 0;
+      } else if (senses[i] == 0) {
+        senses[i] = vortex_sense(nearest, environment.goal, p);
+      }
+      ++i;
+    };
+    for (const Polygon& polygon : environment.polygons) {
+      const Vec2 nearest = nearest_boundary_point(polygon, p);
+      record(nearest, (p - nearest).norm());
+    }
+    if (!environment.map) return;
+    if (const std::optional<NearestOccupied> nearest = environment.map->distances.nearest(p)) {
+      record(nearest->point, nearest->clearance);
     }
   }
 
@@ -210,8 +253,15 @@ class Integration {
     const Vec2 to_goal = (input_.field.environment.goal - after.position).normalized();
     const Vec2 left{-to_goal.y(), to_goal.x()};
     if (!with_virtual_obstacles_) with_virtual_obstacles_ = input_.field;
-    with_virtual_obstacles_->environment.obstacles.push_back(
-        {after.position + escape.offset * left, 0.0});
+    std::vector<Disc>& discs = with_virtual_obstacles_->environment.obstacles;
+    // The point repels the robot's centre, not its rim (it lies within a robot wider than the
+    // offset): its radius is minus the robot's, so that grown by the robot's radius, as every
+    // disc of the field is, it is the point itself.
+    discs.push_back({after.position + escape.offset * left, -environment_.robot_radius});
+    // It is numbered after the discs, before the polygons and the map, whose senses move up one.
+    for (std::vector<int>& senses : memory_.vortex_senses) {
+      if (!senses.empty()) senses.insert(senses.begin() + std::ssize(discs) - 1, 0);
+    }
   }
 
   /// The field the robot follows: the scenario's, with the virtual obstacles once there are any.
@@ -244,8 +294,8 @@ class Integration {
 
   const SimulationInput& input_;
   const SimulationSettings& settings_;
-  std::span<const Disc> obstacles_;  ///< the real ones, for collisions
-  const ObstacleIndex& index_;       ///< the real ones, bucketed
+  const Environment& environment_;  ///< the real obstacles, for collisions
+  const ObstacleIndex& index_;      ///< the real discs, grown by the robot's radius, bucketed
   /// the field followed once a virtual obstacle is added: a copy of the scenario's, made then
   std::optional<PotentialField> with_virtual_obstacles_;
   FieldMemory memory_;                       ///< the vortices' senses on this encounter
@@ -266,7 +316,7 @@ class RunMeasurer {
   RunMeasurer(const SimulationInput& input, const ObstacleIndex& index, ClearanceDetail detail)
       : input_(input),
         settings_(input.settings),
-        obstacles_(input.field.environment.obstacles),
+        environment_(input.field.environment),
         index_(index),
         detail_(detail),
         goal_(input.field.environment.goal) {}
@@ -316,32 +366,62 @@ class RunMeasurer {
   }
 
  private:
-  /// The least clearance from the states, and with ClearanceDetail::per_obstacle each obstacle's.
-  /// Square roots and the subtraction of the radius keep the order of what they round, so the
-  /// least squared distance gives the least clearance to the bit; the index finds it without
-  /// pairing every state with every obstacle.
+  /// The least clearance from the states, and with ClearanceDetail::per_obstacle each obstacle's,
+  /// in the environment's numbering. For the discs, square roots and the subtraction of the radius
+  /// keep the order of what they round, so the least squared distance gives the least clearance
+  /// to the bit; the index finds it without pairing every state with every disc. Polygons and
+  /// the map are measured at every state.
   void observe_clearances(const std::vector<RobotState>& states, RunMetrics& m) const {
     std::vector<Vec2> positions(states.size());
     std::transform(states.begin(), states.end(), positions.begin(),
                    [](const RobotState& state) { return state.position; });
+    const std::vector<double> others = polygon_and_map_clearances(positions);
     if (detail_ == ClearanceDetail::least_only) {
       m.least_clearance = index_.least_clearance(positions);
+      for (const double other : others) m.least_clearance = std::min(m.least_clearance, other);
       return;
     }
     m.min_clearance = index_.least_squared_distances(positions);
     m.least_clearance = std::numeric_limits<double>::infinity();
+    const std::span<const Disc> discs = index_.discs();
     for (std::size_t i = 0; i < m.min_clearance.size(); ++i) {
-      m.min_clearance[i] = std::sqrt(m.min_clearance[i]) - obstacles_[i].radius;
+      m.min_clearance[i] = std::sqrt(m.min_clearance[i]) - discs[i].radius;
       m.least_clearance = std::min(m.least_clearance, m.min_clearance[i]);
+    }
+    for (const double other : others) {
+      m.min_clearance.push_back(other);
+      m.least_clearance = std::min(m.least_clearance, other);
     }
   }
 
-  /// Whether p is closer than the safety distance to an obstacle: only those near p can be.
+  /// Per polygon, then the map, the least over `positions` of the clearance from the robot's rim.
+  std::vector<double> polygon_and_map_clearances(std::span<const Vec2> positions) const {
+    const double r = environment_.robot_radius;
+    std::vector<double> least;
+    const auto least_over = [&](auto clearance_at) {
+      double smallest = std::numeric_limits<double>::infinity();
+      for (const Vec2& p : positions) smallest = std::min(smallest, clearance_at(p) - r);
+      least.push_back(smallest);
+    };
+    for (const Polygon& polygon : environment_.polygons) {
+      least_over([&](const Vec2& p) { return clearance(polygon, p); });
+    }
+    if (environment_.map) {
+      least_over([&](const Vec2& p) { return environment_.map->distances.clearance(p); });
+    }
+    return least;
+  }
+
+  /// Whether p is closer than the safety distance to an obstacle: only the discs near p can be.
   bool near_obstacles(const Vec2& p) {
-    index_.near(p, settings_.safety_distance, near_);
-    return std::any_of(near_.begin(), near_.end(), [&](std::uint32_t i) {
-      return clearance(obstacles_[i], p) < settings_.safety_distance;
+    const double safety = settings_.safety_distance;
+    index_.near(p, safety, near_);
+    const std::span<const Disc> discs = index_.discs();
+    const bool near_disc = std::any_of(near_.begin(), near_.end(), [&](std::uint32_t i) {
+      return clearance(discs[i], p) < safety;
     });
+    if (near_disc || (environment_.polygons.empty() && !environment_.map)) return near_disc;
+    return least_clearance(environment_, p, &index_) < safety;
   }
 
   /// The step that ended in state k.
@@ -386,8 +466,8 @@ class RunMeasurer {
 
   const SimulationInput& input_;
   const SimulationSettings& settings_;
-  const std::vector<Disc>& obstacles_;
-  const ObstacleIndex& index_;
+  const Environment& environment_;
+  const ObstacleIndex& index_;  ///< the discs grown by the robot's radius
   ClearanceDetail detail_;
   std::vector<std::uint32_t> near_;  ///< scratch for near_obstacles()
   Vec2 goal_;
@@ -404,7 +484,7 @@ class RunMeasurer {
 }  // namespace
 
 SimulationResult simulate(const SimulationInput& input) {
-  return simulate(input, ObstacleIndex(input.field.environment.obstacles));
+  return simulate(input, ObstacleIndex(grown_obstacles(input.field.environment)));
 }
 
 SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index,

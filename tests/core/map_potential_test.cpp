@@ -1,6 +1,7 @@
 #include <cmath>
 #include <vector>
 
+#include "support/field_checks.h"
 #include <gtest/gtest.h>
 
 #include "apfield/core/obstacle_map.h"
@@ -102,17 +103,6 @@ TEST(MapPotential, InverseAddsOneTermForTheNearestOccupiedPoint) {
   EXPECT_NEAR(inverse.gradient.y(), -2.0 / (0.5 * 0.5), 1e-12);
 }
 
-/// grad U by central differences of U.
-Vec2 central_difference(const PotentialField& field, const Vec2& p, double h) {
-  Vec2 gradient;
-  for (int axis = 0; axis < 2; ++axis) {
-    Vec2 step = Vec2::Zero();
-    step[axis] = h;
-    gradient[axis] = (sample(field, p + step)->value - sample(field, p - step)->value) / (2 * h);
-  }
-  return gradient;
-}
-
 TEST(MapPotential, GradientMatchesCentralDifferencesOffTheMedialAxis) {
   const Environment environment{.goal = {1.0, 1.2},
                                 .map = make_obstacle_map(walls_grid(), UnknownCells::occupied),
@@ -135,10 +125,7 @@ TEST(MapPotential, GradientMatchesCentralDifferencesOffTheMedialAxis) {
           off_axis = off_axis && distances.nearest(p + d)->cell == cell;
         }
         if (!off_axis) continue;
-        const Vec2 analytic = gradient(field, p).value();
-        const Vec2 numeric = central_difference(field, p, h);
-        EXPECT_LE((analytic - numeric).norm(), 1e-5 * std::max(1.0, analytic.norm()))
-            << "at (" << p.x() << ", " << p.y() << ")";
+        testing::expect_gradient_matches_central_differences(field, p, 1e-5);
         ++compared;
       }
     }

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <vector>
 
+#include "support/field_checks.h"
 #include <gtest/gtest.h>
 
 #include "apfield/core/obstacle.h"
@@ -149,17 +150,6 @@ TEST(PolygonPotential, RimVectorIsFromTheNearestPointShortenedByTheRadius) {
   EXPECT_DOUBLE_EQ(khatib.value, 0.5 * (1.0 / 0.5 - 1.0) * (1.0 / 0.5 - 1.0));
 }
 
-/// grad U by central differences of U.
-Vec2 central_difference(const PotentialField& field, const Vec2& p, double h) {
-  Vec2 gradient;
-  for (int axis = 0; axis < 2; ++axis) {
-    Vec2 step = Vec2::Zero();
-    step[axis] = h;
-    gradient[axis] = (sample(field, p + step)->value - sample(field, p - step)->value) / (2 * h);
-  }
-  return gradient;
-}
-
 TEST(PolygonPotential, GradientMatchesCentralDifferencesOffTheMedialAxis) {
   const Environment environment{.goal = {4.5, 4.0},
                                 .polygons = {kClockwiseL, regular_polygon({4, 1}, 0.6, 7)},
@@ -186,10 +176,7 @@ TEST(PolygonPotential, GradientMatchesCentralDifferencesOffTheMedialAxis) {
           }
         }
         if (!off_axis) continue;
-        const Vec2 analytic = gradient(field, p).value();
-        const Vec2 numeric = central_difference(field, p, h);
-        EXPECT_LE((analytic - numeric).norm(), 1e-5 * std::max(1.0, analytic.norm()))
-            << "at (" << p.x() << ", " << p.y() << ")";
+        testing::expect_gradient_matches_central_differences(field, p, 1e-5);
         ++compared;
       }
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "support/field_checks.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
@@ -27,27 +28,10 @@ std::vector<Vec2> sample_points(const Environment& environment, double margin) {
   return points;
 }
 
-/// grad U by central differences of U, with a step small against the field's length scales.
-Vec2 finite_difference_gradient(const PotentialField& field, const Vec2& p) {
-  const double h = 1e-6;
-  Vec2 gradient;
-  for (int axis = 0; axis < 2; ++axis) {
-    Vec2 step = Vec2::Zero();
-    step[axis] = h;
-    gradient[axis] = (sample(field, p + step)->value - sample(field, p - step)->value) / (2 * h);
-  }
-  return gradient;
-}
-
 void expect_gradient_matches_finite_differences(const PotentialField& field) {
   const std::vector<Vec2> points = sample_points(field.environment, 0.05);
   ASSERT_GT(points.size(), 1500u);
-  for (const Vec2& p : points) {
-    const Vec2 analytic = gradient(field, p).value();
-    const Vec2 numeric = finite_difference_gradient(field, p);
-    EXPECT_LE((analytic - numeric).norm(), 1e-6 * std::max(1.0, analytic.norm()))
-        << "at (" << p.x() << ", " << p.y() << ")";
-  }
+  for (const Vec2& p : points) testing::expect_gradient_matches_central_differences(field, p, 1e-6);
 }
 
 TEST(Gradient, QuadraticAttractionMatchesFiniteDifferences) {

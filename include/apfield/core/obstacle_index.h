@@ -31,6 +31,9 @@ class ObstacleIndex {
   /// How many discs the index holds: indices 0 to size() - 1 of the span it was built from.
   std::size_t size() const { return discs_.size(); }
 
+  /// The discs it holds, in the order of the span it was built from.
+  std::span<const Disc> discs() const { return discs_; }
+
   /// Replaces `out` with the indices, ascending, of the discs whose rim may be within `reach` of
   /// some point of `box` (reach >= 0, m; infinite for every disc). It never leaves out a disc whose
   /// clearance() from a point of the box is at most `reach`, rounding included; it may hold a few

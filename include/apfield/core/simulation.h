@@ -25,7 +25,8 @@ enum class Integrator {
 /// How a step is checked against the obstacles.
 enum class CollisionCheck {
   endpoint,  ///< the state the step ends in (the lab's)
-  swept,     ///< the whole segment the step moves along, so a long step cannot jump a disc
+  swept,     ///< the whole segment the step moves along, so a long step cannot jump a disc, a
+             ///< polygon or a wall of the map (swept_collision.h)
 };
 
 /// What a run does when it stalls away from the goal.
@@ -89,11 +90,13 @@ struct RunMetrics {
                                          ///< empty when the robot starts on the goal
   std::optional<double> time_to_reach;   ///< first time within the goal tolerance
   std::optional<double> time_to_settle;  ///< time from which it stayed within the tolerance
-  std::vector<double> min_clearance;     ///< per obstacle: least distance to its rim, m (empty
-                                         ///< from simulate_batch)
-  double least_clearance = 0.0;          ///< least distance to any rim, m; infinite without
-                                         ///< obstacles
-  double time_near_obstacles = 0.0;      ///< time spent closer than the safety distance to a rim
+  std::vector<double> min_clearance;     ///< per obstacle, numbered as the Environment numbers
+                                         ///< them (discs, polygons, the map): the least distance
+                                         ///< from the robot's rim to it, m (empty from
+                                         ///< simulate_batch)
+  double least_clearance = 0.0;          ///< the least of them, m; infinite without obstacles
+  double time_near_obstacles = 0.0;      ///< time spent with the robot's rim closer than the
+                                         ///< safety distance to an obstacle
   double control_effort = 0.0;           ///< integral of |u|^2 dt, u the control input
   std::optional<double> turn_effort;     ///< unicycle: integral of |omega| dt, rad
   double revolutions = 0.0;              ///< net turns of the robot around the goal, >= 0
@@ -120,9 +123,10 @@ struct SimulationResult : RunSummary {
 };
 
 /// Runs explicit Euler steps of the robot following -grad U. Stops early at the first step that
-/// would enter an obstacle (collided) or make the state non-finite (diverged), and, with
-/// stop_at_goal, at the first state within the goal tolerance. A start inside an obstacle is a
-/// collision at step 0. Preconditions: dt > 0, 1 <= steps <= kMaxSteps.
+/// would make the robot touch an obstacle (collided: touches_any(), or with CollisionCheck::swept
+/// anywhere along the step) or make the state non-finite (diverged), and, with stop_at_goal, at
+/// the first state within the goal tolerance. A start touching an obstacle is a collision at
+/// step 0. Preconditions: dt > 0, 1 <= steps <= kMaxSteps.
 SimulationResult simulate(const SimulationInput& input);
 
 /// How much of the clearances a run reports.
@@ -132,9 +136,9 @@ enum class ClearanceDetail {
                  ///< many obstacles then looks only at those near its path
 };
 
-/// The same run, looking the obstacles up in `index`, which holds input.field.environment.obstacles
-/// (built once per scenario and shared by its runs): the same result to the bit, the clearances as
-/// `detail` asks.
+/// The same run, looking the discs up in `index`, which holds
+/// grown_obstacles(input.field.environment) (built once per scenario and shared by its runs): the
+/// same result to the bit, the clearances as `detail` asks.
 SimulationResult simulate(const SimulationInput& input, const ObstacleIndex& index,
                           ClearanceDetail detail = ClearanceDetail::per_obstacle);
 
