@@ -53,11 +53,10 @@ double length_scale(const Workspace& workspace) {
 }
 
 /// The step of the differences at p: kDifferenceStep of the length scale, or a quarter of the
-/// clearance to the nearest obstacle where that is less; not positive inside an obstacle.
+/// clearance from the robot's rim to the nearest obstacle where that is less; not positive where
+/// the robot touches one.
 double difference_step(const Environment& environment, const Vec2& p, double scale) {
-  double step = kDifferenceStep * scale;
-  for (const Disc& disc : environment.obstacles) step = std::min(step, 0.25 * clearance(disc, p));
-  return step;
+  return std::min(kDifferenceStep * scale, 0.25 * least_clearance(environment, p));
 }
 
 /// A symmetric 2 x 2 matrix's eigenvalues, the smaller first, and their unit eigenvectors.
@@ -129,13 +128,32 @@ std::vector<Vec2> grid_seeds(const Workspace& workspace) {
   return seeds;
 }
 
-/// The grid's seeds, then rings close to and a little away from each obstacle's rim, where the
-/// repulsion meets the attraction, then the goal and a ring round it.
+/// Seeds beside each edge's middle, on both sides (the outer one is the one kept) at `distance`
+/// from the edge.
+void add_edge_seeds(std::vector<Vec2>& seeds, const Polygon& polygon, double distance) {
+  const std::vector<Vec2>& v = polygon.vertices;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 along = v[(i + 1) % v.size()] - v[i];
+    const Vec2 normal = Vec2(-along.y(), along.x()).normalized();
+    const Vec2 middle = v[i] + 0.5 * along;
+    seeds.push_back(middle + distance * normal);
+    seeds.push_back(middle - distance * normal);
+  }
+}
+
+/// The grid's seeds, then rings close to and a little away from each disc's rim (grown by the
+/// robot's radius), and seeds as far off each polygon's edges, where the repulsion meets the
+/// attraction, then the goal and a ring round it. The map has the grid's seeds only.
 std::vector<Vec2> seeds(const Environment& environment, const Workspace& workspace, double scale) {
   std::vector<Vec2> seeds = grid_seeds(workspace);
-  for (const Disc& disc : environment.obstacles) {
+  for (const Disc& obstacle : environment.obstacles) {
+    const Disc disc = grown(obstacle, environment.robot_radius);
     add_ring(seeds, disc.center, disc.radius + 0.02 * scale);
     add_ring(seeds, disc.center, disc.radius + 0.1 * scale);
+  }
+  for (const Polygon& polygon : environment.polygons) {
+    add_edge_seeds(seeds, polygon, environment.robot_radius + 0.02 * scale);
+    add_edge_seeds(seeds, polygon, environment.robot_radius + 0.1 * scale);
   }
   seeds.push_back(environment.goal);
   add_ring(seeds, environment.goal, 0.02 * scale);
@@ -188,7 +206,7 @@ bool rises_all_round(const PotentialField& potential, const Vec2& p, double scal
 }
 
 bool in_free_workspace(const PotentialField& potential, const Workspace& workspace, const Vec2& p) {
-  return contains(workspace, p) && !touches_any(potential.environment.obstacles, p);
+  return contains(workspace, p) && !touches_any(potential.environment, p);
 }
 
 /// Whether U is twice differentiable at a critical point p, as far as the difference step shows:

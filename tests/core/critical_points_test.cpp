@@ -260,5 +260,22 @@ TEST(CriticalKind, NamesAreTheJsonOnes) {
   EXPECT_EQ(to_string(CriticalKind::maximum), "maximum");
 }
 
+TEST(CriticalPoints, FindTheMinimumInFrontOfASquareFaceAndNoneWhereTheRobotTouchesIt) {
+  // In front of a flat face the repulsion does not change along the face, so the attraction makes
+  // the point where they balance a minimum, not the saddle a disc has there.
+  const Environment environment{.goal = {6.5, 3.5},
+                                .polygons = {{{{3.6, 3.1}, {4.4, 3.1}, {4.4, 3.9}, {3.6, 3.9}}}},
+                                .robot_radius = 0.1};
+  const PotentialField field{environment, {QuadraticAttraction{1.0}, KhatibRepulsion{2.0, 1.5}}};
+  const std::vector<CriticalPoint> points = find_critical_points(field, kLabWorkspace);
+  int in_front = 0;
+  for (const CriticalPoint& point : points) {
+    EXPECT_FALSE(touches_any(environment, point.position));
+    const bool on_the_line = std::abs(point.position.y() - 3.5) < 1e-6;
+    if (point.kind == CriticalKind::minimum && on_the_line && point.position.x() < 3.5) ++in_front;
+  }
+  EXPECT_EQ(in_front, 1);
+}
+
 }  // namespace
 }  // namespace apfield

@@ -43,15 +43,17 @@ std::optional<CriticalKind> classify(const Eigen::Matrix2d& hessian);
 
 /// The Hessian of U at p by central differences of the analytic gradient, symmetrised: no
 /// potential term has an analytic Hessian. The step is 1e-6 of `length_scale` (m), shrunk to stay
-/// off every obstacle; empty when U is not defined round p.
+/// off every obstacle (a quarter of least_clearance()); empty when U is not defined round p.
 std::optional<Eigen::Matrix2d> potential_hessian(const PotentialField& field, const Vec2& p,
                                                  double length_scale);
 
-/// The minima, saddles and maxima of U in the workspace outside every obstacle, sorted by kind,
-/// then by U, then by position. Found by damped Newton steps on grad U = 0 (Levenberg–Marquardt,
-/// with the Hessian above) from seeds on a 24 x 24 grid over the workspace, on rings round each
-/// obstacle and round the goal; a converged point is kept when it lies in the workspace, outside
-/// every obstacle, with |grad U| at most 1e-9 of the median |grad U| of the grid seeds, and when
+/// The minima, saddles and maxima of U in the workspace where the robot touches no obstacle,
+/// sorted by kind, then by U, then by position. Found by damped Newton steps on grad U = 0
+/// (Levenberg–Marquardt, with the Hessian above) from seeds on a 24 x 24 grid over the
+/// workspace, on rings round each disc, beside each polygon's edges and round the goal (a map
+/// adds none: its critical points are found from the grid's); a converged point is kept when it
+/// lies in the workspace, touching no obstacle, with |grad U| at most 1e-9 of the median |grad U|
+/// of the grid seeds, and when
 /// its Hessian is not degenerate and grad U changes at its eigenvalues' rates on both sides of the
 /// point (U twice differentiable there: not at the end of a FIRAS's reach, where U turns flat).
 /// Points closer than 1e-6 of the workspace's size are one. The goal is also a minimum when U rises
