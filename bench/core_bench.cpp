@@ -1,5 +1,5 @@
-// Gradient evaluations and simulation steps per second for 1, 2 and 16 obstacles, and the
-// distance transform of a map.
+// Gradient evaluations and simulation steps per second for 1, 2 and 16 obstacles and on a map,
+// and the distance transform of a map.
 // Run: build/release/bench/core_bench  (Release build; numbers in docs/speed.md).
 #include <cmath>
 #include <numbers>
@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apfield/core/distance_transform.h"
+#include "apfield/core/obstacle_map.h"
 #include "apfield/core/simulation.h"
 
 namespace apfield {
@@ -49,8 +50,8 @@ void BM_Gradient(benchmark::State& state) {
 }
 BENCHMARK(BM_Gradient)->ArgName("obstacles")->Arg(1)->Arg(2)->Arg(16);
 
-void simulate_steps(benchmark::State& state, Robot robot) {
-  const SimulationInput input = lab_input(static_cast<int>(state.range(0)), robot);
+/// Runs `input` over and over, counting its steps.
+void count_steps(benchmark::State& state, const SimulationInput& input) {
   std::int64_t steps = 0;
   for (auto _ : state) {
     const SimulationResult result = simulate(input);
@@ -58,6 +59,10 @@ void simulate_steps(benchmark::State& state, Robot robot) {
     benchmark::DoNotOptimize(result.trajectory.states.back());
   }
   state.SetItemsProcessed(steps);
+}
+
+void simulate_steps(benchmark::State& state, Robot robot) {
+  count_steps(state, lab_input(static_cast<int>(state.range(0)), robot));
 }
 
 void BM_SimulateIntegrator(benchmark::State& state) { simulate_steps(state, IntegratorRobot{}); }
@@ -110,6 +115,26 @@ BENCHMARK(BM_DistanceTransform)
     ->Args({1700, 1000, 0})
     ->Args({1700, 1000, 1})
     ->Unit(benchmark::kMillisecond);
+
+/// A robot of radius 0.2 m crossing a room, 5 m wide, of the building map, 300 × 300 cells of
+/// 0.05 m: the steps per second of simulate() on a map, with the endpoint (0) or the swept (1)
+/// collision check.
+void BM_SimulateOnAMap(benchmark::State& state) {
+  const std::vector<std::uint8_t> mask = map_mask(300, 300, 1);
+  OccupancyGrid grid{.width = 300, .height = 300, .resolution = 0.05};
+  for (const std::uint8_t obstacle : mask)
+    grid.cells.push_back(obstacle ? Cell::occupied : Cell::free);
+  SimulationInput input;
+  input.field = {.environment = {.goal = {4.0, 3.5},
+                                 .map = make_obstacle_map(std::move(grid), UnknownCells::occupied),
+                                 .robot_radius = 0.2},
+                 .terms = {QuadraticAttraction{0.2}, KhatibRepulsion{0.05, 0.6}}};
+  input.start.position = {1.0, 1.0};
+  input.settings = {.dt = 0.01, .steps = 2000};
+  if (state.range(0) == 1) input.settings.collision = CollisionCheck::swept;
+  count_steps(state, input);
+}
+BENCHMARK(BM_SimulateOnAMap)->ArgName("swept")->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace apfield

@@ -16,23 +16,30 @@ namespace {
 /// point, whose rim_offset() is the obstacle's rim vector and whose centre a vortex turns round.
 using SeenObstacles = std::vector<Disc>;
 
-/// The polygons and the map seen from p; empty when p touches one of them.
-std::optional<SeenObstacles> seen_from(const Environment& environment, const Vec2& p) {
+/// Fills `seen` (empty on entry) with the polygons and the map seen from p; false when p touches
+/// one of them. Inline, so that an environment of discs alone pays one test for them.
+inline bool look_from(const Environment& environment, const Vec2& p, SeenObstacles& seen);
+
+/// look_from() for an environment with polygons or a map.
+bool look_at_polygons_and_map(const Environment& environment, const Vec2& p, SeenObstacles& seen) {
   const double r = environment.robot_radius;
-  SeenObstacles seen;
-  if (environment.polygons.empty() && !environment.map) return seen;
   seen.reserve(environment.polygons.size() + 1);
   for (const Polygon& polygon : environment.polygons) {
     const Vec2 nearest = nearest_boundary_point(polygon, p);
-    if (encloses(polygon, p) || (p - nearest).norm() <= r) return std::nullopt;
+    if (encloses(polygon, p) || (p - nearest).norm() <= r) return false;
     seen.push_back({nearest, r});
   }
   if (environment.map) {
     const std::optional<NearestOccupied> nearest = environment.map->distances.nearest(p);
-    if (nearest && nearest->clearance <= r) return std::nullopt;
+    if (nearest && nearest->clearance <= r) return false;
     if (nearest) seen.push_back({nearest->point, r});
   }
-  return seen;
+  return true;
+}
+
+inline bool look_from(const Environment& environment, const Vec2& p, SeenObstacles& seen) {
+  return (environment.polygons.empty() && !environment.map) ||
+         look_at_polygons_and_map(environment, p, seen);
 }
 
 /// Calls visit(i, disc) for the obstacles that may be within `reach` of p in ascending order of i,
@@ -236,7 +243,8 @@ bool touches_any_disc(const Environment& environment, const Vec2& p, const Obsta
 }  // namespace
 
 bool touches_any(const Environment& environment, const Vec2& p, const ObstacleIndex* index) {
-  return touches_any_disc(environment, p, index) || !seen_from(environment, p);
+  SeenObstacles seen;
+  return touches_any_disc(environment, p, index) || !look_from(environment, p, seen);
 }
 
 double least_clearance(const Environment& environment, const Vec2& p, const ObstacleIndex* index) {
@@ -299,23 +307,23 @@ std::optional<FieldSample> sample_indexed_term(const PotentialTerm& term,
 
 std::optional<FieldSample> sample_term(const PotentialTerm& term, const Environment& environment,
                                        const Vec2& p, std::span<const int> vortex_senses) {
-  const std::optional<SeenObstacles> seen = seen_from(environment, p);
-  if (!seen) return std::nullopt;
-  return sample_indexed_term(term, environment, nullptr, *seen, p, vortex_senses);
+  SeenObstacles seen;
+  if (!look_from(environment, p, seen)) return std::nullopt;
+  return sample_indexed_term(term, environment, nullptr, seen, p, vortex_senses);
 }
 
 std::optional<FieldSample> sample(const PotentialField& field, const Vec2& p,
                                   const FieldMemory& memory) {
   if (touches_any_disc(field.environment, p, memory.index)) return std::nullopt;
-  const std::optional<SeenObstacles> seen = seen_from(field.environment, p);
-  if (!seen) return std::nullopt;
+  SeenObstacles seen;
+  if (!look_from(field.environment, p, seen)) return std::nullopt;
   FieldSample total;
   for (std::size_t i = 0; i < field.terms.size(); ++i) {
     const std::span<const int> senses = i < memory.vortex_senses.size()
                                             ? std::span<const int>(memory.vortex_senses[i])
                                             : std::span<const int>();
     const std::optional<FieldSample> part =
-        sample_indexed_term(field.terms[i], field.environment, memory.index, *seen, p, senses);
+        sample_indexed_term(field.terms[i], field.environment, memory.index, seen, p, senses);
     if (!part) return std::nullopt;
     total.value += part->value;
     total.gradient += part->gradient;
