@@ -169,8 +169,8 @@ bool segment_touches(const ObstacleMap& map, const Vec2& a, const Vec2& b, doubl
   // more keeps the clipping's rounding from cutting any of that part off.
   const auto part = clipped(a, b, grown_extent(grid, robot_radius + resolution));
   if (!part) return false;
-  const auto [from, to] = *part;
-  const Vec2 along = to - from;
+  const Vec2 from = part->first;  // not a structured binding: Clang 14 cannot capture those
+  const Vec2 along = part->second - from;
   const double length = along.norm();
   const auto at = [&](double t) { return length > 0.0 ? Vec2(from + along * (t / length)) : from; };
   double t = 0.0;  // how far along the part the march is, m

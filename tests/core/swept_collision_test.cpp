@@ -65,15 +65,17 @@ double distance_to_square(const Vec2& a, const Vec2& b, const Vec2& low, const V
     const Vec2 clamped(std::clamp(p.x(), low.x(), high.x()), std::clamp(p.y(), low.y(), high.y()));
     return (p - clamped).norm();
   };
-  // Where the segment meets the square some point of it is in the square: sample it finely.
-  for (int k = 0; k <= 4000; ++k) {
-    if (to_square(a + (b - a) * (k / 4000.0)) == 0.0) return 0.0;
-  }
   double least = std::min(to_square(a), to_square(b));
   for (const Vec2& corner : {low, high, Vec2(low.x(), high.y()), Vec2(high.x(), low.y())}) {
     const Vec2 along = b - a;
     const double t = std::clamp((corner - a).dot(along) / along.squaredNorm(), 0.0, 1.0);
     least = std::min(least, (corner - (a + t * along)).norm());
+  }
+  // A segment through the square passes within half a diagonal of a corner; then some point of
+  // it is in the square, which fine samples find.
+  if (least > (high - low).norm() / 2) return least;
+  for (int k = 0; k <= 4000; ++k) {
+    if (to_square(a + (b - a) * (k / 4000.0)) == 0.0) return 0.0;
   }
   return least;
 }
@@ -101,12 +103,13 @@ TEST(MapSweep, AgreesWithTheExactDistanceToEveryObstacleCell) {
   }
   ASSERT_GT(squares.size(), 10u);
   int hits = 0, misses = 0;
-  for (int trial = 0; trial < 600; ++trial) {
+  for (int trial = 0; trial < 3000; ++trial) {
     const Vec2 a{-1.5 + 5.0 * unit(random), 0.0 + 4.0 * unit(random)};
-    const double length = trial % 3 == 0 ? 3.0 * unit(random) : 0.3 * unit(random);
+    // Long steps make the march skip far; short ones test the pieces near the cells.
+    const double length = trial % 2 == 0 ? 3.0 * unit(random) : 0.3 * unit(random);
     const double angle = 6.283 * unit(random);
     const Vec2 b = a + length * Vec2(std::cos(angle), std::sin(angle));
-    const double robot_radius = 0.2 * unit(random);
+    const double robot_radius = 0.3 * unit(random);
     double least = std::numeric_limits<double>::infinity();
     for (const auto& [low, high] : squares)
       least = std::min(least, distance_to_square(a, b, low, high));
@@ -116,8 +119,8 @@ TEST(MapSweep, AgreesWithTheExactDistanceToEveryObstacleCell) {
         << trial << ": " << a.transpose() << " to " << b.transpose() << ", r " << robot_radius;
     (expected ? hits : misses) += 1;
   }
-  EXPECT_GT(hits, 100);
-  EXPECT_GT(misses, 100);
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(misses, 500);
 }
 
 }  // namespace
