@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -29,13 +30,38 @@ struct KernelTerm {
   std::size_t vortex = 0;     ///< vortex: which of the kernel's sense memories is this term's
 };
 
+/// A polygon as its edges, each from (from_x, from_y) to (to_x, to_y), in the polygon's order.
+struct KernelPolygon {
+  std::vector<double> from_x, from_y, to_x, to_y;
+};
+
+/// A map's distance map flattened for looking up every lane at once: what DistanceMap::nearest()
+/// needs, with each cell's nearest occupied cell as its column and row, and the sides of every
+/// column's and row's squares as nearest() computes them (so the same to the bit).
+struct KernelMap {
+  int width = 0;
+  int height = 0;
+  double origin_x = 0.0;
+  double origin_y = 0.0;
+  double resolution = 1.0;
+  std::vector<std::int32_t> nearest_column, nearest_row;  ///< per cell of the grid, row-major
+  std::vector<double> column_low, column_high;            ///< per column: its squares' x range, m
+  std::vector<double> row_low, row_high;                  ///< per row: its squares' y range, m
+};
+
 /// The scenario the whole batch shares, flattened into plain arrays.
 struct KernelProblem {
   double goal_x = 0.0;
   double goal_y = 0.0;
   std::vector<KernelTerm> terms;
   std::size_t vortices = 0;  ///< how many of the terms are vortices
-  std::vector<double> disc_x, disc_y, disc_radius;
+  std::vector<double> disc_x, disc_y;
+  std::vector<double> disc_radius;  ///< grown by the robot's radius
+  /// The obstacles measured from their nearest point, which each lane looks up where it is: the
+  /// polygons, then the map (the environment's order). Their "outlines", in the kernel's words.
+  std::vector<KernelPolygon> polygons;
+  std::optional<KernelMap> map;  ///< empty without a map or without an occupied cell in it
+  double robot_radius = 0.0;     ///< m: the distance to an outline's nearest point less this
   /// The discs bucketed, when there are enough of them for it to pay: each step then looks at the
   /// discs within reach of the block only, except for the terms of infinite range. Null: at all.
   const ObstacleIndex* index = nullptr;

@@ -78,7 +78,160 @@ struct NearDiscs {
 struct VortexMemory {
   std::vector<std::uint32_t> discs;
   std::vector<std::array<std::int8_t, kLanes>> senses;
+  std::vector<std::array<std::int8_t, kLanes>> outline_senses;  ///< per outline, every lane's
 };
+
+/// Where every lane's position lies from each outline (the polygons, then the map: the obstacles
+/// whose distance is measured from their nearest point, which each lane looks up where it is):
+/// that point, and whether the position is inside (a polygon; a map's cells give a distance of 0).
+struct OutlinesAtLanes {
+  std::vector<Lanes> x, y, inside;
+
+  explicit OutlinesAtLanes(const KernelProblem& problem)
+      : x(outline_count(problem)), y(x.size()), inside(x.size()) {}
+
+  static std::size_t outline_count(const KernelProblem& problem) {
+    return problem.polygons.size() + (problem.map ? 1 : 0);
+  }
+};
+
+/// The nearest point of the polygon's boundary to every lane, as nearest_boundary_point() finds
+/// it (the first edge of the least distance), and whether the lane is inside: encloses()'s
+/// crossings of the ray towards +x. A point on the boundary may count as outside here, where
+/// encloses() says inside: its distance is 0 either way, which touches the robot's rim.
+void locate_on_polygon(const KernelPolygon& polygon, const Lanes& x, const Lanes& y, Lanes& qx,
+                       Lanes& qy, Lanes& inside) {
+  Lanes best;
+  best.fill(kInfinity);
+  inside.fill(0.0);
+  for (std::size_t e = 0; e < polygon.from_x.size(); ++e) {
+    const double ax = polygon.from_x[e];
+    const double ay = polygon.from_y[e];
+    const double bx = polygon.to_x[e];
+    const double by = polygon.to_y[e];
+    const double along_x = bx - ax;
+    const double along_y = by - ay;
+    const double length_squared = along_x * along_x + along_y * along_y;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double projection = ((x[i] - ax) * along_x + (y[i] - ay) * along_y) / length_squared;
+      const double t = std::clamp(projection, 0.0, 1.0);
+      const double px = ax + t * along_x;
+      const double py = ay + t * along_y;
+      const double dx = x[i] - px;
+      const double dy = y[i] - py;
+      const double squared = dx * dx + dy * dy;
+      const bool nearer = squared < best[i];
+      best[i] = nearer ? squared : best[i];
+      qx[i] = nearer ? px : qx[i];
+      qy[i] = nearer ? py : qy[i];
+      const bool straddles = (ay > y[i]) != (by > y[i]);
+      const double x_cross = ax + (y[i] - ay) / (by - ay) * along_x;
+      const bool crosses = straddles & (x[i] < x_cross);
+      inside[i] = crosses ? 1.0 - inside[i] : inside[i];
+    }
+  }
+}
+
+/// The cell of the map's grid that `coordinate` lies in along one axis, clamped into the grid, as
+/// DistanceMap::cell_of() finds it.
+inline std::int32_t cell_along(double coordinate, double origin, double resolution,
+                               std::int32_t cells) {
+  const double position = std::floor((coordinate - origin) / resolution);
+  const double last = static_cast<double>(cells - 1);
+  return position >= 0.0 ? static_cast<std::int32_t>(std::min(position, last)) : 0;
+}
+
+/// std::clamp(value, low, high) on values: std::clamp selects between references, a select of
+/// addresses that GCC does not vectorise when they are gathered.
+inline double clamped(double value, double low, double high) {
+  return value < low ? low : high < value ? high : value;
+}
+
+/// One candidate of DistanceMap::nearest(): the point of an occupied cell's square nearest
+/// (x, y), its distance, and the cell's index (as a double, exactly).
+struct MapCandidate {
+  double x, y, clearance, cell;
+};
+
+/// The candidate of the occupied cell in `column` and `row` of `map` seen from (x, y).
+inline MapCandidate map_candidate(const KernelMap& map, double x, double y, std::int64_t column,
+                                  std::int64_t row) {
+  const double px = clamped(x, map.column_low.data()[column], map.column_high.data()[column]);
+  const double py = clamped(y, map.row_low.data()[row], map.row_high.data()[row]);
+  const double dx = x - px;
+  const double dy = y - py;
+  return {.x = px,
+          .y = py,
+          .clearance = std::sqrt(dx * dx + dy * dy),
+          .cell = static_cast<double>(row * map.width + column)};
+}
+
+/// The nearest occupied point of the map to every lane, as DistanceMap::nearest() finds it: of
+/// the nearest occupied cells of the lane's cell and its eight neighbours, the one whose square is
+/// nearest, on a tie the least index. A neighbour off the grid is taken as the edge cell it is
+/// clamped to, which nearest() looks at anyway and so changes nothing. Each loop does one thing
+/// and the first neighbour is taken as it is (as nearest() takes it, NaN included), so that GCC
+/// vectorises the look-ups into gathers.
+void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& qx, Lanes& qy) {
+  using Indices = std::array<std::int64_t, kLanes>;
+  const std::int32_t width = map.width;
+  const std::int32_t height = map.height;
+  std::array<std::int32_t, kLanes> home_column, home_row;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    home_column[i] = cell_along(x[i], map.origin_x, map.resolution, width);
+    home_row[i] = cell_along(y[i], map.origin_y, map.resolution, height);
+  }
+  Indices column, row;
+  const auto nearest_of_neighbour = [&](std::int32_t neighbour) {
+    const std::int32_t row_step = neighbour / 3 - 1;
+    const std::int32_t column_step = neighbour % 3 - 1;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const std::int32_t r = std::clamp(home_row[i] + row_step, 0, height - 1);
+      const std::int32_t c = std::clamp(home_column[i] + column_step, 0, width - 1);
+      const auto grid_cell = static_cast<std::size_t>(r * width + c);
+      column[i] = map.nearest_column.data()[grid_cell];
+      row[i] = map.nearest_row.data()[grid_cell];
+    }
+  };
+  // Held here, not in qx and qy, which might alias the tables: GCC vectorises no gather then.
+  Lanes best, best_cell, best_x, best_y;
+  nearest_of_neighbour(0);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const MapCandidate candidate = map_candidate(map, x[i], y[i], column[i], row[i]);
+    best[i] = candidate.clearance;
+    best_cell[i] = candidate.cell;
+    best_x[i] = candidate.x;
+    best_y[i] = candidate.y;
+  }
+  for (std::int32_t neighbour = 1; neighbour < 9; ++neighbour) {
+    nearest_of_neighbour(neighbour);
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const MapCandidate candidate = map_candidate(map, x[i], y[i], column[i], row[i]);
+      const bool nearer = candidate.clearance < best[i];
+      const bool tied_lower = (candidate.clearance == best[i]) & (candidate.cell < best_cell[i]);
+      const bool taken = nearer | tied_lower;
+      best[i] = taken ? candidate.clearance : best[i];
+      best_cell[i] = taken ? candidate.cell : best_cell[i];
+      best_x[i] = taken ? candidate.x : best_x[i];
+      best_y[i] = taken ? candidate.y : best_y[i];
+    }
+  }
+  qx = best_x;
+  qy = best_y;
+}
+
+/// Every outline's nearest point to every lane's position (x, y).
+void locate_outlines(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                     OutlinesAtLanes& outlines) {
+  for (std::size_t o = 0; o < problem.polygons.size(); ++o) {
+    locate_on_polygon(problem.polygons[o], x, y, outlines.x[o], outlines.y[o], outlines.inside[o]);
+  }
+  if (problem.map) {
+    const std::size_t o = problem.polygons.size();
+    locate_on_map(*problem.map, x, y, outlines.x[o], outlines.y[o]);
+    outlines.inside[o].fill(0.0);
+  }
+}
 
 /// grad U, the least clearance and whether the point touches a disc, at every lane's position;
 /// `infinite` where U is: the point touches a disc, or lies outside a navigation function's bound.
@@ -102,6 +255,24 @@ void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, 
       const double squared = vx * vx + vy * vy;
       out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
       out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+    }
+  }
+}
+
+/// The lanes' clearances to every outline joined to those in `out`: the distance to its nearest
+/// point, negative inside a polygon, less the robot's radius; touching where that is <= 0.
+void outline_clearances(const KernelProblem& problem, const OutlinesAtLanes& outlines,
+                        const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+  const double r = problem.robot_radius;
+  for (std::size_t o = 0; o < outlines.x.size(); ++o) {
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const double vx = x[i] - outlines.x[o][i];
+      const double vy = y[i] - outlines.y[o][i];
+      const double distance = std::sqrt(vx * vx + vy * vy);
+      const bool inside = outlines.inside[o][i] != 0.0;
+      const double clearance = (inside ? -distance : distance) - r;
+      out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
+      out.touching[i] = (inside | (distance <= r)) ? 1.0 : out.touching[i];
     }
   }
 }
@@ -224,12 +395,61 @@ inline double side_sense(const KernelProblem& problem, double cx, double cy, dou
   return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
 }
 
-/// The inverse repulsion's sum of -v / (n (n - r)^2) over every disc (its range is infinite),
-/// unweighted, and with `kClearances` the clearances too, from the same square roots: without an
-/// index the near discs are every disc, and a separate pass would take each square root twice.
+/// An obstacle as the lanes see it: the point its distance is measured from, the same for every
+/// lane (a disc's centre) or each lane's own (an outline's nearest point), and the radius that
+/// distance loses to the rim (a disc's grown by the robot's, or the robot's alone).
+struct DiscAnchor {
+  double center_x, center_y, radius;
+  double x(std::size_t) const { return center_x; }
+  double y(std::size_t) const { return center_y; }
+};
+
+/// See DiscAnchor.
+struct OutlineAnchor {
+  const Lanes& point_x;
+  const Lanes& point_y;
+  double radius;
+  double x(std::size_t i) const { return point_x[i]; }
+  double y(std::size_t i) const { return point_y[i]; }
+};
+
+/// Outline `o` of `outlines` as an anchor.
+inline OutlineAnchor outline_anchor(const KernelProblem& problem, const OutlinesAtLanes& outlines,
+                                    std::size_t o) {
+  return {.point_x = outlines.x[o], .point_y = outlines.y[o], .radius = problem.robot_radius};
+}
+
+/// One obstacle's part of the inverse repulsion's sum, -v / (n (n - r)^2), unweighted, and with
+/// `kClearances` its clearance and touch too, from the same square root.
+template <bool kClearances, typename Anchor>
+void add_inverse_of(const Anchor& obstacle, const Lanes& x, const Lanes& y, Lanes& sum_x,
+                    Lanes& sum_y, FieldAtLanes& out) {
+  const double r = obstacle.radius;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double vx = x[i] - obstacle.x(i);
+    const double vy = y[i] - obstacle.y(i);
+    const double squared = vx * vx + vy * vy;
+    const double n = std::sqrt(squared);
+    // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
+    // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
+    // the lab's order of operations, takes two and four.
+    const double clearance = n - r;
+    const double scale = 1.0 / (n * clearance * clearance);
+    sum_x[i] += -vx * scale;
+    sum_y[i] += -vy * scale;
+    if constexpr (kClearances) {
+      out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
+      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+    }
+  }
+}
+
+/// The inverse repulsion's sum over every obstacle (its range is infinite), unweighted, and with
+/// `kClearances` the discs' clearances too, from the same square roots: without an index the near
+/// discs are every disc, and a separate pass would take each square root twice.
 template <bool kClearances>
-void inverse_sums(const KernelProblem& problem, const Lanes& x, const Lanes& y, Lanes& sum_x,
-                  Lanes& sum_y, FieldAtLanes& out) {
+void inverse_sums(const KernelProblem& problem, const OutlinesAtLanes& outlines, const Lanes& x,
+                  const Lanes& y, Lanes& sum_x, Lanes& sum_y, FieldAtLanes& out) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     sum_x[i] = 0.0;
     sum_y[i] = 0.0;
@@ -238,68 +458,68 @@ void inverse_sums(const KernelProblem& problem, const Lanes& x, const Lanes& y, 
       out.touching[i] = 0.0;
     }
   }
-  const std::size_t discs = problem.disc_x.size();
-  for (std::size_t d = 0; d < discs; ++d) {
-    const double cx = problem.disc_x[d];
-    const double cy = problem.disc_y[d];
-    const double r = problem.disc_radius[d];
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      const double vx = x[i] - cx;
-      const double vy = y[i] - cy;
-      const double squared = vx * vx + vy * vy;
-      const double n = std::sqrt(squared);
-      // The rim offset is (v/n)(n - r), of length n - r, so -offset/|offset|^3 is
-      // -v / (n (n - r)^2): one square root and one division where potential.cpp, which follows
-      // the lab's order of operations, takes two and four.
-      const double clearance = n - r;
-      const double scale = 1.0 / (n * clearance * clearance);
-      sum_x[i] += -vx * scale;
-      sum_y[i] += -vy * scale;
-      if constexpr (kClearances) {
-        out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
-        out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
-      }
-    }
+  for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
+    const DiscAnchor disc{problem.disc_x[d], problem.disc_y[d], problem.disc_radius[d]};
+    add_inverse_of<kClearances>(disc, x, y, sum_x, sum_y, out);
+  }
+  for (std::size_t o = 0; o < outlines.x.size(); ++o) {
+    add_inverse_of<false>(outline_anchor(problem, outlines, o), x, y, sum_x, sum_y, out);
   }
 }
 
-/// Khatib's FIRAS round every near disc, each times the lane's `factor`, plus its value times
-/// `factor_x`, `factor_y` (the factor's gradient): Khatib's own with 1 and 0, Ge and Cui's with
-/// |p - g|^n.
-void add_firas(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
-               const Lanes& factor, const Lanes& factor_x, const Lanes& factor_y,
-               FieldAtLanes& out) {
+/// What FIRAS multiplies each obstacle's part by: the lane's `factor`, and its value by the
+/// factor's gradient (x, y): Khatib's own with 1 and 0, Ge and Cui's with |p - g|^n.
+struct FirasFactor {
+  const Lanes& factor;
+  const Lanes& x;
+  const Lanes& y;
+};
+
+/// One obstacle's part of Khatib's FIRAS (potential.cpp's sample_firas).
+template <typename Anchor>
+void add_firas_of(const Anchor& obstacle, const KernelTerm& term, const Lanes& x, const Lanes& y,
+                  const FirasFactor& factor, FieldAtLanes& out) {
   const double eta = term.weight;
   const double influence = term.influence;
-  for (std::size_t d = 0; d < near.index.size(); ++d) {
-    const double cx = near.x[d];
-    const double cy = near.y[d];
-    const double r = near.radius[d];
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      const double vx = x[i] - cx;
-      const double vy = y[i] - cy;
-      const double n = std::sqrt(vx * vx + vy * vy);
-      const double rho = n - r;
-      const double excess = 1.0 / rho - 1.0 / influence;
-      const double firas = 0.5 * eta * excess * excess;
-      const double slope = -eta * excess / (rho * rho);
-      const bool within = rho <= influence;
-      out.gradient_x[i] += within ? slope * (vx / n) * factor[i] + firas * factor_x[i] : 0.0;
-      out.gradient_y[i] += within ? slope * (vy / n) * factor[i] + firas * factor_y[i] : 0.0;
-    }
+  const double r = obstacle.radius;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double vx = x[i] - obstacle.x(i);
+    const double vy = y[i] - obstacle.y(i);
+    const double n = std::sqrt(vx * vx + vy * vy);
+    const double rho = n - r;
+    const double excess = 1.0 / rho - 1.0 / influence;
+    const double firas = 0.5 * eta * excess * excess;
+    const double slope = -eta * excess / (rho * rho);
+    const bool within = rho <= influence;
+    out.gradient_x[i] += within ? slope * (vx / n) * factor.factor[i] + firas * factor.x[i] : 0.0;
+    out.gradient_y[i] += within ? slope * (vy / n) * factor.factor[i] + firas * factor.y[i] : 0.0;
   }
 }
 
-void add_khatib(const NearDiscs& near, const KernelTerm& term, const Lanes& x, const Lanes& y,
-                FieldAtLanes& out) {
+/// FIRAS round every near disc and every outline, times `factor`.
+void add_firas(const KernelProblem& problem, const NearDiscs& near, const OutlinesAtLanes& outlines,
+               const KernelTerm& term, const Lanes& x, const Lanes& y, const FirasFactor& factor,
+               FieldAtLanes& out) {
+  for (std::size_t d = 0; d < near.index.size(); ++d) {
+    add_firas_of(DiscAnchor{near.x[d], near.y[d], near.radius[d]}, term, x, y, factor, out);
+  }
+  for (std::size_t o = 0; o < outlines.x.size(); ++o) {
+    add_firas_of(outline_anchor(problem, outlines, o), term, x, y, factor, out);
+  }
+}
+
+void add_khatib(const KernelProblem& problem, const NearDiscs& near,
+                const OutlinesAtLanes& outlines, const KernelTerm& term, const Lanes& x,
+                const Lanes& y, FieldAtLanes& out) {
   Lanes one, zero;
   one.fill(1.0);
   zero.fill(0.0);
-  add_firas(near, term, x, y, one, zero, zero, out);
+  add_firas(problem, near, outlines, term, x, y, {one, zero, zero}, out);
 }
 
-void add_ge_cui(const KernelProblem& problem, const NearDiscs& near, const KernelTerm& term,
-                const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+void add_ge_cui(const KernelProblem& problem, const NearDiscs& near,
+                const OutlinesAtLanes& outlines, const KernelTerm& term, const Lanes& x,
+                const Lanes& y, FieldAtLanes& out) {
   const double n = term.exponent;
   Lanes factor, factor_x, factor_y;
   for (std::size_t i = 0; i < kLanes; ++i) {
@@ -312,43 +532,56 @@ void add_ge_cui(const KernelProblem& problem, const NearDiscs& near, const Kerne
     factor_x[i] = distance > 0.0 ? slope * dx : 0.0;
     factor_y[i] = distance > 0.0 ? slope * dy : 0.0;
   }
-  add_firas(near, term, x, y, factor, factor_x, factor_y, out);
+  add_firas(problem, near, outlines, term, x, y, {factor, factor_x, factor_y}, out);
 }
 
-/// FIRAS's gradient round every near disc turned by 90 degrees, in the lane's sense recorded for
-/// that disc or, with none (or without `memory`), the sense of the side of the line to the goal it
-/// is on. The senses are looked up by disc: the field may be sampled away from the lanes' states
-/// (a Runge-Kutta stage, an offset point), among other near discs than the memory's.
-void add_vortex(const KernelProblem& problem, const NearDiscs& near, const VortexMemory* memory,
-                const KernelTerm& term, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
+/// One obstacle's part of a vortex: FIRAS's gradient turned by 90 degrees, in the lane's sense
+/// `recorded` or, with none, the sense of the side of the line to the goal it is on.
+template <typename Anchor>
+void add_vortex_of(const KernelProblem& problem, const Anchor& obstacle,
+                   const std::array<std::int8_t, kLanes>& recorded, const KernelTerm& term,
+                   const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   const double eta = term.weight;
   const double influence = term.influence;
+  const double r = obstacle.radius;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double vx = x[i] - obstacle.x(i);
+    const double vy = y[i] - obstacle.y(i);
+    const double n = std::sqrt(vx * vx + vy * vy);
+    const double rho = n - r;
+    const double excess = 1.0 / rho - 1.0 / influence;
+    const double slope = -eta * excess / (rho * rho);
+    const double firas_x = slope * (vx / n);
+    const double firas_y = slope * (vy / n);
+    const double sense = recorded[i] != 0
+                             ? static_cast<double>(recorded[i])
+                             : side_sense(problem, obstacle.x(i), obstacle.y(i), x[i], y[i]);
+    // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
+    const bool within = rho <= influence;
+    out.gradient_x[i] += within ? sense * firas_y : 0.0;
+    out.gradient_y[i] += within ? -sense * firas_x : 0.0;
+  }
+}
+
+/// A vortex round every near disc and every outline, in the senses of `memory` (none without it).
+/// The discs' senses are looked up by disc: the field may be sampled away from the lanes' states
+/// (a Runge-Kutta stage, an offset point), among other near discs than the memory's.
+void add_vortex(const KernelProblem& problem, const NearDiscs& near,
+                const OutlinesAtLanes& outlines, const VortexMemory* memory, const KernelTerm& term,
+                const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   const std::array<std::int8_t, kLanes> none{};
   const std::size_t remembered = memory ? memory->discs.size() : 0;
   std::size_t m = 0;  // the first disc of the memory not before near disc d
   for (std::size_t d = 0; d < near.index.size(); ++d) {
-    const double cx = near.x[d];
-    const double cy = near.y[d];
-    const double r = near.radius[d];
     while (m < remembered && memory->discs[m] < near.index[d]) ++m;
     const bool known = m < remembered && memory->discs[m] == near.index[d];
     const std::array<std::int8_t, kLanes>& recorded = known ? memory->senses[m] : none;
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      const double vx = x[i] - cx;
-      const double vy = y[i] - cy;
-      const double n = std::sqrt(vx * vx + vy * vy);
-      const double rho = n - r;
-      const double excess = 1.0 / rho - 1.0 / influence;
-      const double slope = -eta * excess / (rho * rho);
-      const double firas_x = slope * (vx / n);
-      const double firas_y = slope * (vy / n);
-      const double sense = recorded[i] != 0 ? static_cast<double>(recorded[i])
-                                            : side_sense(problem, cx, cy, x[i], y[i]);
-      // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
-      const bool within = rho <= influence;
-      out.gradient_x[i] += within ? sense * firas_y : 0.0;
-      out.gradient_y[i] += within ? -sense * firas_x : 0.0;
-    }
+    add_vortex_of(problem, DiscAnchor{near.x[d], near.y[d], near.radius[d]}, recorded, term, x, y,
+                  out);
+  }
+  for (std::size_t o = 0; o < outlines.x.size(); ++o) {
+    const std::array<std::int8_t, kLanes>& recorded = memory ? memory->outline_senses[o] : none;
+    add_vortex_of(problem, outline_anchor(problem, outlines, o), recorded, term, x, y, out);
   }
 }
 
@@ -401,20 +634,22 @@ void add_navigation(const KernelProblem& problem, const KernelTerm& term, const 
 
 /// grad U at every lane's position (x, y), which may be any point (a Runge-Kutta stage, an offset
 /// point), as a robot feels it with the vortices' senses `memories` recorded for `near` (see
-/// record_vortex_senses), or as a field sampled without memory when `memories` is null.
+/// record_vortex_senses), or as a field sampled without memory when `memories` is null;
+/// `outlines` located at (x, y).
 void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
-                    const std::vector<VortexMemory>* memories, const Lanes& x, const Lanes& y,
-                    FieldAtLanes& out) {
+                    const OutlinesAtLanes& outlines, const std::vector<VortexMemory>* memories,
+                    const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   const bool inverse = std::any_of(problem.terms.begin(), problem.terms.end(), [](const auto& t) {
     return t.kind == KernelTerm::Kind::inverse;
   });
   Lanes inverse_x, inverse_y;
   if (inverse && !problem.index) {
-    inverse_sums<true>(problem, x, y, inverse_x, inverse_y, out);
+    inverse_sums<true>(problem, outlines, x, y, inverse_x, inverse_y, out);
   } else {
     clearances_at_lanes(near, x, y, out);
-    if (inverse) inverse_sums<false>(problem, x, y, inverse_x, inverse_y, out);
+    if (inverse) inverse_sums<false>(problem, outlines, x, y, inverse_x, inverse_y, out);
   }
+  outline_clearances(problem, outlines, x, y, out);
   for (std::size_t i = 0; i < kLanes; ++i) {
     out.infinite[i] = out.touching[i];
     out.gradient_x[i] = 0.0;
@@ -456,13 +691,14 @@ void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
         }
         break;
       case KernelTerm::Kind::khatib:
-        add_khatib(near, term, x, y, out);
+        add_khatib(problem, near, outlines, term, x, y, out);
         break;
       case KernelTerm::Kind::ge_cui:
-        add_ge_cui(problem, near, term, x, y, out);
+        add_ge_cui(problem, near, outlines, term, x, y, out);
         break;
       case KernelTerm::Kind::vortex:
-        add_vortex(problem, near, memories ? &(*memories)[term.vortex] : nullptr, term, x, y, out);
+        add_vortex(problem, near, outlines, memories ? &(*memories)[term.vortex] : nullptr, term, x,
+                   y, out);
         break;
       case KernelTerm::Kind::navigation:
         add_navigation(problem, term, x, y, out);
@@ -471,11 +707,28 @@ void field_at_lanes(const KernelProblem& problem, const NearDiscs& near,
   }
 }
 
-/// Fixes each vortex's sense round each near disc on every lane that comes within its influence,
-/// and frees it on the lanes that leave (Integration::record_vortex_senses in simulation.cpp): a
-/// disc that is not near any more is left by every lane. Afterwards `memories` follows `near`.
-void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, const Lanes& x,
-                          const Lanes& y, std::vector<VortexMemory>& memories) {
+/// One obstacle's sense on every lane after the lanes move to (x, y): none on the lanes beyond the
+/// influence, the one already chosen, or else the side of the line to the goal the lane is on.
+template <typename Anchor>
+void update_senses(const KernelProblem& problem, const Anchor& obstacle, double influence,
+                   const Lanes& x, const Lanes& y, std::array<std::int8_t, kLanes>& lanes) {
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double vx = x[i] - obstacle.x(i);
+    const double vy = y[i] - obstacle.y(i);
+    const bool leaves = std::sqrt(vx * vx + vy * vy) - obstacle.radius > influence;
+    const auto side =
+        static_cast<std::int8_t>(side_sense(problem, obstacle.x(i), obstacle.y(i), x[i], y[i]));
+    lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
+  }
+}
+
+/// Fixes each vortex's sense round each near disc and each outline on every lane that comes
+/// within its influence, and frees it on the lanes that leave (Integration::record_vortex_senses
+/// in simulation.cpp): a disc that is not near any more is left by every lane. Afterwards
+/// `memories` follows `near`; `outlines` are located at (x, y).
+void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near,
+                          const OutlinesAtLanes& outlines, const Lanes& x, const Lanes& y,
+                          std::vector<VortexMemory>& memories) {
   for (const KernelTerm& term : problem.terms) {
     if (term.kind != KernelTerm::Kind::vortex) continue;
     VortexMemory& memory = memories[term.vortex];
@@ -486,18 +739,17 @@ void record_vortex_senses(const KernelProblem& problem, const NearDiscs& near, c
       const bool known = old < memory.discs.size() && memory.discs[old] == near.index[d];
       std::array<std::int8_t, kLanes> lanes{};
       if (known) lanes = memory.senses[old];
-      for (std::size_t i = 0; i < kLanes; ++i) {
-        const double vx = x[i] - near.x[d];
-        const double vy = y[i] - near.y[d];
-        const bool leaves = std::sqrt(vx * vx + vy * vy) - near.radius[d] > term.influence;
-        const auto side =
-            static_cast<std::int8_t>(side_sense(problem, near.x[d], near.y[d], x[i], y[i]));
-        lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
-      }
+      update_senses(problem, DiscAnchor{near.x[d], near.y[d], near.radius[d]}, term.influence, x, y,
+                    lanes);
       senses[d] = lanes;
     }
     memory.discs = near.index;
     memory.senses = std::move(senses);
+    memory.outline_senses.resize(outlines.x.size());
+    for (std::size_t o = 0; o < outlines.x.size(); ++o) {
+      update_senses(problem, outline_anchor(problem, outlines, o), term.influence, x, y,
+                    memory.outline_senses[o]);
+    }
   }
 }
 
@@ -535,6 +787,7 @@ struct FieldSampler {
   const KernelProblem& problem;
   const Lanes& active;                        ///< the lanes whose points count
   const std::vector<VortexMemory>& memories;  ///< the senses, per vortex
+  OutlinesAtLanes outlines;                   ///< located at the points last sampled
   std::vector<std::uint32_t> scratch;
   NearDiscs near;  ///< the discs near the points last sampled
 
@@ -542,7 +795,8 @@ struct FieldSampler {
   /// count only the discs within the reach of the terms of finite range.
   void at(const Lanes& x, const Lanes& y, FieldAtLanes& out) {
     gather_near(problem, x, y, active, problem.finite_reach, scratch, near);
-    field_at_lanes(problem, near, &memories, x, y, out);
+    locate_outlines(problem, x, y, outlines);
+    field_at_lanes(problem, near, outlines, &memories, x, y, out);
   }
 };
 
@@ -873,9 +1127,23 @@ void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepA
 // check_step() and accept_step() are inlined into the step loop whatever GCC's size limits: on
 // their own, the block's and the step's arrays might alias, and GCC left accept_step()'s loop
 // scalar.
+/// Whether the end of each lane's step touches an outline; `outlines` are scratch.
+void check_outline_endpoints(const KernelProblem& problem, OutlinesAtLanes& outlines,
+                             StepAtLanes& s) {
+  if (outlines.x.empty()) return;
+  locate_outlines(problem, s.next.x, s.next.y, outlines);
+  FieldAtLanes field;
+  field.least_clearance.fill(kInfinity);
+  field.touching.fill(0.0);
+  outline_clearances(problem, outlines, s.next.x, s.next.y, field);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    s.hits[i] = field.touching[i] != 0.0 ? 1.0 : s.hits[i];
+  }
+}
+
 [[gnu::always_inline]] inline void check_step(const KernelProblem& problem,
                                               const NearDiscs& reachable, const StateAtLanes& state,
-                                              StepAtLanes& s) {
+                                              OutlinesAtLanes& outlines, StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
                                         s.next.y[i], s.next.speed[i], s.next.heading[i]);
@@ -885,6 +1153,7 @@ void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepA
   switch (problem.settings.collision) {
     case CollisionCheck::endpoint:
       check_endpoints(reachable, s);
+      check_outline_endpoints(problem, outlines, s);
       break;
     case CollisionCheck::swept:
       check_segments(reachable, state, s);
@@ -1014,9 +1283,12 @@ void close_window(const KernelProblem& problem, int state_index, const Lanes& ac
 }
 
 /// The lanes' state 0: a start inside a disc is a collision, a non-finite one a divergence.
-void start_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b, Lanes& active) {
+void start_lanes(const KernelProblem& problem, const NearDiscs& near, OutlinesAtLanes& outlines,
+                 LaneBlock& b, Lanes& active) {
   FieldAtLanes field;
   clearances_at_lanes(near, b.x, b.y, field);
+  locate_outlines(problem, b.x, b.y, outlines);
+  outline_clearances(problem, outlines, b.x, b.y, field);
   const double tolerance = problem.settings.goal_tolerance;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(b.x[i], b.y[i], b.speed[i], b.heading[i]);
@@ -1041,9 +1313,11 @@ void start_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock&
   }
 }
 
-void finish_lanes(const KernelProblem& problem, const NearDiscs& near, LaneBlock& b) {
+void finish_lanes(const KernelProblem& problem, const NearDiscs& near, OutlinesAtLanes& outlines,
+                  LaneBlock& b) {
   FieldAtLanes field;
-  field_at_lanes(problem, near, nullptr, b.x, b.y, field);
+  locate_outlines(problem, b.x, b.y, outlines);
+  field_at_lanes(problem, near, outlines, nullptr, b.x, b.y, field);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double gx = field.gradient_x[i];
     const double gy = field.gradient_y[i];
@@ -1060,11 +1334,12 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   NearDiscs reachable;  // the discs the lanes' steps may touch
   std::vector<std::uint32_t> scratch;
   std::vector<VortexMemory> memories(problem.vortices);
+  OutlinesAtLanes outlines(problem);  // located at the lanes' states, then at their steps' ends
   Lanes every;
   every.fill(1.0);
   gather_near(problem, block.x, block.y, every, 0.0, scratch, near);
   Lanes active{};
-  start_lanes(problem, near, block, active);
+  start_lanes(problem, near, outlines, block, active);
   WindowAnchor anchor;
   if (closes_window(0, problem.settings)) close_window(problem, 0, active, anchor, block);
   // The step cap needs each lane's least clearance where it stands, not only where it is below the
@@ -1072,7 +1347,8 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   Lanes unknown;
   unknown.fill(kInfinity);
   const Lanes& least = problem.settings.max_step_fraction ? unknown : block.least_clearance;
-  FieldSampler sampler{.problem = problem, .active = active, .memories = memories};
+  FieldSampler sampler{
+      .problem = problem, .active = active, .memories = memories, .outlines = outlines};
   StateAtLanes state;
   FieldAtLanes field;
   StepAtLanes step;
@@ -1085,8 +1361,9 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     orient<kSteering>(state);
     const double reach =
         gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
-    record_vortex_senses(problem, near, state.x, state.y, memories);
-    field_at_lanes(problem, near, &memories, state.x, state.y, field);
+    locate_outlines(problem, state.x, state.y, outlines);
+    record_vortex_senses(problem, near, outlines, state.x, state.y, memories);
+    field_at_lanes(problem, near, outlines, &memories, state.x, state.y, field);
     command_at_lanes<kSteering>(sampler, state, field, step.control);
     switch (problem.settings.integrator) {
       case Integrator::euler:
@@ -1101,7 +1378,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     }
     check_step(problem,
                reachable_discs(problem, state, step, active, reach, near, scratch, reachable),
-               state, step);
+               state, outlines, step);
     accept_step<kSteering>(problem, k, field, step, active, block);
     watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {
@@ -1109,7 +1386,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     }
   }
   gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
-  finish_lanes(problem, near, block);
+  finish_lanes(problem, near, outlines, block);
 }
 
 }  // namespace

@@ -39,6 +39,51 @@ void flatten_robot(const Robot& robot, KernelProblem& problem) {
              robot);
 }
 
+detail::KernelPolygon edges(const Polygon& polygon) {
+  detail::KernelPolygon flat;
+  const std::vector<Vec2>& v = polygon.vertices;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2& to = v[(i + 1) % v.size()];
+    flat.from_x.push_back(v[i].x());
+    flat.from_y.push_back(v[i].y());
+    flat.to_x.push_back(to.x());
+    flat.to_y.push_back(to.y());
+  }
+  return flat;
+}
+
+/// The sides of the squares of `cells` columns (or rows) from `origin`, as DistanceMap computes
+/// them: the low side origin + i r, the high side origin + (i + 1) r.
+void square_sides(int cells, double origin, double resolution, std::vector<double>& low,
+                  std::vector<double>& high) {
+  for (int i = 0; i < cells; ++i) {
+    low.push_back(origin + static_cast<double>(i) * resolution);
+    high.push_back(origin + static_cast<double>(i + 1) * resolution);
+  }
+}
+
+/// The distance map as the kernel looks it up; empty when it has no occupied cell, where nearest()
+/// finds none.
+std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
+  const std::span<const std::int32_t> nearest = distances.nearest_cells();
+  if (nearest.empty() || nearest.front() == kNoOccupiedCell) return std::nullopt;
+  const CellFrame& frame = distances.frame();
+  detail::KernelMap map{.width = distances.width(),
+                        .height = distances.height(),
+                        .origin_x = frame.origin.x(),
+                        .origin_y = frame.origin.y(),
+                        .resolution = frame.resolution};
+  map.nearest_column.resize(nearest.size());
+  map.nearest_row.resize(nearest.size());
+  for (std::size_t cell = 0; cell < nearest.size(); ++cell) {
+    map.nearest_column[cell] = nearest[cell] % map.width;
+    map.nearest_row[cell] = nearest[cell] / map.width;
+  }
+  square_sides(map.width, frame.origin.x(), frame.resolution, map.column_low, map.column_high);
+  square_sides(map.height, frame.origin.y(), frame.resolution, map.row_low, map.row_high);
+  return map;
+}
+
 /// The scenario as the kernel takes it: the kernel has every term, robot and setting, and leaves
 /// only escapes to simulate().
 KernelProblem flatten(const SimulationInput& input) {
@@ -97,8 +142,11 @@ KernelProblem flatten(const SimulationInput& input) {
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());
     problem.disc_y.push_back(disc.center.y());
-    problem.disc_radius.push_back(disc.radius);
+    problem.disc_radius.push_back(grown(disc, environment.robot_radius).radius);
   }
+  for (const Polygon& polygon : environment.polygons) problem.polygons.push_back(edges(polygon));
+  if (environment.map) problem.map = flat_map(environment.map->distances);
+  problem.robot_radius = environment.robot_radius;
   problem.settings = input.settings;
   return problem;
 }

@@ -95,6 +95,17 @@ class DistanceMap {
   /// grows; none without occupied cells or where the clearance is 0 (p in an occupied cell).
   std::optional<Vec2> away(const Vec2& p) const;
 
+  /// Columns of the grid (0 for a map built without a grid).
+  int width() const { return width_; }
+  /// Rows of the grid.
+  int height() const { return height_; }
+  /// Where the grid lies in the plane.
+  const CellFrame& frame() const { return frame_; }
+  /// Per cell (row-major, row 0 first), the occupied cell nearest its centre, from which
+  /// nearest() takes its candidates: for code that looks many points up at once and must find
+  /// what nearest() finds. All kNoOccupiedCell (or empty) without occupied cells.
+  std::span<const std::int32_t> nearest_cells() const { return nearest_; }
+
  private:
   struct GridCell {
     int column = 0;
