@@ -76,6 +76,30 @@ BENCHMARK(BM_TurtleBot3Basin)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+/// The same scenario's starts of a grid of the given side, each through simulate() on one thread:
+/// what the kernel is measured against (per start, the basin map's 200 x 200 taking 25 times as
+/// long as a 40 x 40 one).
+void BM_TurtleBot3Exact(benchmark::State& state) {
+  const Scenario scenario = tb3_basin_scenario();
+  const auto side = static_cast<int>(state.range(0));
+  const ObstacleIndex index(grown_obstacles(scenario.simulation.field.environment));
+  for (auto _ : state) {
+    SimulationInput input = scenario.simulation;
+    for (std::size_t cell = 0; cell < static_cast<std::size_t>(side * side); ++cell) {
+      input.start.position = cell_center(scenario.workspace, side, cell);
+      benchmark::DoNotOptimize(simulate(input, index, ClearanceDetail::least_only));
+    }
+  }
+}
+BENCHMARK(BM_TurtleBot3Exact)->ArgName("grid")->Arg(40)->Unit(benchmark::kMillisecond);
+
+/// The kernel on the same 40 x 40 starts, one thread.
+BENCHMARK(BM_TurtleBot3Basin)
+    ->ArgNames({"grid", "threads"})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace
 }  // namespace apfield
 

@@ -74,6 +74,7 @@ add_test(NAME readme_commands
 apfield_add_test(core_tests
   core/basin_test.cpp
   core/batch_dynamics_test.cpp
+  core/batch_map_test.cpp
   core/batch_simulation_test.cpp
   core/critical_points_test.cpp
   core/distance_transform_test.cpp
@@ -160,6 +161,7 @@ apfield_add_test(io_tests
   io/run_output_test.cpp
   io/scenario_file_test.cpp
   io/study_sections_test.cpp
+  io/tb3_batch_test.cpp
   LIBRARIES apfield::io apfield::png nlohmann_json::nlohmann_json)
 target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 

@@ -62,6 +62,9 @@ struct KernelProblem {
   std::vector<KernelPolygon> polygons;
   std::optional<KernelMap> map;  ///< empty without a map or without an occupied cell in it
   double robot_radius = 0.0;     ///< m: the distance to an outline's nearest point less this
+  /// The polygons and the map themselves, for the swept check, which asks swept_collision.h
+  /// lane by lane, as simulate() does.
+  const Environment* environment = nullptr;
   /// The discs bucketed, when there are enough of them for it to pay: each step then looks at the
   /// discs within reach of the block only, except for the terms of infinite range. Null: at all.
   const ObstacleIndex* index = nullptr;

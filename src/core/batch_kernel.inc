@@ -16,6 +16,7 @@
 #include "batch_kernel.h"
 
 #include "apfield/core/outcome_detection.h"
+#include "apfield/core/swept_collision.h"
 
 namespace apfield::detail {
 namespace {
@@ -1141,9 +1142,30 @@ void check_outline_endpoints(const KernelProblem& problem, OutlinesAtLanes& outl
   }
 }
 
+/// Whether the segment each lane's step moves along touches an outline, as simulate() finds it
+/// (swept_collision.h), one lane at a time: its march along the segment has no vector form. Only
+/// the lanes still `active` whose step is finite and has hit nothing yet are asked.
+void check_outline_segments(const KernelProblem& problem, const StateAtLanes& state,
+                            const Lanes& active, StepAtLanes& s) {
+  const Environment& environment = *problem.environment;
+  if (environment.polygons.empty() && !environment.map) return;
+  const double r = problem.robot_radius;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    if (active[i] == 0.0 || s.finite[i] == 0.0 || s.hits[i] != 0.0) continue;
+    const Vec2 a(state.x[i], state.y[i]);
+    const Vec2 b(s.next.x[i], s.next.y[i]);
+    const bool polygon_hit =
+        std::any_of(environment.polygons.begin(), environment.polygons.end(),
+                    [&](const Polygon& polygon) { return segment_touches(polygon, a, b, r); });
+    const bool map_hit = environment.map && segment_touches(*environment.map, a, b, r);
+    s.hits[i] = (polygon_hit || map_hit) ? 1.0 : 0.0;
+  }
+}
+
 [[gnu::always_inline]] inline void check_step(const KernelProblem& problem,
                                               const NearDiscs& reachable, const StateAtLanes& state,
-                                              OutlinesAtLanes& outlines, StepAtLanes& s) {
+                                              const Lanes& active, OutlinesAtLanes& outlines,
+                                              StepAtLanes& s) {
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool finite = all_finite_bits(s.control.first[i], s.control.second[i], s.next.x[i],
                                         s.next.y[i], s.next.speed[i], s.next.heading[i]);
@@ -1157,6 +1179,7 @@ void check_outline_endpoints(const KernelProblem& problem, OutlinesAtLanes& outl
       break;
     case CollisionCheck::swept:
       check_segments(reachable, state, s);
+      check_outline_segments(problem, state, active, s);
       break;
   }
 }
@@ -1340,6 +1363,10 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   gather_near(problem, block.x, block.y, every, 0.0, scratch, near);
   Lanes active{};
   start_lanes(problem, near, outlines, block, active);
+  // Whether `outlines` hold the lanes' states already: the starts, then with the end-point check
+  // the ends of the last step, where every lane still active now stands (the others are done, and
+  // what is found for them is never used), which halves the look-ups of an Euler step.
+  bool located = true;
   WindowAnchor anchor;
   if (closes_window(0, problem.settings)) close_window(problem, 0, active, anchor, block);
   // The step cap needs each lane's least clearance where it stands, not only where it is below the
@@ -1361,7 +1388,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     orient<kSteering>(state);
     const double reach =
         gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
-    locate_outlines(problem, state.x, state.y, outlines);
+    if (!located) locate_outlines(problem, state.x, state.y, outlines);
     record_vortex_senses(problem, near, outlines, state.x, state.y, memories);
     field_at_lanes(problem, near, outlines, &memories, state.x, state.y, field);
     command_at_lanes<kSteering>(sampler, state, field, step.control);
@@ -1378,7 +1405,8 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     }
     check_step(problem,
                reachable_discs(problem, state, step, active, reach, near, scratch, reachable),
-               state, outlines, step);
+               state, active, outlines, step);
+    located = problem.settings.collision == CollisionCheck::endpoint;
     accept_step<kSteering>(problem, k, field, step, active, block);
     watch_for_stalls(problem, k, active, block);
     if (closes_window(k + 1, problem.settings)) {

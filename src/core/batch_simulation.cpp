@@ -148,6 +148,7 @@ KernelProblem flatten(const SimulationInput& input) {
   for (const Polygon& polygon : environment.polygons) problem.polygons.push_back(edges(polygon));
   if (environment.map) problem.map = flat_map(environment.map->distances);
   problem.robot_radius = environment.robot_radius;
+  problem.environment = &environment;
   problem.settings = input.settings;
   return problem;
 }
@@ -268,28 +269,6 @@ std::size_t store_block(const SimulationInput& prototype, const ObstacleIndex& o
   return exact;
 }
 
-/// Whether the kernel runs this environment as simulate() would: it knows the discs of a point
-/// robot only, not yet polygons, maps or a robot's radius.
-bool kernel_applies(const Environment& environment) {
-  return environment.polygons.empty() && !environment.map && environment.robot_radius == 0.0;
-}
-
-/// Runs every start of block `index` through simulate() into `results`, for a scenario the
-/// kernel does not apply to; returns how many it ran.
-std::size_t run_block_exactly(const SimulationInput& prototype, const ObstacleIndex& obstacles,
-                              std::span<const RobotState> starts,
-                              std::span<const std::uint32_t> order, std::size_t index,
-                              std::vector<RunSummary>& results) {
-  const std::size_t first = index * kLanes;
-  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
-  SimulationInput input = prototype;
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t start = order.empty() ? first + i : std::size_t{order[first + i]};
-    results[start] = run_exactly(input, obstacles, starts[start]);
-  }
-  return count;
-}
-
 /// The starts in Morton (Z) order of their positions: each block of lanes then holds starts close
 /// together, and the discs within reach of the box round them are few. A row of a map would put
 /// 64 starts along a line across many discs, each lane needing a few and the block all of them.
@@ -336,7 +315,6 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
                                                       const BatchOptions& options) {
   // Built once per batch, shared by every block and every exact run.
   const ObstacleIndex obstacles(grown_obstacles(prototype.field.environment));
-  const bool through_kernel = kernel_applies(prototype.field.environment);
   KernelProblem problem = flatten(prototype);
   std::vector<std::uint32_t> order;
   if (obstacles.size() > kFewDiscs) {
@@ -366,12 +344,10 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
-      std::optional<LaneBlock> block;
-      if (through_kernel) block = run_kernel(problem, kernel, starts, order, b);
+      const LaneBlock block = run_kernel(problem, kernel, starts, order, b);
       results_ready.wait(false, std::memory_order_acquire);
       const std::size_t exact =
-          block ? store_block(prototype, obstacles, problem, *block, starts, order, b, results)
-                : run_block_exactly(prototype, obstacles, starts, order, b, results);
+          store_block(prototype, obstacles, problem, block, starts, order, b, results);
       if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }

@@ -68,7 +68,7 @@ std::optional<Control> unicycle_command(const Robot& robot, const UnicycleRobot&
                            saturated_law(unicycle, state, *gradient_here, field.environment.goal));
     }
     case UnicycleController::offset_point: {
-      if (touches_any(field.environment.obstacles, state.position)) return std::nullopt;
+      if (touches_any(field.environment, state.position, memory.index)) return std::nullopt;
       const std::optional<Control> u = offset_point_law(unicycle, state, field, memory);
       if (!u) return std::nullopt;
       return within_limits(unicycle.limits, *u);

@@ -1,12 +1,10 @@
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <vector>
 
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
 
-#include "apfield/core/batch_simulation.h"
 #include "apfield/core/obstacle_map.h"
 #include "apfield/core/simulation.h"
 
@@ -160,26 +158,6 @@ TEST(RobotRadiusSimulation, RunsAsAPointRobotAmongTheDiscsGrownByIt) {
     EXPECT_EQ(actual.escapes.size(), expected.escapes.size());
     EXPECT_EQ(actual.metrics.min_clearance, expected.metrics.min_clearance);
     EXPECT_EQ(actual.metrics.time_near_obstacles, expected.metrics.time_near_obstacles);
-  }
-}
-
-TEST(MapBatch, RunsEveryStartAsSimulateDoes) {
-  SimulationInput input = towards_the_wall(true);
-  input.field.terms.push_back(KhatibRepulsion{0.5, 0.6});
-  input.settings.steps = 200;
-  std::vector<RobotState> starts;
-  for (int k = 0; k < 70; ++k) starts.push_back({.position = {0.5 + 0.03 * k, 0.4 + 0.045 * k}});
-  std::atomic<std::size_t> exact{0};
-  const std::vector<RunSummary> batch =
-      simulate_batch(input, starts, {.threads = 2, .exact_runs = &exact}).value();
-  EXPECT_EQ(exact.load(), starts.size());
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    input.start = starts[i];
-    const SimulationResult one = simulate(input);
-    EXPECT_EQ(batch[i].outcome, one.outcome) << i;
-    EXPECT_EQ(batch[i].outcome_step, one.outcome_step) << i;
-    EXPECT_EQ(batch[i].metrics.least_clearance, one.metrics.least_clearance) << i;
-    EXPECT_EQ(batch[i].metrics.path_length, one.metrics.path_length) << i;
   }
 }
 

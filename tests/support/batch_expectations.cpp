@@ -79,9 +79,8 @@ namespace {
 
 // Starts whose outcome flips on the rounding that vectorised maths and reassociation bring would
 // be a threshold tie; none occur on the grids the tests use.
-void expect_every_match(const SimulationInput& prototype, int n,
+void expect_every_match(const SimulationInput& prototype, const std::vector<RobotState>& starts,
                         std::initializer_list<BatchKernel> kernels, std::size_t least_outcomes) {
-  const std::vector<RobotState> starts = grid_starts(prototype, n);
   std::vector<SimulationResult> exact;
   std::map<Outcome, int> seen;
   for (const RobotState& start : starts) {
@@ -110,12 +109,18 @@ void expect_every_match(const SimulationInput& prototype, int n,
 
 void expect_batch_matches_exact(const SimulationInput& prototype, int n, BatchKernel kernel,
                                 std::size_t least_outcomes) {
-  expect_every_match(prototype, n, {kernel}, least_outcomes);
+  expect_every_match(prototype, grid_starts(prototype, n), {kernel}, least_outcomes);
 }
 
 void expect_every_build_matches_exact(const SimulationInput& prototype, int n,
                                       std::size_t least_outcomes) {
-  expect_every_match(prototype, n,
+  expect_every_build_matches_exact(prototype, grid_starts(prototype, n), least_outcomes);
+}
+
+void expect_every_build_matches_exact(const SimulationInput& prototype,
+                                      const std::vector<RobotState>& starts,
+                                      std::size_t least_outcomes) {
+  expect_every_match(prototype, starts,
                      {BatchKernel::automatic, BatchKernel::avx2, BatchKernel::baseline},
                      least_outcomes);
 }

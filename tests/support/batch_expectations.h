@@ -26,4 +26,9 @@ void expect_batch_matches_exact(const SimulationInput& prototype, int n, BatchKe
 void expect_every_build_matches_exact(const SimulationInput& prototype, int n,
                                       std::size_t least_outcomes = 3);
 
+/// The same from `starts`.
+void expect_every_build_matches_exact(const SimulationInput& prototype,
+                                      const std::vector<RobotState>& starts,
+                                      std::size_t least_outcomes = 3);
+
 }  // namespace apfield::testing

@@ -34,9 +34,8 @@ struct BatchOptions {
 /// Simulates one run from each start with the field, robot and settings of `prototype` (its own
 /// start is ignored), robots side by side in vectorised blocks on every core, whatever the terms,
 /// robot and settings (with escapes, the starts whose runs would escape a stall are run again by
-/// simulate()). An environment with polygons, a map or a robot's radius, which the kernel does not
-/// know yet, has every start run by simulate(), on as many threads. Each summary is the one
-/// simulate() gives for that start, up to rounding in the last bits, without per-obstacle
+/// simulate()), among discs, polygons and a map alike, for a robot of any radius. Each summary is
+/// the one simulate() gives for that start, up to rounding in the last bits, without per-obstacle
 /// clearances (`min_clearance` stays empty; `least_clearance` is filled). Empty when stopped.
 std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& prototype,
                                                       std::span<const RobotState> starts,
