@@ -209,7 +209,9 @@ void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& 
     for (std::size_t i = 0; i < kLanes; ++i) {
       const MapCandidate candidate = map_candidate(map, x[i], y[i], column[i], row[i]);
       const bool nearer = candidate.clearance < best[i];
-      const bool tied_lower = (candidate.clearance == best[i]) & (candidate.cell < best_cell[i]);
+      const bool tied = candidate.clearance == best[i];
+      const bool lower = candidate.cell < best_cell[i];
+      const bool tied_lower = tied & lower;
       const bool taken = nearer | tied_lower;
       best[i] = taken ? candidate.clearance : best[i];
       best_cell[i] = taken ? candidate.cell : best_cell[i];
@@ -273,7 +275,9 @@ void outline_clearances(const KernelProblem& problem, const OutlinesAtLanes& out
       const bool inside = outlines.inside[o][i] != 0.0;
       const double clearance = (inside ? -distance : distance) - r;
       out.least_clearance[i] = std::min(out.least_clearance[i], clearance);
-      out.touching[i] = (inside | (distance <= r)) ? 1.0 : out.touching[i];
+      const bool within_radius = distance <= r;
+      const bool touches = inside | within_radius;
+      out.touching[i] = touches ? 1.0 : out.touching[i];
     }
   }
 }

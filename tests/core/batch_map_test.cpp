@@ -21,6 +21,7 @@ using testing::expect_every_build_matches_exact;
 using testing::grid_starts;
 using testing::lab_integrator_one_point_obstacle;
 using testing::lab_unicycle_two_disc_obstacles;
+using testing::many_discs;
 
 /// A 40 x 40 map of 0.25 m cells over [0, 10]^2: a wall along the bottom, a block of 4 x 4 cells
 /// round (8, 7), a single cell at (2, 8) and an unknown cell beside it, which counts as occupied.
@@ -91,6 +92,26 @@ TEST(SimulateBatchOnMaps, MatchesGeCuiRepulsion) {
 TEST(SimulateBatchOnMaps, MatchesAVortexWithItsSensePerEncounter) {
   expect_every_build_matches_among_outlines({QuadraticAttraction{1.0}, InverseRepulsion{0.02},
                                              VortexTerm{.weight = 0.2, .influence = 0.6}});
+}
+
+/// Among 100 discs, which the kernel looks up in its index, beside the polygons and the map; a
+/// gentle pull, as among many discs in batch_simulation_test.cpp, and the step cap, which needs
+/// each lane's nearest obstacle wherever it is. The starts are those more than 0.3 m from every
+/// obstacle's rim: one by the wall would be flung into a pocket, rattle there, and its run turn
+/// on rounding.
+TEST(SimulateBatchOnMaps, MatchesKhatibRepulsionAmongManyDiscsPolygonsAndAMap) {
+  for (const bool capped : {false, true}) {
+    SCOPED_TRACE(capped ? "capped" : "uncapped");
+    SimulationInput prototype = among_outlines(
+        {QuadraticAttraction{0.1}, KhatibRepulsion{.weight = 0.1, .influence = 0.3}}, false);
+    std::vector<RobotState> starts = grid_starts(prototype, 12);
+    prototype.field.environment.obstacles = many_discs(starts);
+    std::erase_if(starts, [&](const RobotState& start) {
+      return least_clearance(prototype.field.environment, start.position) <= 0.3;
+    });
+    if (capped) prototype.settings.max_step_fraction = 0.5;
+    expect_every_build_matches_exact(prototype, starts, 2);
+  }
 }
 
 /// A point robot on the map alone: the distance is the map's own, not less a radius.
