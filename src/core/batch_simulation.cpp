@@ -40,6 +40,51 @@ void flatten_robot(const Robot& robot, KernelProblem& problem) {
              robot);
 }
 
+detail::KernelPolygon edges(const Polygon& polygon) {
+  detail::KernelPolygon flat;
+  const std::vector<Vec2>& v = polygon.vertices;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2& to = v[(i + 1) % v.size()];
+    flat.from_x.push_back(v[i].x());
+    flat.from_y.push_back(v[i].y());
+    flat.to_x.push_back(to.x());
+    flat.to_y.push_back(to.y());
+  }
+  return flat;
+}
+
+/// The sides of the squares of `cells` columns (or rows) from `origin`, as DistanceMap computes
+/// them: the low side origin + i r, the high side origin + (i + 1) r.
+void square_sides(int cells, double origin, double resolution, std::vector<double>& low,
+                  std::vector<double>& high) {
+  for (int i = 0; i < cells; ++i) {
+    low.push_back(origin + static_cast<double>(i) * resolution);
+    high.push_back(origin + static_cast<double>(i + 1) * resolution);
+  }
+}
+
+/// The distance map as the kernel looks it up; empty when it has no occupied cell, where nearest()
+/// finds none.
+std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
+  const std::span<const std::int32_t> nearest = distances.nearest_cells();
+  if (nearest.empty() || nearest.front() == kNoOccupiedCell) return std::nullopt;
+  const CellFrame& frame = distances.frame();
+  detail::KernelMap map{.width = distances.width(),
+                        .height = distances.height(),
+                        .origin_x = frame.origin.x(),
+                        .origin_y = frame.origin.y(),
+                        .resolution = frame.resolution};
+  map.nearest_column.resize(nearest.size());
+  map.nearest_row.resize(nearest.size());
+  for (std::size_t cell = 0; cell < nearest.size(); ++cell) {
+    map.nearest_column[cell] = nearest[cell] % map.width;
+    map.nearest_row[cell] = nearest[cell] / map.width;
+  }
+  square_sides(map.width, frame.origin.x(), frame.resolution, map.column_low, map.column_high);
+  square_sides(map.height, frame.origin.y(), frame.resolution, map.row_low, map.row_high);
+  return map;
+}
+
 /// The scenario as the kernel takes it: the kernel has every term, robot and setting, and leaves
 /// only escapes to simulate().
 KernelProblem flatten(const SimulationInput& input) {
@@ -98,8 +143,12 @@ KernelProblem flatten(const SimulationInput& input) {
   for (const Disc& disc : environment.obstacles) {
     problem.disc_x.push_back(disc.center.x());
     problem.disc_y.push_back(disc.center.y());
-    problem.disc_radius.push_back(disc.radius);
+    problem.disc_radius.push_back(grown(disc, environment.robot_radius).radius);
   }
+  for (const Polygon& polygon : environment.polygons) problem.polygons.push_back(edges(polygon));
+  if (environment.map) problem.map = flat_map(environment.map->distances);
+  problem.robot_radius = environment.robot_radius;
+  problem.environment = &environment;
   problem.settings = input.settings;
   return problem;
 }
@@ -220,28 +269,6 @@ std::size_t store_block(const SimulationInput& prototype, const ObstacleIndex& o
   return exact;
 }
 
-/// Whether the kernel runs this environment as simulate() would: it knows the discs of a point
-/// robot only, not yet polygons, maps or a robot's radius.
-bool kernel_applies(const Environment& environment) {
-  return environment.polygons.empty() && !environment.map && environment.robot_radius == 0.0;
-}
-
-/// Runs every start of block `index` through simulate() into `results`, for a scenario the
-/// kernel does not apply to; returns how many it ran.
-std::size_t run_block_exactly(const SimulationInput& prototype, const ObstacleIndex& obstacles,
-                              std::span<const RobotState> starts,
-                              std::span<const std::uint32_t> order, std::size_t index,
-                              std::vector<RunSummary>& results) {
-  const std::size_t first = index * kLanes;
-  const std::size_t count = std::min<std::size_t>(kLanes, starts.size() - first);
-  SimulationInput input = prototype;
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t start = order.empty() ? first + i : std::size_t{order[first + i]};
-    results[start] = run_exactly(input, obstacles, starts[start]);
-  }
-  return count;
-}
-
 /// The starts in Morton (Z) order of their positions: each block of lanes then holds starts close
 /// together, and the discs within reach of the box round them are few. A row of a map would put
 /// 64 starts along a line across many discs, each lane needing a few and the block all of them.
@@ -288,7 +315,6 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
                                                       const BatchOptions& options) {
   // Built once per batch, shared by every block and every exact run.
   const ObstacleIndex obstacles(grown_obstacles(prototype.field.environment));
-  const bool through_kernel = kernel_applies(prototype.field.environment);
   KernelProblem problem = flatten(prototype);
   std::vector<std::uint32_t> order;
   if (obstacles.size() > kFewDiscs) {
@@ -318,12 +344,10 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
   auto work = [&] {
     for (std::size_t b = next_block++; b < blocks && !stopped(); b = next_block++) {
-      std::optional<LaneBlock> block;
-      if (through_kernel) block = run_kernel(problem, kernel, starts, order, b);
+      const LaneBlock block = run_kernel(problem, kernel, starts, order, b);
       results_ready.wait(false, std::memory_order_acquire);
       const std::size_t exact =
-          block ? store_block(prototype, obstacles, problem, *block, starts, order, b, results)
-                : run_block_exactly(prototype, obstacles, starts, order, b, results);
+          store_block(prototype, obstacles, problem, block, starts, order, b, results);
       if (options.exact_runs) *options.exact_runs += exact;
       ++done_blocks;
     }
