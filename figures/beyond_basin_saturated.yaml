@@ -21,7 +21,7 @@ figure:
   caption: >-
     Figure 10's scenario with the saturated controller (speed capped at 1 m/s and scaled down while
     the heading is off, parking within 0.2 m of the goal), from each of 100 × 100 starts over 10 s,
-    arrival within 0.25 m as in the lab's own 10-second map. 99.7 % of the starts park at the goal;
-    the lab's stripe of starts that run into the first disc at full speed is gone, because the
-    capped speed falls while the robot turns towards −∇U.
+    arrival within 0.25 m as in the lab's own 10-second map. All but three of the starts outside
+    the discs park at the goal; the lab's stripe of starts that run into the first disc at full
+    speed is gone, because the capped speed falls while the robot turns towards −∇U.
   formats: [png, svg, pdf]

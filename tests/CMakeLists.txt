@@ -385,7 +385,7 @@ if(XMLLINT AND RSVG_CONVERT)
     "fig06_unicycle_beta20_field|8|0.005|Unicycle, β = 20α: initial pose and gradient field|x [m]|y [m]|10|point obstacle|−∇U (direction)"
     "fig10_unicycle_two_discs_trajectory|8|0.005|K₁ = 1, K₂ = 10|trajectory|robot pose|obstacle"
     "sweep_q3_4_beta_ratio|8|0.005|(a)  trajectories|(b)  final distance to the goal against β|final distance to the goal [m]|goal tolerance (0.1 m)"
-    "basin_two_discs_unicycle|12|0.015|reached · 17.1 %|oscillating · 31.3 %|collided · 0.9 %")
+    "basin_two_discs_unicycle|12|0.015|reached · 17.1 %|oscillating · 31.4 %|collided · 0.6 %")
   foreach(entry IN LISTS svg_figures)
     string(REPLACE "|" ";" parts "${entry}")
     list(POP_FRONT parts name rms ratio)

@@ -5,16 +5,21 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "map_layers.h"
 
+#include "apfield/core/basin.h"
 #include "apfield/core/outcome.h"
+#include "apfield/core/potential.h"
 
 namespace apfield {
 namespace {
 
 std::string percent(std::size_t part, std::size_t whole) {
-  const double share = 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+  // A map without a start the robot fits at has no shares: 0 of 0 reads as 0 %, not NaN.
+  const double share =
+      whole > 0 ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
   std::array<char, 32> text{};
   std::snprintf(text.data(), text.size(), share < 0.1 && part > 0 ? "%.1g" : "%.1f", share);
   return std::string(text.data()) + " %";
@@ -27,6 +32,20 @@ std::string heading_words(const BasinSpec& spec, const Scenario& scenario) {
   std::snprintf(heading.data(), heading.size(), "%.3g",
                 spec.heading.value_or(scenario.simulation.start.heading));
   return " · θ₀ = " + std::string(heading.data()) + " rad";
+}
+
+/// Per cell, whether the robot fits at its centre: the starts where it overlaps an obstacle are
+/// no navigation problem (their runs end in a collision at once), so they are left out of the
+/// map and of its shares, and on a map, whose obstacles are much of the grid, would otherwise
+/// swamp them.
+std::vector<bool> starts_with_room(const Scenario& scenario, int grid) {
+  const Environment& environment = scenario.simulation.field.environment;
+  const std::size_t cells = static_cast<std::size_t>(grid) * static_cast<std::size_t>(grid);
+  std::vector<bool> fits(cells);
+  for (std::size_t i = 0; i < cells; ++i) {
+    fits[i] = !touches_any(environment, cell_center(scenario.workspace, grid, i));
+  }
+  return fits;
 }
 
 }  // namespace
@@ -65,13 +84,18 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
                          .spacing = cell_width,
                          .columns = map.grid,
                          .rows = map.grid};
+  const std::vector<bool> fits = starts_with_room(scenario, map.grid);
   std::array<std::size_t, kOutcomes.size()> counts{};
-  for (const BasinCell& cell : map.cells) ++counts[static_cast<std::size_t>(cell.outcome)];
+  std::size_t starts = 0;
+  for (std::size_t i = 0; i < map.cells.size(); ++i) {
+    if (!fits[i]) continue;
+    ++counts[static_cast<std::size_t>(map.cells[i].outcome)];
+    ++starts;
+  }
   const bool by_time = figure.basin_coloring == BasinColoring::time;
   for (Outcome outcome : kOutcomes) {
     const std::size_t count = counts[static_cast<std::size_t>(outcome)];
-    std::string label =
-        std::string(outcome_label(outcome)) + " · " + percent(count, map.cells.size());
+    std::string label = std::string(outcome_label(outcome)) + " · " + percent(count, starts);
     if (by_time && outcome == Outcome::reached) label.clear();
     categories.categories.push_back({outcome_color(outcome), label});
   }
@@ -83,9 +107,11 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
     times.reserve(map.cells.size());
     reached_times.reserve(counts[static_cast<std::size_t>(Outcome::reached)]);
   }
-  for (const BasinCell& cell : map.cells) {
-    const bool timed = by_time && cell.outcome == Outcome::reached && cell.time_to_reach;
-    categories.cells.push_back(timed ? kNoCategory : static_cast<std::uint8_t>(cell.outcome));
+  for (std::size_t i = 0; i < map.cells.size(); ++i) {
+    const BasinCell& cell = map.cells[i];
+    const bool timed = fits[i] && by_time && cell.outcome == Outcome::reached && cell.time_to_reach;
+    const bool drawn = fits[i] && !timed;
+    categories.cells.push_back(drawn ? static_cast<std::uint8_t>(cell.outcome) : kNoCategory);
     if (by_time) {
       times.push_back(timed ? *cell.time_to_reach : std::numeric_limits<double>::quiet_NaN());
     }

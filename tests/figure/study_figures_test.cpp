@@ -55,6 +55,31 @@ TEST(BasinFigure, ColoursCellsByOutcomeWithEachSharedOutcomeInTheLegend) {
   EXPECT_FALSE(figure.panels[0].colorbar);
 }
 
+TEST(BasinFigure, LeavesOutTheStartsWhereTheRobotDoesNotFit) {
+  // Cell centres (2.5, 2.5), (7.5, 2.5), (2.5, 7.5), (7.5, 7.5) of the default workspace; a
+  // robot of radius 0.5 overlaps the disc of radius 0.2 at (7.9, 2.5) from the second.
+  Scenario scenario = lab_scenario();
+  scenario.simulation.field.environment.obstacles = {{.center = {7.9, 2.5}, .radius = 0.2}};
+  scenario.simulation.field.environment.robot_radius = 0.5;
+  const Figure figure = build_basin_figure({}, scenario, {.grid = 2}, two_by_two());
+  const auto* map = find_layer<CategoryMap>(figure.panels[0]);
+  ASSERT_NE(map, nullptr);
+  EXPECT_EQ(map->cells, (std::vector<std::uint8_t>{0, kNoCategory, 0, 4}));
+  EXPECT_EQ(map->categories[0].label, "reached · 66.7 %");
+  EXPECT_EQ(map->categories[1].label, "stalled · 0.0 %");
+  EXPECT_EQ(map->categories[4].label, "collided · 33.3 %");
+}
+
+TEST(BasinFigure, SharesOfAMapWithoutRoomForTheRobotAreZeroNotNaN) {
+  Scenario scenario = lab_scenario();
+  scenario.simulation.field.environment.robot_radius = 20.0;
+  const Figure figure = build_basin_figure({}, scenario, {.grid = 2}, two_by_two());
+  const auto* map = find_layer<CategoryMap>(figure.panels[0]);
+  ASSERT_NE(map, nullptr);
+  EXPECT_EQ(map->cells, std::vector<std::uint8_t>(4, kNoCategory));
+  EXPECT_EQ(map->categories[0].label, "reached · 0.0 %");
+}
+
 TEST(BasinFigure, EachCategoryIsNamedByItsOutcomesLabel) {
   const Figure figure = build_basin_figure({}, lab_scenario(), {.grid = 2}, two_by_two());
   const auto* map = find_layer<CategoryMap>(figure.panels[0]);

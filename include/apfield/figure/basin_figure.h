@@ -24,6 +24,8 @@ struct BasinMap {
 
 /// The map as a figure: every cell coloured by its outcome (or by its time to reach the goal),
 /// the obstacles and goal on top, a legend with each outcome's share, a colour bar for times.
+/// The cells whose centre the robot does not fit at (it overlaps an obstacle there) are left
+/// blank and out of the shares.
 /// Precondition: map.cells.size() == grid * grid.
 Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, const BasinSpec& spec,
                           const BasinMap& map);
