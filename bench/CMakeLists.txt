@@ -15,4 +15,4 @@ add_executable(map_bench map_bench.cpp)
 target_link_libraries(map_bench PRIVATE apfield::core apfield::io benchmark::benchmark
                                         apfield::warnings)
 target_compile_definitions(map_bench PRIVATE
-                           APFIELD_BENCH_MAP_DIR="${PROJECT_SOURCE_DIR}/tests/data/maps")
+                           APFIELD_BENCH_MAP_DIR="${PROJECT_SOURCE_DIR}/figures/maps")

@@ -1,4 +1,4 @@
-// A basin map over the TurtleBot3 world (tests/data/maps/tb3_sandbox.yaml, issue 18's target: a
+// A basin map over the TurtleBot3 world (figures/maps/tb3_sandbox.yaml, issue 18's target: a
 // 200 x 200 map in under 2 s on two cores): the batch kernel on an occupancy map, with the map
 // loaded and its distance map built once outside the timing, as a study does before its runs.
 // Run: build/release/bench/map_bench (bench/map_targets runs it with the distance transform's).

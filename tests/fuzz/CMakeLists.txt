@@ -65,7 +65,7 @@ endif()
 apfield_add_fuzzer(pgm_reader
   SOURCES pgm_reader_fuzzer.cpp
   LIBRARIES apfield::io
-  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/pgm_reader ${PROJECT_SOURCE_DIR}/tests/data/maps
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/pgm_reader ${PROJECT_SOURCE_DIR}/figures/maps
   LIMITS -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=64
   OPTIONS -max_len=65536 -dict=${CMAKE_CURRENT_SOURCE_DIR}/pgm.dict)
 target_include_directories(pgm_reader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)

@@ -13,7 +13,7 @@
 namespace apfield {
 namespace {
 
-const std::filesystem::path kMaps = std::filesystem::path(APFIELD_TEST_DATA_DIR) / "maps";
+const std::filesystem::path kMaps = std::filesystem::path(APFIELD_FIGURES_DIR) / "maps";
 
 /// The cell map_server's trinary mode gives an 8-bit grey pixel, by its own formula.
 Cell trinary(unsigned char value, double occupied_thresh, double free_thresh) {
@@ -48,7 +48,7 @@ void expect_cells_match_raster(const OccupancyGrid& grid, const std::filesystem:
   EXPECT_EQ(read, expected);
 }
 
-/// One of the real maps of tests/data/maps/, what its YAML file says, and its count of occupied
+/// One of the real maps of figures/maps/, what its YAML file says, and its count of occupied
 /// pixels (value 0), counted by `od`.
 struct RealMap {
   std::string name;

@@ -1,4 +1,4 @@
-// The batch kernel on a real map, the TurtleBot3 world of Nav2 (tests/data/maps), read as a
+// The batch kernel on a real map, the TurtleBot3 world of Nav2 (figures/maps), read as a
 // scenario reads it: checked start by start against simulate() in every instruction-set build.
 #include <utility>
 #include <vector>
@@ -20,7 +20,8 @@ using testing::test_data_dir;
 /// A TurtleBot3 (radius 0.105 m) drawn to a goal by the arena's east wall, among the arena's walls
 /// and nine pillars, unknown cells counting as walls.
 SimulationInput turtlebot_world(std::vector<PotentialTerm> terms, const Robot& robot) {
-  Result<OccupancyGrid, Error> grid = load_occupancy_map(test_data_dir() / "maps/tb3_sandbox.yaml");
+  Result<OccupancyGrid, Error> grid =
+      load_occupancy_map(testing::figures_dir() / "maps/tb3_sandbox.yaml");
   EXPECT_TRUE(grid);
   SimulationInput input;
   input.field.environment.goal = {2.0, 0.0};
