@@ -10,7 +10,7 @@ robot:
 potential:
   attractive: {shape: conic, weight: 1}
   repulsive: {shape: khatib, weight: 0.02, influence: 0.3}
-simulation: {dt: 0.01, steps: 1500, max_step_fraction: 0.5}
+simulation: {dt: 0.02, steps: 750, max_step_fraction: 0.5}
 basin: {grid: 200}
 figure:
   caption: >-
