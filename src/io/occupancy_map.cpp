@@ -211,7 +211,7 @@ Result<OccupancyGrid, Error> load_occupancy_map(const std::filesystem::path& yam
   std::ostringstream text;
   text << in.rdbuf();
   try {
-    return read_map(detail::YamlReader(file_name), YAML::Load(text.str()), yaml_file);
+    return read_map(detail::YamlReader(file_name, "map file"), YAML::Load(text.str()), yaml_file);
   } catch (const detail::ReadFailure& failure) {
     return failure.error;
   } catch (const YAML::Exception& error) {

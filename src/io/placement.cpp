@@ -62,6 +62,13 @@ std::optional<std::string> map_contact(const ObstacleMap& map, double r, const V
       return point_text(p) + " is in an unknown" + where +
              ", an obstacle unless the scenario says map: {unknown: free}";
     }
+  } else if (map.unknown == UnknownCells::occupied) {
+    // Beyond its edge a map says nothing, as its unknown cells do.
+    const Workspace extent = grid_extent(map.grid);
+    return point_text(p) + " is outside the map, whose cells cover [" + readable(extent.x_min) +
+           ", " + readable(extent.x_max) + "] x [" + readable(extent.y_min) + ", " +
+           readable(extent.y_max) +
+           "]: unknown space, an obstacle unless the scenario says map: {unknown: free}";
   }
   const auto nearest = map.distances.nearest(p);
   if (!nearest || nearest->clearance > r) return std::nullopt;

@@ -184,7 +184,11 @@ std::string run_summary(const Scenario& scenario, const std::string& scenario_fi
   }
   const std::vector<std::string> obstacles = obstacle_names(scenario.simulation.field.environment);
   for (std::size_t i = 0; i < m.min_clearance.size(); ++i) {
-    text += "  min clearance " + fixed(m.min_clearance[i], 4) + " m to " + obstacles[i] + "\n";
+    // Only a map without an occupied cell is infinitely far: it has nothing to be near.
+    text +=
+        std::isinf(m.min_clearance[i])
+            ? "  no clearance to " + obstacles[i] + ": it has no occupied cell\n"
+            : "  min clearance " + fixed(m.min_clearance[i], 4) + " m to " + obstacles[i] + "\n";
   }
   text += "  path length " + fixed(m.path_length, 4) + " m";
   text += m.path_ratio ? " (" + fixed(*m.path_ratio, 3) + " x the straight line)\n" : "\n";

@@ -107,7 +107,7 @@ YAML::Node YamlReader::required(const YAML::Node& map, const std::string& path,
                                 const std::string& key) const {
   const YAML::Node value = map[key];
   if (!value.IsDefined()) {
-    fail(map, path.empty() ? "scenario" : path, "missing required key '" + key + "'");
+    fail(map, path.empty() ? document_ : path, "missing required key '" + key + "'");
   }
   return value;
 }

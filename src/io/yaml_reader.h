@@ -21,7 +21,9 @@ struct ReadFailure {
 /// column, the key's path in the document ("robot.start.position") and what is allowed.
 class YamlReader {
  public:
-  explicit YamlReader(std::string file_name) : file_name_(std::move(file_name)) {}
+  /// `document` names the file's top level in messages about it ("scenario", "map file").
+  explicit YamlReader(std::string file_name, std::string document = "scenario")
+      : file_name_(std::move(file_name)), document_(std::move(document)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const;
@@ -50,6 +52,7 @@ class YamlReader {
 
  private:
   std::string file_name_;
+  std::string document_;
 };
 
 /// yaml-cpp's syntax error in `file_name` as a bad_input Error at its line and column.

@@ -219,8 +219,8 @@ TEST_F(SmallMap, RefusesMissingKeys) {
   write("map.pgm", "P2\n1 1\n255\n0\n");
   write_yaml_lines(
       "resolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.2\n");
-  EXPECT_NE(error().find("map.yaml:1:1: "), std::string::npos);
-  EXPECT_NE(error().find("image"), std::string::npos) << error();
+  EXPECT_NE(error().find("map.yaml:1:1: map file: missing required key 'image'"), std::string::npos)
+      << error();
   write_yaml_lines(
       "image: map.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.2\n");
   EXPECT_NE(error().find("resolution"), std::string::npos) << error();

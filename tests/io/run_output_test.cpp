@@ -1,5 +1,6 @@
 #include "apfield/io/run_output.h"
 
+#include <limits>
 #include <regex>
 
 #include "support/lab_fixtures.h"
@@ -155,6 +156,19 @@ TEST(RunSummary, NamesPolygonsAndTheMapAfterTheDiscs) {
                          "  min clearance 1.0000 m to the map\n"),
             std::string::npos)
       << summary;
+}
+
+TEST(RunSummary, SaysAMapWithoutOccupiedCellsHasNoClearance) {
+  Scenario scenario = scenario_of(testing::lab_integrator_one_point_obstacle());
+  SimulationResult result = simulate(scenario.simulation);
+  scenario.simulation.field.environment.map = make_obstacle_map(
+      {.width = 1, .height = 1, .resolution = 1, .origin = {0, 9}, .cells = {Cell::free}},
+      UnknownCells::occupied);
+  result.metrics.min_clearance = {0.5, std::numeric_limits<double>::infinity()};
+  const std::string summary = run_summary(scenario, "s.yaml", result, {});
+  EXPECT_NE(summary.find("  no clearance to the map: it has no occupied cell\n"), std::string::npos)
+      << summary;
+  EXPECT_EQ(summary.find("infinite"), std::string::npos) << summary;
 }
 
 /// A run that blows up to 1e300 m: the summary stays readable, without "inf" or "nan".

@@ -498,6 +498,18 @@ TEST_F(ScenarioOnAMap, RefusesAStartInAnObstacleCellOrTooNearOne) {
   EXPECT_EQ(error_of(on_map("maps/tiny.yaml", "[2.5, 2.5]", ", unknown: free")), "accepted");
 }
 
+TEST_F(ScenarioOnAMap, RefusesAStartBeyondTheMapsEdgeUnlessUnknownSpaceIsFree) {
+  const std::string outside =
+      "workspace: [-1, 5, -1, 5]\n" + on_map("maps/tiny.yaml", "[4.5, 0.5]");
+  EXPECT_EQ(error_of(outside),
+            "scenario.yaml:4:46: robot.start.position: (4.5, 0.5) is outside the map, whose cells "
+            "cover [0, 4] x [0, 4]: unknown space, an obstacle unless the scenario says map: "
+            "{unknown: free}");
+  EXPECT_EQ(error_of("workspace: [-1, 5, -1, 5]\n" +
+                     on_map("maps/tiny.yaml", "[4.5, 0.5]", ", unknown: free")),
+            "accepted");
+}
+
 TEST_F(ScenarioOnAMap, MeasuresTheRobotsRadiusFromTheMap) {
   const std::string text =
       "map: {file: maps/tiny.yaml}\ngoal: [0.5, 0.5]\n"
