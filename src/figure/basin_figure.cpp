@@ -99,6 +99,13 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
     if (by_time && outcome == Outcome::reached) label.clear();
     categories.categories.push_back({outcome_color(outcome), label});
   }
+  // Where a robot with a size, or the walls of a map, leave no room, the blank cells are no
+  // obstacle: the legend says what they are. Among discs and a point robot they lie under the
+  // discs drawn on top.
+  const Environment& environment = scenario.simulation.field.environment;
+  const bool blanks_show = environment.map || environment.robot_radius > 0.0;
+  const auto no_room = static_cast<std::uint8_t>(categories.categories.size());
+  categories.categories.push_back({palette::kNoRoom, "no room for the robot (left out)"});
   // Only a map coloured by time has a heat map: a megabyte of times the others need not fill.
   std::vector<double> times;
   std::vector<double> reached_times;
@@ -111,7 +118,8 @@ Figure build_basin_figure(const FigureSpec& figure, const Scenario& scenario, co
     const BasinCell& cell = map.cells[i];
     const bool timed = fits[i] && by_time && cell.outcome == Outcome::reached && cell.time_to_reach;
     const bool drawn = fits[i] && !timed;
-    categories.cells.push_back(drawn ? static_cast<std::uint8_t>(cell.outcome) : kNoCategory);
+    const std::uint8_t blank = fits[i] || !blanks_show ? kNoCategory : no_room;
+    categories.cells.push_back(drawn ? static_cast<std::uint8_t>(cell.outcome) : blank);
     if (by_time) {
       times.push_back(timed ? *cell.time_to_reach : std::numeric_limits<double>::quiet_NaN());
     }

@@ -51,6 +51,8 @@ inline constexpr Color kRobotBodyEdge{0.05, 0.05, 0.05};
 /// white, and a translucent white over a heat map, where blue would vanish into viridis.
 inline constexpr Color kFootprint{0.35, 0.60, 0.90, 0.30};
 inline constexpr Color kFootprintOnHeatmap{1.0, 1.0, 1.0, 0.40};
+/// A basin map's cells where the robot does not fit: blank, the free cells' white.
+inline constexpr Color kNoRoom{1.0, 1.0, 1.0};
 }  // namespace palette
 
 /// The colour written as "#rrggbb" (alpha left out), as HTML and SVG spell it.
