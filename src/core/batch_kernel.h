@@ -35,18 +35,33 @@ struct KernelPolygon {
   std::vector<double> from_x, from_y, to_x, to_y;
 };
 
+/// The bits of a packed candidate (kernel_candidate()) that hold its column; its row is above.
+inline constexpr int kCandidateColumnBits = 16;
+
+/// A candidate of a map's cell as the kernel stores it: column | row << kCandidateColumnBits, both
+/// below 2^15 (kMaxDistanceTransformSide).
+inline std::int32_t kernel_candidate(std::int32_t column, std::int32_t row) {
+  return column | row << kCandidateColumnBits;
+}
+
 /// A map's distance map flattened for looking up every lane at once: what DistanceMap::nearest()
-/// needs, with each cell's nearest occupied cell as its column and row, and the sides of every
-/// column's and row's squares as nearest() computes them (so the same to the bit).
+/// needs, and the sides of every column's and row's squares as nearest() computes them (so the
+/// same to the bit). Per cell, its candidates: the distinct nearest occupied cells of its 3 × 3
+/// neighbourhood, in the order nearest() meets them (rows, then columns, ascending), the first
+/// of each kept. Usually 1 to 3 of nearest()'s 9, and the others are repeats, which never change
+/// what it finds: 4 bytes per cell and 4 per candidate, in compressed sparse rows.
 struct KernelMap {
   int width = 0;
   int height = 0;
   double origin_x = 0.0;
   double origin_y = 0.0;
   double resolution = 1.0;
-  std::vector<std::int32_t> nearest_column, nearest_row;  ///< per cell of the grid, row-major
-  std::vector<double> column_low, column_high;            ///< per column: its squares' x range, m
-  std::vector<double> row_low, row_high;                  ///< per row: its squares' y range, m
+  /// Per cell of the grid (row-major) and one more: where its candidates begin in `candidates`,
+  /// and so where the previous cell's end.
+  std::vector<std::int32_t> candidates_begin;
+  std::vector<std::int32_t> candidates;         ///< packed by kernel_candidate()
+  std::vector<double> column_low, column_high;  ///< per column: its squares' x range, m
+  std::vector<double> row_low, row_high;        ///< per row: its squares' y range, m
 };
 
 /// The scenario the whole batch shares, flattened into plain arrays.

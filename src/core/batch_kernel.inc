@@ -169,34 +169,36 @@ inline MapCandidate map_candidate(const KernelMap& map, double x, double y, std:
 
 /// The nearest occupied point of the map to every lane, as DistanceMap::nearest() finds it: of
 /// the nearest occupied cells of the lane's cell and its eight neighbours, the one whose square is
-/// nearest, on a tie the least index. A neighbour off the grid is taken as the edge cell it is
-/// clamped to, which nearest() looks at anyway and so changes nothing. Each loop does one thing
-/// and the first neighbour is taken as it is (as nearest() takes it, NaN included), so that GCC
-/// vectorises the look-ups into gathers.
+/// nearest, on a tie the least index. It looks at the cell's candidates (KernelMap), the distinct
+/// ones of those nine in nearest()'s order, as many rounds as the lane with the most has; a lane
+/// with fewer repeats its last, which changes nothing. Each loop does one thing and the first
+/// candidate is taken as it is (as nearest() takes it, NaN included), so that GCC vectorises the
+/// look-ups into gathers.
 void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& qx, Lanes& qy) {
   using Indices = std::array<std::int64_t, kLanes>;
   const std::int32_t width = map.width;
   const std::int32_t height = map.height;
-  std::array<std::int32_t, kLanes> home_column, home_row;
+  std::array<std::int32_t, kLanes> first, last;
+  std::int32_t rounds = 0;
   for (std::size_t i = 0; i < kLanes; ++i) {
-    home_column[i] = cell_along(x[i], map.origin_x, map.resolution, width);
-    home_row[i] = cell_along(y[i], map.origin_y, map.resolution, height);
+    const std::int32_t home_column = cell_along(x[i], map.origin_x, map.resolution, width);
+    const std::int32_t home_row = cell_along(y[i], map.origin_y, map.resolution, height);
+    const auto home = static_cast<std::size_t>(home_row * width + home_column);
+    first[i] = map.candidates_begin.data()[home];
+    last[i] = map.candidates_begin.data()[home + 1] - 1;
+    rounds = std::max(rounds, last[i] - first[i] + 1);
   }
   Indices column, row;
-  const auto nearest_of_neighbour = [&](std::int32_t neighbour) {
-    const std::int32_t row_step = neighbour / 3 - 1;
-    const std::int32_t column_step = neighbour % 3 - 1;
+  const auto candidate_of_lanes = [&](std::int32_t round) {
     for (std::size_t i = 0; i < kLanes; ++i) {
-      const std::int32_t r = std::clamp(home_row[i] + row_step, 0, height - 1);
-      const std::int32_t c = std::clamp(home_column[i] + column_step, 0, width - 1);
-      const auto grid_cell = static_cast<std::size_t>(r * width + c);
-      column[i] = map.nearest_column.data()[grid_cell];
-      row[i] = map.nearest_row.data()[grid_cell];
+      const std::int32_t packed = map.candidates.data()[std::min(first[i] + round, last[i])];
+      column[i] = packed & ((1 << kCandidateColumnBits) - 1);
+      row[i] = packed >> kCandidateColumnBits;
     }
   };
   // Held here, not in qx and qy, which might alias the tables: GCC vectorises no gather then.
   Lanes best, best_cell, best_x, best_y;
-  nearest_of_neighbour(0);
+  candidate_of_lanes(0);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const MapCandidate candidate = map_candidate(map, x[i], y[i], column[i], row[i]);
     best[i] = candidate.clearance;
@@ -204,8 +206,8 @@ void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& 
     best_x[i] = candidate.x;
     best_y[i] = candidate.y;
   }
-  for (std::int32_t neighbour = 1; neighbour < 9; ++neighbour) {
-    nearest_of_neighbour(neighbour);
+  for (std::int32_t round = 1; round < rounds; ++round) {
+    candidate_of_lanes(round);
     for (std::size_t i = 0; i < kLanes; ++i) {
       const MapCandidate candidate = map_candidate(map, x[i], y[i], column[i], row[i]);
       const bool nearer = candidate.clearance < best[i];

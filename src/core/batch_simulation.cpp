@@ -1,6 +1,7 @@
 #include "apfield/core/batch_simulation.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <mutex>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <thread>
 #include <variant>
 
@@ -63,6 +65,39 @@ void square_sides(int cells, double origin, double resolution, std::vector<doubl
   }
 }
 
+/// Appends to `map.candidates` the distinct nearest occupied cells (of `nearest`, per cell) of
+/// the 3 × 3 neighbourhood of the cell in `column` and `row`, in DistanceMap::nearest()'s order,
+/// the first of each kept: repeats of one it met before never change what nearest() finds.
+void append_candidates(std::span<const std::int32_t> nearest, int column, int row,
+                       detail::KernelMap& map) {
+  std::array<std::int32_t, 9> distinct{};
+  std::size_t count = 0;
+  for (int r = std::max(row - 1, 0); r <= std::min(row + 1, map.height - 1); ++r) {
+    for (int c = std::max(column - 1, 0); c <= std::min(column + 1, map.width - 1); ++c) {
+      const std::int32_t cell = nearest[static_cast<std::size_t>(r * map.width + c)];
+      const auto met = std::find(distinct.begin(), distinct.begin() + count, cell);
+      if (met == distinct.begin() + count) distinct[count++] = cell;
+    }
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    map.candidates.push_back(
+        detail::kernel_candidate(distinct[k] % map.width, distinct[k] / map.width));
+  }
+}
+
+/// Every cell's candidates (KernelMap) from `nearest`, each cell's nearest occupied cell.
+void map_candidates(std::span<const std::int32_t> nearest, detail::KernelMap& map) {
+  map.candidates_begin.reserve(nearest.size() + 1);
+  map.candidates.reserve(nearest.size() * 2);
+  for (int row = 0; row < map.height; ++row) {
+    for (int column = 0; column < map.width; ++column) {
+      map.candidates_begin.push_back(static_cast<std::int32_t>(map.candidates.size()));
+      append_candidates(nearest, column, row, map);
+    }
+  }
+  map.candidates_begin.push_back(static_cast<std::int32_t>(map.candidates.size()));
+}
+
 /// The distance map as the kernel looks it up; empty when it has no occupied cell, where nearest()
 /// finds none.
 std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
@@ -74,12 +109,7 @@ std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
                         .origin_x = frame.origin.x(),
                         .origin_y = frame.origin.y(),
                         .resolution = frame.resolution};
-  map.nearest_column.resize(nearest.size());
-  map.nearest_row.resize(nearest.size());
-  for (std::size_t cell = 0; cell < nearest.size(); ++cell) {
-    map.nearest_column[cell] = nearest[cell] % map.width;
-    map.nearest_row[cell] = nearest[cell] / map.width;
-  }
+  map_candidates(nearest, map);
   square_sides(map.width, frame.origin.x(), frame.resolution, map.column_low, map.column_high);
   square_sides(map.height, frame.origin.y(), frame.resolution, map.row_low, map.row_high);
   return map;
