@@ -25,6 +25,13 @@ using Lanes = LaneBlock::Lanes;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+/// 1.0 in every lane: every lane counts.
+constexpr Lanes kEveryLane = [] {
+  Lanes every{};
+  every.fill(1.0);
+  return every;
+}();
+
 /// |p - g| as Eigen's norm computes it.
 inline double distance_between(double x, double y, double gx, double gy) {
   const double dx = x - gx;
@@ -170,11 +177,14 @@ inline MapCandidate map_candidate(const KernelMap& map, double x, double y, std:
 /// The nearest occupied point of the map to every lane, as DistanceMap::nearest() finds it: of
 /// the nearest occupied cells of the lane's cell and its eight neighbours, the one whose square is
 /// nearest, on a tie the least index. It looks at the cell's candidates (KernelMap), the distinct
-/// ones of those nine in nearest()'s order, as many rounds as the lane with the most has; a lane
-/// with fewer repeats its last, which changes nothing. Each loop does one thing and the first
-/// candidate is taken as it is (as nearest() takes it, NaN included), so that GCC vectorises the
-/// look-ups into gathers.
-void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& qx, Lanes& qy) {
+/// ones of those nine in nearest()'s order, as many rounds as the lane with the most of the
+/// `counted` lanes (nonzero) has; a lane with fewer repeats its last, which changes nothing. The
+/// other lanes, whose points are not used, may get a candidate that is not the nearest: those
+/// stopped inside a wall, whose neighbourhoods are nine occupied cells, then cost no more rounds.
+/// Each loop does one thing and the first candidate is taken as it is (as nearest() takes it, NaN
+/// included), so that GCC vectorises the look-ups into gathers.
+void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, const Lanes& counted,
+                   Lanes& qx, Lanes& qy) {
   using Indices = std::array<std::int64_t, kLanes>;
   const std::int32_t width = map.width;
   const std::int32_t height = map.height;
@@ -186,7 +196,8 @@ void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& 
     const auto home = static_cast<std::size_t>(home_row * width + home_column);
     first[i] = map.candidates_begin.data()[home];
     last[i] = map.candidates_begin.data()[home + 1] - 1;
-    rounds = std::max(rounds, last[i] - first[i] + 1);
+    const bool counts = counted[i] != 0.0;
+    rounds = counts ? std::max(rounds, last[i] - first[i] + 1) : rounds;
   }
   Indices column, row;
   const auto candidate_of_lanes = [&](std::int32_t round) {
@@ -225,15 +236,16 @@ void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, Lanes& 
   qy = best_y;
 }
 
-/// Every outline's nearest point to every lane's position (x, y).
+/// Every outline's nearest point to the position (x, y) of every lane that is `counted` (nonzero):
+/// the others get a point of the outline that need not be the nearest.
 void locate_outlines(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                     OutlinesAtLanes& outlines) {
+                     const Lanes& counted, OutlinesAtLanes& outlines) {
   for (std::size_t o = 0; o < problem.polygons.size(); ++o) {
     locate_on_polygon(problem.polygons[o], x, y, outlines.x[o], outlines.y[o], outlines.inside[o]);
   }
   if (problem.map) {
     const std::size_t o = problem.polygons.size();
-    locate_on_map(*problem.map, x, y, outlines.x[o], outlines.y[o]);
+    locate_on_map(*problem.map, x, y, counted, outlines.x[o], outlines.y[o]);
     outlines.inside[o].fill(0.0);
   }
 }
@@ -802,7 +814,7 @@ struct FieldSampler {
   /// count only the discs within the reach of the terms of finite range.
   void at(const Lanes& x, const Lanes& y, FieldAtLanes& out) {
     gather_near(problem, x, y, active, problem.finite_reach, scratch, near);
-    locate_outlines(problem, x, y, outlines);
+    locate_outlines(problem, x, y, active, outlines);
     field_at_lanes(problem, near, outlines, &memories, x, y, out);
   }
 };
@@ -1134,11 +1146,11 @@ void check_segments(const NearDiscs& reachable, const StateAtLanes& state, StepA
 // check_step() and accept_step() are inlined into the step loop whatever GCC's size limits: on
 // their own, the block's and the step's arrays might alias, and GCC left accept_step()'s loop
 // scalar.
-/// Whether the end of each lane's step touches an outline; `outlines` are scratch.
-void check_outline_endpoints(const KernelProblem& problem, OutlinesAtLanes& outlines,
-                             StepAtLanes& s) {
+/// Whether the end of each `active` lane's step touches an outline; `outlines` are scratch.
+void check_outline_endpoints(const KernelProblem& problem, const Lanes& active,
+                             OutlinesAtLanes& outlines, StepAtLanes& s) {
   if (outlines.x.empty()) return;
-  locate_outlines(problem, s.next.x, s.next.y, outlines);
+  locate_outlines(problem, s.next.x, s.next.y, active, outlines);
   FieldAtLanes field;
   field.least_clearance.fill(kInfinity);
   field.touching.fill(0.0);
@@ -1181,7 +1193,7 @@ void check_outline_segments(const KernelProblem& problem, const StateAtLanes& st
   switch (problem.settings.collision) {
     case CollisionCheck::endpoint:
       check_endpoints(reachable, s);
-      check_outline_endpoints(problem, outlines, s);
+      check_outline_endpoints(problem, active, outlines, s);
       break;
     case CollisionCheck::swept:
       check_segments(reachable, state, s);
@@ -1316,7 +1328,7 @@ void start_lanes(const KernelProblem& problem, const NearDiscs& near, OutlinesAt
                  LaneBlock& b, Lanes& active) {
   FieldAtLanes field;
   clearances_at_lanes(near, b.x, b.y, field);
-  locate_outlines(problem, b.x, b.y, outlines);
+  locate_outlines(problem, b.x, b.y, kEveryLane, outlines);
   outline_clearances(problem, outlines, b.x, b.y, field);
   const double tolerance = problem.settings.goal_tolerance;
   for (std::size_t i = 0; i < kLanes; ++i) {
@@ -1345,7 +1357,7 @@ void start_lanes(const KernelProblem& problem, const NearDiscs& near, OutlinesAt
 void finish_lanes(const KernelProblem& problem, const NearDiscs& near, OutlinesAtLanes& outlines,
                   LaneBlock& b) {
   FieldAtLanes field;
-  locate_outlines(problem, b.x, b.y, outlines);
+  locate_outlines(problem, b.x, b.y, kEveryLane, outlines);
   field_at_lanes(problem, near, outlines, nullptr, b.x, b.y, field);
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double gx = field.gradient_x[i];
@@ -1364,9 +1376,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   std::vector<std::uint32_t> scratch;
   std::vector<VortexMemory> memories(problem.vortices);
   OutlinesAtLanes outlines(problem);  // located at the lanes' states, then at their steps' ends
-  Lanes every;
-  every.fill(1.0);
-  gather_near(problem, block.x, block.y, every, 0.0, scratch, near);
+  gather_near(problem, block.x, block.y, kEveryLane, 0.0, scratch, near);
   Lanes active{};
   start_lanes(problem, near, outlines, block, active);
   // Whether `outlines` hold the lanes' states already: the starts, then with the end-point check
@@ -1394,7 +1404,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     orient<kSteering>(state);
     const double reach =
         gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
-    if (!located) locate_outlines(problem, state.x, state.y, outlines);
+    if (!located) locate_outlines(problem, state.x, state.y, active, outlines);
     record_vortex_senses(problem, near, outlines, state.x, state.y, memories);
     field_at_lanes(problem, near, outlines, &memories, state.x, state.y, field);
     command_at_lanes<kSteering>(sampler, state, field, step.control);
@@ -1419,7 +1429,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
       close_window(problem, k + 1, active, anchor, block);
     }
   }
-  gather_field_discs(problem, block.x, block.y, every, block.least_clearance, scratch, near);
+  gather_field_discs(problem, block.x, block.y, kEveryLane, block.least_clearance, scratch, near);
   finish_lanes(problem, near, outlines, block);
 }
 
