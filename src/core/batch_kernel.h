@@ -35,31 +35,35 @@ struct KernelPolygon {
   std::vector<double> from_x, from_y, to_x, to_y;
 };
 
-/// The bits of a packed candidate (kernel_candidate()) that hold its column; its row is above.
-inline constexpr int kCandidateColumnBits = 16;
+/// The bits of a packed cell (kernel_cell()) that hold its column; its row is above.
+inline constexpr int kCellColumnBits = 16;
 
-/// A candidate of a map's cell as the kernel stores it: column | row << kCandidateColumnBits, both
-/// below 2^15 (kMaxDistanceTransformSide).
-inline std::int32_t kernel_candidate(std::int32_t column, std::int32_t row) {
-  return column | row << kCandidateColumnBits;
+/// A cell of a map as the kernel stores it: column | row << kCellColumnBits, both below 2^15
+/// (kMaxDistanceTransformSide).
+inline std::int32_t kernel_cell(std::int32_t column, std::int32_t row) {
+  return column | row << kCellColumnBits;
 }
+
+/// The bits of one neighbour in KernelMap::candidates: (column step + 1) | (row step + 1) << 2.
+inline constexpr int kNeighbourBits = 4;
 
 /// A map's distance map flattened for looking up every lane at once: what DistanceMap::nearest()
 /// needs, and the sides of every column's and row's squares as nearest() computes them (so the
 /// same to the bit). Per cell, its candidates: the distinct nearest occupied cells of its 3 × 3
-/// neighbourhood, in the order nearest() meets them (rows, then columns, ascending), the first
-/// of each kept. Usually 1 to 3 of nearest()'s 9, and the others are repeats, which never change
-/// what it finds: 4 bytes per cell and 4 per candidate, in compressed sparse rows.
+/// neighbourhood (clamped into the grid) in the order nearest() meets them (rows, then columns,
+/// ascending), the first of each kept, as the neighbours they are the nearest of. Usually 1 to 3
+/// of nearest()'s 9; the others are repeats, which never change what it finds. 12 bytes per cell
+/// whatever the map (a list of cells would take 4 per candidate, 36 in a solid wall's inside).
 struct KernelMap {
   int width = 0;
   int height = 0;
   double origin_x = 0.0;
   double origin_y = 0.0;
   double resolution = 1.0;
-  /// Per cell of the grid (row-major) and one more: where its candidates begin in `candidates`,
-  /// and so where the previous cell's end.
-  std::vector<std::int32_t> candidates_begin;
-  std::vector<std::int32_t> candidates;         ///< packed by kernel_candidate()
+  std::vector<std::int32_t> nearest;  ///< per cell (row-major), its nearest, by kernel_cell()
+  /// Per cell (row-major): how many candidates it has, in the lowest kNeighbourBits, then their
+  /// neighbours, kNeighbourBits each, the last repeated up to the ninth.
+  std::vector<std::uint64_t> candidates;
   std::vector<double> column_low, column_high;  ///< per column: its squares' x range, m
   std::vector<double> row_low, row_high;        ///< per row: its squares' y range, m
 };

@@ -176,35 +176,41 @@ inline MapCandidate map_candidate(const KernelMap& map, double x, double y, std:
 
 /// The nearest occupied point of the map to every lane, as DistanceMap::nearest() finds it: of
 /// the nearest occupied cells of the lane's cell and its eight neighbours, the one whose square is
-/// nearest, on a tie the least index. It looks at the cell's candidates (KernelMap), the distinct
-/// ones of those nine in nearest()'s order, as many rounds as the lane with the most of the
-/// `counted` lanes (nonzero) has; a lane with fewer repeats its last, which changes nothing. The
-/// other lanes, whose points are not used, may get a candidate that is not the nearest: those
+/// nearest, on a tie the least index. A neighbour off the grid is taken as the edge cell it is
+/// clamped to, which nearest() looks at anyway. It looks at the cell's candidates (KernelMap), the
+/// distinct ones of those nine in nearest()'s order, as many rounds as the lane with the most of
+/// the `counted` lanes (nonzero) has; a lane with fewer repeats its last, which changes nothing.
+/// The other lanes, whose points are not used, may get a candidate that is not the nearest: those
 /// stopped inside a wall, whose neighbourhoods are nine occupied cells, then cost no more rounds.
 /// Each loop does one thing and the first candidate is taken as it is (as nearest() takes it, NaN
 /// included), so that GCC vectorises the look-ups into gathers.
 void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, const Lanes& counted,
                    Lanes& qx, Lanes& qy) {
   using Indices = std::array<std::int64_t, kLanes>;
+  constexpr std::uint64_t neighbour_mask = (1u << kNeighbourBits) - 1;
   const std::int32_t width = map.width;
   const std::int32_t height = map.height;
-  std::array<std::int32_t, kLanes> first, last;
-  std::int32_t rounds = 0;
+  std::array<std::int32_t, kLanes> home_column, home_row;
+  std::array<std::uint64_t, kLanes> candidates;
+  std::uint64_t rounds = 0;
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const std::int32_t home_column = cell_along(x[i], map.origin_x, map.resolution, width);
-    const std::int32_t home_row = cell_along(y[i], map.origin_y, map.resolution, height);
-    const auto home = static_cast<std::size_t>(home_row * width + home_column);
-    first[i] = map.candidates_begin.data()[home];
-    last[i] = map.candidates_begin.data()[home + 1] - 1;
+    home_column[i] = cell_along(x[i], map.origin_x, map.resolution, width);
+    home_row[i] = cell_along(y[i], map.origin_y, map.resolution, height);
+    candidates[i] =
+        map.candidates.data()[static_cast<std::size_t>(home_row[i] * width + home_column[i])];
     const bool counts = counted[i] != 0.0;
-    rounds = counts ? std::max(rounds, last[i] - first[i] + 1) : rounds;
+    rounds = counts ? std::max(rounds, candidates[i] & neighbour_mask) : rounds;
   }
   Indices column, row;
-  const auto candidate_of_lanes = [&](std::int32_t round) {
+  const auto candidate_of_lanes = [&](std::uint64_t round) {
+    const std::uint64_t shift = std::uint64_t{kNeighbourBits} * (round + 1);
     for (std::size_t i = 0; i < kLanes; ++i) {
-      const std::int32_t packed = map.candidates.data()[std::min(first[i] + round, last[i])];
-      column[i] = packed & ((1 << kCandidateColumnBits) - 1);
-      row[i] = packed >> kCandidateColumnBits;
+      const auto neighbour = static_cast<std::int32_t>((candidates[i] >> shift) & neighbour_mask);
+      const std::int32_t r = std::clamp(home_row[i] + (neighbour >> 2) - 1, 0, height - 1);
+      const std::int32_t c = std::clamp(home_column[i] + (neighbour & 3) - 1, 0, width - 1);
+      const std::int32_t packed = map.nearest.data()[static_cast<std::size_t>(r * width + c)];
+      column[i] = packed & ((1 << kCellColumnBits) - 1);
+      row[i] = packed >> kCellColumnBits;
     }
   };
   // Held here, not in qx and qy, which might alias the tables: GCC vectorises no gather then.
@@ -217,7 +223,7 @@ void locate_on_map(const KernelMap& map, const Lanes& x, const Lanes& y, const L
     best_x[i] = candidate.x;
     best_y[i] = candidate.y;
   }
-  for (std::int32_t round = 1; round < rounds; ++round) {
+  for (std::uint64_t round = 1; round < rounds; ++round) {
     candidate_of_lanes(round);
     for (std::size_t i = 0; i < kLanes; ++i) {
       const MapCandidate candidate = map_candidate(map, x[i], y[i], column[i], row[i]);

@@ -65,37 +65,46 @@ void square_sides(int cells, double origin, double resolution, std::vector<doubl
   }
 }
 
-/// Appends to `map.candidates` the distinct nearest occupied cells (of `nearest`, per cell) of
-/// the 3 × 3 neighbourhood of the cell in `column` and `row`, in DistanceMap::nearest()'s order,
-/// the first of each kept: repeats of one it met before never change what nearest() finds.
-void append_candidates(std::span<const std::int32_t> nearest, int column, int row,
-                       detail::KernelMap& map) {
+/// The candidates (KernelMap) of the cell in `column` and `row`, from `nearest`, each cell's
+/// nearest occupied cell: the neighbours in DistanceMap::nearest()'s order, each kept where its
+/// nearest cell is not one an earlier neighbour has, since such repeats never change what
+/// nearest() finds.
+std::uint64_t cell_candidates(std::span<const std::int32_t> nearest, int column, int row,
+                              const detail::KernelMap& map) {
   std::array<std::int32_t, 9> distinct{};
-  std::size_t count = 0;
-  for (int r = std::max(row - 1, 0); r <= std::min(row + 1, map.height - 1); ++r) {
-    for (int c = std::max(column - 1, 0); c <= std::min(column + 1, map.width - 1); ++c) {
+  std::uint64_t code = 0;
+  std::uint64_t neighbour = 0;
+  int count = 0;
+  for (int row_step = -1; row_step <= 1; ++row_step) {
+    for (int column_step = -1; column_step <= 1; ++column_step) {
+      const int r = std::clamp(row + row_step, 0, map.height - 1);
+      const int c = std::clamp(column + column_step, 0, map.width - 1);
       const std::int32_t cell = nearest[static_cast<std::size_t>(r * map.width + c)];
       const auto met = std::find(distinct.begin(), distinct.begin() + count, cell);
-      if (met == distinct.begin() + count) distinct[count++] = cell;
+      if (met != distinct.begin() + count) continue;
+      distinct[static_cast<std::size_t>(count)] = cell;
+      neighbour = static_cast<std::uint64_t>((column_step + 1) | (row_step + 1) << 2);
+      ++count;
+      code |= neighbour << (detail::kNeighbourBits * count);
     }
   }
-  for (std::size_t k = 0; k < count; ++k) {
-    map.candidates.push_back(
-        detail::kernel_candidate(distinct[k] % map.width, distinct[k] / map.width));
-  }
+  for (int k = count + 1; k <= 9; ++k) code |= neighbour << (detail::kNeighbourBits * k);
+  return code | static_cast<std::uint64_t>(count);
 }
 
-/// Every cell's candidates (KernelMap) from `nearest`, each cell's nearest occupied cell.
-void map_candidates(std::span<const std::int32_t> nearest, detail::KernelMap& map) {
-  map.candidates_begin.reserve(nearest.size() + 1);
-  map.candidates.reserve(nearest.size() * 2);
+/// Every cell's nearest occupied cell and candidates (KernelMap) from `nearest`.
+void map_cells(std::span<const std::int32_t> nearest, detail::KernelMap& map) {
+  map.nearest.resize(nearest.size());
+  map.candidates.resize(nearest.size());
+  for (std::size_t cell = 0; cell < nearest.size(); ++cell) {
+    map.nearest[cell] = detail::kernel_cell(nearest[cell] % map.width, nearest[cell] / map.width);
+  }
+  std::size_t cell = 0;
   for (int row = 0; row < map.height; ++row) {
     for (int column = 0; column < map.width; ++column) {
-      map.candidates_begin.push_back(static_cast<std::int32_t>(map.candidates.size()));
-      append_candidates(nearest, column, row, map);
+      map.candidates[cell++] = cell_candidates(nearest, column, row, map);
     }
   }
-  map.candidates_begin.push_back(static_cast<std::int32_t>(map.candidates.size()));
 }
 
 /// The distance map as the kernel looks it up; empty when it has no occupied cell, where nearest()
@@ -109,7 +118,7 @@ std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
                         .origin_x = frame.origin.x(),
                         .origin_y = frame.origin.y(),
                         .resolution = frame.resolution};
-  map_candidates(nearest, map);
+  map_cells(nearest, map);
   square_sides(map.width, frame.origin.x(), frame.resolution, map.column_low, map.column_high);
   square_sides(map.height, frame.origin.y(), frame.resolution, map.row_low, map.row_high);
   return map;
