@@ -1,6 +1,7 @@
 #include "apfield/core/batch_simulation.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <mutex>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <thread>
 #include <variant>
 
@@ -63,6 +65,48 @@ void square_sides(int cells, double origin, double resolution, std::vector<doubl
   }
 }
 
+/// The candidates (KernelMap) of the cell in `column` and `row`, from `nearest`, each cell's
+/// nearest occupied cell: the neighbours in DistanceMap::nearest()'s order, each kept where its
+/// nearest cell is not one an earlier neighbour has, since such repeats never change what
+/// nearest() finds.
+std::uint64_t cell_candidates(std::span<const std::int32_t> nearest, int column, int row,
+                              const detail::KernelMap& map) {
+  std::array<std::int32_t, 9> distinct{};
+  std::uint64_t code = 0;
+  std::uint64_t neighbour = 0;
+  int count = 0;
+  for (int row_step = -1; row_step <= 1; ++row_step) {
+    for (int column_step = -1; column_step <= 1; ++column_step) {
+      const int r = std::clamp(row + row_step, 0, map.height - 1);
+      const int c = std::clamp(column + column_step, 0, map.width - 1);
+      const std::int32_t cell = nearest[static_cast<std::size_t>(r * map.width + c)];
+      const auto met = std::find(distinct.begin(), distinct.begin() + count, cell);
+      if (met != distinct.begin() + count) continue;
+      distinct[static_cast<std::size_t>(count)] = cell;
+      neighbour = static_cast<std::uint64_t>((column_step + 1) | (row_step + 1) << 2);
+      ++count;
+      code |= neighbour << (detail::kNeighbourBits * count);
+    }
+  }
+  for (int k = count + 1; k <= 9; ++k) code |= neighbour << (detail::kNeighbourBits * k);
+  return code | static_cast<std::uint64_t>(count);
+}
+
+/// Every cell's nearest occupied cell and candidates (KernelMap) from `nearest`.
+void map_cells(std::span<const std::int32_t> nearest, detail::KernelMap& map) {
+  map.nearest.resize(nearest.size());
+  map.candidates.resize(nearest.size());
+  for (std::size_t cell = 0; cell < nearest.size(); ++cell) {
+    map.nearest[cell] = detail::kernel_cell(nearest[cell] % map.width, nearest[cell] / map.width);
+  }
+  std::size_t cell = 0;
+  for (int row = 0; row < map.height; ++row) {
+    for (int column = 0; column < map.width; ++column) {
+      map.candidates[cell++] = cell_candidates(nearest, column, row, map);
+    }
+  }
+}
+
 /// The distance map as the kernel looks it up; empty when it has no occupied cell, where nearest()
 /// finds none.
 std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
@@ -74,12 +118,7 @@ std::optional<detail::KernelMap> flat_map(const DistanceMap& distances) {
                         .origin_x = frame.origin.x(),
                         .origin_y = frame.origin.y(),
                         .resolution = frame.resolution};
-  map.nearest_column.resize(nearest.size());
-  map.nearest_row.resize(nearest.size());
-  for (std::size_t cell = 0; cell < nearest.size(); ++cell) {
-    map.nearest_column[cell] = nearest[cell] % map.width;
-    map.nearest_row[cell] = nearest[cell] / map.width;
-  }
+  map_cells(nearest, map);
   square_sides(map.width, frame.origin.x(), frame.resolution, map.column_low, map.column_high);
   square_sides(map.height, frame.origin.y(), frame.resolution, map.row_low, map.row_high);
   return map;
