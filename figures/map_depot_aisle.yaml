@@ -11,7 +11,7 @@ robot:
 potential:
   attractive: {shape: conic, weight: 1}
   repulsive: {shape: khatib, weight: 0.01, influence: 0.3}
-simulation: {dt: 0.01, steps: 8000, stop_at_goal: true}
+simulation: {dt: 0.01, steps: 8000, collision: swept, stop_at_goal: true}
 figure:
   caption: >-
     Nav2's depot, a 604 × 307 map of 5 cm cells, shaded by the clearance the robot's rim would

@@ -11,7 +11,7 @@ robot:
 potential:
   attractive: {shape: conic, weight: 1}
   repulsive: {shape: khatib, weight: 0.02, influence: 0.3}
-simulation: {dt: 0.01, steps: 1500}
+simulation: {dt: 0.01, steps: 1500, collision: swept}
 figure:
   caption: >-
     A start straight behind the pillars, the goal across the arena. With FIRAS alone (a) the

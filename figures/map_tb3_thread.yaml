@@ -13,7 +13,7 @@ robot:
 potential:
   attractive: {shape: conic, weight: 1}
   repulsive: {shape: khatib, weight: 0.02, influence: 0.3}
-simulation: {dt: 0.01, steps: 6000, stop_at_goal: true}
+simulation: {dt: 0.01, steps: 6000, collision: swept, stop_at_goal: true}
 figure:
   caption: >-
     The TurtleBot3 world of Nav2's simulations, a 384 × 384 map of 5 cm cells (dark: occupied,
