@@ -64,7 +64,9 @@ TEST(BasinFigure, LeavesOutTheStartsWhereTheRobotDoesNotFit) {
   const Figure figure = build_basin_figure({}, scenario, {.grid = 2}, two_by_two());
   const auto* map = find_layer<CategoryMap>(figure.panels[0]);
   ASSERT_NE(map, nullptr);
-  EXPECT_EQ(map->cells, (std::vector<std::uint8_t>{0, kNoCategory, 0, 4}));
+  const auto no_room = static_cast<std::uint8_t>(kOutcomes.size());
+  EXPECT_EQ(map->cells, (std::vector<std::uint8_t>{0, no_room, 0, 4}));
+  EXPECT_EQ(map->categories[no_room].label, "no room for the robot (left out)");
   EXPECT_EQ(map->categories[0].label, "reached · 66.7 %");
   EXPECT_EQ(map->categories[1].label, "stalled · 0.0 %");
   EXPECT_EQ(map->categories[4].label, "collided · 33.3 %");
@@ -76,7 +78,7 @@ TEST(BasinFigure, SharesOfAMapWithoutRoomForTheRobotAreZeroNotNaN) {
   const Figure figure = build_basin_figure({}, scenario, {.grid = 2}, two_by_two());
   const auto* map = find_layer<CategoryMap>(figure.panels[0]);
   ASSERT_NE(map, nullptr);
-  EXPECT_EQ(map->cells, std::vector<std::uint8_t>(4, kNoCategory));
+  EXPECT_EQ(map->cells, std::vector<std::uint8_t>(4, static_cast<std::uint8_t>(kOutcomes.size())));
   EXPECT_EQ(map->categories[0].label, "reached · 0.0 %");
 }
 
@@ -84,7 +86,8 @@ TEST(BasinFigure, EachCategoryIsNamedByItsOutcomesLabel) {
   const Figure figure = build_basin_figure({}, lab_scenario(), {.grid = 2}, two_by_two());
   const auto* map = find_layer<CategoryMap>(figure.panels[0]);
   ASSERT_NE(map, nullptr);
-  ASSERT_EQ(map->categories.size(), kOutcomes.size());
+  // One category per outcome, then the starts without room for the robot.
+  ASSERT_EQ(map->categories.size(), kOutcomes.size() + 1);
   for (Outcome outcome : kOutcomes) {
     const std::string& label = map->categories[static_cast<std::size_t>(outcome)].label;
     EXPECT_EQ(label.rfind(std::string(outcome_label(outcome)) + " · ", 0), 0u) << label;
