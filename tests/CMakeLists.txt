@@ -292,17 +292,33 @@ set(APFIELD_SNAPSHOT_RESULTS "${PROJECT_BINARY_DIR}/snapshot-results" CACHE PATH
 set(APFIELD_SNAPSHOT_TOLERANCE 0.5 CACHE STRING "Largest RMS difference a snapshot may show")
 set(APFIELD_SNAPSHOT_MAX_DIFF_PIXELS 0 CACHE STRING "Differing pixels a snapshot may show")
 file(GLOB snapshot_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/figures/*.yaml)
+# The goldens are drawn by GCC's build. Clang's kernel (the sanitize build) calls the scalar libm
+# where GCC's calls libmvec (src/CMakeLists.txt), different in the last bits, and on the two basin
+# maps over occupancy maps a few dozen of the 40,000 starts creep onto a saddle, where those bits
+# decide between "stalled" and "not reached in time" (30 of them on map_tb3_basin). Under another
+# compiler those two figures may differ in up to 0.2 % of their pixels; every other golden, and
+# these two under GCC, must match as before.
+set(separatrix_figures "")
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(separatrix_figures map_tb3_basin map_depot_basin)
+endif()
 add_test(NAME snapshot_results_clean
          COMMAND ${CMAKE_COMMAND} -E rm -rf ${APFIELD_SNAPSHOT_RESULTS})
 set_tests_properties(snapshot_results_clean PROPERTIES FIXTURES_SETUP snapshots)
 foreach(scenario IN LISTS snapshot_scenarios)
   get_filename_component(name ${scenario} NAME_WE)
+  set(tolerance ${APFIELD_SNAPSHOT_TOLERANCE})
+  set(max_diff_pixels ${APFIELD_SNAPSHOT_MAX_DIFF_PIXELS})
+  if(name IN_LIST separatrix_figures)
+    set(tolerance 8)          # RMS of 0.2 % of the pixels changed fully
+    set(max_diff_pixels 1300)  # 0.2 % of the 800 x 800 page
+  endif()
   add_test(NAME snapshot_${name}
            COMMAND ${CMAKE_COMMAND} -DAPFIELD=$<TARGET_FILE:apfield> -DSCENARIO=${scenario}
                    -DNAME=${name} -DSNAPSHOTS=${CMAKE_CURRENT_SOURCE_DIR}/snapshots
                    -DRESULTS=${APFIELD_SNAPSHOT_RESULTS}/${name}
-                   -DTOLERANCE=${APFIELD_SNAPSHOT_TOLERANCE}
-                   -DMAX_DIFF_PIXELS=${APFIELD_SNAPSHOT_MAX_DIFF_PIXELS}
+                   -DTOLERANCE=${tolerance}
+                   -DMAX_DIFF_PIXELS=${max_diff_pixels}
                    -DKEEP=${APFIELD_SNAPSHOT_KEEP}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/snapshots/check_snapshot.cmake)
   set_tests_properties(snapshot_${name} PROPERTIES FIXTURES_REQUIRED snapshots)
