@@ -413,10 +413,10 @@ double gather_field_discs(const KernelProblem& problem, const Lanes& x, const La
 }
 
 /// The sense a vortex sends a robot at (x, y) round the disc at (cx, cy) when none is recorded,
-/// as vortex_sense() chooses it.
-inline double side_sense(const KernelProblem& problem, double cx, double cy, double x, double y) {
-  const double to_goal_x = problem.goal_x - cx;
-  const double to_goal_y = problem.goal_y - cy;
+/// as vortex_sense() chooses it, for the goal at (goal_x, goal_y).
+inline double side_sense(double goal_x, double goal_y, double cx, double cy, double x, double y) {
+  const double to_goal_x = goal_x - cx;
+  const double to_goal_y = goal_y - cy;
   return to_goal_x * (y - cy) - to_goal_y * (x - cx) >= 0.0 ? 1.0 : -1.0;
 }
 
@@ -447,7 +447,7 @@ inline OutlineAnchor outline_anchor(const KernelProblem& problem, const Outlines
 /// One obstacle's part of the inverse repulsion's sum, -v / (n (n - r)^2), unweighted, and with
 /// `kClearances` its clearance and touch too, from the same square root.
 template <bool kClearances, typename Anchor>
-void add_inverse_of(const Anchor& obstacle, const Lanes& x, const Lanes& y, Lanes& sum_x,
+void add_inverse_of(const Anchor obstacle, const Lanes& x, const Lanes& y, Lanes& sum_x,
                     Lanes& sum_y, FieldAtLanes& out) {
   const double r = obstacle.radius;
   for (std::size_t i = 0; i < kLanes; ++i) {
@@ -502,11 +502,17 @@ struct FirasFactor {
 
 /// One obstacle's part of Khatib's FIRAS (potential.cpp's sample_firas).
 template <typename Anchor>
-void add_firas_of(const Anchor& obstacle, const KernelTerm& term, const Lanes& x, const Lanes& y,
+void add_firas_of(const Anchor obstacle, const KernelTerm& term, const Lanes& x, const Lanes& y,
                   const FirasFactor& factor, FieldAtLanes& out) {
   const double eta = term.weight;
   const double influence = term.influence;
   const double r = obstacle.radius;
+  // The factor's arrays bound here, once: read through the struct's references, their addresses
+  // might change with every store to `out` as far as GCC can tell, and the loop stayed scalar (a
+  // third of a Khatib map's time).
+  const Lanes& scale = factor.factor;
+  const Lanes& scale_x = factor.x;
+  const Lanes& scale_y = factor.y;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double vx = x[i] - obstacle.x(i);
     const double vy = y[i] - obstacle.y(i);
@@ -516,8 +522,8 @@ void add_firas_of(const Anchor& obstacle, const KernelTerm& term, const Lanes& x
     const double firas = 0.5 * eta * excess * excess;
     const double slope = -eta * excess / (rho * rho);
     const bool within = rho <= influence;
-    out.gradient_x[i] += within ? slope * (vx / n) * factor.factor[i] + firas * factor.x[i] : 0.0;
-    out.gradient_y[i] += within ? slope * (vy / n) * factor.factor[i] + firas * factor.y[i] : 0.0;
+    out.gradient_x[i] += within ? slope * (vx / n) * scale[i] + firas * scale_x[i] : 0.0;
+    out.gradient_y[i] += within ? slope * (vy / n) * scale[i] + firas * scale_y[i] : 0.0;
   }
 }
 
@@ -563,12 +569,19 @@ void add_ge_cui(const KernelProblem& problem, const NearDiscs& near,
 /// One obstacle's part of a vortex: FIRAS's gradient turned by 90 degrees, in the lane's sense
 /// `recorded` or, with none, the sense of the side of the line to the goal it is on.
 template <typename Anchor>
-void add_vortex_of(const KernelProblem& problem, const Anchor& obstacle,
+void add_vortex_of(const KernelProblem& problem, const Anchor obstacle,
                    const std::array<std::int8_t, kLanes>& recorded, const KernelTerm& term,
                    const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   const double eta = term.weight;
   const double influence = term.influence;
   const double r = obstacle.radius;
+  // The goal held here (read from `problem`, it is read again after every store to `out`, which
+  // GCC cannot tell apart from it) and the senses as doubles (GCC has no vector conversion from
+  // bytes): else the loop below stays scalar.
+  const double goal_x = problem.goal_x;
+  const double goal_y = problem.goal_y;
+  Lanes recorded_sense;
+  for (std::size_t i = 0; i < kLanes; ++i) recorded_sense[i] = recorded[i];
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double vx = x[i] - obstacle.x(i);
     const double vy = y[i] - obstacle.y(i);
@@ -578,9 +591,9 @@ void add_vortex_of(const KernelProblem& problem, const Anchor& obstacle,
     const double slope = -eta * excess / (rho * rho);
     const double firas_x = slope * (vx / n);
     const double firas_y = slope * (vy / n);
-    const double sense = recorded[i] != 0
-                             ? static_cast<double>(recorded[i])
-                             : side_sense(problem, obstacle.x(i), obstacle.y(i), x[i], y[i]);
+    const double sense = recorded_sense[i] != 0.0
+                             ? recorded_sense[i]
+                             : side_sense(goal_x, goal_y, obstacle.x(i), obstacle.y(i), x[i], y[i]);
     // The gradient turned by -90 degrees sends the robot (along minus it) clockwise.
     const bool within = rho <= influence;
     out.gradient_x[i] += within ? sense * firas_y : 0.0;
@@ -607,6 +620,50 @@ void add_vortex(const KernelProblem& problem, const NearDiscs& near,
   for (std::size_t o = 0; o < outlines.x.size(); ++o) {
     const std::array<std::int8_t, kLanes>& recorded = memory ? memory->outline_senses[o] : none;
     add_vortex_of(problem, outline_anchor(problem, outlines, o), recorded, term, x, y, out);
+  }
+}
+
+/// The whole exponents that power_at_lanes() takes by products, and root_at_lanes() by square
+/// roots where they are powers of two: the navigation function's k is one in practice (the lab's
+/// 4 and the literature's 2 to 10).
+constexpr double kLargestWholeExponent = 64.0;
+
+bool is_whole_exponent(double k) {
+  return k >= 1.0 && k <= kLargestWholeExponent && k == std::floor(k);
+}
+
+/// x^k at every lane. For a whole k, by repeated squaring (a few products instead of std::pow,
+/// which was two fifths of a navigation function's map, perf): within an ulp or two of
+/// std::pow, so a lane's run keeps simulate()'s outcome and step and its metrics to 1e-9, as the
+/// tests check for every term.
+void power_at_lanes(const Lanes& x, double k, Lanes& out) {
+  if (!is_whole_exponent(k)) {
+    for (std::size_t i = 0; i < kLanes; ++i) out[i] = std::pow(x[i], k);
+    return;
+  }
+  Lanes square = x;
+  out.fill(1.0);
+  for (auto n = static_cast<unsigned>(k); n != 0; n >>= 1) {
+    if ((n & 1u) != 0) {
+      for (std::size_t i = 0; i < kLanes; ++i) out[i] *= square[i];
+    }
+    if (n > 1) {
+      for (std::size_t i = 0; i < kLanes; ++i) square[i] *= square[i];
+    }
+  }
+}
+
+/// x^(1/k) at every lane: for k a whole power of two by repeated square roots (see
+/// power_at_lanes()), else by std::pow.
+void root_at_lanes(const Lanes& x, double k, Lanes& out) {
+  const auto whole = static_cast<unsigned>(is_whole_exponent(k) ? k : 0.0);
+  if (whole == 0 || !std::has_single_bit(whole)) {
+    for (std::size_t i = 0; i < kLanes; ++i) out[i] = std::pow(x[i], 1.0 / k);
+    return;
+  }
+  out = x;
+  for (unsigned n = whole; n > 1; n >>= 1) {
+    for (std::size_t i = 0; i < kLanes; ++i) out[i] = std::sqrt(out[i]);
   }
 }
 
@@ -638,22 +695,31 @@ void add_navigation(const KernelProblem& problem, const KernelTerm& term, const 
     }
   }
   const double k = term.exponent;
+  // The goal held here: read from `problem` in the loops, it is read again after every store to
+  // `out`, which GCC cannot tell apart from it, and the last loop stayed scalar.
+  const double goal_x = problem.goal_x;
+  const double goal_y = problem.goal_y;
+  Lanes gamma, gamma_k, s, root;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const double dx = x[i] - goal_x;
+    const double dy = y[i] - goal_y;
+    gamma[i] = dx * dx + dy * dy;
+  }
+  power_at_lanes(gamma, k, gamma_k);
+  for (std::size_t i = 0; i < kLanes; ++i) s[i] = gamma_k[i] + beta[i];
+  root_at_lanes(s, k, root);
   // gamma^(k - 1) is gamma^k / gamma, one power fewer per lane; at the goal it is what std::pow
   // gives.
   const double slope_at_goal = k * std::pow(0.0, k - 1.0);
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const double dx = x[i] - problem.goal_x;
-    const double dy = y[i] - problem.goal_y;
-    const double gamma = dx * dx + dy * dy;
-    const double gamma_k = std::pow(gamma, k);
-    const double s = gamma_k + beta[i];
-    const double root = std::pow(s, 1.0 / k);
-    const double gamma_slope = gamma > 0.0 ? k * (gamma_k / gamma) : slope_at_goal;
-    const double phi = gamma / root;
+    const double dx = x[i] - goal_x;
+    const double dy = y[i] - goal_y;
+    const double gamma_slope = gamma[i] > 0.0 ? k * (gamma_k[i] / gamma[i]) : slope_at_goal;
+    const double phi = gamma[i] / root[i];
     const double s_x = gamma_slope * (2.0 * dx) + beta_x[i];
     const double s_y = gamma_slope * (2.0 * dy) + beta_y[i];
-    out.gradient_x[i] += (2.0 * dx) / root - phi / (k * s) * s_x;
-    out.gradient_y[i] += (2.0 * dy) / root - phi / (k * s) * s_y;
+    out.gradient_x[i] += (2.0 * dx) / root[i] - phi / (k * s[i]) * s_x;
+    out.gradient_y[i] += (2.0 * dy) / root[i] - phi / (k * s[i]) * s_y;
   }
 }
 
@@ -742,7 +808,7 @@ void update_senses(const KernelProblem& problem, const Anchor& obstacle, double 
     const double vy = y[i] - obstacle.y(i);
     const bool leaves = std::sqrt(vx * vx + vy * vy) - obstacle.radius > influence;
     const auto side =
-        static_cast<std::int8_t>(side_sense(problem, obstacle.x(i), obstacle.y(i), x[i], y[i]));
+        static_cast<std::int8_t>(side_sense(problem.goal_x, problem.goal_y, obstacle.x(i), obstacle.y(i), x[i], y[i]));
     lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
   }
 }

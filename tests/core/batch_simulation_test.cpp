@@ -109,6 +109,16 @@ TEST(SimulateBatch, MatchesANavigationFunctionOutsideItsBoundToo) {
       {NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 6.0}}}, 2);
 }
 
+// The kernel takes a whole k's power by products and a power of two's root by square roots; k = 3
+// has its root by std::pow, k = 2.5 both, k = 1 neither.
+TEST(SimulateBatch, MatchesANavigationFunctionOfEveryKindOfExponent) {
+  for (const double k : {1.0, 2.0, 3.0, 2.5}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    expect_every_build_matches(
+        {NavigationFunction{.k = k, .bound = {.center = {5, 5}, .radius = 6.0}}}, 2);
+  }
+}
+
 /// Every build, with `terms` among 100 discs. The attraction is weak, so that the robots that it
 /// holds against a disc rest where the repulsion is gentle: nearer the rim, explicit Euler steps of
 /// 0.01 s overshoot, the robot rattles between discs, and its run turns on rounding. The lab's
