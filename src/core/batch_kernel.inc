@@ -807,8 +807,8 @@ void update_senses(const KernelProblem& problem, const Anchor& obstacle, double 
     const double vx = x[i] - obstacle.x(i);
     const double vy = y[i] - obstacle.y(i);
     const bool leaves = std::sqrt(vx * vx + vy * vy) - obstacle.radius > influence;
-    const auto side =
-        static_cast<std::int8_t>(side_sense(problem.goal_x, problem.goal_y, obstacle.x(i), obstacle.y(i), x[i], y[i]));
+    const auto side = static_cast<std::int8_t>(
+        side_sense(problem.goal_x, problem.goal_y, obstacle.x(i), obstacle.y(i), x[i], y[i]));
     lanes[i] = leaves ? std::int8_t{0} : lanes[i] != 0 ? lanes[i] : side;
   }
 }

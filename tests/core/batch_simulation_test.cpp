@@ -109,8 +109,9 @@ TEST(SimulateBatch, MatchesANavigationFunctionOutsideItsBoundToo) {
       {NavigationFunction{.k = 4.0, .bound = {.center = {5, 5}, .radius = 6.0}}}, 2);
 }
 
-// The kernel takes a whole k's power by products and a power of two's root by square roots; k = 3
-// has its root by std::pow, k = 2.5 both, k = 1 neither.
+// The kernel takes a whole k's power by products and a power of two's root by square roots: k = 2
+// takes one square root, k = 3 its root by std::pow, k = 2.5 both by std::pow, and k = 1 keeps
+// gamma and s as they are.
 TEST(SimulateBatch, MatchesANavigationFunctionOfEveryKindOfExponent) {
   for (const double k : {1.0, 2.0, 3.0, 2.5}) {
     SCOPED_TRACE("k = " + std::to_string(k));
