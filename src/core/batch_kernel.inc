@@ -500,19 +500,17 @@ struct FirasFactor {
   const Lanes& y;
 };
 
-/// One obstacle's part of Khatib's FIRAS (potential.cpp's sample_firas).
+/// One obstacle's part of Khatib's FIRAS (potential.cpp's sample_firas). The obstacle and the
+/// factor, small structs of references, come by value, as in add_inverse_of() and
+/// add_vortex_of(): read through a reference to them, their arrays' addresses might change with
+/// every store to `out` as far as GCC can tell, and the loop stayed scalar (a third of a Khatib
+/// map's time).
 template <typename Anchor>
 void add_firas_of(const Anchor obstacle, const KernelTerm& term, const Lanes& x, const Lanes& y,
-                  const FirasFactor& factor, FieldAtLanes& out) {
+                  const FirasFactor factor, FieldAtLanes& out) {
   const double eta = term.weight;
   const double influence = term.influence;
   const double r = obstacle.radius;
-  // The factor's arrays bound here, once: read through the struct's references, their addresses
-  // might change with every store to `out` as far as GCC can tell, and the loop stayed scalar (a
-  // third of a Khatib map's time).
-  const Lanes& scale = factor.factor;
-  const Lanes& scale_x = factor.x;
-  const Lanes& scale_y = factor.y;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double vx = x[i] - obstacle.x(i);
     const double vy = y[i] - obstacle.y(i);
@@ -522,8 +520,8 @@ void add_firas_of(const Anchor obstacle, const KernelTerm& term, const Lanes& x,
     const double firas = 0.5 * eta * excess * excess;
     const double slope = -eta * excess / (rho * rho);
     const bool within = rho <= influence;
-    out.gradient_x[i] += within ? slope * (vx / n) * scale[i] + firas * scale_x[i] : 0.0;
-    out.gradient_y[i] += within ? slope * (vy / n) * scale[i] + firas * scale_y[i] : 0.0;
+    out.gradient_x[i] += within ? slope * (vx / n) * factor.factor[i] + firas * factor.x[i] : 0.0;
+    out.gradient_y[i] += within ? slope * (vy / n) * factor.factor[i] + firas * factor.y[i] : 0.0;
   }
 }
 
