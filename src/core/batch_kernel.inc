@@ -333,14 +333,37 @@ Box joined(const Box& a, const Box& b) {
           .y_max = std::max(a.y_max, b.y_max)};
 }
 
+/// What gather_near() works in, kept from one gathering to the next.
+struct GatherScratch {
+  std::vector<std::uint32_t> candidates;  ///< the index's answers for each lane, joined
+  std::vector<std::uint32_t> found;       ///< each disc once, ascending
+  std::vector<std::uint64_t> marks;       ///< a bit per disc, set while it is in `found`
+
+  /// Sets `found` to the discs of `candidates`, each once, ascending: a disc is kept the first time
+  /// it comes, and only those few are sorted, where the lanes' answers, which mostly repeat one
+  /// another, would take most of a sort's time.
+  void keep_each_once(std::size_t discs) {
+    marks.resize((discs + 63) / 64);
+    found.clear();
+    for (const std::uint32_t d : candidates) {
+      std::uint64_t& word = marks[d / 64];
+      const std::uint64_t bit = std::uint64_t{1} << (d % 64);
+      if ((word & bit) == 0) found.push_back(d);
+      word |= bit;
+    }
+    for (const std::uint32_t d : found) marks[d / 64] = 0;
+    std::sort(found.begin(), found.end());
+  }
+};
+
 /// Gathers into `near` the discs that may be within `reach` of the lanes of `lanes` (nonzero), each
 /// lane the box from (x0, y0) to (x1, y1): a segment's, or a point's where the two are the same;
 /// every disc without an index. Lanes close together ask the index once, for the box round them
 /// all; lanes spread wide (some flung far off by a steep field) ask once each, or the box would
 /// hold most of the discs.
 void gather_near(const KernelProblem& problem, const Lanes& x0, const Lanes& y0, const Lanes& x1,
-                 const Lanes& y1, const Lanes& lanes, double reach,
-                 std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+                 const Lanes& y1, const Lanes& lanes, double reach, GatherScratch& scratch,
+                 NearDiscs& near) {
   if (!problem.index) {
     if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
     return;
@@ -348,28 +371,25 @@ void gather_near(const KernelProblem& problem, const Lanes& x0, const Lanes& y0,
   const ObstacleIndex& index = *problem.index;
   const Box box = joined(lanes_box(x0, y0, lanes), lanes_box(x1, y1, lanes));
   if (index.cells_near(box, reach) <= kLanes) {
-    index.near(box, reach, scratch);
+    index.near(box, reach, scratch.found);
   } else {
-    std::vector<std::uint32_t>& lane_discs = near.index;  // refilled by gather() below
-    scratch.clear();
+    scratch.candidates.clear();
     for (std::size_t i = 0; i < kLanes; ++i) {
       if (lanes[i] == 0.0) continue;
       const Box lane{.x_min = std::min(x0[i], x1[i]),
                      .y_min = std::min(y0[i], y1[i]),
                      .x_max = std::max(x0[i], x1[i]),
                      .y_max = std::max(y0[i], y1[i])};
-      index.near(lane, reach, lane_discs);
-      scratch.insert(scratch.end(), lane_discs.begin(), lane_discs.end());
+      index.append_near(lane, reach, scratch.candidates);
     }
-    std::sort(scratch.begin(), scratch.end());
-    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+    scratch.keep_each_once(index.size());
   }
-  near.gather(problem, &scratch);
+  near.gather(problem, &scratch.found);
 }
 
 /// The same for the points (x, y) of the lanes.
 void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, const Lanes& lanes,
-                 double reach, std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+                 double reach, GatherScratch& scratch, NearDiscs& near) {
   gather_near(problem, x, y, x, y, lanes, reach, scratch, near);
 }
 
@@ -381,8 +401,8 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
 /// until each such lane has a disc within it. Returns the reach gathered: infinite without an
 /// index, which leaves every disc in `near`.
 double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                          const Lanes& lanes, const Lanes& least,
-                          std::vector<std::uint32_t>& scratch, NearDiscs& near) {
+                          const Lanes& lanes, const Lanes& least, GatherScratch& scratch,
+                          NearDiscs& near) {
   if (!problem.index) {  // every disc, whatever the reach: gathered once, on the first step
     gather_near(problem, x, y, lanes, 0.0, scratch, near);
     return kInfinity;
@@ -877,7 +897,7 @@ struct FieldSampler {
   const Lanes& active;                        ///< the lanes whose points count
   const std::vector<VortexMemory>& memories;  ///< the senses, per vortex
   OutlinesAtLanes outlines;                   ///< located at the points last sampled
-  std::vector<std::uint32_t> scratch;
+  GatherScratch scratch;
   NearDiscs near;  ///< the discs near the points last sampled
 
   /// grad U at every point (x, y) and whether U is infinite there. The least clearances it gives
@@ -1153,7 +1173,7 @@ void cap_step(double fraction, const StateAtLanes& state, const FieldAtLanes& fi
 /// else they are gathered into `reachable` round the steps' ends, or round the whole segments.
 const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLanes& state,
                                  const StepAtLanes& s, const Lanes& active, double reach,
-                                 const NearDiscs& near, std::vector<std::uint32_t>& scratch,
+                                 const NearDiscs& near, GatherScratch& scratch,
                                  NearDiscs& reachable) {
   if (!problem.index) return near;  // every disc
   double longest = 0.0;
@@ -1443,7 +1463,7 @@ template <Steering kSteering>
 void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   NearDiscs near;       // the discs the field at the lanes' states needs
   NearDiscs reachable;  // the discs the lanes' steps may touch
-  std::vector<std::uint32_t> scratch;
+  GatherScratch scratch;
   std::vector<VortexMemory> memories(problem.vortices);
   OutlinesAtLanes outlines(problem);  // located at the lanes' states, then at their steps' ends
   gather_near(problem, block.x, block.y, kEveryLane, 0.0, scratch, near);

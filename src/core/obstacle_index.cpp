@@ -15,12 +15,17 @@ namespace {
 /// Grids larger than this many cells a side buy nothing but memory.
 constexpr double kMostCellsASide = 2048.0;
 
-/// The distance from the disc's centre to the box, 0 inside it: a lower bound of its distance to
-/// any point of the box, rounded as the clearance is.
-double distance_to_box(const Disc& disc, const Box& box) {
-  const double dx = std::max({box.x_min - disc.center.x(), 0.0, disc.center.x() - box.x_max});
-  const double dy = std::max({box.y_min - disc.center.y(), 0.0, disc.center.y() - box.y_max});
-  return std::sqrt(dx * dx + dy * dy);
+/// Whether the disc's rim may be within `grown` of some point of the box: its centre's squared
+/// distance to the box (0 inside it) against the square of grown + radius, without the square root
+/// a clearance takes. The slack in `grown` exceeds the rounding of either form, so a disc whose
+/// clearance from the box is at most the reach asked for always passes.
+inline bool within_grown_reach(const Disc& disc, const Box& box, double grown) {
+  const double dx =
+      std::max(std::max(box.x_min - disc.center.x(), 0.0), disc.center.x() - box.x_max);
+  const double dy =
+      std::max(std::max(box.y_min - disc.center.y(), 0.0), disc.center.y() - box.y_max);
+  const double bound = grown + disc.radius;
+  return dx * dx + dy * dy <= bound * bound;
 }
 
 /// The largest coordinate of the box in magnitude, m.
@@ -268,7 +273,7 @@ void ObstacleIndex::for_each_candidate(const Box& box, double reach, Visit visit
     for (std::uint32_t k = cell_start_[first + static_cast<std::size_t>(c0)];
          k < cell_start_[first + static_cast<std::size_t>(c1) + 1]; ++k) {
       const std::uint32_t d = cell_discs_[k];
-      if (distance_to_box(discs_[d], box) - discs_[d].radius <= grown) visit(d);
+      if (within_grown_reach(discs_[d], box, grown)) visit(d);
     }
   }
 }
@@ -282,9 +287,14 @@ double ObstacleIndex::cells_near(const Box& box, double reach) const {
   return columns * rows;
 }
 
+void ObstacleIndex::append_near(const Box& box, double reach,
+                                std::vector<std::uint32_t>& out) const {
+  for_each_candidate(box, reach, [&out](std::uint32_t d) { out.push_back(d); });
+}
+
 void ObstacleIndex::near(const Box& box, double reach, std::vector<std::uint32_t>& out) const {
   out.clear();
-  for_each_candidate(box, reach, [&out](std::uint32_t d) { out.push_back(d); });
+  append_near(box, reach, out);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }

@@ -43,6 +43,10 @@ class ObstacleIndex {
   /// The same for the box that is the point p.
   void near(const Vec2& p, double reach, std::vector<std::uint32_t>& out) const;
 
+  /// Appends to `out` the discs near(box, reach) holds, in no particular order and some possibly
+  /// more than once: for a caller that joins the answers for many boxes and orders them once.
+  void append_near(const Box& box, double reach, std::vector<std::uint32_t>& out) const;
+
   /// How many cells near(box, reach) looks at: what it costs.
   double cells_near(const Box& box, double reach) const;
 
