@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 #include "batch_kernel.h"
@@ -52,14 +53,47 @@ inline bool all_finite_bits(Doubles... values) {
   return (... & finite_bit(values)) != 0u;
 }
 
+/// The lanes in groups of this many neighbours (the starts are in Z order), a vector register's
+/// worth with AVX-512: a disc near a few lanes is summed over their groups only.
+constexpr std::size_t kGroup = 8;
+constexpr std::size_t kGroups = kLanes / kGroup;
+static_assert(kGroups <= 8, "a group mask is one byte");
+/// Every group.
+constexpr std::uint8_t kEveryGroup = 0xff;
+
+/// The group of lane i, as a bit of a group mask.
+inline std::uint8_t group_bit(std::size_t i) {
+  return static_cast<std::uint8_t>(1u << (i / kGroup));
+}
+
+/// Calls visit(count, span) for the spans of lanes the groups of `groups` cover, lanes span * count
+/// to (span + 1) * count, `count` a std::integral_constant: the whole block in one span when every
+/// group is near (one loop over 64 lanes is faster than eight over eight, as a map without an index
+/// always has it), else each group near. Written so, GCC knows each span's loop is whole vectors.
+template <typename Visit>
+inline void for_each_lane_span(std::uint8_t groups, Visit visit) {
+  if (groups == kEveryGroup) {
+    visit(std::integral_constant<std::size_t, kLanes>{}, std::size_t{0});
+    return;
+  }
+  for (std::size_t g = 0; g < kGroups; ++g) {
+    if ((groups >> g & 1u) != 0) visit(std::integral_constant<std::size_t, kGroup>{}, g);
+  }
+}
+
 /// The discs that the clearances and the terms of finite range look at this step, in ascending
-/// order of their index in the problem, gathered into arrays of their own.
+/// order of their index in the problem, gathered into arrays of their own, with the groups of
+/// lanes each may be within reach of: a disc is farther than the reach from every lane of the
+/// other groups, so there it changes no sum and no least clearance that is kept.
 struct NearDiscs {
   std::vector<std::uint32_t> index;
   std::vector<double> x, y, radius;
+  std::vector<std::uint8_t> groups;
 
-  /// The discs of `problem` that `index` lists, or all of them without `index`.
-  void gather(const KernelProblem& problem, const std::vector<std::uint32_t>* listed) {
+  /// The discs of `problem` that `index` lists, with their groups, or all of them, near every
+  /// group, without `index`.
+  void gather(const KernelProblem& problem, const std::vector<std::uint32_t>* listed,
+              const std::vector<std::uint8_t>* listed_groups) {
     if (listed) {
       index = *listed;
     } else {
@@ -67,6 +101,11 @@ struct NearDiscs {
       for (std::size_t d = 0; d < problem.disc_x.size(); ++d) {
         index.push_back(static_cast<std::uint32_t>(d));
       }
+    }
+    if (listed_groups) {
+      groups = *listed_groups;
+    } else {
+      groups.assign(index.size(), kEveryGroup);
     }
     x.resize(index.size());
     y.resize(index.size());
@@ -262,6 +301,20 @@ struct FieldAtLanes {
   Lanes gradient_x, gradient_y, least_clearance, touching, infinite;
 };
 
+/// The clearances of the lanes of span `span` of `kCount` lanes to the disc at (cx, cy) of radius r
+/// joined to those in `out`.
+template <std::size_t kCount>
+void add_clearances_to(double cx, double cy, double r, const Lanes& x, const Lanes& y,
+                       std::size_t span, FieldAtLanes& out) {
+  for (std::size_t i = span * kCount; i < (span + 1) * kCount; ++i) {
+    const double vx = x[i] - cx;
+    const double vy = y[i] - cy;
+    const double squared = vx * vx + vy * vy;
+    out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
+    out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
+  }
+}
+
 /// The clearance of every lane to every near disc: the least of them, and whether one is touched.
 void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, FieldAtLanes& out) {
   for (std::size_t i = 0; i < kLanes; ++i) {
@@ -269,16 +322,10 @@ void clearances_at_lanes(const NearDiscs& near, const Lanes& x, const Lanes& y, 
     out.touching[i] = 0.0;
   }
   for (std::size_t d = 0; d < near.index.size(); ++d) {
-    const double cx = near.x[d];
-    const double cy = near.y[d];
-    const double r = near.radius[d];
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      const double vx = x[i] - cx;
-      const double vy = y[i] - cy;
-      const double squared = vx * vx + vy * vy;
-      out.least_clearance[i] = std::min(out.least_clearance[i], std::sqrt(squared) - r);
-      out.touching[i] = squared <= r * r ? 1.0 : out.touching[i];
-    }
+    for_each_lane_span(near.groups[d], [&](auto count, std::size_t span) {
+      add_clearances_to<decltype(count)::value>(near.x[d], near.y[d], near.radius[d], x, y, span,
+                                                out);
+    });
   }
 }
 
@@ -335,24 +382,29 @@ Box joined(const Box& a, const Box& b) {
 
 /// What gather_near() works in, kept from one gathering to the next.
 struct GatherScratch {
-  std::vector<std::uint32_t> candidates;  ///< the index's answers for each lane, joined
-  std::vector<std::uint32_t> found;       ///< each disc once, ascending
-  std::vector<std::uint64_t> marks;       ///< a bit per disc, set while it is in `found`
+  std::vector<std::uint32_t> candidates;       ///< the index's answers for each lane, joined
+  std::vector<std::uint8_t> candidate_groups;  ///< the group of the lane that got each
+  std::vector<std::uint32_t> found;            ///< each disc once, ascending
+  std::vector<std::uint8_t> found_groups;      ///< the groups each disc of `found` is near
+  std::vector<std::uint8_t> groups_of;         ///< per disc of the problem; 0 between gatherings
 
-  /// Sets `found` to the discs of `candidates`, each once, ascending: a disc is kept the first time
-  /// it comes, and only those few are sorted, where the lanes' answers, which mostly repeat one
-  /// another, would take most of a sort's time.
+  /// Sets `found` to the discs of `candidates`, each once, ascending, with the groups that got
+  /// them: a disc is kept the first time it comes, and only those few are sorted, where the lanes'
+  /// answers, which mostly repeat one another, would take most of a sort's time.
   void keep_each_once(std::size_t discs) {
-    marks.resize((discs + 63) / 64);
+    groups_of.resize(discs);
     found.clear();
-    for (const std::uint32_t d : candidates) {
-      std::uint64_t& word = marks[d / 64];
-      const std::uint64_t bit = std::uint64_t{1} << (d % 64);
-      if ((word & bit) == 0) found.push_back(d);
-      word |= bit;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      std::uint8_t& groups = groups_of[candidates[k]];
+      if (groups == 0) found.push_back(candidates[k]);
+      groups |= candidate_groups[k];
     }
-    for (const std::uint32_t d : found) marks[d / 64] = 0;
     std::sort(found.begin(), found.end());
+    found_groups.resize(found.size());
+    for (std::size_t j = 0; j < found.size(); ++j) {
+      found_groups[j] = groups_of[found[j]];
+      groups_of[found[j]] = 0;
+    }
   }
 };
 
@@ -365,26 +417,29 @@ void gather_near(const KernelProblem& problem, const Lanes& x0, const Lanes& y0,
                  const Lanes& y1, const Lanes& lanes, double reach, GatherScratch& scratch,
                  NearDiscs& near) {
   if (!problem.index) {
-    if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr);
+    if (near.index.size() != problem.disc_x.size()) near.gather(problem, nullptr, nullptr);
     return;
   }
   const ObstacleIndex& index = *problem.index;
   const Box box = joined(lanes_box(x0, y0, lanes), lanes_box(x1, y1, lanes));
   if (index.cells_near(box, reach) <= kLanes) {
     index.near(box, reach, scratch.found);
-  } else {
-    scratch.candidates.clear();
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      if (lanes[i] == 0.0) continue;
-      const Box lane{.x_min = std::min(x0[i], x1[i]),
-                     .y_min = std::min(y0[i], y1[i]),
-                     .x_max = std::max(x0[i], x1[i]),
-                     .y_max = std::max(y0[i], y1[i])};
-      index.append_near(lane, reach, scratch.candidates);
-    }
-    scratch.keep_each_once(index.size());
+    near.gather(problem, &scratch.found, nullptr);
+    return;
   }
-  near.gather(problem, &scratch.found);
+  scratch.candidates.clear();
+  scratch.candidate_groups.clear();
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    if (lanes[i] == 0.0) continue;
+    const Box lane{.x_min = std::min(x0[i], x1[i]),
+                   .y_min = std::min(y0[i], y1[i]),
+                   .x_max = std::max(x0[i], x1[i]),
+                   .y_max = std::max(y0[i], y1[i])};
+    index.append_near(lane, reach, scratch.candidates);
+    scratch.candidate_groups.resize(scratch.candidates.size(), group_bit(i));
+  }
+  scratch.keep_each_once(index.size());
+  near.gather(problem, &scratch.found, &scratch.found_groups);
 }
 
 /// The same for the points (x, y) of the lanes.
@@ -393,42 +448,100 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
   gather_near(problem, x, y, x, y, lanes, reach, scratch, near);
 }
 
+/// Each lane's answer from the index when it last asked alone, for the lanes' states: a disc within
+/// `reach` of a point within `reach[i]` - `reach` of where lane i asked is within `reach[i]` of
+/// where it asked, so the answer holds it (the index's slack covers the rounding). Lanes move a
+/// centimetre or so a step: asking for a little more than they need, they ask again only every
+/// few steps.
+struct LaneLists {
+  Lanes x{}, y{};  ///< where each lane asked
+  Lanes reach{};   ///< how far: -1 until it asks
+  std::array<std::vector<std::uint32_t>, kLanes> discs;
+
+  LaneLists() { reach.fill(-1.0); }
+};
+
+/// How much farther than it needs a lane asks the index, as a share of the reach: more keeps an
+/// answer longer, and puts more discs in every step's sums.
+constexpr double kListMargin = 0.25;
+
+/// Gathers into `near` the discs that may be within `reach[i]` of lane i's state (x, y), for the
+/// lanes of `lanes` (nonzero), from each lane's list in `lists`, asking the index again only for
+/// the lanes that have moved out of theirs or need much less. Every lane asks on its own: a block's
+/// lanes are spread over metres, each needing a few discs; the box round them would hold tens.
+void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                        const Lanes& lanes, const Lanes& reach, GatherScratch& scratch,
+                        NearDiscs& near, LaneLists& lists) {
+  const ObstacleIndex& index = *problem.index;
+  scratch.candidates.clear();
+  scratch.candidate_groups.clear();
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    if (lanes[i] == 0.0) continue;
+    const double moved = distance_between(x[i], y[i], lists.x[i], lists.y[i]);
+    const bool holds = moved + reach[i] <= lists.reach[i];
+    const bool wide = lists.reach[i] > reach[i] * (1.0 + 2.0 * kListMargin);
+    if (!holds | wide) {
+      lists.x[i] = x[i];
+      lists.y[i] = y[i];
+      lists.reach[i] = reach[i] * (1.0 + kListMargin);
+      lists.discs[i].clear();
+      const Box point{.x_min = x[i], .y_min = y[i], .x_max = x[i], .y_max = y[i]};
+      index.append_near(point, lists.reach[i], lists.discs[i]);
+    }
+    scratch.candidates.insert(scratch.candidates.end(), lists.discs[i].begin(),
+                              lists.discs[i].end());
+    scratch.candidate_groups.resize(scratch.candidates.size(), group_bit(i));
+  }
+  scratch.keep_each_once(index.size());
+  near.gather(problem, &scratch.found, &scratch.found_groups);
+}
+
 /// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
 /// within the reach of the terms of finite range, and those that can be the least clearance where
 /// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
 /// left out is farther than all of that from every lane, so it changes no sum and no least
 /// clearance that is kept. Where `least` is infinite (a lane's first state) the reach doubles
-/// until each such lane has a disc within it. Returns the reach gathered: infinite without an
-/// index, which leaves every disc in `near`.
+/// until each such lane has a disc within it. Returns the least reach gathered for a lane of
+/// `lanes`: infinite without an index, which leaves every disc in `near`.
 double gather_field_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
                           const Lanes& lanes, const Lanes& least, GatherScratch& scratch,
-                          NearDiscs& near) {
+                          NearDiscs& near, LaneLists& lists) {
   if (!problem.index) {  // every disc, whatever the reach: gathered once, on the first step
     gather_near(problem, x, y, lanes, 0.0, scratch, near);
     return kInfinity;
   }
-  double needed = 0.0;
+  // Each lane's own reach: the terms' and the safety distance, or its least clearance so far when
+  // larger; a lane without one yet (its first state) takes `reach`, which doubles below.
+  const double terms = std::max(problem.finite_reach, problem.settings.safety_distance);
+  bool unknown = false;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool in = lanes[i] != 0.0;
-    const bool larger = least[i] > needed;
-    needed = (in & larger) ? least[i] : needed;
+    unknown = unknown | (in & (least[i] == kInfinity));
   }
-  double reach = std::max(problem.finite_reach, problem.settings.safety_distance);
-  if (needed < kInfinity) reach = std::max(reach, needed);
-  for (;;) {
-    gather_near(problem, x, y, lanes, reach, scratch, near);
-    if (needed < kInfinity || near.index.size() == problem.disc_x.size()) return reach;
-    FieldAtLanes field;
-    clearances_at_lanes(near, x, y, field);
-    bool resolved = true;
+  Lanes lane_reach;
+  for (double reach = terms;; reach = 2.0 * reach + 1.0) {
     for (std::size_t i = 0; i < kLanes; ++i) {
-      const bool in = lanes[i] != 0.0;
-      const bool unknown = least[i] > reach;
-      const bool found = field.least_clearance[i] <= reach;
-      resolved = resolved & !(in & unknown & !found);
+      lane_reach[i] = least[i] == kInfinity ? reach : std::max(terms, least[i]);
     }
-    if (resolved) return reach;
-    reach = 2.0 * reach + 1.0;
+    gather_state_discs(problem, x, y, lanes, lane_reach, scratch, near, lists);
+    bool resolved = !unknown || near.index.size() == problem.disc_x.size();
+    if (!resolved) {
+      FieldAtLanes field;
+      clearances_at_lanes(near, x, y, field);
+      resolved = true;
+      for (std::size_t i = 0; i < kLanes; ++i) {
+        const bool in = lanes[i] != 0.0;
+        const bool without = least[i] == kInfinity;
+        const bool found = field.least_clearance[i] <= reach;
+        resolved = resolved & !(in & without & !found);
+      }
+    }
+    if (!resolved) continue;
+    double least_reach = kInfinity;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      least_reach = lanes[i] != 0.0 ? std::min(least_reach, lane_reach[i]) : least_reach;
+    }
+    return least_reach;
   }
 }
 
@@ -520,18 +633,18 @@ struct FirasFactor {
   const Lanes& y;
 };
 
-/// One obstacle's part of Khatib's FIRAS (potential.cpp's sample_firas). The obstacle and the
-/// factor, small structs of references, come by value, as in add_inverse_of() and
-/// add_vortex_of(): read through a reference to them, their arrays' addresses might change with
-/// every store to `out` as far as GCC can tell, and the loop stayed scalar (a third of a Khatib
-/// map's time).
-template <typename Anchor>
+/// One obstacle's part of Khatib's FIRAS (potential.cpp's sample_firas) at the lanes of span
+/// `span` of `kCount` lanes. The obstacle and the factor, small structs of references, come by
+/// value, as in add_inverse_of() and add_vortex_of(): read through a reference to them, their
+/// arrays' addresses might change with every store to `out` as far as GCC can tell, and the loop
+/// stayed scalar (a third of a Khatib map's time).
+template <std::size_t kCount, typename Anchor>
 void add_firas_of(const Anchor obstacle, const KernelTerm& term, const Lanes& x, const Lanes& y,
-                  const FirasFactor factor, FieldAtLanes& out) {
+                  const FirasFactor factor, std::size_t span, FieldAtLanes& out) {
   const double eta = term.weight;
   const double influence = term.influence;
   const double r = obstacle.radius;
-  for (std::size_t i = 0; i < kLanes; ++i) {
+  for (std::size_t i = span * kCount; i < (span + 1) * kCount; ++i) {
     const double vx = x[i] - obstacle.x(i);
     const double vy = y[i] - obstacle.y(i);
     const double n = std::sqrt(vx * vx + vy * vy);
@@ -550,10 +663,13 @@ void add_firas(const KernelProblem& problem, const NearDiscs& near, const Outlin
                const KernelTerm& term, const Lanes& x, const Lanes& y, const FirasFactor& factor,
                FieldAtLanes& out) {
   for (std::size_t d = 0; d < near.index.size(); ++d) {
-    add_firas_of(DiscAnchor{near.x[d], near.y[d], near.radius[d]}, term, x, y, factor, out);
+    const DiscAnchor disc{near.x[d], near.y[d], near.radius[d]};
+    for_each_lane_span(near.groups[d], [&](auto count, std::size_t span) {
+      add_firas_of<decltype(count)::value>(disc, term, x, y, factor, span, out);
+    });
   }
   for (std::size_t o = 0; o < outlines.x.size(); ++o) {
-    add_firas_of(outline_anchor(problem, outlines, o), term, x, y, factor, out);
+    add_firas_of<kLanes>(outline_anchor(problem, outlines, o), term, x, y, factor, 0, out);
   }
 }
 
@@ -1464,6 +1580,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   NearDiscs near;       // the discs the field at the lanes' states needs
   NearDiscs reachable;  // the discs the lanes' steps may touch
   GatherScratch scratch;
+  LaneLists lists;  // each lane's near discs from its last look-up
   std::vector<VortexMemory> memories(problem.vortices);
   OutlinesAtLanes outlines(problem);  // located at the lanes' states, then at their steps' ends
   gather_near(problem, block.x, block.y, kEveryLane, 0.0, scratch, near);
@@ -1493,7 +1610,7 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
     state.heading = block.heading;
     orient<kSteering>(state);
     const double reach =
-        gather_field_discs(problem, state.x, state.y, active, least, scratch, near);
+        gather_field_discs(problem, state.x, state.y, active, least, scratch, near, lists);
     if (!located) locate_outlines(problem, state.x, state.y, active, outlines);
     record_vortex_senses(problem, near, outlines, state.x, state.y, memories);
     field_at_lanes(problem, near, outlines, &memories, state.x, state.y, field);
@@ -1519,7 +1636,8 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
       close_window(problem, k + 1, active, anchor, block);
     }
   }
-  gather_field_discs(problem, block.x, block.y, kEveryLane, block.least_clearance, scratch, near);
+  gather_field_discs(problem, block.x, block.y, kEveryLane, block.least_clearance, scratch, near,
+                     lists);
   finish_lanes(problem, near, outlines, block);
 }
 
