@@ -1284,32 +1284,43 @@ void cap_step(double fraction, const StateAtLanes& state, const FieldAtLanes& fi
 }
 
 /// The discs the lanes' steps may touch: those at their ends, or with the swept check anywhere
-/// along them. Such a disc is at most a step's length from the lane's state, so when every step is
-/// well within the `reach` that `near` was gathered with for the field, those discs are enough;
-/// else they are gathered into `reachable` round the steps' ends, or round the whole segments.
+/// along them. Such a disc is at most a step's length from the lane's state, so for the lanes whose
+/// step is well within the `reach` that `near` was gathered with for the field, those discs are
+/// enough; the others (lanes flung off by a rim's steep field) ask the index round their steps'
+/// ends, or round their whole segments, and their discs join `near`'s in `reachable`.
 const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLanes& state,
                                  const StepAtLanes& s, const Lanes& active, double reach,
                                  const NearDiscs& near, GatherScratch& scratch,
                                  NearDiscs& reachable) {
   if (!problem.index) return near;  // every disc
-  double longest = 0.0;
+  Lanes long_step;
+  bool any_long = false;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double dx = s.next.x[i] - state.x[i];
     const double dy = s.next.y[i] - state.y[i];
     const double length = std::sqrt(dx * dx + dy * dy);
     const bool live = active[i] != 0.0;
-    const bool longer = length > longest;
-    longest = (live & longer) ? length : longest;
+    const bool is_long = live & (length >= 0.5 * reach);
+    long_step[i] = is_long ? 1.0 : 0.0;
+    any_long = any_long | is_long;
   }
-  if (longest < 0.5 * reach) return near;
-  switch (problem.settings.collision) {
-    case CollisionCheck::endpoint:
-      gather_near(problem, s.next.x, s.next.y, active, 0.0, scratch, reachable);
-      break;
-    case CollisionCheck::swept:
-      gather_near(problem, state.x, state.y, s.next.x, s.next.y, active, 0.0, scratch, reachable);
-      break;
+  if (!any_long) return near;
+  const bool swept = problem.settings.collision == CollisionCheck::swept;
+  scratch.candidates = near.index;
+  scratch.candidate_groups = near.groups;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    if (long_step[i] == 0.0) continue;
+    const double x0 = swept ? state.x[i] : s.next.x[i];
+    const double y0 = swept ? state.y[i] : s.next.y[i];
+    const Box step{.x_min = std::min(x0, s.next.x[i]),
+                   .y_min = std::min(y0, s.next.y[i]),
+                   .x_max = std::max(x0, s.next.x[i]),
+                   .y_max = std::max(y0, s.next.y[i])};
+    problem.index->append_near(step, 0.0, scratch.candidates);
+    scratch.candidate_groups.resize(scratch.candidates.size(), group_bit(i));
   }
+  scratch.keep_each_once(problem.index->size());
+  reachable.gather(problem, &scratch.found, &scratch.found_groups);
   return reachable;
 }
 
