@@ -116,6 +116,32 @@ struct NearDiscs {
       radius[d] = problem.disc_radius[index[d]];
     }
   }
+
+  /// Puts disc `disc` of `problem` at position `at`, near no group yet.
+  void insert(const KernelProblem& problem, std::size_t at, std::uint32_t disc) {
+    const auto offset = static_cast<std::ptrdiff_t>(at);
+    index.insert(index.begin() + offset, disc);
+    x.insert(x.begin() + offset, problem.disc_x[disc]);
+    y.insert(y.begin() + offset, problem.disc_y[disc]);
+    radius.insert(radius.begin() + offset, problem.disc_radius[disc]);
+    groups.insert(groups.begin() + offset, std::uint8_t{0});
+  }
+
+  /// Takes out the disc at position `at`.
+  void erase(std::size_t at) {
+    const auto offset = static_cast<std::ptrdiff_t>(at);
+    index.erase(index.begin() + offset);
+    x.erase(x.begin() + offset);
+    y.erase(y.begin() + offset);
+    radius.erase(radius.begin() + offset);
+    groups.erase(groups.begin() + offset);
+  }
+
+  /// The position of disc `disc`, or of the first disc after it.
+  std::size_t position(std::uint32_t disc) const {
+    return static_cast<std::size_t>(std::lower_bound(index.begin(), index.end(), disc) -
+                                    index.begin());
+  }
 };
 
 /// Each lane's sense round each near disc on its current encounter, for one vortex term: +1
@@ -448,52 +474,90 @@ void gather_near(const KernelProblem& problem, const Lanes& x, const Lanes& y, c
   gather_near(problem, x, y, x, y, lanes, reach, scratch, near);
 }
 
-/// Each lane's answer from the index when it last asked alone, for the lanes' states: a disc within
-/// `reach` of a point within `reach[i]` - `reach` of where lane i asked is within `reach[i]` of
-/// where it asked, so the answer holds it (the index's slack covers the rounding). Lanes move a
-/// centimetre or so a step: asking for a little more than they need, they ask again only every
-/// few steps.
+/// Each lane's answer from the index when it last asked alone, for the lanes' states, and their
+/// union, kept as lanes ask again: a disc within `reach` of a point within `reach[i]` - `reach` of
+/// where lane i asked is within `reach[i]` of where it asked, so the answer holds it (the index's
+/// slack covers the rounding). Lanes move a centimetre or so a step: asking for a little more than
+/// they need, they ask again only every few steps, and the union changes by their answers only.
 struct LaneLists {
-  Lanes x{}, y{};  ///< where each lane asked
-  Lanes reach{};   ///< how far: -1 until it asks
-  std::array<std::vector<std::uint32_t>, kLanes> discs;
+  Lanes x{}, y{};                                        ///< where each lane asked
+  Lanes reach{};                                         ///< how far: -1 until it asks
+  std::array<std::vector<std::uint32_t>, kLanes> discs;  ///< each lane's answer, ascending, once
+  std::array<bool, kLanes> counted{};                    ///< whether the union holds lane i's
+  /// Per disc of the union, position by position, how many counted lanes of each group hold it.
+  std::vector<std::array<std::uint8_t, kGroups>> holders;
 
   LaneLists() { reach.fill(-1.0); }
+
+  /// Adds lane i's answer to the union `near`.
+  void count(const KernelProblem& problem, std::size_t i, NearDiscs& near) {
+    for (const std::uint32_t disc : discs[i]) {
+      const std::size_t at = near.position(disc);
+      if (at == near.index.size() || near.index[at] != disc) {
+        near.insert(problem, at, disc);
+        holders.insert(holders.begin() + static_cast<std::ptrdiff_t>(at),
+                       std::array<std::uint8_t, kGroups>{});
+      }
+      ++holders[at][i / kGroup];
+      near.groups[at] |= group_bit(i);
+    }
+    counted[i] = true;
+  }
+
+  /// Takes lane i's answer out of the union `near`.
+  void uncount(std::size_t i, NearDiscs& near) {
+    for (const std::uint32_t disc : discs[i]) {
+      const std::size_t at = near.position(disc);
+      if (--holders[at][i / kGroup] == 0) {
+        near.groups[at] = static_cast<std::uint8_t>(near.groups[at] & ~group_bit(i));
+      }
+      if (near.groups[at] == 0) {
+        near.erase(at);
+        holders.erase(holders.begin() + static_cast<std::ptrdiff_t>(at));
+      }
+    }
+    counted[i] = false;
+  }
 };
 
 /// How much farther than it needs a lane asks the index, as a share of the reach: more keeps an
 /// answer longer, and puts more discs in every step's sums.
 constexpr double kListMargin = 0.25;
 
-/// Gathers into `near` the discs that may be within `reach[i]` of lane i's state (x, y), for the
-/// lanes of `lanes` (nonzero), from each lane's list in `lists`, asking the index again only for
-/// the lanes that have moved out of theirs or need much less. Every lane asks on its own: a block's
-/// lanes are spread over metres, each needing a few discs; the box round them would hold tens.
+/// Makes `near` the union of the lists of the lanes of `lanes` (nonzero), which hold the discs that
+/// may be within `reach[i]` of lane i's state (x, y): the lanes that have moved out of their lists
+/// or need much less ask the index again. Every lane asks on its own: a block's lanes are spread
+/// over metres, each needing a few discs; the box round them would hold tens. `near` holds nothing
+/// else than what `lists` put in it.
 void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
-                        const Lanes& lanes, const Lanes& reach, GatherScratch& scratch,
-                        NearDiscs& near, LaneLists& lists) {
+                        const Lanes& lanes, const Lanes& reach, NearDiscs& near, LaneLists& lists) {
   const ObstacleIndex& index = *problem.index;
-  scratch.candidates.clear();
-  scratch.candidate_groups.clear();
+  Lanes asks;  // in a loop of its own, which GCC vectorises: most lanes keep their lists
   for (std::size_t i = 0; i < kLanes; ++i) {
-    if (lanes[i] == 0.0) continue;
     const double moved = distance_between(x[i], y[i], lists.x[i], lists.y[i]);
     const bool holds = moved + reach[i] <= lists.reach[i];
     const bool wide = lists.reach[i] > reach[i] * (1.0 + 2.0 * kListMargin);
-    if (!holds | wide) {
+    asks[i] = (!holds | wide) ? 1.0 : 0.0;
+  }
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    if (lanes[i] == 0.0) {
+      if (lists.counted[i]) lists.uncount(i, near);
+      continue;
+    }
+    if (asks[i] != 0.0) {
+      if (lists.counted[i]) lists.uncount(i, near);
       lists.x[i] = x[i];
       lists.y[i] = y[i];
       lists.reach[i] = reach[i] * (1.0 + kListMargin);
-      lists.discs[i].clear();
+      std::vector<std::uint32_t>& answer = lists.discs[i];
+      answer.clear();
       const Box point{.x_min = x[i], .y_min = y[i], .x_max = x[i], .y_max = y[i]};
-      index.append_near(point, lists.reach[i], lists.discs[i]);
+      index.append_near(point, lists.reach[i], answer);
+      std::sort(answer.begin(), answer.end());
+      answer.erase(std::unique(answer.begin(), answer.end()), answer.end());
     }
-    scratch.candidates.insert(scratch.candidates.end(), lists.discs[i].begin(),
-                              lists.discs[i].end());
-    scratch.candidate_groups.resize(scratch.candidates.size(), group_bit(i));
+    if (!lists.counted[i]) lists.count(problem, i, near);
   }
-  scratch.keep_each_once(index.size());
-  near.gather(problem, &scratch.found, &scratch.found_groups);
 }
 
 /// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
@@ -523,7 +587,7 @@ double gather_field_discs(const KernelProblem& problem, const Lanes& x, const La
     for (std::size_t i = 0; i < kLanes; ++i) {
       lane_reach[i] = least[i] == kInfinity ? reach : std::max(terms, least[i]);
     }
-    gather_state_discs(problem, x, y, lanes, lane_reach, scratch, near, lists);
+    gather_state_discs(problem, x, y, lanes, lane_reach, near, lists);
     bool resolved = !unknown || near.index.size() == problem.disc_x.size();
     if (!resolved) {
       FieldAtLanes field;
@@ -1594,9 +1658,10 @@ void run_lanes(const KernelProblem& problem, LaneBlock& block) {
   LaneLists lists;  // each lane's near discs from its last look-up
   std::vector<VortexMemory> memories(problem.vortices);
   OutlinesAtLanes outlines(problem);  // located at the lanes' states, then at their steps' ends
-  gather_near(problem, block.x, block.y, kEveryLane, 0.0, scratch, near);
+  NearDiscs touched;                  // the discs the starts may touch
+  gather_near(problem, block.x, block.y, kEveryLane, 0.0, scratch, touched);
   Lanes active{};
-  start_lanes(problem, near, outlines, block, active);
+  start_lanes(problem, touched, outlines, block, active);
   // Whether `outlines` hold the lanes' states already: the starts, then with the end-point check
   // the ends of the last step, where every lane still active now stands (the others are done, and
   // what is found for them is never used), which halves the look-ups of an Euler step.
