@@ -137,10 +137,15 @@ struct NearDiscs {
     groups.erase(groups.begin() + offset);
   }
 
-  /// The position of disc `disc`, or of the first disc after it.
+  /// The position of disc `disc`, or of the first disc after it: a binary search without branches
+  /// (a select per halving), since which half holds the disc is a coin toss.
   std::size_t position(std::uint32_t disc) const {
-    return static_cast<std::size_t>(std::lower_bound(index.begin(), index.end(), disc) -
-                                    index.begin());
+    if (index.empty()) return 0;
+    const std::uint32_t* base = index.data();
+    for (std::size_t n = index.size(); n > 1; n -= n / 2) {
+      base = base[n / 2] < disc ? base + n / 2 : base;
+    }
+    return static_cast<std::size_t>(base - index.data()) + (*base < disc ? 1u : 0u);
   }
 };
 
@@ -486,37 +491,69 @@ struct LaneLists {
   std::array<bool, kLanes> counted{};                    ///< whether the union holds lane i's
   /// Per disc of the union, position by position, how many counted lanes of each group hold it.
   std::vector<std::array<std::uint8_t, kGroups>> holders;
+  std::vector<std::uint32_t> answer;  ///< a lane's new answer, before replace() swaps it in
 
   LaneLists() { reach.fill(-1.0); }
 
   /// Adds lane i's answer to the union `near`.
   void count(const KernelProblem& problem, std::size_t i, NearDiscs& near) {
-    for (const std::uint32_t disc : discs[i]) {
-      const std::size_t at = near.position(disc);
-      if (at == near.index.size() || near.index[at] != disc) {
-        near.insert(problem, at, disc);
-        holders.insert(holders.begin() + static_cast<std::ptrdiff_t>(at),
-                       std::array<std::uint8_t, kGroups>{});
-      }
-      ++holders[at][i / kGroup];
-      near.groups[at] |= group_bit(i);
-    }
+    for (const std::uint32_t disc : discs[i]) hold(problem, i, disc, near);
     counted[i] = true;
   }
 
   /// Takes lane i's answer out of the union `near`.
   void uncount(std::size_t i, NearDiscs& near) {
-    for (const std::uint32_t disc : discs[i]) {
-      const std::size_t at = near.position(disc);
-      if (--holders[at][i / kGroup] == 0) {
-        near.groups[at] = static_cast<std::uint8_t>(near.groups[at] & ~group_bit(i));
-      }
-      if (near.groups[at] == 0) {
-        near.erase(at);
-        holders.erase(holders.begin() + static_cast<std::ptrdiff_t>(at));
+    for (const std::uint32_t disc : discs[i]) release(i, disc, near);
+    counted[i] = false;
+  }
+
+  /// Makes `answer` lane i's (and leaves its old one there): only the discs that come or go change
+  /// the union, since a lane asking again mostly gets the same few discs.
+  void replace(const KernelProblem& problem, std::size_t i, NearDiscs& near) {
+    if (counted[i]) {
+      const std::vector<std::uint32_t>& old = discs[i];
+      std::size_t a = 0;
+      std::size_t b = 0;
+      while (a < old.size() || b < answer.size()) {
+        const bool gone = b == answer.size() || (a < old.size() && old[a] < answer[b]);
+        const bool come = a == old.size() || (b < answer.size() && answer[b] < old[a]);
+        if (gone) {
+          release(i, old[a++], near);
+        } else if (come) {
+          hold(problem, i, answer[b++], near);
+        } else {
+          ++a;
+          ++b;
+        }
       }
     }
-    counted[i] = false;
+    discs[i].swap(answer);
+    if (!counted[i]) count(problem, i, near);
+  }
+
+ private:
+  /// One more lane of lane i's group holds `disc`.
+  void hold(const KernelProblem& problem, std::size_t i, std::uint32_t disc, NearDiscs& near) {
+    const std::size_t at = near.position(disc);
+    if (at == near.index.size() || near.index[at] != disc) {
+      near.insert(problem, at, disc);
+      holders.insert(holders.begin() + static_cast<std::ptrdiff_t>(at),
+                     std::array<std::uint8_t, kGroups>{});
+    }
+    ++holders[at][i / kGroup];
+    near.groups[at] |= group_bit(i);
+  }
+
+  /// One lane fewer of lane i's group holds `disc`.
+  void release(std::size_t i, std::uint32_t disc, NearDiscs& near) {
+    const std::size_t at = near.position(disc);
+    if (--holders[at][i / kGroup] == 0) {
+      near.groups[at] = static_cast<std::uint8_t>(near.groups[at] & ~group_bit(i));
+    }
+    if (near.groups[at] == 0) {
+      near.erase(at);
+      holders.erase(holders.begin() + static_cast<std::ptrdiff_t>(at));
+    }
   }
 };
 
@@ -532,6 +569,7 @@ constexpr double kListMargin = 0.25;
 void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
                         const Lanes& lanes, const Lanes& reach, NearDiscs& near, LaneLists& lists) {
   const ObstacleIndex& index = *problem.index;
+  std::vector<std::uint32_t>& answer = lists.answer;  // filled for replace()
   Lanes asks;  // in a loop of its own, which GCC vectorises: most lanes keep their lists
   for (std::size_t i = 0; i < kLanes; ++i) {
     const double moved = distance_between(x[i], y[i], lists.x[i], lists.y[i]);
@@ -545,18 +583,18 @@ void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lane
       continue;
     }
     if (asks[i] != 0.0) {
-      if (lists.counted[i]) lists.uncount(i, near);
       lists.x[i] = x[i];
       lists.y[i] = y[i];
       lists.reach[i] = reach[i] * (1.0 + kListMargin);
-      std::vector<std::uint32_t>& answer = lists.discs[i];
       answer.clear();
       const Box point{.x_min = x[i], .y_min = y[i], .x_max = x[i], .y_max = y[i]};
       index.append_near(point, lists.reach[i], answer);
       std::sort(answer.begin(), answer.end());
       answer.erase(std::unique(answer.begin(), answer.end()), answer.end());
+      lists.replace(problem, i, near);
+    } else if (!lists.counted[i]) {
+      lists.count(problem, i, near);
     }
-    if (!lists.counted[i]) lists.count(problem, i, near);
   }
 }
 
