@@ -45,6 +45,9 @@ function(apfield_add_test name)
   # The code under test is built as it ships; the tests' own code, mostly GoogleTest's macros,
   # compiles in two thirds of the time at -O1 and runs no slower that anyone would notice.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+  # Eight files to a translation unit (CMake's default batch): each file parses GoogleTest's,
+  # Eigen's and apfield's headers, most of the time a cold build of the tests takes.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${APFIELD_TEST_TIMEOUT})
 endfunction()
 

@@ -20,15 +20,16 @@ TEST(SegmentDistance, IsZeroWhereTheSegmentsCrossAndTheGapElsewhere) {
   EXPECT_EQ(segment_distance({0, 0}, {2, 0}, {1, 0}, {1, 3}), 0.0);           // a T touching
 }
 
-const Polygon kSquare{{{0, 0}, {2, 0}, {2, 2}, {0, 2}}};
+const Polygon kSquareObstacle{{{0, 0}, {2, 0}, {2, 2}, {0, 2}}};
 
 TEST(PolygonSweep, FindsACrossingWhoseEndsAreBothOutside) {
-  EXPECT_TRUE(segment_touches(kSquare, {-1, 1}, {3, 1.5}, 0.0));
-  EXPECT_FALSE(segment_touches(kSquare, {-1, 2.3}, {3, 2.3}, 0.25));
-  EXPECT_TRUE(segment_touches(kSquare, {-1, 2.3}, {3, 2.3}, 0.35));
-  EXPECT_TRUE(segment_touches(kSquare, {1, 1}, {1.5, 1.5}, 0.0));    // wholly inside
-  EXPECT_TRUE(segment_touches(kSquare, {2.2, 3}, {2.2, 2.2}, 0.3));  // the corner within reach
-  EXPECT_FALSE(segment_touches(kSquare, {2.3, 3}, {2.3, 2.3}, 0.3));
+  EXPECT_TRUE(segment_touches(kSquareObstacle, {-1, 1}, {3, 1.5}, 0.0));
+  EXPECT_FALSE(segment_touches(kSquareObstacle, {-1, 2.3}, {3, 2.3}, 0.25));
+  EXPECT_TRUE(segment_touches(kSquareObstacle, {-1, 2.3}, {3, 2.3}, 0.35));
+  EXPECT_TRUE(segment_touches(kSquareObstacle, {1, 1}, {1.5, 1.5}, 0.0));  // wholly inside
+  EXPECT_TRUE(
+      segment_touches(kSquareObstacle, {2.2, 3}, {2.2, 2.2}, 0.3));  // the corner within reach
+  EXPECT_FALSE(segment_touches(kSquareObstacle, {2.3, 3}, {2.3, 2.3}, 0.3));
 }
 
 /// A map of 100 x 60 cells of 0.05 m from the origin with a wall one cell thick along column 50

@@ -10,9 +10,7 @@
 namespace apfield {
 namespace {
 
-Scenario lab_scenario(SimulationInput input) {
-  return {.title = "Lab", .workspace = {}, .simulation = std::move(input)};
-}
+using testing::lab_scenario;
 
 double total_duration(const std::vector<AnimationFrame>& frames) {
   return std::accumulate(

@@ -1,14 +1,12 @@
 #include "apfield/figure/annotation_layout.h"
 
+#include "support/fake_text.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
 namespace {
 
-/// A stand-in for the font: 0.55 em per character, ascent 0.75 em, descent 0.25 em.
-TextSize fake_measure(const std::string& text, double size) {
-  return {0.55 * size * static_cast<double>(text.size()), 0.75 * size, 0.25 * size};
-}
+using testing::fake_measure;
 
 RichText parsed(std::string_view markup) {
   auto text = parse_rich_text(markup);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "support/fake_text.h"
 #include "support/figure_layers.h"
 #include "support/lab_fixtures.h"
 #include <gtest/gtest.h>
@@ -17,14 +18,9 @@ namespace {
 
 using testing::layers_of;
 
-/// A stand-in for the font: 0.55 em per character, ascent 0.75 em, descent 0.25 em.
-TextSize fake_measure(const std::string& text, double size) {
-  return {0.55 * size * static_cast<double>(text.size()), 0.75 * size, 0.25 * size};
-}
+using testing::fake_measure;
 
-Scenario lab_scenario(SimulationInput input) {
-  return {.title = "Lab", .workspace = {}, .simulation = std::move(input)};
-}
+using testing::lab_scenario;
 
 TEST(BuildFigure, DrawsTheDefaultLayersOfOneRun) {
   const Scenario scenario = lab_scenario(testing::lab_integrator_one_point_obstacle());

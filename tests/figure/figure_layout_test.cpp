@@ -7,15 +7,13 @@
 #include <string>
 #include <utility>
 
+#include "support/fake_text.h"
 #include <gtest/gtest.h>
 
 namespace apfield {
 namespace {
 
-/// A stand-in for the font: 0.55 em per character, ascent 0.75 em, descent 0.25 em.
-TextSize fake_measure(const std::string& text, double size) {
-  return {0.55 * size * static_cast<double>(text.size()), 0.75 * size, 0.25 * size};
-}
+using testing::fake_measure;
 
 Axes workspace_axes() {
   Axes axes;

@@ -249,7 +249,7 @@ AxesLayout bare_layout(const Figure& figure) {
 }
 
 /// The colour four_by_three() gives cell (i, j) on the white frame.
-Rgb cell_color(int i, int j) {
+Rgb four_by_three_color(int i, int j) {
   if ((i == 3 && j == 2) || (i == 0 && j == 2)) return {255, 255, 255};
   return on_white(kCategoryColors[static_cast<std::size_t>((i + j) % 4)]);
 }
@@ -267,7 +267,7 @@ TEST(RenderCategoryMap, ColoursEachCellByItsCategoryInAPng) {
   ASSERT_EQ(pixels.width, 140);
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < 4; ++i) {
-      expect_color(pixels.at(layout.to_page({i + 0.5, j + 0.5})), cell_color(i, j),
+      expect_color(pixels.at(layout.to_page({i + 0.5, j + 0.5})), four_by_three_color(i, j),
                    cell_name(i, j));
     }
   }
@@ -284,10 +284,14 @@ TEST(RenderCategoryMap, DrawsCellsCrispWithoutSeams) {
       const Vec2 corner = layout.to_page({i + 1.0, j + 1.0});
       const Vec2 left = corner + Vec2(-0.5, 12), right = corner + Vec2(0.5, 12);
       const Vec2 below = corner + Vec2(-12, 0.5), above = corner + Vec2(-12, -0.5);
-      expect_color(pixels.at(left), cell_color(i, j), cell_name(i, j) + " at its right edge");
-      expect_color(pixels.at(below), cell_color(i, j), cell_name(i, j) + " at its top edge");
-      expect_color(pixels.at(right), cell_color(i + 1, j), cell_name(i + 1, j) + " at its left");
-      expect_color(pixels.at(above), cell_color(i, j + 1), cell_name(i, j + 1) + " at its bottom");
+      expect_color(pixels.at(left), four_by_three_color(i, j),
+                   cell_name(i, j) + " at its right edge");
+      expect_color(pixels.at(below), four_by_three_color(i, j),
+                   cell_name(i, j) + " at its top edge");
+      expect_color(pixels.at(right), four_by_three_color(i + 1, j),
+                   cell_name(i + 1, j) + " at its left");
+      expect_color(pixels.at(above), four_by_three_color(i, j + 1),
+                   cell_name(i, j + 1) + " at its bottom");
     }
   }
 }

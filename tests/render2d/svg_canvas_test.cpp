@@ -25,7 +25,7 @@
 namespace apfield {
 namespace {
 
-const Color kLine{0.0, 0.447, 0.698};
+const Color kBlueLine{0.0, 0.447, 0.698};
 
 /// Every layer kind that carries text or an image, with a legend and a colour bar.
 Figure layered_figure(const std::string& title) {
@@ -40,7 +40,7 @@ Figure layered_figure(const std::string& title) {
                                   .length = 0.8,
                                   .color = {0.1, 0.1, 0.1}});
   axes.layers.emplace_back(Path{.points = {{1, 1}, {4, 6}, {9, 9}},
-                                .stroke = {kLine, 1.6, {4.0, 2.0}},
+                                .stroke = {kBlueLine, 1.6, {4.0, 2.0}},
                                 .label = "trajectory"});
   axes.layers.emplace_back(Discs{.centers = {{3, 7}}, .radii = {0.8}, .label = "obstacle"});
   axes.layers.emplace_back(
@@ -66,7 +66,7 @@ Figure metric_figure() {
     map.categories = {{{0.0, 0.62, 0.45}, "reaches the goal"}, {{0.8, 0.47, 0.65}, "stalls"}};
     axes.layers.emplace_back(std::move(map));
     axes.layers.emplace_back(Series{.points = {{1, 12}, {5, std::nan("")}, {10, 16}, {20, 27}},
-                                    .stroke = {kLine, 1.5},
+                                    .stroke = {kBlueLine, 1.5},
                                     .marker = MarkerShape::square,
                                     .label = "path length"});
     figure.panels.push_back(std::move(axes));

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -30,6 +31,10 @@ std::filesystem::path figure_set_dir(const std::filesystem::path& scratch) {
     std::filesystem::copy_file(figures_dir() / (stem + ".yaml"), scratch / (stem + ".yaml"));
   }
   return scratch;
+}
+
+Scenario lab_scenario(SimulationInput input) {
+  return {.title = "Lab", .workspace = {}, .simulation = std::move(input)};
 }
 
 SimulationInput lab_integrator_one_point_obstacle() {

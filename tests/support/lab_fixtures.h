@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "apfield/core/scenario.h"
 #include "apfield/core/simulation.h"
 
 namespace apfield::testing {
@@ -37,6 +38,9 @@ FigureSet test_figure_set();
 /// else `scratch`, created, with a copy of each representative file. Records the set's name as
 /// the running test's property `figure_set` (in the JUnit report).
 std::filesystem::path figure_set_dir(const std::filesystem::path& scratch);
+
+/// A scenario titled "Lab" that runs `input`.
+Scenario lab_scenario(SimulationInput input);
 
 /// The lab's Question 2 run: integrator, start (2, 1), goal (6, 6), point obstacle at (4, 4),
 /// alpha = beta = 1, dt = 0.01, 299 steps.
