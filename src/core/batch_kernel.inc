@@ -746,6 +746,19 @@ void add_firas_of(const Anchor obstacle, const KernelTerm& term, const Lanes& x,
   const double eta = term.weight;
   const double influence = term.influence;
   const double r = obstacle.radius;
+  if constexpr (kCount == kGroup) {
+    // A group holds a disc for the clearances too, which reach farther than the influence: often
+    // no lane of the span is within it, the span would add only zeros, and its square roots and
+    // divisions are skipped. The bound exceeds the rounding of rho, so no lane within is missed.
+    const double bound = (r + influence) * (1.0 + 1e-9);
+    bool any_within = false;
+    for (std::size_t i = span * kCount; i < (span + 1) * kCount; ++i) {
+      const double vx = x[i] - obstacle.x(i);
+      const double vy = y[i] - obstacle.y(i);
+      any_within = any_within | (vx * vx + vy * vy <= bound * bound);
+    }
+    if (!any_within) return;
+  }
   for (std::size_t i = span * kCount; i < (span + 1) * kCount; ++i) {
     const double vx = x[i] - obstacle.x(i);
     const double vy = y[i] - obstacle.y(i);
