@@ -87,6 +87,8 @@ struct KernelProblem {
   /// The discs bucketed, when there are enough of them for it to pay: each step then looks at the
   /// discs within reach of the block only, except for the terms of infinite range. Null: at all.
   const ObstacleIndex* index = nullptr;
+  /// With the index, its cell lists for the reach the lanes mostly ask at, when built. Null: none.
+  const ObstacleIndex::CellLists* cell_lists = nullptr;
   double finite_reach = 0.0;  ///< the largest influence distance of the terms of finite range, m
   std::optional<UnicycleRobot> unicycle;  ///< the unicycle, its controller and limits; empty for
                                           ///< the integrator
@@ -94,6 +96,10 @@ struct KernelProblem {
                          ///< simulate() (LaneBlock::needs_exact)
   SimulationSettings settings;
 };
+
+/// How much farther than it needs a lane asks the index for the discs near its state, as a share
+/// of the reach: more keeps an answer longer, and puts more discs in every step's sums.
+inline constexpr double kListMargin = 0.25;
 
 /// A block of robots as structure of arrays: their states on entry, and on return their final
 /// states with everything the outcome and metrics are made from.

@@ -557,10 +557,6 @@ struct LaneLists {
   }
 };
 
-/// How much farther than it needs a lane asks the index, as a share of the reach: more keeps an
-/// answer longer, and puts more discs in every step's sums.
-constexpr double kListMargin = 0.25;
-
 /// Makes `near` the union of the lists of the lanes of `lanes` (nonzero), which hold the discs that
 /// may be within `reach[i]` of lane i's state (x, y): the lanes that have moved out of their lists
 /// or need much less ask the index again. Every lane asks on its own: a block's lanes are spread
@@ -586,11 +582,11 @@ void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lane
       lists.x[i] = x[i];
       lists.y[i] = y[i];
       lists.reach[i] = reach[i] * (1.0 + kListMargin);
-      answer.clear();
-      const Box point{.x_min = x[i], .y_min = y[i], .x_max = x[i], .y_max = y[i]};
-      index.append_near(point, lists.reach[i], answer);
-      std::sort(answer.begin(), answer.end());
-      answer.erase(std::unique(answer.begin(), answer.end()), answer.end());
+      if (problem.cell_lists) {
+        index.near(*problem.cell_lists, Vec2(x[i], y[i]), lists.reach[i], answer);
+      } else {
+        index.near(Vec2(x[i], y[i]), lists.reach[i], answer);
+      }
       lists.replace(problem, i, near);
     } else if (!lists.counted[i]) {
       lists.count(problem, i, near);

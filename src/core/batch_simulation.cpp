@@ -356,9 +356,20 @@ std::optional<std::vector<RunSummary>> simulate_batch(const SimulationInput& pro
   const ObstacleIndex obstacles(grown_obstacles(prototype.field.environment));
   KernelProblem problem = flatten(prototype);
   std::vector<std::uint32_t> order;
+  ObstacleIndex::CellLists cell_lists;
   if (obstacles.size() > kFewDiscs) {
     problem.index = &obstacles;
     order = spatial_order(starts);
+    // The lanes mostly ask for the discs within a little more than the terms' reach or the safety
+    // distance of their states: one cell's list answers that, instead of the discs of the several
+    // cells round the point. Built when there are at least as many starts as cells, so that the
+    // look-ups it saves outnumber the cells it costs.
+    if (starts.size() >= obstacles.cells()) {
+      cell_lists =
+          obstacles.cell_lists((1.0 + detail::kListMargin) *
+                               std::max(problem.finite_reach, problem.settings.safety_distance));
+      problem.cell_lists = &cell_lists;
+    }
   }
   const LaneFunction kernel = choose_kernel(options.kernel);
   const std::size_t blocks = (starts.size() + kLanes - 1) / kLanes;

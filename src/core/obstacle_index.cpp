@@ -303,6 +303,46 @@ void ObstacleIndex::near(const Vec2& p, double reach, std::vector<std::uint32_t>
   near(Box{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()}, reach, out);
 }
 
+ObstacleIndex::CellLists ObstacleIndex::cell_lists(double reach) const {
+  CellLists lists{.reach = reach, .start = {0}, .discs = {}};
+  std::vector<std::uint32_t> near_cell;
+  for (int row = 0; row < rows_; ++row) {
+    for (int column = 0; column < columns_; ++column) {
+      const Box cell{.x_min = x0_ + column * cell_,
+                     .y_min = y0_ + row * cell_,
+                     .x_max = x0_ + (column + 1) * cell_,
+                     .y_max = y0_ + (row + 1) * cell_};
+      // The slack once more: a point that rounding puts in this cell may lie a unit in the last
+      // place outside its box.
+      near(cell, reach + slack_, near_cell);
+      lists.discs.insert(lists.discs.end(), near_cell.begin(), near_cell.end());
+      lists.start.push_back(static_cast<std::uint32_t>(lists.discs.size()));
+    }
+  }
+  return lists;
+}
+
+void ObstacleIndex::near(const CellLists& lists, const Vec2& p, double reach,
+                         std::vector<std::uint32_t>& out) const {
+  const double column = (p.x() - x0_) / cell_;
+  const double row = (p.y() - y0_) / cell_;
+  const bool in_grid = column >= 0.0 && column < columns_ && row >= 0.0 && row < rows_;
+  if (!(reach <= lists.reach) || !in_grid || discs_.empty()) {
+    near(p, reach, out);
+    return;
+  }
+  const Box point{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()};
+  // for_each_candidate()'s test on one cell's list, which holds every disc it could pass.
+  const double grown = reach + slack_ + 1e-9 * magnitude(point);
+  const std::size_t cell = static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
+                           static_cast<std::size_t>(column);
+  out.clear();
+  for (std::uint32_t k = lists.start[cell]; k < lists.start[cell + 1]; ++k) {
+    const std::uint32_t d = lists.discs[k];
+    if (within_grown_reach(discs_[d], point, grown)) out.push_back(d);
+  }
+}
+
 bool ObstacleIndex::touches_any(const Vec2& p) const {
   bool touched = false;
   for_each_candidate(Box{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()}, 0.0,

@@ -73,6 +73,36 @@ TEST(ObstacleIndex, NeverMissesADiscWithinReachOfABox) {
   EXPECT_GT(found, 2000u) << "the queries should find discs";
 }
 
+// The kernel's lanes ask at a point through the cell lists: the answer must be near()'s to the
+// disc, for points in every part of a cell, on cell edges, outside the grid and not finite, and
+// for reaches up to the lists' own and beyond it.
+TEST(ObstacleIndex, CellListsAnswerAsNearDoes) {
+  const std::vector<Disc> discs = scattered_discs(3000, 100.0, 2.0, 17);
+  const ObstacleIndex index(discs);
+  const ObstacleIndex::CellLists lists = index.cell_lists(1.5);
+  ASSERT_EQ(lists.start.size(), index.cells() + 1);
+  std::mt19937_64 random(23);
+  std::uniform_real_distribution<double> coordinate(-5.0, 105.0);
+  std::uniform_real_distribution<double> reach(0.0, 2.0);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 3000; ++i) points.emplace_back(coordinate(random), coordinate(random));
+  // Points on the lines of a grid of about a metre, and points that are not finite.
+  for (int i = 0; i <= 100; ++i) points.emplace_back(static_cast<double>(i), 0.5 * i);
+  points.emplace_back(std::numeric_limits<double>::quiet_NaN(), 1.0);
+  points.emplace_back(1.0, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> expected, answered;
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double r = i % 9 == 0 ? 0.0 : i % 10 == 0 ? 1.5 : reach(random);
+    index.near(points[i], r, expected);
+    index.near(lists, points[i], r, answered);
+    ASSERT_EQ(answered, expected) << "at (" << points[i].x() << ", " << points[i].y() << "), reach "
+                                  << r;
+    found += answered.size();
+  }
+  EXPECT_GT(found, 3000u) << "the points should find discs";
+}
+
 TEST(ObstacleIndex, ListsEveryDiscForAnInfiniteReach) {
   const std::vector<Disc> discs = scattered_discs(50, 10.0, 0.5, 3);
   std::vector<std::uint32_t> near;

@@ -50,6 +50,26 @@ class ObstacleIndex {
   /// How many cells near(box, reach) looks at: what it costs.
   double cells_near(const Box& box, double reach) const;
 
+  /// How many cells the index has.
+  std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+
+  /// Every cell's near() for its whole box: the discs any point of the cell may have within the
+  /// reach, ascending, once each.
+  struct CellLists {
+    double reach = -1.0;               ///< the reach they were made for; -1 for none
+    std::vector<std::uint32_t> start;  ///< per cell, where its discs begin in `discs`; then the end
+    std::vector<std::uint32_t> discs;  ///< cell by cell
+  };
+
+  /// The cell lists for `reach` (>= 0): 4 ms for the 10,100 cells of 10,000 discs, the time of
+  /// about 50,000 look-ups of a point.
+  CellLists cell_lists(double reach) const;
+
+  /// The same as near(p, reach, out), from one cell's list of `lists` where p lies in a cell and
+  /// reach <= lists.reach: the same discs, ascending, once each.
+  void near(const CellLists& lists, const Vec2& p, double reach,
+            std::vector<std::uint32_t>& out) const;
+
   /// True when p is inside or on the rim of one of the discs, as touches() says.
   bool touches_any(const Vec2& p) const;
 
