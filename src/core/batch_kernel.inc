@@ -495,6 +495,17 @@ struct LaneLists {
 
   LaneLists() { reach.fill(-1.0); }
 
+  /// Makes the union hold no lane's answer, for `near` filled otherwise: the answers themselves
+  /// are kept, and count again when the lanes next ask alone.
+  void forget() {
+    counted.fill(false);
+    holders.clear();
+    forgotten = true;
+  }
+
+  /// Whether forget() was called since the union last held the lanes' answers.
+  bool forgotten = false;
+
   /// Adds lane i's answer to the union `near`.
   void count(const KernelProblem& problem, std::size_t i, NearDiscs& near) {
     for (const std::uint32_t disc : discs[i]) hold(problem, i, disc, near);
@@ -565,6 +576,11 @@ struct LaneLists {
 void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
                         const Lanes& lanes, const Lanes& reach, NearDiscs& near, LaneLists& lists) {
   const ObstacleIndex& index = *problem.index;
+  if (lists.forgotten) {  // `near` holds other discs: empty it for the lanes' answers
+    lists.answer.clear();
+    near.gather(problem, &lists.answer, nullptr);
+    lists.forgotten = false;
+  }
   std::vector<std::uint32_t>& answer = lists.answer;  // filled for replace()
   Lanes asks;  // in a loop of its own, which GCC vectorises: most lanes keep their lists
   for (std::size_t i = 0; i < kLanes; ++i) {
@@ -594,6 +610,31 @@ void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lane
   }
 }
 
+/// gather_field_discs() where some lane of `lanes` has no least clearance yet (its first state, or
+/// every state with the step cap, which needs each lane's nearest disc): the reach doubles from
+/// `terms` until each lane has a disc within it or its least clearance is within it. The block
+/// asks together, at one reach, where the lanes' lists would each ask again at every doubling;
+/// `lists` forget their union, which `near` no longer holds. Returns the reach gathered.
+double gather_first_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
+                          const Lanes& lanes, const Lanes& least, double terms,
+                          GatherScratch& scratch, NearDiscs& near, LaneLists& lists) {
+  lists.forget();
+  for (double reach = terms;; reach = 2.0 * reach + 1.0) {
+    gather_near(problem, x, y, lanes, reach, scratch, near);
+    if (near.index.size() == problem.disc_x.size()) return reach;
+    FieldAtLanes field;
+    clearances_at_lanes(near, x, y, field);
+    bool resolved = true;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      const bool in = lanes[i] != 0.0;
+      const bool unknown = least[i] > reach;
+      const bool found = field.least_clearance[i] <= reach;
+      resolved = resolved & !(in & unknown & !found);
+    }
+    if (resolved) return reach;
+  }
+}
+
 /// Gathers into `near` every disc that the field at the lanes of `lanes` (nonzero) needs: those
 /// within the reach of the terms of finite range, and those that can be the least clearance where
 /// it still counts: below the lane's `least` clearance so far or below the safety distance. A disc
@@ -609,38 +650,22 @@ double gather_field_discs(const KernelProblem& problem, const Lanes& x, const La
     return kInfinity;
   }
   // Each lane's own reach: the terms' and the safety distance, or its least clearance so far when
-  // larger; a lane without one yet (its first state) takes `reach`, which doubles below.
+  // larger.
   const double terms = std::max(problem.finite_reach, problem.settings.safety_distance);
   bool unknown = false;
   for (std::size_t i = 0; i < kLanes; ++i) {
     const bool in = lanes[i] != 0.0;
     unknown = unknown | (in & (least[i] == kInfinity));
   }
+  if (unknown) return gather_first_discs(problem, x, y, lanes, least, terms, scratch, near, lists);
   Lanes lane_reach;
-  for (double reach = terms;; reach = 2.0 * reach + 1.0) {
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      lane_reach[i] = least[i] == kInfinity ? reach : std::max(terms, least[i]);
-    }
-    gather_state_discs(problem, x, y, lanes, lane_reach, near, lists);
-    bool resolved = !unknown || near.index.size() == problem.disc_x.size();
-    if (!resolved) {
-      FieldAtLanes field;
-      clearances_at_lanes(near, x, y, field);
-      resolved = true;
-      for (std::size_t i = 0; i < kLanes; ++i) {
-        const bool in = lanes[i] != 0.0;
-        const bool without = least[i] == kInfinity;
-        const bool found = field.least_clearance[i] <= reach;
-        resolved = resolved & !(in & without & !found);
-      }
-    }
-    if (!resolved) continue;
-    double least_reach = kInfinity;
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      least_reach = lanes[i] != 0.0 ? std::min(least_reach, lane_reach[i]) : least_reach;
-    }
-    return least_reach;
+  double least_reach = kInfinity;
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    lane_reach[i] = std::max(terms, least[i]);
+    least_reach = lanes[i] != 0.0 ? std::min(least_reach, lane_reach[i]) : least_reach;
   }
+  gather_state_discs(problem, x, y, lanes, lane_reach, near, lists);
+  return least_reach;
 }
 
 /// The sense a vortex sends a robot at (x, y) round the disc at (cx, cy) when none is recorded,
