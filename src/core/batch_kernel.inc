@@ -411,13 +411,25 @@ Box joined(const Box& a, const Box& b) {
           .y_max = std::max(a.y_max, b.y_max)};
 }
 
-/// What gather_near() works in, kept from one gathering to the next.
+/// What gather_near() and reachable_discs() work in, kept from one gathering to the next.
 struct GatherScratch {
   std::vector<std::uint32_t> candidates;       ///< the index's answers for each lane, joined
   std::vector<std::uint8_t> candidate_groups;  ///< the group of the lane that got each
   std::vector<std::uint32_t> found;            ///< each disc once, ascending
   std::vector<std::uint8_t> found_groups;      ///< the groups each disc of `found` is near
   std::vector<std::uint8_t> groups_of;         ///< per disc of the problem; 0 between gatherings
+
+  /// Joins to `candidates` the discs `index` finds within `reach` of the box from (x0, y0) to
+  /// (x1, y1), for lane i.
+  void ask(const ObstacleIndex& index, double x0, double y0, double x1, double y1, double reach,
+           std::size_t i) {
+    const Box box{.x_min = std::min(x0, x1),
+                  .y_min = std::min(y0, y1),
+                  .x_max = std::max(x0, x1),
+                  .y_max = std::max(y0, y1)};
+    index.append_near(box, reach, candidates);
+    candidate_groups.resize(candidates.size(), group_bit(i));
+  }
 
   /// Sets `found` to the discs of `candidates`, each once, ascending, with the groups that got
   /// them: a disc is kept the first time it comes, and only those few are sorted, where the lanes'
@@ -461,13 +473,7 @@ void gather_near(const KernelProblem& problem, const Lanes& x0, const Lanes& y0,
   scratch.candidates.clear();
   scratch.candidate_groups.clear();
   for (std::size_t i = 0; i < kLanes; ++i) {
-    if (lanes[i] == 0.0) continue;
-    const Box lane{.x_min = std::min(x0[i], x1[i]),
-                   .y_min = std::min(y0[i], y1[i]),
-                   .x_max = std::max(x0[i], x1[i]),
-                   .y_max = std::max(y0[i], y1[i])};
-    index.append_near(lane, reach, scratch.candidates);
-    scratch.candidate_groups.resize(scratch.candidates.size(), group_bit(i));
+    if (lanes[i] != 0.0) scratch.ask(index, x0[i], y0[i], x1[i], y1[i], reach, i);
   }
   scratch.keep_each_once(index.size());
   near.gather(problem, &scratch.found, &scratch.found_groups);
@@ -492,6 +498,8 @@ struct LaneLists {
   /// Per disc of the union, position by position, how many counted lanes of each group hold it.
   std::vector<std::array<std::uint8_t, kGroups>> holders;
   std::vector<std::uint32_t> answer;  ///< a lane's new answer, before replace() swaps it in
+  /// Whether forget() was called since the union last held the lanes' answers.
+  bool forgotten = false;
 
   LaneLists() { reach.fill(-1.0); }
 
@@ -502,9 +510,6 @@ struct LaneLists {
     holders.clear();
     forgotten = true;
   }
-
-  /// Whether forget() was called since the union last held the lanes' answers.
-  bool forgotten = false;
 
   /// Adds lane i's answer to the union `near`.
   void count(const KernelProblem& problem, std::size_t i, NearDiscs& near) {
@@ -571,8 +576,8 @@ struct LaneLists {
 /// Makes `near` the union of the lists of the lanes of `lanes` (nonzero), which hold the discs that
 /// may be within `reach[i]` of lane i's state (x, y): the lanes that have moved out of their lists
 /// or need much less ask the index again. Every lane asks on its own: a block's lanes are spread
-/// over metres, each needing a few discs; the box round them would hold tens. `near` holds nothing
-/// else than what `lists` put in it.
+/// over metres, each needing a few discs; the box round them would hold tens. `near` holds what
+/// `lists` put in it, or after lists.forget() what was gathered instead, which is dropped first.
 void gather_state_discs(const KernelProblem& problem, const Lanes& x, const Lanes& y,
                         const Lanes& lanes, const Lanes& reach, NearDiscs& near, LaneLists& lists) {
   const ObstacleIndex& index = *problem.index;
@@ -1448,12 +1453,7 @@ const NearDiscs& reachable_discs(const KernelProblem& problem, const StateAtLane
     if (long_step[i] == 0.0) continue;
     const double x0 = swept ? state.x[i] : s.next.x[i];
     const double y0 = swept ? state.y[i] : s.next.y[i];
-    const Box step{.x_min = std::min(x0, s.next.x[i]),
-                   .y_min = std::min(y0, s.next.y[i]),
-                   .x_max = std::max(x0, s.next.x[i]),
-                   .y_max = std::max(y0, s.next.y[i])};
-    problem.index->append_near(step, 0.0, scratch.candidates);
-    scratch.candidate_groups.resize(scratch.candidates.size(), group_bit(i));
+    scratch.ask(*problem.index, x0, y0, s.next.x[i], s.next.y[i], 0.0, i);
   }
   scratch.keep_each_once(problem.index->size());
   reachable.gather(problem, &scratch.found, &scratch.found_groups);

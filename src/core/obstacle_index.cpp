@@ -257,7 +257,7 @@ void ObstacleIndex::order_by_cell() {
 template <typename Visit>
 void ObstacleIndex::for_each_candidate(const Box& box, double reach, Visit visit) const {
   if (discs_.empty()) return;
-  const double grown = reach + slack_ + 1e-9 * magnitude(box);
+  const double grown = grown_reach(box, reach);
   const double x_min = (box.x_min - grown - x0_) / cell_;
   const double x_max = (box.x_max + grown - x0_) / cell_;
   const double y_min = (box.y_min - grown - y0_) / cell_;
@@ -279,7 +279,7 @@ void ObstacleIndex::for_each_candidate(const Box& box, double reach, Visit visit
 }
 
 double ObstacleIndex::cells_near(const Box& box, double reach) const {
-  const double grown = reach + slack_ + 1e-9 * magnitude(box);
+  const double grown = grown_reach(box, reach);
   const double columns =
       std::min((box.x_max - box.x_min + 2.0 * grown) / cell_ + 2.0, static_cast<double>(columns_));
   const double rows =
@@ -301,6 +301,10 @@ void ObstacleIndex::near(const Box& box, double reach, std::vector<std::uint32_t
 
 void ObstacleIndex::near(const Vec2& p, double reach, std::vector<std::uint32_t>& out) const {
   near(Box{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()}, reach, out);
+}
+
+double ObstacleIndex::grown_reach(const Box& box, double reach) const {
+  return reach + slack_ + 1e-9 * magnitude(box);
 }
 
 ObstacleIndex::CellLists ObstacleIndex::cell_lists(double reach) const {
@@ -333,7 +337,7 @@ void ObstacleIndex::near(const CellLists& lists, const Vec2& p, double reach,
   }
   const Box point{.x_min = p.x(), .y_min = p.y(), .x_max = p.x(), .y_max = p.y()};
   // for_each_candidate()'s test on one cell's list, which holds every disc it could pass.
-  const double grown = reach + slack_ + 1e-9 * magnitude(point);
+  const double grown = grown_reach(point, reach);
   const std::size_t cell = static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
                            static_cast<std::size_t>(column);
   out.clear();

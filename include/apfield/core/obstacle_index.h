@@ -89,6 +89,10 @@ class ObstacleIndex {
   double least_clearance(std::span<const Vec2> points) const;
 
  private:
+  /// `reach` grown by the slack that covers the rounding of a clearance from a point of `box`:
+  /// what a disc's rim is tested against.
+  double grown_reach(const Box& box, double reach) const;
+
   /// Calls visit(d) for every disc d that may be within `reach` of `box`, in no particular order
   /// and possibly more than once.
   template <typename Visit>
